@@ -1,0 +1,83 @@
+//! Undo and redo by snapshots: small lesson states are cheap to copy, and a snapshot restores
+//! exactly, where replaying inverse edits could drift.
+
+/// Past and future snapshots of a lesson, with the setup last committed.
+#[derive(Clone, Debug)]
+pub struct History<T> {
+    past: Vec<T>,
+    future: Vec<T>,
+    committed: T,
+}
+
+/// How many edits undo remembers.
+const DEPTH: usize = 200;
+
+impl<T: Clone> History<T> {
+    /// Starts with `state` as the committed state and nothing to undo.
+    pub fn new(state: T) -> Self {
+        History {
+            past: Vec::new(),
+            future: Vec::new(),
+            committed: state,
+        }
+    }
+
+    /// Records `state` as a new edit if `changed(committed, state)`; call when no drag or text
+    /// edit is in progress, so one gesture makes one undo step.
+    pub fn commit(&mut self, state: &T, changed: impl Fn(&T, &T) -> bool) {
+        if changed(&self.committed, state) {
+            let previous = std::mem::replace(&mut self.committed, state.clone());
+            self.past.push(previous);
+            if self.past.len() > DEPTH {
+                self.past.remove(0);
+            }
+            self.future.clear();
+        }
+    }
+
+    /// The state before the last edit, if any; `current` becomes redoable.
+    pub fn undo(&mut self, current: &T) -> Option<T> {
+        let previous = self.past.pop()?;
+        self.future.push(current.clone());
+        self.committed = previous.clone();
+        Some(previous)
+    }
+
+    /// The state undone last, if any.
+    pub fn redo(&mut self, current: &T) -> Option<T> {
+        let next = self.future.pop()?;
+        self.past.push(current.clone());
+        self.committed = next.clone();
+        Some(next)
+    }
+
+    /// Whether there is anything to undo.
+    pub fn can_undo(&self) -> bool {
+        !self.past.is_empty()
+    }
+
+    /// Whether there is anything to redo.
+    pub fn can_redo(&self) -> bool {
+        !self.future.is_empty()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn undo_then_redo_restores_each_state() {
+        let differs = |a: &i32, b: &i32| a != b;
+        let mut h = History::new(0);
+        h.commit(&1, differs);
+        h.commit(&1, differs);
+        h.commit(&2, differs);
+        assert_eq!(h.undo(&2), Some(1));
+        assert_eq!(h.undo(&1), Some(0));
+        assert_eq!(h.undo(&0), None);
+        assert_eq!(h.redo(&0), Some(1));
+        h.commit(&5, differs);
+        assert!(!h.can_redo(), "a new edit drops the redo branch");
+    }
+}

@@ -1,0 +1,695 @@
+//! The Lines lesson's panels: endpoints, tie rule, presets, stepping, quiz, the current decision
+//! with the notes' formulas substituted, the Figure 1 listing and the step table.
+
+use egui::{Color32, Key, RichText};
+use glam::{DVec2, IVec2, UVec2};
+use serde::{Deserialize, Serialize};
+use tiny_skia::Pixmap;
+
+use super::{Lesson, LessonEnv};
+use crate::app::history::History;
+use crate::app::preview::Preview;
+use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
+use crate::app::widgets::stepper::{self, stepper_ui};
+use crate::canvas::grid::GridView;
+use crate::canvas::lines::{LineCanvas, render};
+use crate::lessons::lines::{LineLesson, figure_1, presets, table_csv};
+use crate::raster::line::{Choice, TieRule};
+
+/// What the Lines lesson saves between runs.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct LinesSaved {
+    /// The lesson state.
+    pub lesson: LineLesson,
+    /// The canvas view; `None` until the student first sees the lesson, which then fits the
+    /// line.
+    pub view: Option<GridView>,
+}
+
+/// The Lines lesson in the app.
+pub struct LinesUi {
+    /// The lesson state the panels edit.
+    pub lesson: LineLesson,
+    /// Which part of the grid is shown.
+    pub view: GridView,
+    /// Whether the view still has to be fitted to the line once the canvas size is known.
+    fit_pending: bool,
+    history: History<LineLesson>,
+    /// The canvas texture.
+    pub preview: Preview<LineCanvas>,
+    drag: Option<GridDrag>,
+    note: Option<String>,
+    followed_position: u64,
+    last_canvas: Option<LineCanvas>,
+}
+
+impl LinesUi {
+    /// The lesson as saved.
+    pub fn from_saved(saved: LinesSaved) -> LinesUi {
+        let mut lesson = saved.lesson;
+        lesson.clamp();
+        let fit_pending = saved.view.is_none();
+        let view = saved.view.unwrap_or_default();
+        let view = GridView {
+            cell: view
+                .cell
+                .clamp(*GridView::CELL_RANGE.start(), *GridView::CELL_RANGE.end()),
+            ..view
+        };
+        LinesUi {
+            fit_pending,
+            history: History::new(lesson.clone()),
+            followed_position: lesson.stepper.position,
+            lesson,
+            view,
+            preview: Preview::new("lines-canvas"),
+            drag: None,
+            note: None,
+            last_canvas: None,
+        }
+    }
+
+    /// What to save.
+    pub fn saved(&self) -> LinesSaved {
+        LinesSaved {
+            lesson: self.lesson.clone(),
+            view: Some(self.view),
+        }
+    }
+
+    /// The accessible description of the canvas.
+    pub fn canvas_label(&self) -> String {
+        let trace = self.lesson.trace();
+        let current = self.lesson.current();
+        format!(
+            "line from ({},{}) to ({},{}), step {} of {}, pixel ({},{}) plotted last",
+            self.lesson.from.x,
+            self.lesson.from.y,
+            self.lesson.to.x,
+            self.lesson.to.y,
+            current.k,
+            trace.decision_count(),
+            current.pixel.x,
+            current.pixel.y
+        )
+    }
+
+    fn fit_view(&mut self, size: DVec2) {
+        self.view = GridView::fit(self.lesson.from, self.lesson.to, size);
+    }
+
+    fn endpoints_ui(&mut self, ui: &mut egui::Ui) {
+        egui::Grid::new("endpoints").num_columns(3).show(ui, |ui| {
+            let ends = [("From", &mut self.lesson.from), ("To", &mut self.lesson.to)];
+            for (name, end) in ends {
+                ui.label(name);
+                for (axis, value) in [("x", &mut end.x), ("y", &mut end.y)] {
+                    ui.add(
+                        egui::DragValue::new(value)
+                            .range(i32::MIN..=i32::MAX)
+                            .prefix(format!("{axis} = ")),
+                    )
+                    .on_hover_text("Drag, or click and type any 32-bit integer");
+                }
+                ui.end_row();
+            }
+        });
+        let trace = self.lesson.trace();
+        ui.label(format!(
+            "dx = {}, dy = {} → major axis {}, du = {}, dv = {}, {} pixels",
+            i64::from(self.lesson.to.x) - i64::from(self.lesson.from.x),
+            i64::from(self.lesson.to.y) - i64::from(self.lesson.from.y),
+            if trace.steep { "y" } else { "x" },
+            trace.du,
+            trace.dv,
+            trace.pixel_count()
+        ));
+    }
+
+    fn tie_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let label = ui.label("Tie rule (d = 0)");
+            egui::ComboBox::from_id_salt("tie")
+                .selected_text(self.lesson.tie.cli_name())
+                .show_ui(ui, |ui| {
+                    for rule in TieRule::ALL {
+                        ui.selectable_value(&mut self.lesson.tie, rule, rule.describe());
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+        });
+        ui.checkbox(
+            &mut self.lesson.show_reverse,
+            "Overlay the line drawn backwards (to → from)",
+        )
+        .on_hover_text("Rings mark the reversed line's pixels; thick rings mark where it differs");
+        egui::CollapsingHeader::new("Why the notes' rule is not reversible")
+            .id_salt("why-reversible")
+            .show(ui, |ui| {
+                ui.label(
+                    "At a tie the midpoint M lies exactly on the line, so both candidates are \
+                     equally close. The notes treat d = 0 like d > 0 and take the diagonal step: \
+                     ties round away from the start. Drawn backwards, 'away from the start' is the \
+                     other way, so the same tie picks the other pixel. The symmetric rule decides \
+                     ties by position instead — always toward the smaller minor coordinate — so \
+                     both directions agree. Try the 'Slope ½ (ties)' preset with the overlay on.",
+                );
+            });
+    }
+
+    fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2) {
+        ui.horizontal_wrapped(|ui| {
+            for preset in presets() {
+                if ui.button(preset.name).on_hover_text(preset.why).clicked() {
+                    self.lesson.apply(&preset);
+                    self.fit_view(canvas_size);
+                    self.note = Some(format!("{}: {}", preset.name, preset.why));
+                }
+            }
+        });
+    }
+
+    fn quiz_ui(&mut self, ui: &mut egui::Ui) {
+        let trace = self.lesson.trace();
+        ui.horizontal(|ui| {
+            ui.label(format!(
+                "Score: {} of {}",
+                self.lesson.quiz.correct, self.lesson.quiz.asked
+            ));
+            if ui.button("Reset score").clicked() {
+                self.lesson.quiz.reset_score();
+            }
+        });
+        if let Some(last) = self.lesson.quiz.last {
+            let verdict = if last.correct() { "Right" } else { "Not quite" };
+            let sign = match last.d.signum() {
+                -1 => "d < 0",
+                0 => "d = 0 (a tie)",
+                _ => "d > 0",
+            };
+            let color = if last.correct() {
+                Color32::from_rgb(0x2e, 0x8b, 0x3e)
+            } else {
+                ui.visuals().error_fg_color
+            };
+            ui.colored_label(
+                color,
+                format!(
+                    "{verdict}: at step {} d = {}, {sign}, so the algorithm chose {}.",
+                    last.k,
+                    last.d,
+                    trace.choice_name(last.answer)
+                ),
+            );
+        }
+        if self.lesson.current().decision.is_some() {
+            ui.label("Which pixel comes next?");
+            ui.horizontal(|ui| {
+                for choice in [Choice::Straight, Choice::Diagonal] {
+                    let name = trace.choice_name(choice);
+                    if ui
+                        .button(RichText::new(name).size(18.0))
+                        .on_hover_text(format!("Predict {name}"))
+                        .clicked()
+                    {
+                        self.lesson.answer(choice);
+                    }
+                }
+            });
+        } else {
+            ui.label("The line is finished. Reset to try again.");
+        }
+    }
+
+    fn step_ui(&self, ui: &mut egui::Ui) {
+        let trace = self.lesson.trace();
+        let step = self.lesson.current();
+        let n = trace.decision_count();
+        ui.strong(format!("Step {} of {n}", step.k));
+        let p = step.pixel;
+        let Some(decision) = step.decision else {
+            ui.label(format!(
+                "The loop has ended: the last pixel (x1, y1) = ({}, {}) is plotted after it, \
+                 as in Figure 1. The line has {} pixels.",
+                p.x,
+                p.y,
+                trace.pixel_count()
+            ));
+            return;
+        };
+        let [straight, diagonal] = trace.candidates(p);
+        let (straight_name, diagonal_name) = (
+            trace.choice_name(Choice::Straight),
+            trace.choice_name(Choice::Diagonal),
+        );
+        let m = straight.as_dvec2() + trace.minor_step.as_dvec2() * 0.5;
+        let offset = p.as_i64vec2() - self.lesson.from.as_i64vec2();
+        let v = offset.dot(trace.minor_step.as_i64vec2());
+        let k = step.k;
+        let lines = [
+            format!("Plotted: (x_p, y_p) = ({}, {})", p.x, p.y),
+            format!(
+                "Candidates: {straight_name} = ({}, {}) and {diagonal_name} = ({}, {})",
+                straight.x, straight.y, diagonal.x, diagonal.y
+            ),
+            format!(
+                "Midpoint between them: M = ({}, {})",
+                fmt_half(m.x),
+                fmt_half(m.y)
+            ),
+            "d = 2F(M) = 2(k + 1)·dv − (2v + 1)·du".to_owned(),
+            format!(
+                "  = 2·({k} + 1)·{} − (2·{v} + 1)·{} = {}",
+                trace.dv, trace.du, decision.d
+            ),
+            format!("F(M) = d / 2 = {}", fmt_half(decision.d as f64 / 2.0)),
+        ];
+        for line in lines {
+            ui.label(RichText::new(line).monospace());
+        }
+        ui.label(
+            RichText::new(format!(
+                "k = {k} steps along the major axis, v = {v} along the minor axis, from (x0, y0)."
+            ))
+            .weak(),
+        );
+        if self.lesson.quiz.enabled {
+            ui.label("The choice is revealed when you answer.");
+            return;
+        }
+        let why = match decision.d.signum() {
+            -1 => format!("d < 0: the line passes on the {straight_name} side of M"),
+            1 => format!("d > 0: the line passes on the {diagonal_name} side of M"),
+            _ => format!(
+                "d = 0: M is on the line, a tie; the {} rule takes {}",
+                trace.tie.cli_name(),
+                trace.choice_name(decision.choice)
+            ),
+        };
+        ui.label(why);
+        let (name, symbol) = match decision.choice {
+            Choice::Straight => (straight_name, "L"),
+            Choice::Diagonal => (diagonal_name, "H"),
+        };
+        ui.label(
+            RichText::new(format!(
+                "→ {name}: d ← d + {symbol} = {} + {} = {}",
+                decision.d,
+                signed(decision.increment.value()),
+                decision.d_next
+            ))
+            .monospace()
+            .strong(),
+        );
+    }
+
+    fn code_ui(&self, ui: &mut egui::Ui) {
+        let trace = self.lesson.trace();
+        let highlight = if ui.visuals().dark_mode {
+            Color32::from_rgb(0x4a, 0x3c, 0x10)
+        } else {
+            Color32::from_rgb(0xff, 0xe9, 0xa8)
+        };
+        ui.strong("Figure 1, for every octant");
+        egui::ScrollArea::both()
+            .id_salt("figure-1")
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                egui::Grid::new("figure-1-lines")
+                    .num_columns(2)
+                    .spacing([16.0, 0.0])
+                    .show(ui, |ui| {
+                        for line in figure_1(&trace, &self.lesson.current()) {
+                            let mut code = RichText::new(&line.code).monospace();
+                            if line.active {
+                                code = code.background_color(highlight).strong();
+                            }
+                            ui.label(code);
+                            if line.values.is_empty() {
+                                ui.label("");
+                            } else {
+                                ui.label(
+                                    RichText::new(format!("// {}", line.values))
+                                        .monospace()
+                                        .weak(),
+                                );
+                            }
+                            ui.end_row();
+                        }
+                    });
+            });
+    }
+
+    fn table_ui(&mut self, ui: &mut egui::Ui) {
+        let trace = self.lesson.trace();
+        let rows = self.lesson.stepper.position.min(trace.decision_count());
+        ui.horizontal(|ui| {
+            ui.strong(format!("Step table ({rows} decisions)"));
+            if ui
+                .button("Copy CSV")
+                .on_hover_text("Copy k, x, y, d, choice for the decisions made so far")
+                .clicked()
+            {
+                match table_csv(&trace, rows) {
+                    Ok(csv) => {
+                        ui.ctx().copy_text(csv);
+                        self.note = Some(format!("Copied {rows} rows as CSV."));
+                    }
+                    Err(e) => self.note = Some(e.to_string()),
+                }
+            }
+        });
+        let widest = [trace.from, trace.to]
+            .iter()
+            .map(|p| p.x.to_string().len().max(p.y.to_string().len()))
+            .max()
+            .unwrap_or(1)
+            .max(trace.du.to_string().len() + 1);
+        let char_w = 8.0;
+        let widths = [
+            (widest as f32) * char_w,
+            (widest as f32) * char_w,
+            (widest as f32) * char_w,
+            (widest as f32 + 1.0) * char_w,
+            4.0 * char_w,
+        ];
+        let row_h = ui.text_style_height(&egui::TextStyle::Monospace) + 2.0;
+        let cell = |ui: &mut egui::Ui, w: f32, text: RichText| {
+            ui.add_sized([w, row_h], egui::Label::new(text));
+        };
+        ui.horizontal(|ui| {
+            for (name, w) in ["k", "x", "y", "d", "choice"].into_iter().zip(widths) {
+                cell(ui, w, RichText::new(name).monospace().strong());
+            }
+        });
+        let current = rows.saturating_sub(1);
+        let highlight = ui.visuals().selection.bg_fill.gamma_multiply(0.5);
+        egui::ScrollArea::vertical()
+            .id_salt("step-table")
+            .auto_shrink([false, false])
+            .stick_to_bottom(true)
+            .show_rows(ui, row_h, rows as usize, |ui, range| {
+                for k in range {
+                    let Some(step) = trace.step(k as u64) else {
+                        break;
+                    };
+                    let Some(decision) = step.decision else {
+                        break;
+                    };
+                    let texts = [
+                        step.k.to_string(),
+                        step.pixel.x.to_string(),
+                        step.pixel.y.to_string(),
+                        decision.d.to_string(),
+                        trace.choice_name(decision.choice).to_owned(),
+                    ];
+                    ui.horizontal(|ui| {
+                        for (text, w) in texts.into_iter().zip(widths) {
+                            let mut t = RichText::new(text).monospace();
+                            if k as u64 == current {
+                                t = t.background_color(highlight);
+                            }
+                            cell(ui, w, t);
+                        }
+                    });
+                }
+            });
+    }
+
+    fn hover_ui(&self, ui: &mut egui::Ui, pixel: IVec2) {
+        let trace = self.lesson.trace();
+        ui.label(format!("pixel ({}, {})", pixel.x, pixel.y));
+        let major = if trace.steep { pixel.y } else { pixel.x };
+        let Some(k) = trace.k_at_major(i64::from(major)) else {
+            return;
+        };
+        let Some(step) = trace.step(k) else { return };
+        if step.pixel != pixel {
+            return;
+        }
+        let (num, den) = trace.minor_error(k);
+        let g = gcd(num.unsigned_abs(), den.unsigned_abs()).max(1) as i128;
+        let axis = if trace.steep { "x" } else { "y" };
+        let exact = if num == 0 {
+            "0".to_owned()
+        } else {
+            format!("{}/{}", num.abs() / g, den / g)
+        };
+        ui.label(format!("step k = {k} of the line"));
+        ui.label(format!(
+            "distance from the ideal line along {axis}: {exact} = {:.4} (never more than ½)",
+            num.abs() as f64 / den as f64
+        ));
+        if k > self.lesson.stepper.position {
+            ui.label(RichText::new("not plotted yet").weak());
+        }
+    }
+}
+
+/// Formats a multiple of ½ exactly: `3`, `1.5`, `-0.5`.
+fn fmt_half(v: f64) -> String {
+    if v.fract() == 0.0 {
+        format!("{v:.0}")
+    } else {
+        format!("{v:.1}")
+    }
+}
+
+/// A number as it stands after a plus sign: negative ones in parentheses.
+fn signed(v: i64) -> String {
+    if v < 0 {
+        format!("({v})")
+    } else {
+        v.to_string()
+    }
+}
+
+fn gcd(mut a: u128, mut b: u128) -> u128 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
+}
+
+impl Lesson for LinesUi {
+    fn title(&self) -> &'static str {
+        "Lines"
+    }
+
+    fn section(&self) -> &'static str {
+        "§1"
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
+        ui.heading("The midpoint line");
+        ui.label(
+            "Choose each pixel with integer additions only: the sign of d = 2F(M) at the \
+             midpoint M between the two candidates says which side of M the line passes.",
+        );
+        ui.separator();
+        ui.strong("Endpoints");
+        self.endpoints_ui(ui);
+        ui.separator();
+        self.tie_ui(ui);
+        ui.separator();
+        ui.strong("Prepared cases");
+        let canvas_size = self
+            .last_canvas
+            .map_or(DVec2::new(800.0, 500.0), |c| c.size.as_dvec2())
+            / ui.ctx().pixels_per_point() as f64;
+        self.presets_ui(ui, canvas_size);
+        if let Some(note) = &self.note {
+            ui.label(RichText::new(note).italics());
+        }
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.strong("Stepping");
+            ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
+                .on_hover_text("Predict each choice before it is revealed");
+        });
+        let len = self.lesson.trace().decision_count();
+        if self.lesson.quiz.enabled {
+            self.quiz_ui(ui);
+            ui.horizontal(|ui| {
+                if ui.button("Reset").clicked() {
+                    self.lesson.stepper.reset();
+                }
+                if ui.button("Back").clicked() {
+                    self.lesson.stepper.back();
+                }
+            });
+        } else {
+            stepper_ui(ui, &mut self.lesson.stepper, len);
+        }
+        ui.separator();
+        self.step_ui(ui);
+    }
+
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+        egui::Panel::bottom("lines-bottom")
+            .resizable(true)
+            .default_size(ui.available_height() * 0.36)
+            .show(ui, |ui| {
+                egui::Panel::left("lines-code")
+                    .resizable(true)
+                    .default_size(ui.available_width() * 0.6)
+                    .show(ui, |ui| self.code_ui(ui));
+                egui::CentralPanel::default().show(ui, |ui| self.table_ui(ui));
+            });
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let size = ui.available_size();
+                let size = DVec2::new(f64::from(size.x), f64::from(size.y) - 30.0);
+                if ui.button("Fit line").clicked() {
+                    self.fit_view(size);
+                }
+                if ui.button("Go to current pixel").clicked() {
+                    self.view.center = self.lesson.current().pixel.as_dvec2();
+                }
+                if ui
+                    .button("−")
+                    .on_hover_text("Zoom out (or use the wheel)")
+                    .clicked()
+                {
+                    self.view.cell = (self.view.cell / 1.25).max(*GridView::CELL_RANGE.start());
+                }
+                if ui
+                    .button("+")
+                    .on_hover_text("Zoom in (or use the wheel)")
+                    .clicked()
+                {
+                    self.view.cell = (self.view.cell * 1.25).min(*GridView::CELL_RANGE.end());
+                }
+                ui.label(format!("{:.0} pt per pixel", self.view.cell));
+            });
+            let grid = PixelGrid::allocate(ui, &self.view);
+            if std::mem::take(&mut self.fit_pending) {
+                self.fit_view(grid.size());
+            }
+            let handles = [self.lesson.from, self.lesson.to];
+            if let Some((i, pixel)) = grid.interact(ui, &mut self.view, &handles, &mut self.drag) {
+                if i == 0 {
+                    self.lesson.from = pixel;
+                } else {
+                    self.lesson.to = pixel;
+                }
+            }
+            self.lesson.clamp();
+            self.follow_current(grid.size());
+
+            let ppp = ui.ctx().pixels_per_point();
+            let px = (grid.rect.size() * ppp).round();
+            let canvas = LineCanvas {
+                setup: self.lesson.setup(),
+                position: self.lesson.stepper.position,
+                view: self.view.scaled(f64::from(ppp)),
+                size: UVec2::new(px.x as u32, px.y as u32),
+                style: env.style,
+            };
+            if let Some(texture) = self.preview.texture(ui.ctx(), &canvas, render) {
+                grid.paint_texture(ui, texture);
+            }
+            self.last_canvas = Some(canvas);
+            grid.paint_ticks(ui, &self.view);
+            let label = self.canvas_label();
+            grid.response
+                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
+            if self.drag.is_none()
+                && let Some(pixel) = grid.hovered_pixel(&self.view)
+            {
+                grid.response
+                    .clone()
+                    .on_hover_ui_at_pointer(|ui| self.hover_ui(ui, pixel));
+            }
+        });
+    }
+
+    fn step_key(&mut self, key: Key) {
+        let quiz_blocks =
+            self.lesson.quiz.enabled && matches!(key, Key::Space | Key::ArrowRight | Key::End);
+        if !quiz_blocks {
+            let len = self.lesson.trace().decision_count();
+            stepper::step_key(&mut self.lesson.stepper, key, len);
+        }
+    }
+
+    fn end_frame(&mut self, ctx: &egui::Context) {
+        let len = self.lesson.trace().decision_count();
+        stepper::play(ctx, &mut self.lesson.stepper, len);
+        let busy = ctx.egui_is_using_pointer() || ctx.egui_wants_keyboard_input();
+        if !busy {
+            self.history
+                .commit(&self.lesson, |a, b| a.setup() != b.setup());
+        }
+    }
+
+    fn undo(&mut self) {
+        if let Some(previous) = self.history.undo(&self.lesson) {
+            self.lesson = previous;
+            self.lesson.clamp();
+        }
+    }
+
+    fn redo(&mut self) {
+        if let Some(next) = self.history.redo(&self.lesson) {
+            self.lesson = next;
+            self.lesson.clamp();
+        }
+    }
+
+    fn can_undo(&self) -> bool {
+        self.history.can_undo()
+    }
+
+    fn can_redo(&self) -> bool {
+        self.history.can_redo()
+    }
+
+    fn export_pixmap(&self) -> Option<Pixmap> {
+        self.last_canvas.as_ref().and_then(render)
+    }
+}
+
+impl LinesUi {
+    /// Keeps the current pixel on screen while stepping, without fighting a pan.
+    fn follow_current(&mut self, size: DVec2) {
+        let position = self.lesson.stepper.position;
+        if position == self.followed_position {
+            return;
+        }
+        self.followed_position = position;
+        let pixel = self.lesson.current().pixel;
+        let (low, high) = self.view.visible_cells(size);
+        let margin = IVec2::ONE;
+        if pixel.cmplt(low.saturating_add(margin)).any()
+            || pixel.cmpgt(high.saturating_sub(margin)).any()
+        {
+            self.view.center = pixel.as_dvec2();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn halves_print_exactly() {
+        assert_eq!(fmt_half(3.0), "3");
+        assert_eq!(fmt_half(-0.5), "-0.5");
+        assert_eq!(fmt_half(2_147_483_647.5), "2147483647.5");
+    }
+
+    #[test]
+    fn undo_restores_the_endpoints_but_not_the_step() {
+        let mut ui = LinesUi::from_saved(LinesSaved::default());
+        ui.lesson.to = IVec2::new(5, 5);
+        ui.history.commit(&ui.lesson, |a, b| a.setup() != b.setup());
+        ui.undo();
+        assert_eq!(ui.lesson.to, IVec2::new(8, 3));
+        ui.redo();
+        assert_eq!(ui.lesson.to, IVec2::new(5, 5));
+    }
+}

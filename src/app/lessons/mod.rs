@@ -1,0 +1,51 @@
+//! The lessons the navigator lists: each is one file implementing [`Lesson`].
+
+pub mod lines;
+
+use egui::Key;
+use tiny_skia::Pixmap;
+
+use crate::canvas::palette::CanvasStyle;
+
+/// What every lesson is given by the app.
+#[derive(Clone, Copy, Debug)]
+pub struct LessonEnv {
+    /// How canvases should look.
+    pub style: CanvasStyle,
+}
+
+/// One lesson of the app: its panels, its canvas, and what the shell's shortcuts ask of it.
+pub trait Lesson {
+    /// The navigator's label.
+    fn title(&self) -> &'static str;
+    /// The notes' section the lesson teaches, e.g. "§1".
+    fn section(&self) -> &'static str;
+    /// Lays out the lesson in the space left by the app's panels.
+    fn show(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+        egui::Panel::right("controls")
+            .default_size(380.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.controls_ui(ui, env));
+            });
+        egui::CentralPanel::default().show(ui, |ui| self.canvas_ui(ui, env));
+    }
+    /// The side panel: parameters, presets, step controls, explanations.
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv);
+    /// The main area: the canvas and what goes with it.
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv);
+    /// Space, arrows, Home and End.
+    fn step_key(&mut self, key: Key);
+    /// Called once at the end of each frame: commits finished edits to the undo history and
+    /// schedules the next repaint while playing.
+    fn end_frame(&mut self, ctx: &egui::Context);
+    /// Restores the state before the last edit.
+    fn undo(&mut self);
+    /// Re-applies the last undone edit.
+    fn redo(&mut self);
+    /// Whether undo would do anything.
+    fn can_undo(&self) -> bool;
+    /// Whether redo would do anything.
+    fn can_redo(&self) -> bool;
+    /// The canvas as last shown, for PNG export.
+    fn export_pixmap(&self) -> Option<Pixmap>;
+}

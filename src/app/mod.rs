@@ -1,0 +1,549 @@
+//! The egui app (feature `gui`): a lesson navigator, the current lesson, and the shell around
+//! them — presentation mode, themes, UI zoom, keyboard shortcuts, undo, PNG export, persistence.
+//!
+//! The app owns no lesson logic: each lesson's state is core data (`crate::lessons`), its canvas
+//! is rasterized by `crate::canvas` and shown through [`preview::Preview`].
+
+pub mod history;
+pub mod lessons;
+pub mod preview;
+pub mod widgets;
+
+use std::io::Write;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use egui::{Context, Key, KeyboardShortcut, Modifiers, ThemePreference};
+use serde::{Deserialize, Serialize};
+
+use crate::canvas::palette::CanvasStyle;
+use lessons::{Lesson, LessonEnv, lines::LinesUi};
+
+/// Opens the app in a native window.
+pub fn run_native() -> eframe::Result {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("rasterlab")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([720.0, 480.0]),
+        renderer: eframe::Renderer::Glow,
+        ..Default::default()
+    };
+    eframe::run_native(
+        "rasterlab",
+        options,
+        Box::new(|cc| Ok(Box::new(RasterlabApp::new(cc)))),
+    )
+}
+
+/// Installs the app's fonts: DejaVu covers the notes' symbols (½, ², ·, −, →, ≤) that egui's
+/// default font lacks, and reads well on a projector. Call once per context before the first frame.
+pub fn setup_context(ctx: &Context) {
+    let mut fonts = egui::FontDefinitions::default();
+    for (name, bytes, family) in [
+        (
+            "DejaVuSans",
+            &include_bytes!("../../assets/fonts/DejaVuSans.ttf")[..],
+            egui::FontFamily::Proportional,
+        ),
+        (
+            "DejaVuSansMono",
+            &include_bytes!("../../assets/fonts/DejaVuSansMono.ttf")[..],
+            egui::FontFamily::Monospace,
+        ),
+    ] {
+        fonts
+            .font_data
+            .insert(name.to_owned(), egui::FontData::from_static(bytes).into());
+        fonts
+            .families
+            .entry(family)
+            .or_default()
+            .insert(0, name.to_owned());
+    }
+    ctx.set_fonts(fonts);
+}
+
+/// App-wide settings, saved between runs.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct Settings {
+    /// Projector mode: larger text and widgets, thicker canvas lines.
+    pub presentation: bool,
+    /// Dark theme instead of light.
+    pub dark: bool,
+    /// UI zoom chosen with Ctrl +/−/0, before presentation mode's enlargement.
+    pub ui_zoom: f32,
+}
+
+impl Default for Settings {
+    fn default() -> Self {
+        Settings {
+            presentation: false,
+            dark: false,
+            ui_zoom: 1.0,
+        }
+    }
+}
+
+impl Settings {
+    /// Presentation mode enlarges everything by this factor.
+    pub const PRESENTATION_ZOOM: f32 = 1.5;
+    /// The range of [`Settings::ui_zoom`].
+    pub const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.5..=3.0;
+
+    /// The zoom factor egui should use.
+    pub fn effective_zoom(&self) -> f32 {
+        let presentation = if self.presentation {
+            Self::PRESENTATION_ZOOM
+        } else {
+            1.0
+        };
+        self.ui_zoom * presentation
+    }
+
+    /// How canvases should look.
+    pub fn canvas_style(&self) -> CanvasStyle {
+        CanvasStyle {
+            dark: self.dark,
+            presentation: self.presentation,
+        }
+    }
+}
+
+/// What is saved between runs.
+#[derive(Default, Serialize, Deserialize)]
+#[serde(default)]
+struct Saved {
+    settings: Settings,
+    current: usize,
+    lines: lessons::lines::LinesSaved,
+}
+
+const STORAGE_KEY: &str = "rasterlab";
+
+/// The PNG export window's state.
+struct ExportDialog {
+    open: bool,
+    path: String,
+    outcome: Option<Result<String, String>>,
+}
+
+/// Writes one line per frame to the file named by `RASTERLAB_FRAME_LOG`, for the app budget
+/// script (first-frame time, repaints while idle).
+struct FrameLog {
+    file: std::fs::File,
+    start: Instant,
+    frames: u64,
+}
+
+/// The whole app.
+pub struct RasterlabApp {
+    /// Theme, zoom and presentation mode.
+    pub settings: Settings,
+    /// Index of the lesson shown, into [`RasterlabApp::lessons`].
+    pub current: usize,
+    /// The Lines lesson.
+    pub lines: LinesUi,
+    export: ExportDialog,
+    show_shortcuts: bool,
+    frame_log: Option<FrameLog>,
+}
+
+impl Default for RasterlabApp {
+    fn default() -> Self {
+        Self::from_saved(Saved::default())
+    }
+}
+
+/// Keys that act on the current lesson's stepper.
+const STEP_KEYS: [(Key, &str); 5] = [
+    (Key::Space, "play / pause"),
+    (Key::ArrowRight, "step"),
+    (Key::ArrowLeft, "step back"),
+    (Key::Home, "reset"),
+    (Key::End, "run to the end"),
+];
+
+const UNDO: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
+const REDO: KeyboardShortcut =
+    KeyboardShortcut::new(Modifiers::COMMAND.plus(Modifiers::SHIFT), Key::Z);
+const REDO_Y: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Y);
+const ZOOM_IN: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Plus);
+const ZOOM_IN_EQUALS: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Equals);
+const ZOOM_OUT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Minus);
+const ZOOM_RESET: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Num0);
+const PRESENT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::F5);
+const EXPORT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::E);
+const HELP: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::F1);
+const LESSON_KEYS: [Key; 9] = [
+    Key::Num1,
+    Key::Num2,
+    Key::Num3,
+    Key::Num4,
+    Key::Num5,
+    Key::Num6,
+    Key::Num7,
+    Key::Num8,
+    Key::Num9,
+];
+
+impl RasterlabApp {
+    /// The app as saved last time, or fresh.
+    pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
+        setup_context(&cc.egui_ctx);
+        let saved = cc
+            .storage
+            .and_then(|s| eframe::get_value::<Saved>(s, STORAGE_KEY))
+            .unwrap_or_default();
+        Self::from_saved(saved)
+    }
+
+    fn from_saved(saved: Saved) -> Self {
+        let default_path = std::env::var_os("HOME")
+            .map(PathBuf::from)
+            .unwrap_or_else(|| PathBuf::from("."))
+            .join("rasterlab.png");
+        let frame_log = std::env::var_os("RASTERLAB_FRAME_LOG").and_then(|path| {
+            std::fs::File::create(path).ok().map(|file| FrameLog {
+                file,
+                start: Instant::now(),
+                frames: 0,
+            })
+        });
+        let mut settings = saved.settings;
+        settings.ui_zoom = settings
+            .ui_zoom
+            .clamp(*Settings::ZOOM_RANGE.start(), *Settings::ZOOM_RANGE.end());
+        let mut app = RasterlabApp {
+            settings,
+            current: 0,
+            lines: LinesUi::from_saved(saved.lines),
+            export: ExportDialog {
+                open: false,
+                path: default_path.display().to_string(),
+                outcome: None,
+            },
+            show_shortcuts: false,
+            frame_log,
+        };
+        app.current = saved.current.min(app.lessons().len() - 1);
+        app
+    }
+
+    /// Every finished lesson, in the navigator's order.
+    pub fn lessons(&mut self) -> [&mut dyn Lesson; 1] {
+        [&mut self.lines]
+    }
+
+    fn lesson(&mut self) -> &mut dyn Lesson {
+        // One lesson is finished so far; `current` is kept in range by `from_saved` and the
+        // navigator, and picks among the entries here once there are more.
+        let [lines] = self.lessons();
+        lines
+    }
+
+    /// Draws one frame: call from `eframe::App::ui` or a test harness.
+    pub fn show(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        self.apply_settings(&ctx);
+        self.shortcuts(&ctx);
+        let env = LessonEnv {
+            style: self.settings.canvas_style(),
+        };
+
+        egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui));
+        // On a projector every point of width counts: the navigator folds into the top bar.
+        if !self.settings.presentation {
+            egui::Panel::left("lessons")
+                .resizable(false)
+                .show(ui, |ui| {
+                    ui.heading("Lessons");
+                    ui.add_space(4.0);
+                    self.navigator_ui(ui);
+                });
+        }
+        self.lesson().show(ui, &env);
+        self.export_ui(&ctx);
+        self.shortcuts_ui(&ctx);
+        self.lesson().end_frame(&ctx);
+        self.log_frame();
+    }
+
+    fn apply_settings(&self, ctx: &Context) {
+        ctx.options_mut(|o| o.zoom_with_keyboard = false);
+        let zoom = self.settings.effective_zoom();
+        if (ctx.zoom_factor() - zoom).abs() > 1e-4 {
+            ctx.set_zoom_factor(zoom);
+        }
+        let theme = if self.settings.dark {
+            ThemePreference::Dark
+        } else {
+            ThemePreference::Light
+        };
+        if ctx.options(|o| o.theme_preference) != theme {
+            ctx.set_theme(theme);
+        }
+    }
+
+    fn set_zoom(&mut self, zoom: f32) {
+        let (low, high) = (*Settings::ZOOM_RANGE.start(), *Settings::ZOOM_RANGE.end());
+        self.settings.ui_zoom = ((zoom * 10.0).round() / 10.0).clamp(low, high);
+    }
+
+    fn undo(&mut self) {
+        self.lesson().undo();
+    }
+
+    fn redo(&mut self) {
+        self.lesson().redo();
+    }
+
+    fn shortcuts(&mut self, ctx: &Context) {
+        let typing = ctx.egui_wants_keyboard_input();
+        let consume = |s: &KeyboardShortcut| ctx.input_mut(|i| i.consume_shortcut(s));
+        if !typing {
+            if consume(&REDO) || consume(&REDO_Y) {
+                self.redo();
+            } else if consume(&UNDO) {
+                self.undo();
+            }
+        }
+        if consume(&ZOOM_IN) || consume(&ZOOM_IN_EQUALS) {
+            self.set_zoom(self.settings.ui_zoom + 0.1);
+        }
+        if consume(&ZOOM_OUT) {
+            self.set_zoom(self.settings.ui_zoom - 0.1);
+        }
+        if consume(&ZOOM_RESET) {
+            self.settings.ui_zoom = 1.0;
+        }
+        if consume(&PRESENT) {
+            self.settings.presentation = !self.settings.presentation;
+        }
+        if consume(&EXPORT) {
+            self.export.open = true;
+        }
+        if consume(&HELP) {
+            self.show_shortcuts = !self.show_shortcuts;
+        }
+        for (index, key) in LESSON_KEYS.into_iter().enumerate() {
+            if index < self.lessons().len()
+                && consume(&KeyboardShortcut::new(Modifiers::COMMAND, key))
+            {
+                self.current = index;
+            }
+        }
+        if typing {
+            return;
+        }
+        for (key, _) in STEP_KEYS {
+            if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+                self.lesson().step_key(key);
+            }
+        }
+    }
+
+    fn menu_ui(&mut self, ui: &mut egui::Ui) {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| {
+                if ui.button("Export PNG…  (Ctrl+E)").clicked() {
+                    self.export.open = true;
+                    ui.close();
+                }
+            });
+            ui.menu_button("Edit", |ui| {
+                let (can_undo, can_redo) = {
+                    let lesson = self.lesson();
+                    (lesson.can_undo(), lesson.can_redo())
+                };
+                if ui
+                    .add_enabled(can_undo, egui::Button::new("Undo  (Ctrl+Z)"))
+                    .clicked()
+                {
+                    self.undo();
+                }
+                if ui
+                    .add_enabled(can_redo, egui::Button::new("Redo  (Ctrl+Shift+Z)"))
+                    .clicked()
+                {
+                    self.redo();
+                }
+            });
+            ui.menu_button("View", |ui| {
+                ui.checkbox(&mut self.settings.presentation, "Presentation mode  (F5)");
+                ui.checkbox(&mut self.settings.dark, "Dark theme");
+                ui.separator();
+                if ui.button("Zoom in  (Ctrl +)").clicked() {
+                    self.set_zoom(self.settings.ui_zoom + 0.1);
+                }
+                if ui.button("Zoom out  (Ctrl −)").clicked() {
+                    self.set_zoom(self.settings.ui_zoom - 0.1);
+                }
+                if ui.button("Actual size  (Ctrl 0)").clicked() {
+                    self.settings.ui_zoom = 1.0;
+                }
+            });
+            ui.menu_button("Help", |ui| {
+                if ui.button("Keyboard shortcuts  (F1)").clicked() {
+                    self.show_shortcuts = true;
+                    ui.close();
+                }
+            });
+            ui.separator();
+            ui.toggle_value(&mut self.settings.presentation, "Presentation")
+                .on_hover_text("Larger text and thicker lines for a projector (F5)");
+            let theme_label = if self.settings.dark { "Dark" } else { "Light" };
+            if ui
+                .button(theme_label)
+                .on_hover_text("Switch between the light and dark themes")
+                .clicked()
+            {
+                self.settings.dark = !self.settings.dark;
+            }
+            ui.label(format!("UI zoom {:.0}%", self.settings.ui_zoom * 100.0))
+                .on_hover_text("Ctrl + / Ctrl − / Ctrl 0");
+            if self.settings.presentation {
+                ui.separator();
+                self.navigator_ui(ui);
+            }
+        });
+    }
+
+    fn navigator_ui(&mut self, ui: &mut egui::Ui) {
+        let current = self.current;
+        let titles: Vec<(&'static str, &'static str)> = self
+            .lessons()
+            .iter()
+            .map(|l| (l.title(), l.section()))
+            .collect();
+        for (index, (title, section)) in titles.into_iter().enumerate() {
+            let response = ui
+                .selectable_label(current == index, format!("{section}  {title}"))
+                .on_hover_text(format!("Ctrl+{}", index + 1));
+            if response.clicked() {
+                self.current = index;
+            }
+        }
+    }
+
+    fn export_ui(&mut self, ctx: &Context) {
+        if !self.export.open {
+            return;
+        }
+        let mut open = self.export.open;
+        let mut save = false;
+        egui::Window::new("Export PNG")
+            .open(&mut open)
+            .collapsible(false)
+            .resizable(false)
+            .show(ctx, |ui| {
+                ui.label("Saves the canvas as shown, at screen resolution.");
+                ui.horizontal(|ui| {
+                    ui.label("File:");
+                    let edit = ui.add(
+                        egui::TextEdit::singleline(&mut self.export.path).desired_width(360.0),
+                    );
+                    if edit.lost_focus() && ui.input(|i| i.key_pressed(Key::Enter)) {
+                        save = true;
+                    }
+                });
+                if ui.button("Save").clicked() {
+                    save = true;
+                }
+                match &self.export.outcome {
+                    Some(Ok(message)) => {
+                        ui.label(message);
+                    }
+                    Some(Err(message)) => {
+                        ui.colored_label(ui.visuals().error_fg_color, message);
+                    }
+                    None => {}
+                }
+            });
+        if save {
+            self.export.outcome = Some(self.save_png());
+        }
+        self.export.open = open;
+    }
+
+    fn save_png(&mut self) -> Result<String, String> {
+        let path = PathBuf::from(self.export.path.trim());
+        let path = if path.extension().is_none() {
+            path.with_extension("png")
+        } else {
+            path
+        };
+        let pixmap = self
+            .lesson()
+            .export_pixmap()
+            .ok_or_else(|| "The canvas has not been drawn yet.".to_owned())?;
+        crate::export::write_png_atomic(&pixmap, &path).map_err(|e| e.to_string())?;
+        Ok(format!(
+            "Saved {}×{} pixels to {}",
+            pixmap.width(),
+            pixmap.height(),
+            path.display()
+        ))
+    }
+
+    fn shortcuts_ui(&mut self, ctx: &Context) {
+        let mut open = self.show_shortcuts;
+        egui::Window::new("Keyboard shortcuts")
+            .open(&mut open)
+            .collapsible(false)
+            .show(ctx, |ui| {
+                egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+                    let keys = [
+                        ("Space", "play / pause"),
+                        ("→", "step"),
+                        ("←", "step back"),
+                        ("Home", "reset"),
+                        ("End", "run to the end"),
+                        ("Ctrl+Z", "undo an edit"),
+                        ("Ctrl+Shift+Z, Ctrl+Y", "redo"),
+                        ("Ctrl + / − / 0", "UI zoom in / out / reset"),
+                        ("F5", "presentation mode"),
+                        ("Ctrl+E", "export the canvas as PNG"),
+                        ("Ctrl+1 … 9", "go to lesson 1 … 9"),
+                        ("Mouse wheel", "zoom the canvas"),
+                        ("Drag", "move an endpoint, or pan the canvas"),
+                        ("F1", "this list"),
+                    ];
+                    for (key, what) in keys {
+                        ui.strong(key);
+                        ui.label(what);
+                        ui.end_row();
+                    }
+                });
+            });
+        self.show_shortcuts = open;
+    }
+
+    fn log_frame(&mut self) {
+        if let Some(log) = &mut self.frame_log {
+            log.frames += 1;
+            let ms = log.start.elapsed().as_secs_f64() * 1000.0;
+            // A failed write only loses a diagnostic line.
+            let _ = writeln!(log.file, "frame {} {ms:.1}", log.frames);
+        }
+    }
+
+    fn saved(&self) -> Saved {
+        Saved {
+            settings: self.settings.clone(),
+            current: self.current,
+            lines: self.lines.saved(),
+        }
+    }
+}
+
+impl eframe::App for RasterlabApp {
+    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        self.show(ui);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        eframe::set_value(storage, STORAGE_KEY, &self.saved());
+    }
+}

@@ -1,0 +1,4 @@
+//! Widgets shared by lessons.
+
+pub mod pixel_grid;
+pub mod stepper;

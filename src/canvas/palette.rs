@@ -1,0 +1,71 @@
+//! Colours and stroke widths of the canvases, for light and dark themes and for projectors.
+
+use serde::{Deserialize, Serialize};
+use tiny_skia::Color;
+
+/// How a canvas should look: the app's theme and presentation mode.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct CanvasStyle {
+    /// Dark background instead of light.
+    pub dark: bool,
+    /// Thicker lines, legible from the back of a lecture hall.
+    pub presentation: bool,
+}
+
+/// The colours a canvas paints with.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Palette {
+    /// Empty cells.
+    pub background: Color,
+    /// Cell boundaries.
+    pub grid: Color,
+    /// Pixels already plotted.
+    pub lit: Color,
+    /// The pixel plotted last.
+    pub current: Color,
+    /// Outline of the two candidates for the next pixel.
+    pub candidate: Color,
+    /// The ideal line or curve.
+    pub ideal: Color,
+    /// Marks of the reversed line's pixels.
+    pub reverse: Color,
+    /// Where the reversed line disagrees.
+    pub mismatch: Color,
+}
+
+impl Palette {
+    /// The palette for `style`.
+    pub fn for_style(style: CanvasStyle) -> Palette {
+        let rgb = |r, g, b| Color::from_rgba8(r, g, b, 255);
+        if style.dark {
+            Palette {
+                background: rgb(0x1b, 0x1d, 0x21),
+                grid: rgb(0x3c, 0x40, 0x48),
+                lit: rgb(0x5a, 0x8f, 0xd6),
+                current: rgb(0xf5, 0xa6, 0x23),
+                candidate: rgb(0xe6, 0xe6, 0xe6),
+                ideal: rgb(0xff, 0x5c, 0x5c),
+                reverse: rgb(0xf2, 0xf2, 0xf2),
+                mismatch: rgb(0xff, 0x3d, 0xf5),
+            }
+        } else {
+            Palette {
+                background: rgb(0xfb, 0xfb, 0xf8),
+                grid: rgb(0xc9, 0xcc, 0xd1),
+                lit: rgb(0x2f, 0x62, 0xb0),
+                current: rgb(0xe0, 0x7b, 0x00),
+                candidate: rgb(0x20, 0x20, 0x20),
+                ideal: rgb(0xd4, 0x1e, 0x1e),
+                reverse: rgb(0x11, 0x11, 0x11),
+                mismatch: rgb(0xc0, 0x00, 0xb8),
+            }
+        }
+    }
+}
+
+impl CanvasStyle {
+    /// Stroke width multiplier: presentation mode doubles line widths.
+    pub fn stroke_scale(self) -> f32 {
+        if self.presentation { 2.0 } else { 1.0 }
+    }
+}

@@ -1,0 +1,175 @@
+//! The command line: the same core as the app, printing what the lessons show.
+//!
+//! Errors print one line on stderr and exit with status 2. Output is streamed, so a line of 2³²
+//! pixels prints in constant memory, and a closed pipe (`| head`) ends quietly.
+
+use std::io::{self, Write};
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand, ValueEnum};
+use glam::IVec2;
+
+use crate::raster::line::{LineTrace, TieRule};
+
+/// rasterlab: an interactive playground for a first course in computer graphics.
+#[derive(Debug, Parser)]
+#[command(name = "rasterlab", version, about)]
+pub struct Cli {
+    /// What to do; with none, the app opens.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Print an algorithm's decisions step by step.
+    #[command(subcommand)]
+    Trace(TraceCommand),
+}
+
+/// The algorithms `trace` can step.
+#[derive(Debug, Subcommand)]
+pub enum TraceCommand {
+    /// The midpoint line from (X0, Y0) to (X1, Y1), any i32 coordinates.
+    #[command(allow_negative_numbers = true)]
+    Line {
+        /// First endpoint, x.
+        x0: i32,
+        /// First endpoint, y.
+        y0: i32,
+        /// Last endpoint, x.
+        x1: i32,
+        /// Last endpoint, y.
+        y1: i32,
+        /// What d = 0 does: symmetric (reversible), diagonal (the notes), straight.
+        #[arg(long, default_value = "symmetric", value_parser = parse_tie)]
+        tie: TieRule,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+        /// Refuse lines with more pixels than this (a line may have 2³²).
+        #[arg(long, default_value_t = 1_000_000)]
+        limit: u64,
+    },
+}
+
+/// How results are printed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// Aligned columns for reading.
+    Table,
+    /// Comma-separated, with a header row.
+    Csv,
+    /// One JSON object.
+    Json,
+}
+
+fn parse_tie(name: &str) -> Result<TieRule, String> {
+    TieRule::from_cli_name(name).ok_or_else(|| {
+        let names: Vec<_> = TieRule::ALL.iter().map(|t| t.cli_name()).collect();
+        format!("unknown tie rule '{name}' (expected {})", names.join(", "))
+    })
+}
+
+/// Runs the CLI for an already parsed command line.
+pub fn run(command: Command) -> ExitCode {
+    let stdout = io::stdout();
+    let mut out = io::BufWriter::new(stdout.lock());
+    let result = match command {
+        Command::Trace(TraceCommand::Line {
+            x0,
+            y0,
+            x1,
+            y1,
+            tie,
+            format,
+            limit,
+        }) => {
+            let trace = LineTrace::new(IVec2::new(x0, y0), IVec2::new(x1, y1), tie);
+            if trace.pixel_count() > limit {
+                return fail(&format!(
+                    "the line has {} pixels, more than --limit {limit}; raise --limit to print them",
+                    trace.pixel_count()
+                ));
+            }
+            write_line_trace(&mut out, &trace, format).and_then(|()| out.flush())
+        }
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => fail(&format!("cannot write the output: {e}")),
+    }
+}
+
+/// Prints one line on stderr and returns the usage-error status.
+pub fn fail(message: &str) -> ExitCode {
+    eprintln!("rasterlab: {message}");
+    ExitCode::from(2)
+}
+
+/// Writes the step table of `trace` in `format`.
+pub fn write_line_trace(out: &mut impl Write, trace: &LineTrace, format: Format) -> io::Result<()> {
+    match format {
+        Format::Table => {
+            writeln!(
+                out,
+                "{:>10} {:>11} {:>11} {:>12}  choice",
+                "k", "x", "y", "d"
+            )?;
+            for step in trace.steps() {
+                let (d, choice) = match step.decision {
+                    Some(dec) => (dec.d.to_string(), trace.choice_name(dec.choice)),
+                    None => ("-".to_owned(), "end"),
+                };
+                writeln!(
+                    out,
+                    "{:>10} {:>11} {:>11} {:>12}  {choice}",
+                    step.k, step.pixel.x, step.pixel.y, d
+                )?;
+            }
+        }
+        Format::Csv => {
+            writeln!(out, "k,x,y,d,choice")?;
+            for step in trace.steps() {
+                if let Some(dec) = step.decision {
+                    let choice = trace.choice_name(dec.choice);
+                    writeln!(
+                        out,
+                        "{},{},{},{},{choice}",
+                        step.k, step.pixel.x, step.pixel.y, dec.d
+                    )?;
+                }
+            }
+        }
+        Format::Json => {
+            write!(
+                out,
+                "{{\"algorithm\":\"midpoint-line\",\"from\":[{},{}],\"to\":[{},{}],\"pixels\":[",
+                trace.from.x, trace.from.y, trace.to.x, trace.to.y
+            )?;
+            for (i, step) in trace.steps().enumerate() {
+                let sep = if i == 0 { "" } else { "," };
+                write!(out, "{sep}[{},{}]", step.pixel.x, step.pixel.y)?;
+            }
+            write!(out, "],\"steps\":[")?;
+            for step in trace.steps() {
+                if let Some(dec) = step.decision {
+                    let sep = if step.k == 0 { "" } else { "," };
+                    write!(
+                        out,
+                        "{sep}{{\"k\":{},\"x\":{},\"y\":{},\"d\":{},\"choice\":\"{}\"}}",
+                        step.k,
+                        step.pixel.x,
+                        step.pixel.y,
+                        dec.d,
+                        trace.choice_name(dec.choice)
+                    )?;
+                }
+            }
+            writeln!(out, "]}}")?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,529 @@
+//! The Lines lesson's state and everything it derives from it, without any GUI (notes, section 1).
+//!
+//! The state is plain data: two endpoints, a tie rule and a stepper position. The trace, the step
+//! table, the Figure 1 listing with its highlighted line and the quiz all follow from it, so the
+//! app, the CLI and the tests drive the same lesson.
+
+use glam::IVec2;
+use serde::{Deserialize, Serialize};
+
+use crate::error::Error;
+use crate::raster::line::{Choice, LineStep, LineTrace, TieRule};
+use crate::raster::stepper::Stepper;
+
+/// The lesson as the student left it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct LineLesson {
+    /// First endpoint, in pixels.
+    pub from: IVec2,
+    /// Last endpoint, in pixels.
+    pub to: IVec2,
+    /// What a tie (`d = 0`) does.
+    pub tie: TieRule,
+    /// How many decisions have been made.
+    pub stepper: Stepper,
+    /// Overlay the pixels of the reversed line `to → from`.
+    pub show_reverse: bool,
+    /// Predict-the-choice mode and its score.
+    pub quiz: Quiz,
+}
+
+impl Default for LineLesson {
+    fn default() -> Self {
+        LineLesson {
+            from: IVec2::new(0, 0),
+            to: IVec2::new(8, 3),
+            tie: TieRule::default(),
+            stepper: Stepper::default(),
+            show_reverse: false,
+            quiz: Quiz::default(),
+        }
+    }
+}
+
+/// The parts of the lesson that an undo restores: what the student set up, not how far they
+/// stepped.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LineSetup {
+    /// First endpoint.
+    pub from: IVec2,
+    /// Last endpoint.
+    pub to: IVec2,
+    /// Tie rule.
+    pub tie: TieRule,
+    /// Reverse overlay on or off.
+    pub show_reverse: bool,
+}
+
+impl LineLesson {
+    /// The line being drawn.
+    pub fn trace(&self) -> LineTrace {
+        LineTrace::new(self.from, self.to, self.tie)
+    }
+
+    /// The same line drawn backwards, for the reversibility overlay.
+    pub fn reverse_trace(&self) -> LineTrace {
+        LineTrace::new(self.to, self.from, self.tie)
+    }
+
+    /// What undo and redo compare.
+    pub fn setup(&self) -> LineSetup {
+        LineSetup {
+            from: self.from,
+            to: self.to,
+            tie: self.tie,
+            show_reverse: self.show_reverse,
+        }
+    }
+
+    /// Loads a preset: its endpoints, its tie rule if it names one, and a fresh start.
+    pub fn apply(&mut self, preset: &LinePreset) {
+        self.from = preset.from;
+        self.to = preset.to;
+        if let Some(tie) = preset.tie {
+            self.tie = tie;
+        }
+        self.show_reverse = preset.show_reverse;
+        self.stepper.reset();
+    }
+
+    /// The step at the current position: the pixel just plotted and the decision about to be made.
+    pub fn current(&self) -> LineStep {
+        let trace = self.trace();
+        let k = self.stepper.position.min(trace.decision_count());
+        // `k` is clamped to `0..=du`, where `step` always answers.
+        trace.step(k).unwrap_or(LineStep {
+            k: 0,
+            pixel: self.from,
+            decision: None,
+        })
+    }
+
+    /// Makes the position valid for the current line (after an edit).
+    pub fn clamp(&mut self) {
+        let len = self.trace().decision_count();
+        self.stepper.clamp(len);
+    }
+
+    /// Answers the quiz for the current decision; advances and returns the feedback, or `None`
+    /// at the end of the line.
+    pub fn answer(&mut self, guess: Choice) -> Option<QuizFeedback> {
+        let trace = self.trace();
+        let step = self.current();
+        let decision = step.decision?;
+        let feedback = QuizFeedback {
+            k: step.k,
+            guess,
+            answer: decision.choice,
+            d: decision.d,
+        };
+        self.quiz.asked += 1;
+        if feedback.correct() {
+            self.quiz.correct += 1;
+        }
+        self.quiz.last = Some(feedback);
+        self.stepper.step(trace.decision_count());
+        Some(feedback)
+    }
+}
+
+/// Quiz mode: the student predicts each choice before it is revealed.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Quiz {
+    /// Whether the step buttons are replaced by the two choices.
+    pub enabled: bool,
+    /// Decisions predicted so far.
+    pub asked: u32,
+    /// Predictions that were right.
+    pub correct: u32,
+    /// The last answer, shown until the next one.
+    pub last: Option<QuizFeedback>,
+}
+
+impl Quiz {
+    /// Starts counting again.
+    pub fn reset_score(&mut self) {
+        self.asked = 0;
+        self.correct = 0;
+        self.last = None;
+    }
+}
+
+/// What the student guessed at step `k`, and the truth.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct QuizFeedback {
+    /// The decision's step index.
+    pub k: u64,
+    /// The student's prediction.
+    pub guess: Choice,
+    /// What the algorithm chose.
+    pub answer: Choice,
+    /// The decision value that decided it.
+    pub d: i64,
+}
+
+impl QuizFeedback {
+    /// Whether the guess was right.
+    pub fn correct(&self) -> bool {
+        self.guess == self.answer
+    }
+}
+
+/// A prepared case, one click away.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LinePreset {
+    /// The button's label.
+    pub name: &'static str,
+    /// What the case shows, for the tooltip and the lesson text.
+    pub why: &'static str,
+    /// First endpoint.
+    pub from: IVec2,
+    /// Last endpoint.
+    pub to: IVec2,
+    /// A tie rule the case is about, if any.
+    pub tie: Option<TieRule>,
+    /// Whether the case turns the reverse overlay on.
+    pub show_reverse: bool,
+}
+
+const fn preset(name: &'static str, why: &'static str, from: IVec2, to: IVec2) -> LinePreset {
+    LinePreset {
+        name,
+        why,
+        from,
+        to,
+        tie: None,
+        show_reverse: false,
+    }
+}
+
+/// The hard cases of the lesson.
+pub fn presets() -> Vec<LinePreset> {
+    let max = i32::MAX;
+    let min = i32::MIN;
+    vec![
+        preset(
+            "Figure 1 case",
+            "0 < dy/dx < 1, the case the notes derive: dx = 8, dy = 3.",
+            IVec2::new(0, 0),
+            IVec2::new(8, 3),
+        ),
+        LinePreset {
+            tie: Some(TieRule::Diagonal),
+            show_reverse: true,
+            ..preset(
+                "Slope ½ (ties)",
+                "Every other midpoint lies exactly on the line (d = 0). With the notes' rule \
+                 the line drawn backwards lights different pixels.",
+                IVec2::new(0, 0),
+                IVec2::new(10, 5),
+            )
+        },
+        preset(
+            "Slope 1",
+            "dx = dy: d never changes and every step is diagonal.",
+            IVec2::new(0, 0),
+            IVec2::new(8, 8),
+        ),
+        preset(
+            "Vertical (dx = 0)",
+            "y is the major axis and dv = 0: every step is straight.",
+            IVec2::new(3, 0),
+            IVec2::new(3, 9),
+        ),
+        preset(
+            "Horizontal (dy = 0)",
+            "dv = 0: d stays negative and every step is straight.",
+            IVec2::new(0, 2),
+            IVec2::new(10, 2),
+        ),
+        preset(
+            "Negative slope",
+            "dy < 0: the diagonal move is SE instead of NE.",
+            IVec2::new(0, 6),
+            IVec2::new(11, 1),
+        ),
+        preset(
+            "Steep",
+            "|dy| > |dx|: y becomes the major axis and the moves are N and NE.",
+            IVec2::new(1, 0),
+            IVec2::new(4, 10),
+        ),
+        preset(
+            "Swapped endpoints",
+            "The Figure 1 case drawn from (8, 3) back to (0, 0): moves W and SW.",
+            IVec2::new(8, 3),
+            IVec2::new(0, 0),
+        ),
+        preset(
+            "Zero length",
+            "Both endpoints equal: one pixel and no decision.",
+            IVec2::new(4, 4),
+            IVec2::new(4, 4),
+        ),
+        preset(
+            "Very long line",
+            "3,000 pixels: the decision variable stays bounded by 2·du.",
+            IVec2::new(0, 0),
+            IVec2::new(2999, 1234),
+        ),
+        preset(
+            "Near +2³¹",
+            "Endpoints at the top of the i32 range: dx and d are computed in 64 bits.",
+            IVec2::new(max - 12, max - 5),
+            IVec2::new(max, max),
+        ),
+        preset(
+            "Near −2³¹",
+            "Endpoints at the bottom of the i32 range.",
+            IVec2::new(min, min + 7),
+            IVec2::new(min + 12, min),
+        ),
+        preset(
+            "Whole i32 range",
+            "From −2³¹ to 2³¹ − 1: 2³² pixels. Any step is computed directly, without overflow.",
+            IVec2::new(min, min),
+            IVec2::new(max, 1_000_000_007),
+        ),
+    ]
+}
+
+/// The step table's columns, as in the CSV header.
+pub const TABLE_COLUMNS: [&str; 5] = ["k", "x", "y", "d", "choice"];
+
+/// Copying the table is refused past this many rows (a line may have 2³² of them).
+pub const MAX_CSV_ROWS: u64 = 200_000;
+
+/// The decisions `0..upto` as CSV: `k,x,y,d,choice`.
+pub fn table_csv(trace: &LineTrace, upto: u64) -> Result<String, Error> {
+    let upto = upto.min(trace.decision_count());
+    if upto > MAX_CSV_ROWS {
+        return Err(Error::Input(format!(
+            "the table has {upto} rows; copying is limited to {MAX_CSV_ROWS} \
+             (use `rasterlab trace line` for longer lines)"
+        )));
+    }
+    let mut csv = TABLE_COLUMNS.join(",");
+    csv.push('\n');
+    for step in trace.steps().take(upto as usize) {
+        if let Some(decision) = step.decision {
+            csv.push_str(&format!(
+                "{},{},{},{},{}\n",
+                step.k,
+                step.pixel.x,
+                step.pixel.y,
+                decision.d,
+                trace.choice_name(decision.choice)
+            ));
+        }
+    }
+    Ok(csv)
+}
+
+/// One line of the generalized Figure 1 listing.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CodeLine {
+    /// The C source text.
+    pub code: String,
+    /// The current values, as a trailing comment (may be empty).
+    pub values: String,
+    /// Whether this line runs at the current step.
+    pub active: bool,
+}
+
+/// The C statement for a unit move, e.g. `x++;` or `x--; y++;`.
+fn move_code(step: IVec2) -> String {
+    let axis = |name: &str, s: i32| match s {
+        1 => format!("{name}++;"),
+        -1 => format!("{name}--;"),
+        _ => String::new(),
+    };
+    [axis("x", step.x), axis("y", step.y)]
+        .into_iter()
+        .filter(|s| !s.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// The notes' Figure 1, generalized to every octant, with this line's values and the lines that
+/// run at `step` marked. At the last pixel, only the final `pixel(x1, y1)` runs.
+pub fn figure_1(trace: &LineTrace, step: &LineStep) -> Vec<CodeLine> {
+    let straight = move_code(trace.major_step);
+    let diagonal = move_code(trace.major_step + trace.minor_step);
+    let straight = if straight.is_empty() {
+        "/* zero length */".to_owned()
+    } else {
+        straight
+    };
+    let test = if trace.tie_steps() {
+        "if (d < 0)"
+    } else {
+        "if (d <= 0)"
+    };
+    let tie_note = match (trace.tie, trace.tie_steps()) {
+        (TieRule::Symmetric, true) => "symmetric: d = 0 takes H here",
+        (TieRule::Symmetric, false) => "symmetric: d = 0 takes L here",
+        (_, true) => "d = 0 takes H",
+        (_, false) => "d = 0 takes L",
+    };
+    let (u, v) = if trace.steep { ("y", "x") } else { ("x", "y") };
+    let decision = step.decision;
+    let in_loop = decision.is_some();
+    let straight_taken = decision.is_some_and(|d| d.choice == Choice::Straight);
+    let diagonal_taken = decision.is_some_and(|d| d.choice == Choice::Diagonal);
+    let d_now = decision.map_or(String::new(), |d| format!("d = {}", d.d));
+    let line = |code: String, values: String, active: bool| CodeLine {
+        code,
+        values,
+        active,
+    };
+    vec![
+        line(
+            "void line(int x0, int y0, int x1, int y1)".into(),
+            String::new(),
+            false,
+        ),
+        line("{".into(), String::new(), false),
+        line(
+            format!("    int du = |{u}1 - {u}0|;  /* major */"),
+            format!("du = {}", trace.du),
+            false,
+        ),
+        line(
+            format!("    int dv = |{v}1 - {v}0|;  /* minor */"),
+            format!("dv = {}", trace.dv),
+            false,
+        ),
+        line(
+            "    int d = 2 * dv - du;".into(),
+            format!("d = {}", trace.d_initial()),
+            false,
+        ),
+        line(
+            "    int L = 2 * dv;".into(),
+            format!("L = {}", trace.l_increment()),
+            false,
+        ),
+        line(
+            "    int H = 2 * (dv - du);".into(),
+            format!("H = {}", trace.h_increment()),
+            false,
+        ),
+        line("    int x = x0, y = y0;".into(), String::new(), false),
+        line(
+            "    for (int k = 0; k < du; k++)".into(),
+            if in_loop {
+                format!("k = {}", step.k)
+            } else {
+                String::new()
+            },
+            in_loop,
+        ),
+        line("    {".into(), String::new(), false),
+        line(
+            "        pixel(x, y);".into(),
+            if in_loop {
+                format!("({}, {})", step.pixel.x, step.pixel.y)
+            } else {
+                String::new()
+            },
+            in_loop,
+        ),
+        line(
+            format!("        {test}"),
+            format!("{d_now}  {tie_note}"),
+            in_loop,
+        ),
+        line(
+            format!("            {{ d += L; {straight} }}"),
+            if straight_taken {
+                trace.choice_name(Choice::Straight).to_owned()
+            } else {
+                String::new()
+            },
+            straight_taken,
+        ),
+        line("        else".into(), String::new(), diagonal_taken),
+        line(
+            format!("            {{ d += H; {diagonal} }}"),
+            if diagonal_taken {
+                trace.choice_name(Choice::Diagonal).to_owned()
+            } else {
+                String::new()
+            },
+            diagonal_taken,
+        ),
+        line("    }".into(), String::new(), false),
+        line(
+            "    pixel(x1, y1);".into(),
+            if in_loop {
+                String::new()
+            } else {
+                format!("({}, {})", trace.to.x, trace.to.y)
+            },
+            !in_loop,
+        ),
+        line("}".into(), String::new(), false),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_lists_the_decisions_made() {
+        let lesson = LineLesson::default();
+        let csv = table_csv(&lesson.trace(), 3).expect("short table");
+        assert_eq!(csv, "k,x,y,d,choice\n0,0,0,-2,E\n1,1,0,4,NE\n2,2,1,-6,E\n");
+    }
+
+    #[test]
+    fn csv_of_a_huge_table_is_refused() {
+        let trace = LineTrace::new(
+            IVec2::new(i32::MIN, 0),
+            IVec2::new(i32::MAX, 0),
+            TieRule::Symmetric,
+        );
+        assert!(table_csv(&trace, u64::MAX).is_err());
+    }
+
+    #[test]
+    fn figure_1_marks_the_branch_taken_and_the_final_pixel() {
+        let mut lesson = LineLesson::default();
+        let trace = lesson.trace();
+        let active = |lesson: &LineLesson| -> Vec<String> {
+            figure_1(&trace, &lesson.current())
+                .into_iter()
+                .filter(|l| l.active)
+                .map(|l| l.code.trim().to_owned())
+                .collect()
+        };
+        assert!(active(&lesson).contains(&"{ d += L; x++; }".to_owned()));
+        lesson.stepper.position = 1;
+        assert!(active(&lesson).contains(&"{ d += H; x++; y++; }".to_owned()));
+        lesson.stepper.position = trace.decision_count();
+        assert_eq!(active(&lesson), ["pixel(x1, y1);"]);
+    }
+
+    #[test]
+    fn quiz_counts_right_and_wrong_answers() {
+        let mut lesson = LineLesson::default();
+        lesson.answer(Choice::Straight);
+        lesson.answer(Choice::Straight);
+        assert_eq!((lesson.quiz.asked, lesson.quiz.correct), (2, 1));
+        assert_eq!(lesson.stepper.position, 2);
+    }
+
+    #[test]
+    fn every_preset_has_a_consistent_trace() {
+        for preset in presets() {
+            let mut lesson = LineLesson::default();
+            lesson.apply(&preset);
+            let trace = lesson.trace();
+            let last = trace.step(trace.decision_count()).expect("last step");
+            assert_eq!(last.pixel, preset.to, "{}", preset.name);
+        }
+    }
+}

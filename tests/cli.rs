@@ -1,0 +1,84 @@
+//! The `rasterlab trace line` command, run as a user would.
+
+use std::process::{Command, Output};
+
+use glam::IVec2;
+use rasterlab::raster::line::{LineTrace, TieRule};
+
+fn rasterlab(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rasterlab"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+#[test]
+fn json_trace_has_the_documented_shape() {
+    let out = rasterlab(&["trace", "line", "0", "0", "8", "3", "--format", "json"]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["algorithm"], "midpoint-line");
+    assert_eq!(v["from"], serde_json::json!([0, 0]));
+    assert_eq!(v["to"], serde_json::json!([8, 3]));
+    let pixels = v["pixels"].as_array().expect("pixels");
+    assert_eq!(pixels.len(), 9);
+    assert_eq!(pixels[0], serde_json::json!([0, 0]));
+    assert_eq!(pixels[8], serde_json::json!([8, 3]));
+    let steps = v["steps"].as_array().expect("steps");
+    assert_eq!(steps.len(), 8);
+    assert_eq!(
+        steps[1],
+        serde_json::json!({"k": 1, "x": 1, "y": 0, "d": 4, "choice": "NE"})
+    );
+}
+
+#[test]
+fn json_agrees_with_the_library_near_the_i32_limits() {
+    let (x0, y0, x1, y1) = (i32::MAX - 40, i32::MIN, i32::MAX, i32::MIN + 17);
+    let args = [x0, y0, x1, y1].map(|v| v.to_string());
+    let mut argv = vec!["trace", "line"];
+    argv.extend(args.iter().map(String::as_str));
+    argv.extend(["--tie", "diagonal", "--format", "json"]);
+    let out = rasterlab(&argv);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let trace = LineTrace::new(IVec2::new(x0, y0), IVec2::new(x1, y1), TieRule::Diagonal);
+    let expected: Vec<serde_json::Value> = trace
+        .steps()
+        .map(|s| serde_json::json!([s.pixel.x, s.pixel.y]))
+        .collect();
+    assert_eq!(v["pixels"].as_array().expect("pixels"), &expected);
+}
+
+#[test]
+fn csv_and_table_list_every_step() {
+    let csv = rasterlab(&["trace", "line", "3", "3", "-2", "-1", "--format", "csv"]);
+    let text = String::from_utf8(csv.stdout).expect("utf-8");
+    assert_eq!(text.lines().next(), Some("k,x,y,d,choice"));
+    assert_eq!(text.lines().count(), 1 + 5);
+    let table = rasterlab(&["trace", "line", "0", "0", "0", "0"]);
+    let text = String::from_utf8(table.stdout).expect("utf-8");
+    assert_eq!(text.lines().count(), 2, "header and the single pixel");
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line() {
+    for args in [
+        &["trace", "line", "0", "zero", "1", "1"][..],
+        &["trace", "line", "0", "0", "1"][..],
+        &["trace", "line", "0", "0", "1", "1", "--tie", "sideways"][..],
+        &["trace", "line", "0", "0", "4294967296", "1"][..],
+        &["trace", "line", "-2147483648", "0", "2147483647", "0"][..],
+    ] {
+        let out = rasterlab(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).expect("utf-8");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("rasterlab: "), "{err}");
+        assert!(out.stdout.is_empty());
+    }
+}

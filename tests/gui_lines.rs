@@ -1,0 +1,155 @@
+//! The real app, driven through egui_kittest: the Lines lesson as a student uses it.
+#![cfg(feature = "gui")]
+
+use egui::{Key, Modifiers, Pos2, Role, Vec2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use glam::{DVec2, IVec2};
+use rasterlab::app::RasterlabApp;
+
+const SIZE: Vec2 = Vec2::new(1280.0, 820.0);
+
+fn harness() -> Harness<'static, RasterlabApp> {
+    let mut app = RasterlabApp::default();
+    app.settings.dark = false;
+    let mut harness = Harness::builder()
+        .with_size(SIZE)
+        .with_context_setup(rasterlab::app::setup_context)
+        .build_ui_state(|ui, app: &mut RasterlabApp| app.show(ui), app);
+    harness.run();
+    harness
+}
+
+fn click(harness: &mut Harness<'static, RasterlabApp>, label: &str) {
+    harness.get_by_label(label).click();
+    harness.run();
+}
+
+/// The screen position of grid point `p` on the Lines canvas.
+fn canvas_point(harness: &Harness<'static, RasterlabApp>, p: IVec2) -> Pos2 {
+    let rect = harness.get_by_label_contains("line from").rect();
+    let view = harness.state().lines.view;
+    let size = DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
+    let s = view.screen_from_grid(size, p.as_dvec2());
+    rect.min + Vec2::new(s.x as f32, s.y as f32)
+}
+
+#[test]
+fn three_steps_fill_three_table_rows_with_their_d_values() {
+    let mut harness = harness();
+    for _ in 0..3 {
+        click(&mut harness, "Step");
+    }
+    assert_eq!(harness.state().lines.lesson.stepper.position, 3);
+    // The Figure 1 case (0,0)→(8,3): d = −2, 4, −6 for the first three decisions.
+    for (k, d, choice) in [("0", "-2", "E"), ("1", "4", "NE"), ("2", "-6", "E")] {
+        assert!(
+            harness.query_all_by_label(k).next().is_some(),
+            "row k = {k}"
+        );
+        assert!(
+            harness.query_all_by_label(d).next().is_some(),
+            "d = {d} in the table"
+        );
+        assert!(harness.query_all_by_label(choice).next().is_some());
+    }
+    assert!(harness.query_by_label("Step table (3 decisions)").is_some());
+    harness
+        .get_by_label_contains("line from (0,0) to (8,3), step 3 of 8")
+        .hover();
+}
+
+#[test]
+fn stepping_back_is_exact_and_keys_step_too() {
+    let mut harness = harness();
+    harness.key_press(Key::ArrowRight);
+    harness.key_press(Key::ArrowRight);
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.stepper.position, 2);
+    click(&mut harness, "Back");
+    assert_eq!(harness.state().lines.lesson.stepper.position, 1);
+    assert_eq!(
+        harness.state().lines.lesson.current().pixel,
+        IVec2::new(1, 0)
+    );
+    harness.key_press(Key::End);
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.stepper.position, 8);
+    harness.key_press(Key::Home);
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.stepper.position, 0);
+}
+
+#[test]
+fn dragging_an_endpoint_snaps_it_to_a_pixel_and_undo_restores_it() {
+    let mut harness = harness();
+    let start = canvas_point(&harness, IVec2::new(8, 3));
+    let target = canvas_point(&harness, IVec2::new(6, 5));
+    harness.drag_at(start);
+    harness.run();
+    let steps = 6;
+    for i in 1..=steps {
+        let t = i as f32 / steps as f32;
+        harness.hover_at(start + (target - start) * t);
+        harness.run();
+    }
+    harness.drop_at(target + Vec2::new(3.0, -2.0));
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.to, IVec2::new(6, 5));
+    assert_eq!(harness.state().lines.lesson.from, IVec2::new(0, 0));
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.to, IVec2::new(8, 3));
+    harness.key_press_modifiers(Modifiers::COMMAND | Modifiers::SHIFT, Key::Z);
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.to, IVec2::new(6, 5));
+}
+
+#[test]
+fn presentation_mode_enlarges_the_ui() {
+    let mut harness = harness();
+    click(&mut harness, "Presentation");
+    assert!(harness.state().settings.presentation);
+    harness.run();
+    assert_eq!(harness.ctx.zoom_factor(), 1.5);
+}
+
+#[test]
+fn a_preset_is_one_click_and_the_quiz_keeps_score() {
+    let mut harness = harness();
+    click(&mut harness, "Slope ½ (ties)");
+    let lesson = &harness.state().lines.lesson;
+    assert_eq!((lesson.from, lesson.to), (IVec2::ZERO, IVec2::new(10, 5)));
+    assert!(lesson.show_reverse);
+    click(&mut harness, "Quiz mode");
+    // d = 0 at the first decision: the notes' rule steps diagonally.
+    for _ in 0..2 {
+        harness.get_by_role_and_label(Role::Button, "NE").click();
+        harness.run();
+    }
+    let quiz = &harness.state().lines.lesson.quiz;
+    assert_eq!((quiz.asked, quiz.correct), (2, 1));
+    assert!(harness.query_by_label("Score: 1 of 2").is_some());
+}
+
+#[test]
+fn the_canvas_is_not_rendered_again_when_nothing_changes() {
+    let mut harness = harness();
+    let before = harness.state().lines.preview.renders;
+    harness.run_steps(5);
+    assert_eq!(harness.state().lines.preview.renders, before);
+    click(&mut harness, "Step");
+    assert_eq!(harness.state().lines.preview.renders, before + 1);
+}
+
+#[test]
+fn snapshots_of_the_lines_lesson() {
+    let mut harness = harness();
+    for _ in 0..3 {
+        click(&mut harness, "Step");
+    }
+    harness.snapshot("lines_light_step_3");
+    click(&mut harness, "Presentation");
+    harness.run();
+    harness.snapshot("lines_presentation_step_3");
+}
