@@ -143,13 +143,27 @@ fn the_canvas_is_not_rendered_again_when_nothing_changes() {
 }
 
 #[test]
-fn snapshots_of_the_lines_lesson() {
+fn snapshot_of_the_lines_lesson_in_light_mode() {
     let mut harness = harness();
     for _ in 0..3 {
         click(&mut harness, "Step");
     }
     harness.snapshot("lines_light_step_3");
-    click(&mut harness, "Presentation");
+}
+
+#[test]
+/// A 1920×1080 projector: presentation mode makes it 1280×720 points.
+fn snapshot_of_the_lines_lesson_in_presentation_mode_on_a_projector() {
+    let mut app = RasterlabApp::default();
+    app.settings.presentation = true;
+    let mut harness = Harness::builder()
+        .with_size(Vec2::new(1280.0, 720.0))
+        .with_context_setup(rasterlab::app::setup_context)
+        .build_ui_state(|ui, app: &mut RasterlabApp| app.show(ui), app);
     harness.run();
-    harness.snapshot("lines_presentation_step_3");
+    click(&mut harness, "Slope ½ (ties)");
+    for _ in 0..3 {
+        click(&mut harness, "Step");
+    }
+    harness.snapshot("lines_presentation_slope_half_step_3");
 }

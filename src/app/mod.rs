@@ -175,6 +175,7 @@ const ZOOM_OUT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key
 const ZOOM_RESET: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Num0);
 const PRESENT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::F5);
 const EXPORT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::E);
+const QUIT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Q);
 const HELP: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::F1);
 const LESSON_KEYS: [Key; 9] = [
     Key::Num1,
@@ -324,6 +325,9 @@ impl RasterlabApp {
         if consume(&EXPORT) {
             self.export.open = true;
         }
+        if consume(&QUIT) {
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
         if consume(&HELP) {
             self.show_shortcuts = !self.show_shortcuts;
         }
@@ -350,6 +354,9 @@ impl RasterlabApp {
                 if ui.button("Export PNG…  (Ctrl+E)").clicked() {
                     self.export.open = true;
                     ui.close();
+                }
+                if ui.button("Quit  (Ctrl+Q)").clicked() {
+                    ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
                 }
             });
             ui.menu_button("Edit", |ui| {
@@ -505,6 +512,7 @@ impl RasterlabApp {
                         ("Ctrl + / − / 0", "UI zoom in / out / reset"),
                         ("F5", "presentation mode"),
                         ("Ctrl+E", "export the canvas as PNG"),
+                        ("Ctrl+Q", "quit (the lessons are saved)"),
                         ("Ctrl+1 … 9", "go to lesson 1 … 9"),
                         ("Mouse wheel", "zoom the canvas"),
                         ("Drag", "move an endpoint, or pan the canvas"),

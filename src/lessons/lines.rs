@@ -289,6 +289,31 @@ pub fn presets() -> Vec<LinePreset> {
     ]
 }
 
+/// Where the notes' §1 text disagrees with the math, and what the lesson does instead (the
+/// lesson shows these; docs/errata.md says the same at more length).
+pub const ERRATA: [(&str, &str); 4] = [
+    (
+        "“if d < 0 … else if d > 0 …” leaves d = 0 undefined.",
+        "Read literally, a tie does nothing, not even update d. Figure 1 treats d = 0 like \
+         d > 0; here that is the “diagonal” tie rule.",
+    ),
+    (
+        "Treating every tie like d > 0 is not reversible.",
+        "It rounds ties away from the start, so B→A lights other pixels than A→B. The default \
+         “symmetric” rule rounds toward the smaller minor coordinate in both directions.",
+    ),
+    (
+        "Figure 1 is for “slope less than 1”.",
+        "It needs 0 ≤ dy ≤ dx (it only increments x and y) and handles slopes 0 and 1 too. The \
+         listing here is generalized to all eight octants.",
+    ),
+    (
+        "L and H name pixels in the text but increments in Figure 1.",
+        "Here L = 2dy and H = 2(dy − dx) are the increments, as in the code; the pixels are \
+         named by their move (E, NE, …).",
+    ),
+];
+
 /// The step table's columns, as in the CSV header.
 pub const TABLE_COLUMNS: [&str; 5] = ["k", "x", "y", "d", "choice"];
 

@@ -13,7 +13,7 @@ use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::grid::GridView;
 use crate::canvas::lines::{LineCanvas, render};
-use crate::lessons::lines::{LineLesson, figure_1, presets, table_csv};
+use crate::lessons::lines::{ERRATA, LineLesson, TABLE_COLUMNS, figure_1, presets, table_csv};
 use crate::raster::line::{Choice, TieRule};
 
 /// What the Lines lesson saves between runs.
@@ -377,11 +377,18 @@ impl LinesUi {
         ];
         let row_h = ui.text_style_height(&egui::TextStyle::Monospace) + 2.0;
         let cell = |ui: &mut egui::Ui, w: f32, text: RichText| {
-            ui.add_sized([w, row_h], egui::Label::new(text));
+            ui.add_sized([w, row_h], egui::Label::new(text))
         };
+        let help = [
+            "k: the decision's index, 0 for the first pixel after (x0, y0)",
+            "x: the plotted pixel's x, x_p",
+            "y: the plotted pixel's y, y_p",
+            "d: 2F(M) at the midpoint after (x_p, y_p), before the decision",
+            "choice: the move to the next pixel (straight L or diagonal H, by compass)",
+        ];
         ui.horizontal(|ui| {
-            for (name, w) in ["k", "x", "y", "d", "choice"].into_iter().zip(widths) {
-                cell(ui, w, RichText::new(name).monospace().strong());
+            for ((name, w), help) in TABLE_COLUMNS.into_iter().zip(widths).zip(help) {
+                cell(ui, w, RichText::new(name).monospace().strong()).on_hover_text(help);
             }
         });
         let current = rows.saturating_sub(1);
@@ -489,21 +496,6 @@ impl Lesson for LinesUi {
              midpoint M between the two candidates says which side of M the line passes.",
         );
         ui.separator();
-        ui.strong("Endpoints");
-        self.endpoints_ui(ui);
-        ui.separator();
-        self.tie_ui(ui);
-        ui.separator();
-        ui.strong("Prepared cases");
-        let canvas_size = self
-            .last_canvas
-            .map_or(DVec2::new(800.0, 500.0), |c| c.size.as_dvec2())
-            / ui.ctx().pixels_per_point() as f64;
-        self.presets_ui(ui, canvas_size);
-        if let Some(note) = &self.note {
-            ui.label(RichText::new(note).italics());
-        }
-        ui.separator();
         ui.horizontal(|ui| {
             ui.strong("Stepping");
             ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
@@ -525,6 +517,37 @@ impl Lesson for LinesUi {
         }
         ui.separator();
         self.step_ui(ui);
+        ui.separator();
+        let canvas_size = self
+            .last_canvas
+            .map_or(DVec2::new(800.0, 500.0), |c| c.size.as_dvec2())
+            / ui.ctx().pixels_per_point() as f64;
+        egui::CollapsingHeader::new("Prepared cases")
+            .id_salt("lines-presets")
+            .default_open(true)
+            .show(ui, |ui| {
+                self.presets_ui(ui, canvas_size);
+                if let Some(note) = &self.note {
+                    ui.label(RichText::new(note).italics());
+                }
+            });
+        egui::CollapsingHeader::new("Endpoints")
+            .id_salt("lines-endpoints")
+            .default_open(true)
+            .show(ui, |ui| self.endpoints_ui(ui));
+        egui::CollapsingHeader::new("Ties and reversibility")
+            .id_salt("lines-ties")
+            .default_open(true)
+            .show(ui, |ui| self.tie_ui(ui));
+        egui::CollapsingHeader::new("Where the notes are wrong (§1)")
+            .id_salt("lines-errata")
+            .show(ui, |ui| {
+                for (claim, correction) in ERRATA {
+                    ui.label(RichText::new(claim).strong());
+                    ui.label(correction);
+                    ui.add_space(4.0);
+                }
+            });
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
@@ -532,11 +555,10 @@ impl Lesson for LinesUi {
             .resizable(true)
             .default_size(ui.available_height() * 0.36)
             .show(ui, |ui| {
-                egui::Panel::left("lines-code")
-                    .resizable(true)
-                    .default_size(ui.available_width() * 0.6)
-                    .show(ui, |ui| self.code_ui(ui));
-                egui::CentralPanel::default().show(ui, |ui| self.table_ui(ui));
+                ui.columns(2, |cols| {
+                    self.code_ui(&mut cols[0]);
+                    self.table_ui(&mut cols[1]);
+                });
             });
         egui::CentralPanel::default().show(ui, |ui| {
             ui.horizontal(|ui| {
@@ -562,7 +584,8 @@ impl Lesson for LinesUi {
                 {
                     self.view.cell = (self.view.cell * 1.25).min(*GridView::CELL_RANGE.end());
                 }
-                ui.label(format!("{:.0} pt per pixel", self.view.cell));
+                ui.label(format!("{:.0} pt per pixel", self.view.cell))
+                    .on_hover_text("The size of one pixel cell on screen; the wheel zooms");
             });
             let grid = PixelGrid::allocate(ui, &self.view);
             if std::mem::take(&mut self.fit_pending) {
