@@ -555,9 +555,15 @@ impl Lesson for LinesUi {
             .resizable(true)
             .default_size(ui.available_height() * 0.36)
             .show(ui, |ui| {
-                ui.columns(2, |cols| {
-                    self.code_ui(&mut cols[0]);
-                    self.table_ui(&mut cols[1]);
+                // The listing's comments carry the values, so it gets the larger share.
+                let size = ui.available_size();
+                ui.horizontal_top(|ui| {
+                    let layout = egui::Layout::top_down(egui::Align::Min);
+                    ui.allocate_ui_with_layout(egui::vec2(size.x * 0.6, size.y), layout, |ui| {
+                        self.code_ui(ui)
+                    });
+                    ui.separator();
+                    ui.vertical(|ui| self.table_ui(ui));
                 });
             });
         egui::CentralPanel::default().show(ui, |ui| {
