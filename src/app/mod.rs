@@ -11,7 +11,6 @@ pub mod widgets;
 
 use std::io::Write;
 use std::path::PathBuf;
-use std::time::Instant;
 
 use egui::{Context, Key, KeyboardShortcut, Modifiers, ThemePreference};
 use serde::{Deserialize, Serialize};
@@ -129,11 +128,10 @@ struct ExportDialog {
     outcome: Option<Result<String, String>>,
 }
 
-/// Writes one line per frame to the file named by `RASTERLAB_FRAME_LOG`, for the app budget
-/// script (first-frame time, repaints while idle).
+/// Writes one line per frame, `frame N UNIX_MS`, to the file named by `RASTERLAB_FRAME_LOG`, for
+/// the app budget script (first-frame time after launch, repaints while idle).
 struct FrameLog {
     file: std::fs::File,
-    start: Instant,
     frames: u64,
 }
 
@@ -206,11 +204,9 @@ impl RasterlabApp {
             .unwrap_or_else(|| PathBuf::from("."))
             .join("rasterlab.png");
         let frame_log = std::env::var_os("RASTERLAB_FRAME_LOG").and_then(|path| {
-            std::fs::File::create(path).ok().map(|file| FrameLog {
-                file,
-                start: Instant::now(),
-                frames: 0,
-            })
+            std::fs::File::create(path)
+                .ok()
+                .map(|file| FrameLog { file, frames: 0 })
         });
         let mut settings = saved.settings;
         settings.ui_zoom = settings
@@ -531,9 +527,11 @@ impl RasterlabApp {
     fn log_frame(&mut self) {
         if let Some(log) = &mut self.frame_log {
             log.frames += 1;
-            let ms = log.start.elapsed().as_secs_f64() * 1000.0;
+            let ms = std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map_or(0, |d| d.as_millis());
             // A failed write only loses a diagnostic line.
-            let _ = writeln!(log.file, "frame {} {ms:.1}", log.frames);
+            let _ = writeln!(log.file, "frame {} {ms}", log.frames);
         }
     }
 
