@@ -1,4 +1,5 @@
 //! Scan conversion: the integer algorithms of the notes, each steppable.
 
+pub mod circle;
 pub mod line;
 pub mod stepper;
