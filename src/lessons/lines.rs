@@ -7,6 +7,8 @@
 use glam::IVec2;
 use serde::{Deserialize, Serialize};
 
+use super::CodeLine;
+use super::quiz::{Quiz, QuizFeedback};
 use crate::error::Error;
 use crate::raster::line::{Choice, LineStep, LineTrace, TieRule};
 use crate::raster::stepper::Stepper;
@@ -26,7 +28,7 @@ pub struct LineLesson {
     /// Overlay the pixels of the reversed line `to → from`.
     pub show_reverse: bool,
     /// Predict-the-choice mode and its score.
-    pub quiz: Quiz,
+    pub quiz: Quiz<Choice>,
 }
 
 impl Default for LineLesson {
@@ -108,7 +110,7 @@ impl LineLesson {
 
     /// Answers the quiz for the current decision; advances and returns the feedback, or `None`
     /// at the end of the line.
-    pub fn answer(&mut self, guess: Choice) -> Option<QuizFeedback> {
+    pub fn answer(&mut self, guess: Choice) -> Option<QuizFeedback<Choice>> {
         let trace = self.trace();
         let step = self.current();
         let decision = step.decision?;
@@ -118,55 +120,9 @@ impl LineLesson {
             answer: decision.choice,
             d: decision.d,
         };
-        self.quiz.asked += 1;
-        if feedback.correct() {
-            self.quiz.correct += 1;
-        }
-        self.quiz.last = Some(feedback);
+        self.quiz.record(feedback);
         self.stepper.step(trace.decision_count());
         Some(feedback)
-    }
-}
-
-/// Quiz mode: the student predicts each choice before it is revealed.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct Quiz {
-    /// Whether the step buttons are replaced by the two choices.
-    pub enabled: bool,
-    /// Decisions predicted so far.
-    pub asked: u32,
-    /// Predictions that were right.
-    pub correct: u32,
-    /// The last answer, shown until the next one.
-    pub last: Option<QuizFeedback>,
-}
-
-impl Quiz {
-    /// Starts counting again.
-    pub fn reset_score(&mut self) {
-        self.asked = 0;
-        self.correct = 0;
-        self.last = None;
-    }
-}
-
-/// What the student guessed at step `k`, and the truth.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub struct QuizFeedback {
-    /// The decision's step index.
-    pub k: u64,
-    /// The student's prediction.
-    pub guess: Choice,
-    /// What the algorithm chose.
-    pub answer: Choice,
-    /// The decision value that decided it.
-    pub d: i64,
-}
-
-impl QuizFeedback {
-    /// Whether the guess was right.
-    pub fn correct(&self) -> bool {
-        self.guess == self.answer
     }
 }
 
@@ -319,17 +275,6 @@ pub fn table_csv(trace: &LineTrace, upto: u64) -> Result<String, Error> {
         }
     }
     Ok(csv)
-}
-
-/// One line of the generalized Figure 1 listing.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct CodeLine {
-    /// The C source text.
-    pub code: String,
-    /// The current values, as a trailing comment (may be empty).
-    pub values: String,
-    /// Whether this line runs at the current step.
-    pub active: bool,
 }
 
 /// The C statement for a unit move, e.g. `x++;` or `x--; y++;`.

@@ -1,3 +1,27 @@
 //! Lesson state as plain data, with what each lesson derives from it. No GUI here.
 
+pub mod circles;
 pub mod lines;
+pub mod quiz;
+
+/// One line of a code listing from the notes, with the current values and whether it runs now.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct CodeLine {
+    /// The C source text.
+    pub code: String,
+    /// The current values, as a trailing comment (may be empty).
+    pub values: String,
+    /// Whether this line runs at the current step.
+    pub active: bool,
+}
+
+impl CodeLine {
+    /// A line with its values and activity.
+    pub fn new(code: impl Into<String>, values: impl Into<String>, active: bool) -> CodeLine {
+        CodeLine {
+            code: code.into(),
+            values: values.into(),
+            active,
+        }
+    }
+}

@@ -1,0 +1,589 @@
+//! The Circles lesson's state and everything it derives from it, without any GUI (notes,
+//! section 2).
+//!
+//! The state is plain data: a centre, a radius, a variant of the decision variable, a stepper
+//! position and the duplicates overlay. The trace, the step table, the Figure 3 and Figure 4
+//! listings with their running lines marked and the quiz follow from it, so the app, the CLI and
+//! the tests drive the same lesson.
+
+use glam::IVec2;
+use serde::{Deserialize, Serialize};
+
+use super::CodeLine;
+use super::quiz::{Quiz, QuizFeedback};
+use crate::error::Error;
+use crate::raster::circle::{
+    CIRCLEPOINTS_CODE, CircleChoice, CircleStep, CircleTrace, CircleVariant, DecisionValue,
+    F32_FIRST_DIVERGENT_RADIUS, MAX_RADIUS, circlepoints,
+};
+use crate::raster::stepper::Stepper;
+
+/// The lesson as the student left it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CircleLesson {
+    /// The centre pixel.
+    pub center: IVec2,
+    /// `R`, in pixels; kept valid by [`CircleLesson::set_circle`] (see [`CircleLesson::trace`]).
+    pub radius: i64,
+    /// How `d` is computed.
+    pub variant: CircleVariant,
+    /// How many decisions have been made.
+    pub stepper: Stepper,
+    /// Mark the pixels the notes' `circlepoints` plots more than once.
+    pub show_duplicates: bool,
+    /// Predict-the-choice mode and its score.
+    pub quiz: Quiz<CircleChoice, DecisionValue>,
+}
+
+impl Default for CircleLesson {
+    fn default() -> Self {
+        CircleLesson {
+            center: IVec2::ZERO,
+            radius: 10,
+            variant: CircleVariant::default(),
+            stepper: Stepper::default(),
+            show_duplicates: false,
+            quiz: Quiz::default(),
+        }
+    }
+}
+
+/// The parts of the lesson that an undo restores, and that a canvas depends on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct CircleSetup {
+    /// The centre pixel.
+    pub center: IVec2,
+    /// `R`.
+    pub radius: i64,
+    /// How `d` is computed.
+    pub variant: CircleVariant,
+    /// Duplicates overlay on or off.
+    pub show_duplicates: bool,
+}
+
+impl CircleSetup {
+    /// The circle being drawn; a radius out of range for the centre is clamped.
+    pub fn trace(&self) -> CircleTrace {
+        CircleTrace::clamped(self.center, self.radius, self.variant)
+    }
+}
+
+impl CircleLesson {
+    /// The circle being drawn. The radius is clamped into range for the centre and variant in
+    /// case the state was edited directly or loaded from an older save. For the `f32` variant
+    /// this runs the whole octant (O(R)): build it once per setup.
+    pub fn trace(&self) -> CircleTrace {
+        self.setup().trace()
+    }
+
+    /// What undo and redo compare.
+    pub fn setup(&self) -> CircleSetup {
+        CircleSetup {
+            center: self.center,
+            radius: self.radius,
+            variant: self.variant,
+            show_duplicates: self.show_duplicates,
+        }
+    }
+
+    /// Changes the circle if it is valid (see [`CircleTrace::new`]); otherwise keeps the last
+    /// good one and returns the reason, for the panel to show.
+    pub fn set_circle(
+        &mut self,
+        center: IVec2,
+        radius: i64,
+        variant: CircleVariant,
+    ) -> Result<(), Error> {
+        let trace = CircleTrace::new(center, radius, variant)?;
+        self.center = center;
+        self.radius = radius;
+        self.variant = variant;
+        self.stepper.clamp(trace.decision_count());
+        Ok(())
+    }
+
+    /// Loads a preset: its circle, its variant if it names one, its overlay, and a fresh start.
+    pub fn apply(&mut self, preset: &CirclePreset) {
+        self.center = preset.center;
+        self.radius = preset.radius;
+        if let Some(variant) = preset.variant {
+            self.variant = variant;
+        }
+        self.show_duplicates = preset.show_duplicates;
+        self.stepper.reset();
+    }
+
+    /// The step at the current position in `trace` (the lesson's own trace, built once).
+    pub fn current_in(&self, trace: &CircleTrace) -> CircleStep {
+        let k = self.stepper.position.min(trace.decision_count());
+        // `k` is clamped to `0..=K`, where `step` always answers.
+        trace.step(k).unwrap_or(CircleStep {
+            k: 0,
+            offset: IVec2::new(0, trace.radius as i32),
+            decision: None,
+        })
+    }
+
+    /// The step at the current position: the pixel just plotted and the decision about to be made.
+    pub fn current(&self) -> CircleStep {
+        self.current_in(&self.trace())
+    }
+
+    /// Makes the radius and the position valid (after an edit or a load).
+    pub fn clamp(&mut self) {
+        let trace = self.trace();
+        self.radius = trace.radius;
+        self.stepper.clamp(trace.decision_count());
+    }
+
+    /// Answers the quiz for the current decision; advances and returns the feedback, or `None`
+    /// once the octant is complete.
+    pub fn answer(
+        &mut self,
+        guess: CircleChoice,
+    ) -> Option<QuizFeedback<CircleChoice, DecisionValue>> {
+        let trace = self.trace();
+        let step = self.current_in(&trace);
+        let decision = step.decision?;
+        let feedback = QuizFeedback {
+            k: step.k,
+            guess,
+            answer: decision.choice,
+            d: decision.d,
+        };
+        self.quiz.record(feedback);
+        self.stepper.step(trace.decision_count());
+        Some(feedback)
+    }
+}
+
+/// A prepared case, one click away.
+#[derive(Clone, Debug, PartialEq)]
+pub struct CirclePreset {
+    /// The button's label.
+    pub name: &'static str,
+    /// What the case shows, for the tooltip and the lesson text.
+    pub why: &'static str,
+    /// The centre.
+    pub center: IVec2,
+    /// `R`.
+    pub radius: i64,
+    /// A variant the case is about, if any.
+    pub variant: Option<CircleVariant>,
+    /// Whether the case turns the duplicates overlay on.
+    pub show_duplicates: bool,
+}
+
+const fn preset(name: &'static str, why: &'static str, radius: i64) -> CirclePreset {
+    CirclePreset {
+        name,
+        why,
+        center: IVec2::ZERO,
+        radius,
+        variant: None,
+        show_duplicates: false,
+    }
+}
+
+/// The radius of the "x = y boundary" preset: its last first-octant pixel is `(5, 5)`.
+pub const DIAGONAL_END_RADIUS: i64 = 7;
+
+/// The radius of the "crossing the diagonal" preset: its last step goes from `(3, 4)` to `(4, 3)`.
+pub const DIAGONAL_CROSSING_RADIUS: i64 = 5;
+
+/// The hard cases of the lesson.
+pub fn presets() -> Vec<CirclePreset> {
+    let max = i32::MAX;
+    let min = i32::MIN;
+    vec![
+        preset(
+            "R = 0",
+            "No decision at all: the loop never runs and the circle is the centre pixel.",
+            0,
+        ),
+        preset(
+            "R = 1",
+            "One decision (d = 0, so SE): four pixels, each plotted twice by circlepoints.",
+            1,
+        ),
+        preset(
+            "R = 2",
+            "The last step crosses the diagonal to (2, 1), the mirror of (1, 2).",
+            2,
+        ),
+        preset("R = 3", "Ends on the diagonal at (2, 2).", 3),
+        preset(
+            "Even R = 10",
+            "The worked example: d = −9, −6, −1, 6, −3, 8, 5.",
+            10,
+        ),
+        preset(
+            "Odd R = 11",
+            "One more pixel of radius than the worked example.",
+            11,
+        ),
+        CirclePreset {
+            show_duplicates: true,
+            ..preset(
+                "x = y boundary",
+                "The last first-octant pixel is (5, 5), on the diagonal: circlepoints plots its \
+                 four mirrors twice each.",
+                DIAGONAL_END_RADIUS,
+            )
+        },
+        CirclePreset {
+            show_duplicates: true,
+            ..preset(
+                "Crossing the diagonal",
+                "The last step is SE from (3, 4) to (4, 3), the mirror of the pixel before it: \
+                 circlepoints plots the same eight pixels again.",
+                DIAGONAL_CROSSING_RADIUS,
+            )
+        },
+        preset(
+            "R = 10⁶",
+            "707,107 decisions; any step is computed directly by an integer square root.",
+            1_000_000,
+        ),
+        preset(
+            "R = 2³⁰",
+            "The largest radius: R² = 2⁶⁰, squares formed in 128 bits; 7.6·10⁸ decisions.",
+            MAX_RADIUS,
+        ),
+        CirclePreset {
+            variant: Some(CircleVariant::F32),
+            ..preset(
+                "f32 breaks",
+                "The first radius where single precision picks different pixels: d reaches \
+                 2²⁴ right after the first SE step and starts losing units.",
+                F32_FIRST_DIVERGENT_RADIUS,
+            )
+        },
+        CirclePreset {
+            center: IVec2::new(max - 20, max - 20),
+            ..preset(
+                "Near +2³¹",
+                "The top-right corner of the i32 grid: the circle touches the last column.",
+                20,
+            )
+        },
+        CirclePreset {
+            center: IVec2::new(min + 15, min + 15),
+            ..preset(
+                "Near −2³¹",
+                "The bottom-left corner: the circle touches the first column and row.",
+                15,
+            )
+        },
+    ]
+}
+
+/// The step table's columns, as in the CSV header.
+pub const TABLE_COLUMNS: [&str; 5] = ["k", "x", "y", "d", "choice"];
+
+/// Copying the table is refused past this many rows (an octant may have 7.6·10⁸ of them).
+pub const MAX_CSV_ROWS: u64 = 200_000;
+
+/// The decisions `0..upto` as CSV: `k,x,y,d,choice`, with `(x, y)` relative to the centre as in
+/// the notes' code.
+pub fn table_csv(trace: &CircleTrace, upto: u64) -> Result<String, Error> {
+    let upto = upto.min(trace.decision_count());
+    if upto > MAX_CSV_ROWS {
+        return Err(Error::Input(format!(
+            "the table has {upto} rows; copying is limited to {MAX_CSV_ROWS} \
+             (use `rasterlab trace circle` for larger circles)"
+        )));
+    }
+    let mut csv = TABLE_COLUMNS.join(",");
+    csv.push('\n');
+    for step in trace.steps().take(upto as usize) {
+        if let Some(decision) = step.decision {
+            csv.push_str(&format!(
+                "{},{},{},{},{}\n",
+                step.k,
+                step.offset.x,
+                step.offset.y,
+                decision.d,
+                decision.choice.name()
+            ));
+        }
+    }
+    Ok(csv)
+}
+
+/// The C text of the variant's declaration of `d` and its two updates.
+struct VariantCode {
+    init: &'static [&'static str],
+    e: &'static str,
+    se: &'static str,
+}
+
+fn variant_code(variant: CircleVariant) -> VariantCode {
+    match variant {
+        CircleVariant::Integer => VariantCode {
+            init: &["int d = 1 - radius;"],
+            e: "d += 2 * x + 3;",
+            se: "d += 2 * (x - y) + 5;",
+        },
+        CircleVariant::Float => VariantCode {
+            init: &["double d = 1.25 - radius;"],
+            e: "d += 2.0 * x + 3.0;",
+            se: "d += 2.0 * (x - y) + 5.0;",
+        },
+        CircleVariant::SecondOrder => VariantCode {
+            init: &[
+                "int d = 1 - radius;",
+                "int dE = 3;",
+                "int dSE = 5 - 2 * radius;",
+            ],
+            e: "{ d += dE; dE += 2; dSE += 2; }",
+            se: "d += dSE; dE += 2; dSE += 4;",
+        },
+        CircleVariant::F32 => VariantCode {
+            init: &["float d = 1.25f - radius;"],
+            e: "d += 2.0f * x + 3.0f;",
+            se: "d += 2.0f * (x - y) + 5.0f;",
+        },
+    }
+}
+
+/// The notes' Figure 3 in the trace's variant, with this circle's values and the lines that run
+/// at `step` marked: the `circlepoints` call that plotted pixel `k`, the loop test, and the branch
+/// of decision `k`.
+pub fn figure_3(trace: &CircleTrace, step: &CircleStep) -> Vec<CodeLine> {
+    let code = variant_code(trace.variant);
+    let decision = step.decision;
+    let e_taken = decision.is_some_and(|d| d.choice == CircleChoice::E);
+    let se_taken = decision.is_some_and(|d| d.choice == CircleChoice::SE);
+    let (x, y) = (step.offset.x, step.offset.y);
+    let here = format!("({x}, {y})");
+    let update = |taken: bool| match decision {
+        Some(d) if taken => format!("d = {} + {} = {}", d.d, d.increment(), d.d_next),
+        _ => String::new(),
+    };
+    let mut lines = vec![
+        CodeLine::new(
+            "void circle (int radius) {",
+            format!("R = {}", trace.radius),
+            false,
+        ),
+        CodeLine::new("    int x = 0;", "", false),
+        CodeLine::new("    int y = radius;", "", false),
+    ];
+    let first = trace.steps().next().and_then(|s| s.decision);
+    for (i, init) in code.init.iter().enumerate() {
+        let values = match (i, first) {
+            (0, Some(d)) => format!("d = {}", d.d),
+            (1, Some(d)) => format!("dE = {}", d.delta_e),
+            (2, Some(d)) => format!("dSE = {}", d.delta_se),
+            _ => String::new(),
+        };
+        lines.push(CodeLine::new(format!("    {init}"), values, false));
+    }
+    lines.extend([
+        CodeLine::new(
+            "    circlepoints(x, y);",
+            if step.k == 0 {
+                here.clone()
+            } else {
+                String::new()
+            },
+            step.k == 0,
+        ),
+        CodeLine::new(
+            "    while (y > x) {",
+            if decision.is_some() {
+                format!("{y} > {x}")
+            } else {
+                format!("{y} > {x} is false: done")
+            },
+            true,
+        ),
+        CodeLine::new(
+            "        if (d < 0)",
+            decision.map_or(String::new(), |d| format!("d = {}", d.d)),
+            decision.is_some(),
+        ),
+        CodeLine::new(format!("            {}", code.e), update(e_taken), e_taken),
+        CodeLine::new("        else {", "", se_taken),
+        CodeLine::new(
+            format!("            {}", code.se),
+            update(se_taken),
+            se_taken,
+        ),
+        CodeLine::new(
+            "            y--;",
+            if se_taken {
+                format!("y = {}", y - 1)
+            } else {
+                String::new()
+            },
+            se_taken,
+        ),
+        CodeLine::new("        }", "", false),
+        CodeLine::new(
+            "        x++;",
+            if decision.is_some() {
+                format!("x = {}", x + 1)
+            } else {
+                String::new()
+            },
+            decision.is_some(),
+        ),
+        CodeLine::new(
+            "        circlepoints(x, y);",
+            if step.k > 0 { here } else { String::new() },
+            step.k > 0,
+        ),
+        CodeLine::new("    }", "", false),
+        CodeLine::new("}", "", false),
+    ]);
+    lines
+}
+
+/// The notes' Figure 4 for the pixel of `step`: all eight `pixel` calls run, each with the
+/// absolute pixel it plots; repeats within the call, and calls that repeat the previous step's
+/// pixels (the last step across the diagonal), are marked.
+pub fn figure_4(trace: &CircleTrace, step: &CircleStep) -> Vec<CodeLine> {
+    let points = circlepoints(step.offset);
+    let previous = step
+        .k
+        .checked_sub(1)
+        .and_then(|k| trace.step(k))
+        .map(|s| circlepoints(s.offset));
+    let mut lines = vec![CodeLine::new(
+        "void circlepoints (int x, int y) {",
+        format!("x = {}, y = {}", step.offset.x, step.offset.y),
+        false,
+    )];
+    for (i, (code, offset)) in CIRCLEPOINTS_CODE.iter().zip(points).enumerate() {
+        let p = trace.pixel(offset);
+        let mut values = format!("({}, {})", p.x, p.y);
+        if let Some(j) = points[..i].iter().position(|&q| q == offset) {
+            values.push_str(&format!("  again, as {}", CIRCLEPOINTS_CODE[j]));
+        } else if previous.is_some_and(|prev| prev.contains(&offset)) {
+            values.push_str("  again, as in the previous step");
+        }
+        lines.push(CodeLine::new(format!("    {code}"), values, true));
+    }
+    lines.push(CodeLine::new("}", "", false));
+    lines
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn csv_lists_the_decisions_made() {
+        let lesson = CircleLesson::default();
+        let csv = table_csv(&lesson.trace(), 4).expect("short table");
+        assert_eq!(
+            csv,
+            "k,x,y,d,choice\n0,0,10,-9,E\n1,1,10,-6,E\n2,2,10,-1,E\n3,3,10,6,SE\n"
+        );
+        let float = CircleTrace::new(IVec2::ZERO, 10, CircleVariant::Float).expect("valid");
+        let csv = table_csv(&float, 1).expect("short table");
+        assert_eq!(csv, "k,x,y,d,choice\n0,0,10,-8.75,E\n");
+    }
+
+    #[test]
+    fn csv_of_a_huge_table_is_refused() {
+        let trace = CircleTrace::new(IVec2::ZERO, MAX_RADIUS, CircleVariant::Integer).expect("ok");
+        assert!(table_csv(&trace, u64::MAX).is_err());
+    }
+
+    #[test]
+    fn figure_3_marks_the_branch_taken_and_the_end() {
+        let mut lesson = CircleLesson::default();
+        let trace = lesson.trace();
+        let active = |lesson: &CircleLesson| -> Vec<String> {
+            figure_3(&trace, &lesson.current())
+                .into_iter()
+                .filter(|l| l.active)
+                .map(|l| l.code.trim().to_owned())
+                .collect()
+        };
+        assert_eq!(
+            active(&lesson),
+            [
+                "circlepoints(x, y);",
+                "while (y > x) {",
+                "if (d < 0)",
+                "d += 2 * x + 3;",
+                "x++;"
+            ]
+        );
+        lesson.stepper.position = 3;
+        assert!(active(&lesson).contains(&"y--;".to_owned()));
+        lesson.stepper.position = trace.decision_count();
+        assert_eq!(active(&lesson), ["while (y > x) {", "circlepoints(x, y);"]);
+    }
+
+    #[test]
+    fn figure_4_marks_the_repeated_pixels() {
+        let trace = CircleTrace::new(IVec2::new(100, 0), 7, CircleVariant::Integer).expect("ok");
+        let first = figure_4(&trace, &trace.step(0).expect("step 0"));
+        assert_eq!(first.len(), 10);
+        assert_eq!(first[1].values, "(100, 7)");
+        assert!(first[2].values.contains("again, as pixel(x, y);"));
+        let crossing = CircleTrace::new(IVec2::ZERO, 5, CircleVariant::Integer).expect("ok");
+        let last = crossing.step(crossing.decision_count()).expect("last step");
+        let lines = figure_4(&crossing, &last);
+        assert!(lines[1..9].iter().all(|l| l.values.contains("again")));
+    }
+
+    #[test]
+    fn quiz_counts_right_and_wrong_answers() {
+        let mut lesson = CircleLesson::default();
+        lesson.answer(CircleChoice::E);
+        lesson.answer(CircleChoice::SE);
+        assert_eq!((lesson.quiz.asked, lesson.quiz.correct), (2, 1));
+        assert_eq!(lesson.stepper.position, 2);
+    }
+
+    #[test]
+    fn an_invalid_circle_keeps_the_last_good_one() {
+        let mut lesson = CircleLesson::default();
+        let near_edge = IVec2::new(i32::MAX - 3, 0);
+        assert!(
+            lesson
+                .set_circle(near_edge, 4, CircleVariant::Integer)
+                .is_err()
+        );
+        assert_eq!((lesson.center, lesson.radius), (IVec2::ZERO, 10));
+        assert!(
+            lesson
+                .set_circle(near_edge, 3, CircleVariant::Integer)
+                .is_ok()
+        );
+        lesson.radius = 1000;
+        lesson.clamp();
+        assert_eq!(lesson.radius, 3);
+    }
+
+    #[test]
+    fn every_preset_is_valid_and_shows_what_it_says() {
+        for preset in presets() {
+            let mut lesson = CircleLesson::default();
+            lesson.apply(&preset);
+            let variant = lesson.variant;
+            assert!(
+                CircleTrace::new(preset.center, preset.radius, variant).is_ok(),
+                "{}",
+                preset.name
+            );
+        }
+        let diagonal =
+            CircleTrace::new(IVec2::ZERO, DIAGONAL_END_RADIUS, CircleVariant::Integer).expect("ok");
+        assert!(diagonal.ends_on_diagonal() && !diagonal.crosses_diagonal());
+        let crossing = CircleTrace::new(
+            IVec2::ZERO,
+            DIAGONAL_CROSSING_RADIUS,
+            CircleVariant::Integer,
+        )
+        .expect("ok");
+        assert!(crossing.crosses_diagonal());
+    }
+}
