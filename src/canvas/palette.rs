@@ -29,8 +29,13 @@ pub struct Palette {
     pub ideal: Color,
     /// Marks of the reversed line's pixels.
     pub reverse: Color,
-    /// Where the reversed line disagrees.
+    /// Where something needs attention: the reversed line disagrees, or the notes' code plots a
+    /// pixel more than once.
     pub mismatch: Color,
+    /// One colour per octant of a circle, in walking order (octant 0 is the notes' first).
+    /// Okabe and Ito's colour-blind-safe set, ordered so that neighbouring octants differ in
+    /// lightness as well as hue.
+    pub octants: [Color; 8],
 }
 
 impl Palette {
@@ -47,6 +52,16 @@ impl Palette {
                 ideal: rgb(0xff, 0x5c, 0x5c),
                 reverse: rgb(0xf2, 0xf2, 0xf2),
                 mismatch: rgb(0xff, 0x3d, 0xf5),
+                octants: [
+                    rgb(0x3d, 0x9c, 0xe0),
+                    rgb(0xe6, 0x9f, 0x00),
+                    rgb(0x00, 0xb0, 0x82),
+                    rgb(0xe8, 0x6a, 0x1a),
+                    rgb(0x8c, 0xcf, 0xf5),
+                    rgb(0xcc, 0x79, 0xa7),
+                    rgb(0xf0, 0xe4, 0x42),
+                    rgb(0xd9, 0xd9, 0xd9),
+                ],
             }
         } else {
             Palette {
@@ -58,6 +73,16 @@ impl Palette {
                 ideal: rgb(0xd4, 0x1e, 0x1e),
                 reverse: rgb(0x11, 0x11, 0x11),
                 mismatch: rgb(0xc0, 0x00, 0xb8),
+                octants: [
+                    rgb(0x00, 0x72, 0xb2),
+                    rgb(0xe6, 0x9f, 0x00),
+                    rgb(0x00, 0x9e, 0x73),
+                    rgb(0xd5, 0x5e, 0x00),
+                    rgb(0x56, 0xb4, 0xe9),
+                    rgb(0xcc, 0x79, 0xa7),
+                    rgb(0xc9, 0xb8, 0x00),
+                    rgb(0x33, 0x33, 0x33),
+                ],
             }
         }
     }
