@@ -1,7 +1,8 @@
 //! The command line: the same core as the app, printing what the lessons show.
 //!
 //! Errors print one line on stderr and exit with status 2. Output is streamed, so a line of 2³²
-//! pixels prints in constant memory, and a closed pipe (`| head`) ends quietly.
+//! pixels prints in constant memory (a circle keeps only its first octant), and a closed pipe
+//! (`| head`) ends quietly.
 
 use std::io::{self, Write};
 use std::process::ExitCode;
@@ -9,6 +10,7 @@ use std::process::ExitCode;
 use clap::{Parser, Subcommand, ValueEnum};
 use glam::IVec2;
 
+use crate::raster::circle::{CircleTrace, CircleVariant};
 use crate::raster::line::{LineTrace, TieRule};
 
 /// rasterlab: an interactive playground for a first course in computer graphics.
@@ -52,6 +54,24 @@ pub enum TraceCommand {
         #[arg(long, default_value_t = 1_000_000)]
         limit: u64,
     },
+    /// The midpoint circle of radius R (0 to 2^30) around a centre, first octant and whole circle.
+    #[command(allow_negative_numbers = true)]
+    Circle {
+        /// The radius R, in pixels.
+        radius: i64,
+        /// The centre "X,Y", any i32 coordinates (e.g. --center=-5,3 or --center -5,3).
+        #[arg(long, default_value = "0,0", value_parser = parse_center, allow_hyphen_values = true)]
+        center: IVec2,
+        /// How d is computed: integer (exact), float (the notes), second-order, f32.
+        #[arg(long, default_value = "integer", value_parser = parse_variant)]
+        variant: CircleVariant,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t = Format::Table)]
+        format: Format,
+        /// Refuse circles with more distinct pixels than this (R = 2^30 has about 6·10^9).
+        #[arg(long, default_value_t = 1_000_000)]
+        limit: u64,
+    },
 }
 
 /// How results are printed.
@@ -70,6 +90,21 @@ fn parse_tie(name: &str) -> Result<TieRule, String> {
         let names: Vec<_> = TieRule::ALL.iter().map(|t| t.cli_name()).collect();
         format!("unknown tie rule '{name}' (expected {})", names.join(", "))
     })
+}
+
+fn parse_variant(name: &str) -> Result<CircleVariant, String> {
+    CircleVariant::from_cli_name(name).ok_or_else(|| {
+        let names: Vec<_> = CircleVariant::ALL.iter().map(|v| v.cli_name()).collect();
+        format!("unknown variant '{name}' (expected {})", names.join(", "))
+    })
+}
+
+fn parse_center(text: &str) -> Result<IVec2, String> {
+    let malformed = || format!("'{text}' is not a centre X,Y of two 32-bit integers");
+    let (x, y) = text.split_once(',').ok_or_else(malformed)?;
+    let x = x.trim().parse().map_err(|_| malformed())?;
+    let y = y.trim().parse().map_err(|_| malformed())?;
+    Ok(IVec2::new(x, y))
 }
 
 /// Runs the CLI for an already parsed command line.
@@ -94,6 +129,25 @@ pub fn run(command: Command) -> ExitCode {
                 ));
             }
             write_line_trace(&mut out, &trace, format).and_then(|()| out.flush())
+        }
+        Command::Trace(TraceCommand::Circle {
+            radius,
+            center,
+            variant,
+            format,
+            limit,
+        }) => {
+            let trace = match CircleTrace::new(center, radius, variant) {
+                Ok(trace) => trace,
+                Err(e) => return fail(&e.to_string()),
+            };
+            if trace.pixel_count() > limit {
+                return fail(&format!(
+                    "the circle has {} pixels, more than --limit {limit}; raise --limit to print them",
+                    trace.pixel_count()
+                ));
+            }
+            write_circle_trace(&mut out, &trace, format).and_then(|()| out.flush())
         }
     };
     match result {
@@ -167,6 +221,88 @@ pub fn write_line_trace(out: &mut impl Write, trace: &LineTrace, format: Format)
                         trace.choice_name(dec.choice)
                     )?;
                 }
+            }
+            writeln!(out, "]}}")?;
+        }
+    }
+    Ok(())
+}
+
+/// Writes the first octant's steps of `trace` in `format`; JSON adds the octant and the whole
+/// circle's distinct pixels.
+pub fn write_circle_trace(
+    out: &mut impl Write,
+    trace: &CircleTrace,
+    format: Format,
+) -> io::Result<()> {
+    match format {
+        Format::Table => {
+            writeln!(
+                out,
+                "{:>10} {:>11} {:>11} {:>14}  choice",
+                "k", "x", "y", "d"
+            )?;
+            for step in trace.steps() {
+                let (d, choice) = match step.decision {
+                    Some(dec) => (dec.d.to_string(), dec.choice.name()),
+                    None => ("-".to_owned(), "end"),
+                };
+                writeln!(
+                    out,
+                    "{:>10} {:>11} {:>11} {:>14}  {choice}",
+                    step.k, step.offset.x, step.offset.y, d
+                )?;
+            }
+        }
+        Format::Csv => {
+            writeln!(out, "k,x,y,d,choice")?;
+            for step in trace.steps() {
+                if let Some(dec) = step.decision {
+                    writeln!(
+                        out,
+                        "{},{},{},{},{}",
+                        step.k,
+                        step.offset.x,
+                        step.offset.y,
+                        dec.d,
+                        dec.choice.name()
+                    )?;
+                }
+            }
+        }
+        Format::Json => {
+            write!(
+                out,
+                "{{\"algorithm\":\"midpoint-circle\",\"variant\":\"{}\",\"center\":[{},{}],\
+                 \"radius\":{},\"steps\":[",
+                trace.variant.cli_name(),
+                trace.center.x,
+                trace.center.y,
+                trace.radius
+            )?;
+            for step in trace.steps() {
+                if let Some(dec) = step.decision {
+                    let sep = if step.k == 0 { "" } else { "," };
+                    write!(
+                        out,
+                        "{sep}{{\"k\":{},\"x\":{},\"y\":{},\"d\":{},\"choice\":\"{}\"}}",
+                        step.k,
+                        step.offset.x,
+                        step.offset.y,
+                        dec.d,
+                        dec.choice.name()
+                    )?;
+                }
+            }
+            write!(out, "],\"octant\":[")?;
+            for (i, p) in trace.octant().enumerate() {
+                let sep = if i == 0 { "" } else { "," };
+                write!(out, "{sep}[{},{}]", p.x, p.y)?;
+            }
+            write!(out, "],\"pixels\":[")?;
+            for (i, p) in trace.pixels().enumerate() {
+                let sep = if i == 0 { "" } else { "," };
+                write!(out, "{sep}[{},{}]", p.x, p.y)?;
             }
             writeln!(out, "]}}")?;
         }

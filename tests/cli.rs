@@ -3,6 +3,7 @@
 use std::process::{Command, Output};
 
 use glam::IVec2;
+use rasterlab::raster::circle::{CircleTrace, CircleVariant};
 use rasterlab::raster::line::{LineTrace, TieRule};
 
 fn rasterlab(args: &[&str]) -> Output {
@@ -81,4 +82,115 @@ fn bad_input_exits_2_with_one_line() {
         assert!(err.starts_with("rasterlab: "), "{err}");
         assert!(out.stdout.is_empty());
     }
+}
+
+#[test]
+fn circle_json_has_the_documented_shape() {
+    let out = rasterlab(&["trace", "circle", "10", "--center=-5,3", "--format", "json"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    let keys: Vec<&str> = v
+        .as_object()
+        .expect("an object")
+        .keys()
+        .map(String::as_str)
+        .collect();
+    let mut expected = [
+        "algorithm",
+        "variant",
+        "center",
+        "radius",
+        "steps",
+        "octant",
+        "pixels",
+    ];
+    expected.sort_unstable();
+    let mut keys = keys;
+    keys.sort_unstable();
+    assert_eq!(keys, expected);
+    assert_eq!(v["algorithm"], "midpoint-circle");
+    assert_eq!(v["variant"], "integer");
+    assert_eq!(v["center"], serde_json::json!([-5, 3]));
+    assert_eq!(v["radius"], 10);
+    let steps = v["steps"].as_array().expect("steps");
+    assert_eq!(steps.len(), 7);
+    assert_eq!(
+        steps[3],
+        serde_json::json!({"k": 3, "x": 3, "y": 10, "d": 6, "choice": "SE"})
+    );
+    assert!(steps.iter().all(|s| s["d"].is_i64()), "integer d");
+    let octant = v["octant"].as_array().expect("octant");
+    assert_eq!(octant[0], serde_json::json!([0, 10]));
+    assert_eq!(octant[7], serde_json::json!([7, 7]));
+    let trace = CircleTrace::new(IVec2::new(-5, 3), 10, CircleVariant::Integer).expect("ok");
+    let expected: Vec<serde_json::Value> = trace
+        .pixels()
+        .map(|p| serde_json::json!([p.x, p.y]))
+        .collect();
+    assert_eq!(v["pixels"].as_array().expect("pixels"), &expected);
+    assert_eq!(expected[0], serde_json::json!([-5, 13]));
+}
+
+#[test]
+fn circle_variants_print_their_own_d() {
+    let out = rasterlab(&[
+        "trace",
+        "circle",
+        "3",
+        "--center",
+        "-5,3",
+        "--variant",
+        "float",
+        "--format",
+        "json",
+    ]);
+    assert!(out.status.success());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["center"], serde_json::json!([-5, 3]));
+    assert_eq!(v["steps"][0]["d"], serde_json::json!(-1.75));
+    let out = rasterlab(&[
+        "trace",
+        "circle",
+        "3",
+        "--variant",
+        "second-order",
+        "--format",
+        "csv",
+    ]);
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    assert_eq!(text, "k,x,y,d,choice\n0,0,3,-2,E\n1,1,3,1,SE\n");
+    let table = rasterlab(&["trace", "circle", "0"]);
+    let text = String::from_utf8(table.stdout).expect("utf-8");
+    assert_eq!(text.lines().count(), 2, "header and the centre pixel");
+}
+
+#[test]
+fn bad_circles_exit_2_with_one_line() {
+    for args in [
+        &["trace", "circle", "-1"][..],
+        &["trace", "circle", "ten"][..],
+        &["trace", "circle", "1.5"][..],
+        &["trace", "circle", "5", "--center", "1"][..],
+        &["trace", "circle", "5", "--center", "1,two"][..],
+        &["trace", "circle", "5", "--center=3,4,5"][..],
+        &["trace", "circle", "5", "--variant", "quad"][..],
+        &["trace", "circle", "1073741825"][..],
+        &["trace", "circle", "5", "--center", "2147483647,0"][..],
+        &["trace", "circle", "16777217", "--variant", "f32"][..],
+        &["trace", "circle", "1000", "--limit", "100"][..],
+    ] {
+        let out = rasterlab(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8(out.stderr).expect("utf-8");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("rasterlab: "), "{err}");
+        assert!(out.stdout.is_empty());
+    }
+    let out = rasterlab(&["trace", "circle", "1000000"]);
+    let err = String::from_utf8(out.stderr).expect("utf-8");
+    assert!(err.contains("--limit"), "{err}");
 }
