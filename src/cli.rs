@@ -50,9 +50,10 @@ pub enum TraceCommand {
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
-        /// Refuse lines with more pixels than this (a line may have 2³²).
-        #[arg(long, default_value_t = 1_000_000)]
-        limit: u64,
+        /// Refuse lines with more pixels than this; by default every line is printed (output
+        /// is streamed, so even 2³² pixels run in constant memory).
+        #[arg(long)]
+        limit: Option<u64>,
     },
     /// The midpoint circle of radius R (0 to 2^30) around a centre, first octant and whole circle.
     #[command(allow_negative_numbers = true)]
@@ -122,7 +123,9 @@ pub fn run(command: Command) -> ExitCode {
             limit,
         }) => {
             let trace = LineTrace::new(IVec2::new(x0, y0), IVec2::new(x1, y1), tie);
-            if trace.pixel_count() > limit {
+            if let Some(limit) = limit
+                && trace.pixel_count() > limit
+            {
                 return fail(&format!(
                     "the line has {} pixels, more than --limit {limit}; raise --limit to print them",
                     trace.pixel_count()

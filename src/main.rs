@@ -13,12 +13,21 @@ fn main() -> ExitCode {
             let _ = e.print();
             return ExitCode::SUCCESS;
         }
+        Err(e) if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            return cli::fail("a subcommand is missing (see rasterlab --help)");
+        }
         Err(e) => {
-            // clap's message spans several lines; the first says what was wrong.
+            // clap's message spans several lines; its first paragraph says what was wrong, e.g.
+            // "the following required arguments were not provided:" and then the names.
             let text = e.to_string();
-            let first = text.lines().next().unwrap_or("invalid arguments");
-            let first = first.strip_prefix("error: ").unwrap_or(first);
-            return cli::fail(&format!("{first} (see rasterlab --help)"));
+            let first: Vec<&str> = text
+                .lines()
+                .take_while(|l| !l.trim().is_empty())
+                .map(str::trim)
+                .collect();
+            let message = first.join(" ");
+            let message = message.strip_prefix("error: ").unwrap_or(&message);
+            return cli::fail(&format!("{message} (see rasterlab --help)"));
         }
     };
     match cli.command {

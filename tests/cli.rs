@@ -73,7 +73,16 @@ fn bad_input_exits_2_with_one_line() {
         &["trace", "line", "0", "0", "1"][..],
         &["trace", "line", "0", "0", "1", "1", "--tie", "sideways"][..],
         &["trace", "line", "0", "0", "4294967296", "1"][..],
-        &["trace", "line", "-2147483648", "0", "2147483647", "0"][..],
+        &[
+            "trace",
+            "line",
+            "-2147483648",
+            "0",
+            "2147483647",
+            "0",
+            "--limit",
+            "1000",
+        ][..],
     ] {
         let out = rasterlab(args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");

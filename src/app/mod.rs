@@ -16,7 +16,7 @@ use egui::{Context, Key, KeyboardShortcut, Modifiers, ThemePreference};
 use serde::{Deserialize, Serialize};
 
 use crate::canvas::palette::CanvasStyle;
-use lessons::{Lesson, LessonEnv, lines::LinesUi};
+use lessons::{Lesson, LessonEnv, circles::CirclesUi, lines::LinesUi};
 
 /// Opens the app in a native window.
 pub fn run_native() -> eframe::Result {
@@ -117,6 +117,7 @@ struct Saved {
     settings: Settings,
     current: usize,
     lines: lessons::lines::LinesSaved,
+    circles: lessons::circles::CirclesSaved,
 }
 
 const STORAGE_KEY: &str = "rasterlab";
@@ -143,6 +144,8 @@ pub struct RasterlabApp {
     pub current: usize,
     /// The Lines lesson.
     pub lines: LinesUi,
+    /// The Circles lesson.
+    pub circles: CirclesUi,
     export: ExportDialog,
     show_shortcuts: bool,
     frame_log: Option<FrameLog>,
@@ -155,12 +158,12 @@ impl Default for RasterlabApp {
 }
 
 /// Keys that act on the current lesson's stepper.
-const STEP_KEYS: [(Key, &str); 5] = [
-    (Key::Space, "play / pause"),
-    (Key::ArrowRight, "step"),
-    (Key::ArrowLeft, "step back"),
-    (Key::Home, "reset"),
-    (Key::End, "run to the end"),
+const STEP_KEYS: [Key; 5] = [
+    Key::Space,
+    Key::ArrowRight,
+    Key::ArrowLeft,
+    Key::Home,
+    Key::End,
 ];
 
 const UNDO: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
@@ -216,6 +219,7 @@ impl RasterlabApp {
             settings,
             current: 0,
             lines: LinesUi::from_saved(saved.lines),
+            circles: CirclesUi::from_saved(saved.circles),
             export: ExportDialog {
                 open: false,
                 path: default_path.display().to_string(),
@@ -229,15 +233,19 @@ impl RasterlabApp {
     }
 
     /// Every finished lesson, in the navigator's order.
-    pub fn lessons(&mut self) -> [&mut dyn Lesson; 1] {
-        [&mut self.lines]
+    pub fn lessons(&mut self) -> [&mut dyn Lesson; 2] {
+        [&mut self.lines, &mut self.circles]
     }
 
     fn lesson(&mut self) -> &mut dyn Lesson {
-        // One lesson is finished so far; `current` is kept in range by `from_saved` and the
-        // navigator, and picks among the entries here once there are more.
-        let [lines] = self.lessons();
-        lines
+        let current = self.current;
+        // `current` is kept in range by `from_saved` and the navigator; the last lesson answers
+        // for anything past the end.
+        let [lines, circles] = self.lessons();
+        match current {
+            0 => lines,
+            _ => circles,
+        }
     }
 
     /// Draws one frame: call from `eframe::App::ui` or a test harness.
@@ -337,7 +345,7 @@ impl RasterlabApp {
         if typing {
             return;
         }
-        for (key, _) in STEP_KEYS {
+        for key in STEP_KEYS {
             if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
                 self.lesson().step_key(key);
             }
@@ -540,6 +548,7 @@ impl RasterlabApp {
             settings: self.settings.clone(),
             current: self.current,
             lines: self.lines.saved(),
+            circles: self.circles.saved(),
         }
     }
 }

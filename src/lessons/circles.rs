@@ -103,6 +103,16 @@ impl CircleLesson {
         Ok(())
     }
 
+    /// Restores a setup (undo, redo), keeping the position where it is valid and the quiz as
+    /// it is: stepping and answering are not edits.
+    pub fn apply_setup(&mut self, setup: CircleSetup) {
+        self.center = setup.center;
+        self.radius = setup.radius;
+        self.variant = setup.variant;
+        self.show_duplicates = setup.show_duplicates;
+        self.clamp();
+    }
+
     /// Loads a preset: its circle, its variant if it names one, its overlay, and a fresh start.
     pub fn apply(&mut self, preset: &CirclePreset) {
         self.center = preset.center;
@@ -279,6 +289,33 @@ pub fn presets() -> Vec<CirclePreset> {
     ]
 }
 
+/// Where the notes' §2 text disagrees with the math, and what the lesson does instead (the
+/// lesson shows these; docs/errata.md says the same at more length).
+pub const ERRATA: [(&str, &str); 4] = [
+    (
+        "“If d ≥ 0 … we plot L” and “If d > 0, we plot H” overlap.",
+        "Both claim d > 0 and neither covers d < 0. The formulas and Figure 3 agree: d < 0 \
+         moves straight (E, d + 2x_p + 3), otherwise diagonally (SE, d + 2(x_p − y_p) + 5).",
+    ),
+    (
+        "circlepoints plots boundary pixels twice.",
+        "At x = 0 and x = y two of its eight calls hit the same pixel (R = 0: all eight). \
+         Harmless when opaque, wrong for XOR or alpha drawing. Here each pixel is plotted once; \
+         the duplicates overlay shows the repeats.",
+    ),
+    (
+        "The loop can step past the diagonal.",
+        "For R = 2, 5, 12, … the last SE step lands on (x + 1, x), the mirror of the pixel \
+         before, and circlepoints plots those eight pixels again.",
+    ),
+    (
+        "Figures 3 and 4 only draw around the origin.",
+        "A centre (cx, cy) needs pixel(cx + x, cy + y); near the edge of the integer range that \
+         overflows. Here any 32-bit centre works, and circles that would leave the grid are \
+         refused.",
+    ),
+];
+
 /// The step table's columns, as in the CSV header.
 pub const TABLE_COLUMNS: [&str; 5] = ["k", "x", "y", "d", "choice"];
 
@@ -351,11 +388,11 @@ fn variant_code(variant: CircleVariant) -> VariantCode {
 /// The notes' Figure 3 in the trace's variant, with this circle's values and the lines that run
 /// at `step` marked: the `circlepoints` call that plotted pixel `k`, the loop test, and the branch
 /// of decision `k`.
-pub fn figure_3(trace: &CircleTrace, step: &CircleStep) -> Vec<CodeLine> {
+pub fn figure_3(trace: &CircleTrace, step: &CircleStep, reveal: bool) -> Vec<CodeLine> {
     let code = variant_code(trace.variant);
     let decision = step.decision;
-    let e_taken = decision.is_some_and(|d| d.choice == CircleChoice::E);
-    let se_taken = decision.is_some_and(|d| d.choice == CircleChoice::SE);
+    let e_taken = reveal && decision.is_some_and(|d| d.choice == CircleChoice::E);
+    let se_taken = reveal && decision.is_some_and(|d| d.choice == CircleChoice::SE);
     let (x, y) = (step.offset.x, step.offset.y);
     let here = format!("({x}, {y})");
     let update = |taken: bool| match decision {
@@ -402,7 +439,9 @@ pub fn figure_3(trace: &CircleTrace, step: &CircleStep) -> Vec<CodeLine> {
         ),
         CodeLine::new(
             "        if (d < 0)",
-            decision.map_or(String::new(), |d| format!("d = {}", d.d)),
+            decision
+                .filter(|_| reveal)
+                .map_or(String::new(), |d| format!("d = {}", d.d)),
             decision.is_some(),
         ),
         CodeLine::new(format!("            {}", code.e), update(e_taken), e_taken),
@@ -499,7 +538,7 @@ mod tests {
         let mut lesson = CircleLesson::default();
         let trace = lesson.trace();
         let active = |lesson: &CircleLesson| -> Vec<String> {
-            figure_3(&trace, &lesson.current())
+            figure_3(&trace, &lesson.current(), true)
                 .into_iter()
                 .filter(|l| l.active)
                 .map(|l| l.code.trim().to_owned())

@@ -64,11 +64,6 @@ impl LineLesson {
         LineTrace::new(self.from, self.to, self.tie)
     }
 
-    /// The same line drawn backwards, for the reversibility overlay.
-    pub fn reverse_trace(&self) -> LineTrace {
-        LineTrace::new(self.to, self.from, self.tie)
-    }
-
     /// What undo and redo compare.
     pub fn setup(&self) -> LineSetup {
         LineSetup {
@@ -77,6 +72,16 @@ impl LineLesson {
             tie: self.tie,
             show_reverse: self.show_reverse,
         }
+    }
+
+    /// Restores a setup (undo, redo), keeping the position where it is valid and the quiz as
+    /// it is: stepping and answering are not edits.
+    pub fn apply_setup(&mut self, setup: LineSetup) {
+        self.from = setup.from;
+        self.to = setup.to;
+        self.tie = setup.tie;
+        self.show_reverse = setup.show_reverse;
+        self.clamp();
     }
 
     /// Loads a preset: its endpoints, its tie rule if it names one, and a fresh start.
@@ -317,8 +322,9 @@ fn move_code(step: IVec2) -> String {
 }
 
 /// The notes' Figure 1, generalized to every octant, with this line's values and the lines that
-/// run at `step` marked. At the last pixel, only the final `pixel(x1, y1)` runs.
-pub fn figure_1(trace: &LineTrace, step: &LineStep) -> Vec<CodeLine> {
+/// run at `step` marked. At the last pixel, only the final `pixel(x1, y1)` runs. Without
+/// `reveal` (a quiz question still open) `d` and the branch taken stay hidden.
+pub fn figure_1(trace: &LineTrace, step: &LineStep, reveal: bool) -> Vec<CodeLine> {
     let straight = move_code(trace.major_step);
     let diagonal = move_code(trace.major_step + trace.minor_step);
     let straight = if straight.is_empty() {
@@ -340,9 +346,10 @@ pub fn figure_1(trace: &LineTrace, step: &LineStep) -> Vec<CodeLine> {
     let (u, v) = if trace.steep { ("y", "x") } else { ("x", "y") };
     let decision = step.decision;
     let in_loop = decision.is_some();
-    let straight_taken = decision.is_some_and(|d| d.choice == Choice::Straight);
-    let diagonal_taken = decision.is_some_and(|d| d.choice == Choice::Diagonal);
-    let d_now = decision.map_or(String::new(), |d| format!("d = {}", d.d));
+    let shown = decision.filter(|_| reveal);
+    let straight_taken = shown.is_some_and(|d| d.choice == Choice::Straight);
+    let diagonal_taken = shown.is_some_and(|d| d.choice == Choice::Diagonal);
+    let d_now = shown.map_or(String::new(), |d| format!("d = {}", d.d));
     let line = |code: String, values: String, active: bool| CodeLine {
         code,
         values,
@@ -464,7 +471,7 @@ mod tests {
         let mut lesson = LineLesson::default();
         let trace = lesson.trace();
         let active = |lesson: &LineLesson| -> Vec<String> {
-            figure_1(&trace, &lesson.current())
+            figure_1(&trace, &lesson.current(), true)
                 .into_iter()
                 .filter(|l| l.active)
                 .map(|l| l.code.trim().to_owned())

@@ -17,6 +17,9 @@ pub struct Stepper {
     /// Time carried over between frames, in seconds, so slow speeds still advance.
     #[serde(skip)]
     carry_s: f32,
+    /// Set by play: the first frame's time step is the idle gap before it, not playback time.
+    #[serde(skip)]
+    just_started: bool,
 }
 
 impl Default for Stepper {
@@ -26,6 +29,7 @@ impl Default for Stepper {
             playing: false,
             steps_per_second: 4.0,
             carry_s: 0.0,
+            just_started: false,
         }
     }
 }
@@ -68,6 +72,7 @@ impl Stepper {
         }
         self.playing = !self.playing && len > 0;
         self.carry_s = 0.0;
+        self.just_started = self.playing;
     }
 
     /// Keeps the position in `0..=len` after the algorithm's input changed.
@@ -81,6 +86,9 @@ impl Stepper {
     /// Advances playback by `dt_s` seconds; returns whether the position moved.
     pub fn advance(&mut self, dt_s: f32, len: u64) -> bool {
         if !self.playing {
+            return false;
+        }
+        if std::mem::take(&mut self.just_started) {
             return false;
         }
         self.carry_s += dt_s.max(0.0);
@@ -109,6 +117,10 @@ mod tests {
     fn playback_stops_at_the_end() {
         let mut s = Stepper::default();
         s.toggle_play(3);
+        assert!(
+            !s.advance(10.0, 3),
+            "the idle gap before Play is not played back"
+        );
         assert!(s.advance(10.0, 3));
         assert_eq!(s.position, 3);
         assert!(!s.playing);
@@ -122,6 +134,7 @@ mod tests {
             ..Stepper::default()
         };
         s.toggle_play(10);
+        s.advance(5.0, 10);
         assert!(!s.advance(0.3, 10));
         assert!(s.advance(0.3, 10));
         assert_eq!(s.position, 1);

@@ -9,12 +9,14 @@ use tiny_skia::Pixmap;
 use super::{Lesson, LessonEnv};
 use crate::app::history::History;
 use crate::app::preview::Preview;
+use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
+use crate::app::widgets::step_table::{Column, step_table_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::grid::GridView;
 use crate::canvas::lines::{LineCanvas, render};
-use crate::lessons::lines::{ERRATA, LineLesson, TABLE_COLUMNS, figure_1, presets, table_csv};
-use crate::raster::line::{Choice, TieRule};
+use crate::lessons::lines::{ERRATA, LineLesson, LineSetup, figure_1, presets, table_csv};
+use crate::raster::line::{Choice, LineTrace, TieRule};
 
 /// What the Lines lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -35,7 +37,7 @@ pub struct LinesUi {
     pub view: GridView,
     /// Whether the view still has to be fitted to the line once the canvas size is known.
     fit_pending: bool,
-    history: History<LineLesson>,
+    history: History<LineSetup>,
     /// The canvas texture.
     pub preview: Preview<LineCanvas>,
     drag: Option<GridDrag>,
@@ -59,7 +61,7 @@ impl LinesUi {
         };
         LinesUi {
             fit_pending,
-            history: History::new(lesson.clone()),
+            history: History::new(lesson.setup()),
             followed_position: lesson.stepper.position,
             lesson,
             view,
@@ -248,7 +250,8 @@ impl LinesUi {
         let offset = p.as_i64vec2() - self.lesson.from.as_i64vec2();
         let v = offset.dot(trace.minor_step.as_i64vec2());
         let k = step.k;
-        let lines = [
+        let quiz = self.lesson.quiz.enabled;
+        let mut lines = vec![
             format!("Plotted: (x_p, y_p) = ({}, {})", p.x, p.y),
             format!(
                 "Candidates: {straight_name} = ({}, {}) and {diagonal_name} = ({}, {})",
@@ -266,6 +269,13 @@ impl LinesUi {
             ),
             format!("F(M) = d / 2 = {}", fmt_half(decision.d as f64 / 2.0)),
         ];
+        if let Some(notes) = notes_form(&trace, p) {
+            lines.push(notes);
+        }
+        if quiz {
+            // The sign of d is the answer: leave the arithmetic to the student.
+            lines.truncate(4);
+        }
         for line in lines {
             ui.label(RichText::new(line).monospace());
         }
@@ -275,8 +285,8 @@ impl LinesUi {
             ))
             .weak(),
         );
-        if self.lesson.quiz.enabled {
-            ui.label("The choice is revealed when you answer.");
+        if quiz {
+            ui.label("Work out the sign of d, then choose; the answer is revealed after.");
             return;
         }
         let why = match decision.d.signum() {
@@ -288,7 +298,7 @@ impl LinesUi {
                 trace.choice_name(decision.choice)
             ),
         };
-        ui.label(why);
+        ui.add(egui::Label::new(why).wrap());
         let (name, symbol) = match decision.choice {
             Choice::Straight => (straight_name, "L"),
             Choice::Diagonal => (diagonal_name, "H"),
@@ -307,122 +317,65 @@ impl LinesUi {
 
     fn code_ui(&self, ui: &mut egui::Ui) {
         let trace = self.lesson.trace();
-        let highlight = if ui.visuals().dark_mode {
-            Color32::from_rgb(0x4a, 0x3c, 0x10)
-        } else {
-            Color32::from_rgb(0xff, 0xe9, 0xa8)
-        };
-        ui.strong("Figure 1, for every octant");
-        egui::ScrollArea::both()
-            .id_salt("figure-1")
-            .auto_shrink([false, false])
-            .show(ui, |ui| {
-                egui::Grid::new("figure-1-lines")
-                    .num_columns(2)
-                    .spacing([16.0, 0.0])
-                    .show(ui, |ui| {
-                        for line in figure_1(&trace, &self.lesson.current()) {
-                            let mut code = RichText::new(&line.code).monospace();
-                            if line.active {
-                                code = code.background_color(highlight).strong();
-                            }
-                            ui.label(code);
-                            if line.values.is_empty() {
-                                ui.label("");
-                            } else {
-                                ui.label(
-                                    RichText::new(format!("// {}", line.values))
-                                        .monospace()
-                                        .weak(),
-                                );
-                            }
-                            ui.end_row();
-                        }
-                    });
-            });
+        let lines = figure_1(&trace, &self.lesson.current(), !self.lesson.quiz.enabled);
+        listing_ui(ui, "figure-1", "Figure 1, for every octant", &lines);
     }
 
     fn table_ui(&mut self, ui: &mut egui::Ui) {
         let trace = self.lesson.trace();
         let rows = self.lesson.stepper.position.min(trace.decision_count());
-        ui.horizontal(|ui| {
-            ui.strong(format!("Step table ({rows} decisions)"));
-            if ui
-                .button("Copy CSV")
-                .on_hover_text("Copy k, x, y, d, choice for the decisions made so far")
-                .clicked()
-            {
-                match table_csv(&trace, rows) {
-                    Ok(csv) => {
-                        ui.ctx().copy_text(csv);
-                        self.note = Some(format!("Copied {rows} rows as CSV."));
-                    }
-                    Err(e) => self.note = Some(e.to_string()),
-                }
-            }
-        });
-        let widest = [trace.from, trace.to]
+        let coord = [trace.from, trace.to]
             .iter()
             .map(|p| p.x.to_string().len().max(p.y.to_string().len()))
             .max()
-            .unwrap_or(1)
-            .max(trace.du.to_string().len() + 1);
-        let char_w = 8.0;
-        let widths = [
-            (widest as f32) * char_w,
-            (widest as f32) * char_w,
-            (widest as f32) * char_w,
-            (widest as f32 + 1.0) * char_w,
-            4.0 * char_w,
+            .unwrap_or(1);
+        let column = |name, help, chars| Column { name, help, chars };
+        let columns = [
+            column(
+                "k",
+                "k: the decision's index, 0 for the first pixel after (x0, y0)",
+                trace.du.to_string().len().max(2),
+            ),
+            column("x", "x: the plotted pixel's x, x_p", coord.max(2)),
+            column("y", "y: the plotted pixel's y, y_p", coord.max(2)),
+            column(
+                "d",
+                "d: 2F(M) at the midpoint after (x_p, y_p), before the decision",
+                trace.du.to_string().len() + 2,
+            ),
+            column(
+                "choice",
+                "choice: the move to the next pixel (straight L or diagonal H, by compass)",
+                6,
+            ),
         ];
-        let row_h = ui.text_style_height(&egui::TextStyle::Monospace) + 2.0;
-        let cell = |ui: &mut egui::Ui, w: f32, text: RichText| {
-            ui.add_sized([w, row_h], egui::Label::new(text))
+        // The current decision is shown as the last row unless a quiz question is open.
+        let shown = if self.lesson.quiz.enabled {
+            rows
+        } else {
+            (rows + 1).min(trace.decision_count())
         };
-        let help = [
-            "k: the decision's index, 0 for the first pixel after (x0, y0)",
-            "x: the plotted pixel's x, x_p",
-            "y: the plotted pixel's y, y_p",
-            "d: 2F(M) at the midpoint after (x_p, y_p), before the decision",
-            "choice: the move to the next pixel (straight L or diagonal H, by compass)",
-        ];
-        ui.horizontal(|ui| {
-            for ((name, w), help) in TABLE_COLUMNS.into_iter().zip(widths).zip(help) {
-                cell(ui, w, RichText::new(name).monospace().strong()).on_hover_text(help);
-            }
+        let title = format!("Step table ({rows} decisions)");
+        let copy = step_table_ui(ui, "step-table", &title, shown, &columns, |k| {
+            let step = trace.step(k)?;
+            let decision = step.decision?;
+            Some([
+                step.k.to_string(),
+                step.pixel.x.to_string(),
+                step.pixel.y.to_string(),
+                decision.d.to_string(),
+                trace.choice_name(decision.choice).to_owned(),
+            ])
         });
-        let current = rows.saturating_sub(1);
-        let highlight = ui.visuals().selection.bg_fill.gamma_multiply(0.5);
-        egui::ScrollArea::vertical()
-            .id_salt("step-table")
-            .auto_shrink([false, false])
-            .stick_to_bottom(true)
-            .show_rows(ui, row_h, rows as usize, |ui, range| {
-                for k in range {
-                    let Some(step) = trace.step(k as u64) else {
-                        break;
-                    };
-                    let Some(decision) = step.decision else {
-                        break;
-                    };
-                    let texts = [
-                        step.k.to_string(),
-                        step.pixel.x.to_string(),
-                        step.pixel.y.to_string(),
-                        decision.d.to_string(),
-                        trace.choice_name(decision.choice).to_owned(),
-                    ];
-                    ui.horizontal(|ui| {
-                        for (text, w) in texts.into_iter().zip(widths) {
-                            let mut t = RichText::new(text).monospace();
-                            if k as u64 == current {
-                                t = t.background_color(highlight);
-                            }
-                            cell(ui, w, t);
-                        }
-                    });
+        if copy {
+            match table_csv(&trace, rows) {
+                Ok(csv) => {
+                    ui.ctx().copy_text(csv);
+                    self.note = Some(format!("Copied {rows} rows as CSV."));
                 }
-            });
+                Err(e) => self.note = Some(e.to_string()),
+            }
+        }
     }
 
     fn hover_ui(&self, ui: &mut egui::Ui, pixel: IVec2) {
@@ -453,6 +406,28 @@ impl LinesUi {
             ui.label(RichText::new("not plotted yet").weak());
         }
     }
+}
+
+/// In the notes' own octant (0 ≤ dy ≤ dx), `F(M)` in the notes' form
+/// `(x_p + 1)·dy − (y_p + ½)·dx + B·dx` with the current values.
+fn notes_form(trace: &LineTrace, p: IVec2) -> Option<String> {
+    let (dx, dy) = (
+        i128::from(trace.to.x) - i128::from(trace.from.x),
+        i128::from(trace.to.y) - i128::from(trace.from.y),
+    );
+    if !(dx > 0 && (0..=dx).contains(&dy)) {
+        return None;
+    }
+    let (x0, y0) = (i128::from(trace.from.x), i128::from(trace.from.y));
+    let b_dx = y0 * dx - x0 * dy;
+    let (xp, yp) = (i128::from(p.x), i128::from(p.y));
+    let two_f = 2 * (xp + 1) * dy - (2 * yp + 1) * dx + 2 * b_dx;
+    Some(format!(
+        "Notes: F(M) = (x_p + 1)·dy − (y_p + ½)·dx + B·dx\n  = {}·{dy} − {}·{dx} + {b_dx} = {}",
+        xp + 1,
+        fmt_half(yp as f64 + 0.5),
+        fmt_half(two_f as f64 / 2.0)
+    ))
 }
 
 /// Formats a multiple of ½ exactly: `3`, `1.5`, `-0.5`.
@@ -646,25 +621,26 @@ impl Lesson for LinesUi {
 
     fn end_frame(&mut self, ctx: &egui::Context) {
         let len = self.lesson.trace().decision_count();
+        if self.lesson.quiz.enabled {
+            // A question waits for its answer: playback would skip it.
+            self.lesson.stepper.playing = false;
+        }
         stepper::play(ctx, &mut self.lesson.stepper, len);
         let busy = ctx.egui_is_using_pointer() || ctx.egui_wants_keyboard_input();
         if !busy {
-            self.history
-                .commit(&self.lesson, |a, b| a.setup() != b.setup());
+            self.history.commit(&self.lesson.setup(), |a, b| a != b);
         }
     }
 
     fn undo(&mut self) {
-        if let Some(previous) = self.history.undo(&self.lesson) {
-            self.lesson = previous;
-            self.lesson.clamp();
+        if let Some(previous) = self.history.undo(&self.lesson.setup()) {
+            self.lesson.apply_setup(previous);
         }
     }
 
     fn redo(&mut self) {
-        if let Some(next) = self.history.redo(&self.lesson) {
-            self.lesson = next;
-            self.lesson.clamp();
+        if let Some(next) = self.history.redo(&self.lesson.setup()) {
+            self.lesson.apply_setup(next);
         }
     }
 
@@ -712,12 +688,18 @@ mod tests {
     }
 
     #[test]
-    fn undo_restores_the_endpoints_but_not_the_step() {
+    fn undo_restores_the_endpoints_but_not_the_step_or_the_score() {
         let mut ui = LinesUi::from_saved(LinesSaved::default());
         ui.lesson.to = IVec2::new(5, 5);
-        ui.history.commit(&ui.lesson, |a, b| a.setup() != b.setup());
+        ui.history.commit(&ui.lesson.setup(), |a, b| a != b);
+        ui.lesson.quiz.enabled = true;
+        ui.lesson.answer(Choice::Diagonal);
+        ui.lesson.answer(Choice::Diagonal);
         ui.undo();
         assert_eq!(ui.lesson.to, IVec2::new(8, 3));
+        assert_eq!(ui.lesson.stepper.position, 2, "stepping is not undone");
+        assert_eq!(ui.lesson.quiz.asked, 2, "the score is not undone");
+        assert!(ui.lesson.quiz.enabled);
         ui.redo();
         assert_eq!(ui.lesson.to, IVec2::new(5, 5));
     }

@@ -1,4 +1,4 @@
-//! The real app, driven through egui_kittest: the Lines lesson as a student uses it.
+//! The real app, driven through egui_kittest: the lessons as a student uses them.
 #![cfg(feature = "gui")]
 
 use egui::{Key, Modifiers, Pos2, Role, Vec2};
@@ -166,4 +166,25 @@ fn snapshot_of_the_lines_lesson_in_presentation_mode_on_a_projector() {
         click(&mut harness, "Step");
     }
     harness.snapshot("lines_presentation_slope_half_step_3");
+}
+
+#[test]
+fn the_circles_lesson_steps_with_its_mirrors() {
+    let mut harness = harness();
+    click(&mut harness, "§2  Circles");
+    assert_eq!(harness.state().current, 1);
+    click(&mut harness, "Even R = 10");
+    for _ in 0..3 {
+        click(&mut harness, "Step");
+    }
+    let lesson = &harness.state().circles.lesson;
+    assert_eq!((lesson.radius, lesson.stepper.position), (10, 3));
+    assert!(harness.query_by_label("Step table (3 decisions)").is_some());
+    harness
+        .get_by_label_contains("circle of radius 10 around (0,0), step 3 of 7")
+        .hover();
+    harness.key_press(Key::ArrowLeft);
+    harness.run();
+    assert_eq!(harness.state().circles.lesson.stepper.position, 2);
+    harness.snapshot("circles_light_r10_step_2");
 }

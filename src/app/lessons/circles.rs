@@ -1,0 +1,748 @@
+//! The Circles lesson's panels: centre and radius, the four variants, the duplicates overlay,
+//! presets, stepping and quiz, the current decision with the notes' formulas substituted, the
+//! eight mirrors, Figures 3 and 4, and the step table.
+
+use egui::{Color32, Key, RichText};
+use glam::{DVec2, IVec2, UVec2};
+use serde::{Deserialize, Serialize};
+use tiny_skia::Pixmap;
+
+use super::{Lesson, LessonEnv};
+use crate::app::history::History;
+use crate::app::preview::Preview;
+use crate::app::widgets::listing::listing_ui;
+use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
+use crate::app::widgets::step_table::{Column, step_table_ui};
+use crate::app::widgets::stepper::{self, stepper_ui};
+use crate::canvas::circles::{CircleCanvas, render};
+use crate::canvas::grid::GridView;
+use crate::canvas::palette::Palette;
+use crate::lessons::circles::{
+    CircleLesson, CircleSetup, ERRATA, figure_3, figure_4, presets, table_csv,
+};
+use crate::raster::circle::{CircleChoice, CircleTrace, CircleVariant, Octant, max_radius};
+
+/// What the Circles lesson saves between runs.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct CirclesSaved {
+    /// The lesson state.
+    pub lesson: CircleLesson,
+    /// The canvas view; `None` until first shown, which then fits the circle.
+    pub view: Option<GridView>,
+}
+
+/// The Circles lesson in the app.
+pub struct CirclesUi {
+    /// The lesson state the panels edit.
+    pub lesson: CircleLesson,
+    /// Which part of the grid is shown.
+    pub view: GridView,
+    fit_pending: bool,
+    /// The trace of the current setup: the `f32` variant costs a run of the octant to build.
+    trace: Option<(CircleSetup, CircleTrace)>,
+    history: History<CircleSetup>,
+    /// The canvas texture.
+    pub preview: Preview<CircleCanvas>,
+    drag: Option<GridDrag>,
+    note: Option<String>,
+    followed_position: u64,
+    last_canvas: Option<CircleCanvas>,
+}
+
+impl CirclesUi {
+    /// The lesson as saved.
+    pub fn from_saved(saved: CirclesSaved) -> CirclesUi {
+        let mut lesson = saved.lesson;
+        lesson.clamp();
+        let fit_pending = saved.view.is_none();
+        let view = saved.view.unwrap_or_default();
+        let (low, high) = (*GridView::CELL_RANGE.start(), *GridView::CELL_RANGE.end());
+        let view = GridView {
+            cell: view.cell.clamp(low, high),
+            ..view
+        };
+        CirclesUi {
+            fit_pending,
+            trace: None,
+            history: History::new(lesson.setup()),
+            followed_position: lesson.stepper.position,
+            lesson,
+            view,
+            preview: Preview::new("circles-canvas"),
+            drag: None,
+            note: None,
+            last_canvas: None,
+        }
+    }
+
+    /// What to save.
+    pub fn saved(&self) -> CirclesSaved {
+        CirclesSaved {
+            lesson: self.lesson.clone(),
+            view: Some(self.view),
+        }
+    }
+
+    /// The trace of the current setup, built once per setup.
+    pub fn trace(&mut self) -> CircleTrace {
+        let setup = self.lesson.setup();
+        match &self.trace {
+            Some((cached, trace)) if *cached == setup => trace.clone(),
+            _ => {
+                let trace = setup.trace();
+                self.trace = Some((setup, trace.clone()));
+                trace
+            }
+        }
+    }
+
+    /// The accessible description of the canvas.
+    pub fn canvas_label(&mut self) -> String {
+        let trace = self.trace();
+        let step = self.lesson.current_in(&trace);
+        format!(
+            "circle of radius {} around ({},{}), step {} of {}, pixel ({},{}) and its 7 mirrors plotted last",
+            trace.radius,
+            trace.center.x,
+            trace.center.y,
+            step.k,
+            trace.decision_count(),
+            step.offset.x,
+            step.offset.y
+        )
+    }
+
+    fn fit_view(&mut self, size: DVec2) {
+        let r = self.lesson.radius.min(1 << 20) as i32;
+        let c = self.lesson.center;
+        let (a, b) = (
+            c.saturating_sub(IVec2::splat(r)),
+            c.saturating_add(IVec2::splat(r)),
+        );
+        self.view = GridView::fit(a, b, size);
+        if self.view.cell < 6.0 {
+            // Too large to show whole: look at the start of the first octant, (0, R).
+            self.view.center =
+                (c.as_i64vec2() + glam::I64Vec2::new(0, self.lesson.radius)).as_dvec2();
+        }
+    }
+
+    /// Applies a new centre or radius, keeping the last good circle and saying why on error.
+    fn set_circle(&mut self, center: IVec2, radius: i64) {
+        let variant = self.lesson.variant;
+        if let Err(e) = self.lesson.set_circle(center, radius, variant) {
+            self.note = Some(e.to_string());
+        }
+    }
+
+    fn circle_ui(&mut self, ui: &mut egui::Ui) {
+        let mut center = self.lesson.center;
+        let mut radius = self.lesson.radius;
+        egui::Grid::new("circle-params")
+            .num_columns(3)
+            .show(ui, |ui| {
+                ui.label("Centre");
+                for (axis, value) in [("x", &mut center.x), ("y", &mut center.y)] {
+                    ui.add(
+                        egui::DragValue::new(value)
+                            .range(i32::MIN..=i32::MAX)
+                            .prefix(format!("{axis} = ")),
+                    )
+                    .on_hover_text("Drag, or click and type any 32-bit integer");
+                }
+                ui.end_row();
+                ui.label("Radius");
+                let limit = max_radius(center, self.lesson.variant);
+                ui.add(
+                    egui::DragValue::new(&mut radius)
+                        .range(0..=limit)
+                        .prefix("R = "),
+                )
+                .on_hover_text(format!(
+                    "0 to {limit}: the circle must stay inside the 32-bit grid{}",
+                    if self.lesson.variant == CircleVariant::F32 {
+                        " (and f32 stops at 2²⁴)"
+                    } else {
+                        ""
+                    }
+                ));
+                ui.end_row();
+            });
+        if (center, radius) != (self.lesson.center, self.lesson.radius) {
+            self.set_circle(center, radius);
+        }
+        let trace = self.trace();
+        ui.label(format!(
+            "{} first-octant decisions, {} distinct pixels",
+            trace.decision_count(),
+            trace.pixel_count()
+        ));
+    }
+
+    fn variant_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let label = ui.label("Variant");
+            let before = self.lesson.variant;
+            egui::ComboBox::from_id_salt("circle-variant")
+                .selected_text(self.lesson.variant.cli_name())
+                .show_ui(ui, |ui| {
+                    for variant in CircleVariant::ALL {
+                        ui.selectable_value(&mut self.lesson.variant, variant, variant.describe());
+                    }
+                })
+                .response
+                .labelled_by(label.id);
+            if self.lesson.variant != before {
+                let chosen = self.lesson.variant;
+                self.lesson.variant = before;
+                let (center, radius) = (self.lesson.center, self.lesson.radius);
+                if let Err(e) = self.lesson.set_circle(center, radius, chosen) {
+                    self.note = Some(format!("{}: {e}", chosen.cli_name()));
+                }
+            }
+        });
+        ui.label(RichText::new(self.lesson.variant.describe()).weak());
+        ui.checkbox(
+            &mut self.lesson.show_duplicates,
+            "Show the notes' circlepoints duplicates",
+        )
+        .on_hover_text("Rings mark pixels that circlepoints plots more than once");
+        egui::CollapsingHeader::new("Why duplicates matter")
+            .id_salt("why-duplicates")
+            .show(ui, |ui| {
+                ui.label(
+                    "circlepoints plots eight mirrors of every first-octant pixel. On the axes \
+                     (x = 0) and on the diagonal (x = y) two mirrors are the same pixel, so it is \
+                     plotted twice. With opaque pixels nobody notices; with XOR drawing the second \
+                     plot erases the first, and with alpha blending the pixel comes out darker. \
+                     This lesson's circle plots each pixel once.",
+                );
+            });
+    }
+
+    fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2) {
+        ui.horizontal_wrapped(|ui| {
+            for preset in presets() {
+                if ui.button(preset.name).on_hover_text(preset.why).clicked() {
+                    self.lesson.apply(&preset);
+                    self.lesson.clamp();
+                    self.fit_view(canvas_size);
+                    self.note = Some(format!("{}: {}", preset.name, preset.why));
+                }
+            }
+        });
+    }
+
+    fn quiz_ui(&mut self, ui: &mut egui::Ui) {
+        let trace = self.trace();
+        ui.horizontal(|ui| {
+            let quiz = &self.lesson.quiz;
+            ui.label(format!("Score: {} of {}", quiz.correct, quiz.asked));
+            if ui.button("Reset score").clicked() {
+                self.lesson.quiz.reset_score();
+            }
+        });
+        if let Some(last) = self.lesson.quiz.last {
+            let verdict = if last.correct() { "Right" } else { "Not quite" };
+            let sign = if last.d.is_negative() {
+                "d < 0: M is inside the circle"
+            } else {
+                "d ≥ 0: M is outside the circle"
+            };
+            let color = if last.correct() {
+                Color32::from_rgb(0x2e, 0x8b, 0x3e)
+            } else {
+                ui.visuals().error_fg_color
+            };
+            ui.colored_label(
+                color,
+                format!(
+                    "{verdict}: at step {} d = {}, {sign}, so the algorithm chose {}.",
+                    last.k,
+                    last.d,
+                    last.answer.name()
+                ),
+            );
+        }
+        if self.lesson.current_in(&trace).decision.is_some() {
+            ui.label("Which pixel comes next?");
+            ui.horizontal(|ui| {
+                for choice in [CircleChoice::E, CircleChoice::SE] {
+                    let name = choice.name();
+                    if ui
+                        .button(RichText::new(name).size(18.0))
+                        .on_hover_text(format!("Predict {name}"))
+                        .clicked()
+                    {
+                        self.lesson.answer(choice);
+                    }
+                }
+            });
+        } else {
+            ui.label("The octant is finished. Reset to try again.");
+        }
+    }
+
+    fn step_ui(&mut self, ui: &mut egui::Ui) {
+        let trace = self.trace();
+        let step = self.lesson.current_in(&trace);
+        ui.strong(format!("Step {} of {}", step.k, trace.decision_count()));
+        let (x, y) = (step.offset.x, step.offset.y);
+        let Some(decision) = step.decision else {
+            ui.label(format!(
+                "The loop has ended (y ≤ x): (x_p, y_p) = ({x}, {y}) is the last first-octant \
+                 pixel. With its mirrors the circle has {} distinct pixels.",
+                trace.pixel_count()
+            ));
+            return;
+        };
+        let [e, se] = step.candidates();
+        let m = step.midpoint();
+        let quiz = self.lesson.quiz.enabled;
+        let mut lines = vec![
+            format!("Plotted: (x_p, y_p) = ({x}, {y}), with its 7 mirrors"),
+            format!(
+                "Candidates: E = ({}, {}) and SE = ({}, {})",
+                e.x, e.y, se.x, se.y
+            ),
+            format!("M = (x_p + 1, y_p − ½) = ({}, {})", m.x, fmt_half(m.y)),
+            "F(M) = (x_p + 1)² + (y_p − ½)² − R²".to_owned(),
+            format!(
+                "     = {}² + {}² − {}² = {}",
+                m.x,
+                fmt_half(m.y),
+                trace.radius,
+                exact_f_of_m(step.offset, trace.radius)
+            ),
+            format!("d = {}  ({})", decision.d, d_meaning(trace.variant)),
+        ];
+        if quiz {
+            // The sign of d is the answer: leave the arithmetic to the student.
+            lines.truncate(4);
+        }
+        for line in lines {
+            ui.label(RichText::new(line).monospace());
+        }
+        if quiz {
+            ui.label("Work out the sign of F(M), then choose; the answer is revealed after.");
+            return;
+        }
+        let why = if decision.d.is_negative() {
+            "d < 0: M is inside the circle, so the circle passes above M → E"
+        } else {
+            "d ≥ 0: M is outside the circle, so the circle passes below M → SE"
+        };
+        ui.add(egui::Label::new(why).wrap());
+        let (symbol, value) = match decision.choice {
+            CircleChoice::E => ("2x_p + 3", decision.delta_e),
+            CircleChoice::SE => ("2(x_p − y_p) + 5", decision.delta_se),
+        };
+        ui.label(
+            RichText::new(format!(
+                "→ {}: d ← d + {symbol} = {} + {} = {}",
+                decision.choice.name(),
+                decision.d,
+                signed(value),
+                decision.d_next
+            ))
+            .monospace()
+            .strong(),
+        );
+    }
+
+    fn mirrors_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+        let trace = self.trace();
+        let step = self.lesson.current_in(&trace);
+        let palette = Palette::for_style(env.style);
+        ui.label("circlepoints(x, y) plots these eight, one colour per octant:");
+        egui::Grid::new("mirrors").num_columns(4).show(ui, |ui| {
+            for (i, octant) in Octant::ALL.into_iter().enumerate() {
+                let c = palette.octants[octant.index()].to_color_u8();
+                let color = Color32::from_rgb(c.red(), c.green(), c.blue());
+                let p = octant.mirror(step.offset);
+                ui.colored_label(color, "■");
+                ui.label(RichText::new(octant.formula()).monospace());
+                ui.label(RichText::new(format!("= ({}, {})", p.x, p.y)).monospace());
+                if i % 2 == 1 {
+                    ui.end_row();
+                }
+            }
+        });
+    }
+
+    fn code_ui(&mut self, ui: &mut egui::Ui) {
+        let trace = self.trace();
+        let step = self.lesson.current_in(&trace);
+        let mut lines = figure_3(&trace, &step, !self.lesson.quiz.enabled);
+        lines.extend(figure_4(&trace, &step));
+        listing_ui(ui, "figures-3-4", "Figures 3 and 4", &lines);
+    }
+
+    fn table_ui(&mut self, ui: &mut egui::Ui) {
+        let trace = self.trace();
+        let rows = self.lesson.stepper.position.min(trace.decision_count());
+        let digits = trace.radius.to_string().len().max(2);
+        let column = |name, help, chars| Column { name, help, chars };
+        let columns = [
+            column("k", "k: the step, equal to x_p", digits),
+            column("x", "x: x_p, relative to the centre", digits),
+            column("y", "y: y_p, relative to the centre", digits),
+            column(
+                "d",
+                "d: F(M) before the decision (shifted by ¼ in the integer forms)",
+                digits + 4,
+            ),
+            column("choice", "choice: E (straight) or SE (diagonal)", 6),
+        ];
+        // The current decision is shown as the last row unless a quiz question is open.
+        let shown = if self.lesson.quiz.enabled {
+            rows
+        } else {
+            (rows + 1).min(trace.decision_count())
+        };
+        let title = format!("Step table ({rows} decisions)");
+        let copy = step_table_ui(ui, "circle-table", &title, shown, &columns, |k| {
+            let step = trace.step(k)?;
+            let decision = step.decision?;
+            Some([
+                step.k.to_string(),
+                step.offset.x.to_string(),
+                step.offset.y.to_string(),
+                decision.d.to_string(),
+                decision.choice.name().to_owned(),
+            ])
+        });
+        if copy {
+            match table_csv(&trace, rows) {
+                Ok(csv) => {
+                    ui.ctx().copy_text(csv);
+                    self.note = Some(format!("Copied {rows} rows as CSV."));
+                }
+                Err(e) => self.note = Some(e.to_string()),
+            }
+        }
+    }
+
+    fn hover_ui(&mut self, ui: &mut egui::Ui, pixel: IVec2) {
+        let trace = self.trace();
+        ui.label(format!("pixel ({}, {})", pixel.x, pixel.y));
+        let offset = pixel.as_i64vec2() - trace.center.as_i64vec2();
+        let (ax, ay) = (offset.x.abs(), offset.y.abs());
+        let (a, b) = (ax.min(ay), ax.max(ay));
+        let on_circle = u64::try_from(a)
+            .ok()
+            .and_then(|k| trace.step(k))
+            .is_some_and(|s| i64::from(s.offset.x) == a && i64::from(s.offset.y) == b);
+        if !on_circle {
+            return;
+        }
+        let offset = IVec2::new(offset.x as i32, offset.y as i32);
+        ui.label(format!(
+            "on the circle, octant {}: {}",
+            Octant::owning(offset).index() + 1,
+            Octant::owning(offset).formula()
+        ));
+        ui.label(format!(
+            "radial error |√(x² + y²) − R| = {:.4}",
+            trace.radial_error(offset)
+        ));
+        let plots = trace.plot_count(offset, self.lesson.stepper.position);
+        if plots > 1 {
+            ui.label(format!("circlepoints plots it {plots} times"));
+        }
+        if a as u64 > self.lesson.stepper.position {
+            ui.label(RichText::new("not plotted yet").weak());
+        }
+    }
+
+    /// Keeps the current pixel on screen while stepping, without fighting a pan.
+    fn follow_current(&mut self, size: DVec2) {
+        let position = self.lesson.stepper.position;
+        if position == self.followed_position {
+            return;
+        }
+        self.followed_position = position;
+        let trace = self.trace();
+        let step = self.lesson.current_in(&trace);
+        let pixel = trace.pixel(step.offset);
+        let (low, high) = self.view.visible_cells(size);
+        let margin = IVec2::ONE;
+        if pixel.cmplt(low.saturating_add(margin)).any()
+            || pixel.cmpgt(high.saturating_sub(margin)).any()
+        {
+            self.view.center = pixel.as_dvec2();
+        }
+    }
+}
+
+/// `F(M)` exactly, as a decimal: `(x + 1)² + (y − ½)² − R²` is an integer plus ¼.
+fn exact_f_of_m(offset: IVec2, radius: i64) -> String {
+    let (x, y, r) = (
+        i128::from(offset.x),
+        i128::from(offset.y),
+        i128::from(radius),
+    );
+    // 4·F(M) = 4(x + 1)² + (2y − 1)² − 4R², an integer ≡ 1 (mod 4).
+    let four_f = 4 * (x + 1) * (x + 1) + (2 * y - 1) * (2 * y - 1) - 4 * r * r;
+    let sign = if four_f < 0 { "-" } else { "" };
+    let (whole, quarters) = (four_f.abs() / 4, four_f.abs() % 4);
+    let fraction = ["", ".25", ".5", ".75"][quarters as usize];
+    format!("{sign}{whole}{fraction}")
+}
+
+/// What `d` is in each variant, relative to `F(M)`.
+fn d_meaning(variant: CircleVariant) -> &'static str {
+    match variant {
+        CircleVariant::Integer | CircleVariant::SecondOrder => "F(M) − ¼: same sign, integers only",
+        CircleVariant::Float => "F(M) in f64, from 5/4 − R",
+        CircleVariant::F32 => "F(M) in f32: rounded once it passes 2²⁴",
+    }
+}
+
+/// Formats a multiple of ½ exactly.
+fn fmt_half(v: f64) -> String {
+    if v.fract() == 0.0 {
+        format!("{v:.0}")
+    } else {
+        format!("{v:.1}")
+    }
+}
+
+/// A number as it stands after a plus sign: negative ones in parentheses.
+fn signed(v: i64) -> String {
+    if v < 0 {
+        format!("({v})")
+    } else {
+        v.to_string()
+    }
+}
+
+impl Lesson for CirclesUi {
+    fn title(&self) -> &'static str {
+        "Circles"
+    }
+
+    fn section(&self) -> &'static str {
+        "§2"
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+        ui.heading("The midpoint circle");
+        ui.label(
+            "Walk the first octant from (0, R) while y > x, choosing E or SE by the sign of \
+             d = F(M) at the midpoint M; the other seven octants are mirrors.",
+        );
+        ui.separator();
+        ui.horizontal(|ui| {
+            ui.strong("Stepping");
+            ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
+                .on_hover_text("Predict each choice before it is revealed");
+        });
+        let len = self.trace().decision_count();
+        if self.lesson.quiz.enabled {
+            self.quiz_ui(ui);
+            ui.horizontal(|ui| {
+                if ui.button("Reset").clicked() {
+                    self.lesson.stepper.reset();
+                }
+                if ui.button("Back").clicked() {
+                    self.lesson.stepper.back();
+                }
+            });
+        } else {
+            stepper_ui(ui, &mut self.lesson.stepper, len);
+        }
+        ui.separator();
+        self.step_ui(ui);
+        ui.separator();
+        egui::CollapsingHeader::new("8-way symmetry")
+            .id_salt("circle-mirrors")
+            .default_open(true)
+            .show(ui, |ui| self.mirrors_ui(ui, env));
+        let canvas_size = self
+            .last_canvas
+            .map_or(DVec2::new(800.0, 500.0), |c| c.size.as_dvec2())
+            / f64::from(ui.ctx().pixels_per_point());
+        egui::CollapsingHeader::new("Prepared cases")
+            .id_salt("circle-presets")
+            .default_open(true)
+            .show(ui, |ui| {
+                self.presets_ui(ui, canvas_size);
+                if let Some(note) = &self.note {
+                    ui.label(RichText::new(note).italics());
+                }
+            });
+        egui::CollapsingHeader::new("Centre and radius")
+            .id_salt("circle-params")
+            .default_open(true)
+            .show(ui, |ui| self.circle_ui(ui));
+        egui::CollapsingHeader::new("Variants and duplicates")
+            .id_salt("circle-variants")
+            .default_open(true)
+            .show(ui, |ui| self.variant_ui(ui));
+        egui::CollapsingHeader::new("Where the notes are wrong (§2)")
+            .id_salt("circle-errata")
+            .show(ui, |ui| {
+                for (claim, correction) in ERRATA {
+                    ui.label(RichText::new(claim).strong());
+                    ui.label(correction);
+                    ui.add_space(4.0);
+                }
+            });
+    }
+
+    fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+        egui::Panel::bottom("circles-bottom")
+            .resizable(true)
+            .default_size(ui.available_height() * 0.36)
+            .show(ui, |ui| {
+                let size = ui.available_size();
+                ui.horizontal_top(|ui| {
+                    let layout = egui::Layout::top_down(egui::Align::Min);
+                    ui.allocate_ui_with_layout(egui::vec2(size.x * 0.6, size.y), layout, |ui| {
+                        self.code_ui(ui)
+                    });
+                    ui.separator();
+                    ui.vertical(|ui| self.table_ui(ui));
+                });
+            });
+        egui::CentralPanel::default().show(ui, |ui| {
+            ui.horizontal(|ui| {
+                let size = ui.available_size();
+                let size = DVec2::new(f64::from(size.x), f64::from(size.y) - 30.0);
+                if ui.button("Fit circle").clicked() {
+                    self.fit_view(size);
+                }
+                if ui.button("Go to current pixel").clicked() {
+                    let trace = self.trace();
+                    let step = self.lesson.current_in(&trace);
+                    self.view.center = trace.pixel(step.offset).as_dvec2();
+                }
+                if ui
+                    .button("−")
+                    .on_hover_text("Zoom out (or use the wheel)")
+                    .clicked()
+                {
+                    self.view.cell = (self.view.cell / 1.25).max(*GridView::CELL_RANGE.start());
+                }
+                if ui
+                    .button("+")
+                    .on_hover_text("Zoom in (or use the wheel)")
+                    .clicked()
+                {
+                    self.view.cell = (self.view.cell * 1.25).min(*GridView::CELL_RANGE.end());
+                }
+                ui.label(format!("{:.0} pt per pixel", self.view.cell))
+                    .on_hover_text("The size of one pixel cell on screen; the wheel zooms");
+            });
+            let grid = PixelGrid::allocate(ui, &self.view);
+            if std::mem::take(&mut self.fit_pending) {
+                self.fit_view(grid.size());
+            }
+            let center = self.lesson.center;
+            let rim = IVec2::new(
+                center
+                    .x
+                    .saturating_add(self.lesson.radius.min(i64::from(i32::MAX)) as i32),
+                center.y,
+            );
+            if let Some((i, pixel)) =
+                grid.interact(ui, &mut self.view, &[center, rim], &mut self.drag)
+            {
+                if i == 0 {
+                    self.set_circle(pixel, self.lesson.radius);
+                } else {
+                    let r = (pixel.as_dvec2() - center.as_dvec2()).length().round() as i64;
+                    self.set_circle(center, r);
+                }
+            }
+            self.lesson.clamp();
+            self.follow_current(grid.size());
+
+            let ppp = ui.ctx().pixels_per_point();
+            let px = (grid.rect.size() * ppp).round();
+            let canvas = CircleCanvas {
+                setup: self.lesson.setup(),
+                position: self.lesson.stepper.position,
+                view: self.view.scaled(f64::from(ppp)),
+                size: UVec2::new(px.x as u32, px.y as u32),
+                style: env.style,
+            };
+            if let Some(texture) = self.preview.texture(ui.ctx(), &canvas, render) {
+                grid.paint_texture(ui, texture);
+            }
+            self.last_canvas = Some(canvas);
+            grid.paint_ticks(ui, &self.view);
+            let label = self.canvas_label();
+            grid.response
+                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
+            if self.drag.is_none()
+                && let Some(pixel) = grid.hovered_pixel(&self.view)
+            {
+                grid.response
+                    .clone()
+                    .on_hover_ui_at_pointer(|ui| self.hover_ui(ui, pixel));
+            }
+        });
+    }
+
+    fn step_key(&mut self, key: Key) {
+        let quiz_blocks =
+            self.lesson.quiz.enabled && matches!(key, Key::Space | Key::ArrowRight | Key::End);
+        if !quiz_blocks {
+            let len = self.trace().decision_count();
+            stepper::step_key(&mut self.lesson.stepper, key, len);
+        }
+    }
+
+    fn end_frame(&mut self, ctx: &egui::Context) {
+        let len = self.trace().decision_count();
+        if self.lesson.quiz.enabled {
+            // A question waits for its answer: playback would skip it.
+            self.lesson.stepper.playing = false;
+        }
+        stepper::play(ctx, &mut self.lesson.stepper, len);
+        let busy = ctx.egui_is_using_pointer() || ctx.egui_wants_keyboard_input();
+        if !busy {
+            self.history.commit(&self.lesson.setup(), |a, b| a != b);
+        }
+    }
+
+    fn undo(&mut self) {
+        if let Some(previous) = self.history.undo(&self.lesson.setup()) {
+            self.lesson.apply_setup(previous);
+        }
+    }
+
+    fn redo(&mut self) {
+        if let Some(next) = self.history.redo(&self.lesson.setup()) {
+            self.lesson.apply_setup(next);
+        }
+    }
+
+    fn can_undo(&self) -> bool {
+        self.history.can_undo()
+    }
+
+    fn can_redo(&self) -> bool {
+        self.history.can_redo()
+    }
+
+    fn export_pixmap(&self) -> Option<Pixmap> {
+        self.last_canvas.as_ref().and_then(render)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn f_of_m_is_printed_exactly() {
+        // R = 10, first step: F(1, 9.5) = 1 + 90.25 − 100 = −8.75.
+        assert_eq!(exact_f_of_m(IVec2::new(0, 10), 10), "-8.75");
+        // R = 1: F(1, 0.5) = 1 + 0.25 − 1 = 0.25.
+        assert_eq!(exact_f_of_m(IVec2::new(0, 1), 1), "0.25");
+    }
+}
