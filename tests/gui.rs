@@ -10,10 +10,14 @@ use rasterlab::app::RasterlabApp;
 const SIZE: Vec2 = Vec2::new(1280.0, 820.0);
 
 fn harness() -> Harness<'static, RasterlabApp> {
+    harness_of_size(SIZE)
+}
+
+fn harness_of_size(size: Vec2) -> Harness<'static, RasterlabApp> {
     let mut app = RasterlabApp::default();
     app.settings.dark = false;
     let mut harness = Harness::builder()
-        .with_size(SIZE)
+        .with_size(size)
         .with_context_setup(rasterlab::app::setup_context)
         .build_ui_state(|ui, app: &mut RasterlabApp| app.show(ui), app);
     harness.run();
@@ -170,7 +174,8 @@ fn snapshot_of_the_lines_lesson_in_presentation_mode_on_a_projector() {
 
 #[test]
 fn the_circles_lesson_steps_with_its_mirrors() {
-    let mut harness = harness();
+    // Tall enough that the side panel's last sections are on screen.
+    let mut harness = harness_of_size(Vec2::new(1280.0, 1400.0));
     click(&mut harness, "§2  Circles");
     assert_eq!(harness.state().current, 1);
     click(&mut harness, "Even R = 10");
@@ -180,9 +185,17 @@ fn the_circles_lesson_steps_with_its_mirrors() {
     let lesson = &harness.state().circles.lesson;
     assert_eq!((lesson.radius, lesson.stepper.position), (10, 3));
     assert!(harness.query_by_label("Step table (3 decisions)").is_some());
+    // 7 first-octant decisions; with the mirrors, each boundary pixel counted once: 56 pixels.
+    assert!(
+        harness
+            .query_by_label("7 first-octant decisions, 56 distinct pixels")
+            .is_some()
+    );
     harness
         .get_by_label_contains("circle of radius 10 around (0,0), step 3 of 7")
         .hover();
+    click(&mut harness, "Variants side by side");
+    assert_eq!(harness.query_all_by_label("same pixels").count(), 4);
     harness.key_press(Key::ArrowLeft);
     harness.run();
     assert_eq!(harness.state().circles.lesson.stepper.position, 2);

@@ -54,8 +54,13 @@ fn first_octant_x(octant: Octant, low: DVec2, high: DVec2) -> (f64, f64) {
 }
 
 /// Rasterizes the canvas; `None` for an empty size. The `f32` variant's trace is built here, so
-/// its first render costs one run of the octant.
+/// it costs one run of the octant: a caller that keeps the trace uses [`render_trace`].
 pub fn render(canvas: &CircleCanvas) -> Option<Pixmap> {
+    render_trace(canvas, &canvas.setup.trace())
+}
+
+/// Rasterizes the canvas from `trace`, which must be `canvas.setup.trace()`.
+pub fn render_trace(canvas: &CircleCanvas, trace: &CircleTrace) -> Option<Pixmap> {
     let mut pixmap = Pixmap::new(canvas.size.x, canvas.size.y)?;
     let palette = Palette::for_style(canvas.style);
     let scale = canvas.style.stroke_scale();
@@ -63,9 +68,8 @@ pub fn render(canvas: &CircleCanvas) -> Option<Pixmap> {
     let size = canvas.size.as_dvec2();
     draw_grid(&mut pixmap, &view, palette.background, palette.grid, scale);
 
-    let trace = canvas.setup.trace();
     let position = canvas.position.min(trace.decision_count());
-    draw_plotted(&mut pixmap, &view, &trace, position, &palette);
+    draw_plotted(&mut pixmap, &view, trace, position, &palette);
 
     if let Some(current) = trace.step(position) {
         let gap = if view.cell >= 8.0 { 1.0 } else { 0.0 };
@@ -88,14 +92,14 @@ pub fn render(canvas: &CircleCanvas) -> Option<Pixmap> {
             }
         }
         if current.decision.is_some() {
-            draw_candidates(&mut pixmap, &view, &trace, &current, &palette, scale);
+            draw_candidates(&mut pixmap, &view, trace, &current, &palette, scale);
         }
     }
 
     if canvas.setup.show_duplicates {
-        draw_duplicates(&mut pixmap, &view, &trace, position, &palette, scale);
+        draw_duplicates(&mut pixmap, &view, trace, position, &palette, scale);
     }
-    draw_ideal_circle(&mut pixmap, &view, &trace, palette.ideal, scale);
+    draw_ideal_circle(&mut pixmap, &view, trace, palette.ideal, scale);
     Some(pixmap)
 }
 

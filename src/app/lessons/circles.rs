@@ -14,7 +14,7 @@ use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
 use crate::app::widgets::step_table::{Column, step_table_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
-use crate::canvas::circles::{CircleCanvas, render};
+use crate::canvas::circles::{CircleCanvas, render, render_trace};
 use crate::canvas::grid::GridView;
 use crate::canvas::palette::Palette;
 use crate::lessons::circles::{
@@ -41,6 +41,8 @@ pub struct CirclesUi {
     fit_pending: bool,
     /// The trace of the current setup: the `f32` variant costs a run of the octant to build.
     trace: Option<(CircleSetup, CircleTrace)>,
+    /// Every variant's trace of the current circle, for the side-by-side comparison.
+    variants: Option<(CircleSetup, Vec<VariantRow>)>,
     history: History<CircleSetup>,
     /// The canvas texture.
     pub preview: Preview<CircleCanvas>,
@@ -65,6 +67,7 @@ impl CirclesUi {
         CirclesUi {
             fit_pending,
             trace: None,
+            variants: None,
             history: History::new(lesson.setup()),
             followed_position: lesson.stepper.position,
             lesson,
@@ -95,6 +98,86 @@ impl CirclesUi {
                 trace
             }
         }
+    }
+
+    /// The four variants on the current circle, with whether each walks the same first octant
+    /// as the integer form. Built when the circle changes, only while the comparison is open.
+    fn variant_traces(&mut self) -> Vec<VariantRow> {
+        let setup = CircleSetup {
+            variant: CircleVariant::Integer,
+            ..self.lesson.setup()
+        };
+        if let Some((cached, rows)) = &self.variants
+            && *cached == setup
+        {
+            return rows.clone();
+        }
+        let traces: Vec<_> = CircleVariant::ALL
+            .into_iter()
+            .map(|variant| {
+                (
+                    variant,
+                    CircleTrace::new(setup.center, setup.radius, variant).ok(),
+                )
+            })
+            .collect();
+        let reference: Option<Vec<IVec2>> = traces
+            .first()
+            .and_then(|(_, t)| t.as_ref())
+            .filter(|t| t.decision_count() <= COMPARE_STEPS_MAX)
+            .map(|t| t.steps().map(|s| s.offset).collect());
+        let rows: Vec<VariantRow> = traces
+            .into_iter()
+            .map(|(variant, trace)| {
+                let verdict = match (&trace, &reference) {
+                    (None, _) => "not available for this radius",
+                    (Some(t), Some(reference)) => {
+                        if t.steps().map(|s| s.offset).eq(reference.iter().copied()) {
+                            "same pixels"
+                        } else {
+                            "DIFFERENT pixels"
+                        }
+                    }
+                    (Some(_), None) if variant.is_exact() => "same pixels (proved by the tests)",
+                    (Some(_), None) => "too long to compare here",
+                };
+                VariantRow {
+                    variant,
+                    trace,
+                    verdict,
+                }
+            })
+            .collect();
+        self.variants = Some((setup, rows.clone()));
+        rows
+    }
+
+    fn compare_ui(&mut self, ui: &mut egui::Ui) {
+        let k = self.lesson.stepper.position;
+        let rows = self.variant_traces();
+        ui.label(format!("At step {k}, every variant on this circle:"));
+        egui::Grid::new("variants-side-by-side")
+            .striped(true)
+            .num_columns(4)
+            .show(ui, |ui| {
+                ui.strong("variant");
+                ui.strong("d");
+                ui.strong("choice");
+                ui.strong("first octant vs integer");
+                ui.end_row();
+                for row in &rows {
+                    ui.label(row.variant.cli_name());
+                    let decision = row
+                        .trace
+                        .as_ref()
+                        .and_then(|t| t.step(k))
+                        .and_then(|s| s.decision);
+                    ui.label(decision.map_or("—".to_owned(), |d| d.d.to_string()));
+                    ui.label(decision.map_or("—", |d| d.choice.name()));
+                    ui.label(row.verdict);
+                    ui.end_row();
+                }
+            });
     }
 
     /// The accessible description of the canvas.
@@ -476,6 +559,19 @@ impl CirclesUi {
     }
 }
 
+/// The comparison checks first octants pixel by pixel up to this many steps (past the f32
+/// divergence radius, whose octant has about 5.9 million).
+const COMPARE_STEPS_MAX: u64 = 8_000_000;
+
+/// One variant in the side-by-side comparison.
+#[derive(Clone)]
+struct VariantRow {
+    variant: CircleVariant,
+    /// `None` where the variant refuses the radius (f32 past 2²⁴).
+    trace: Option<CircleTrace>,
+    verdict: &'static str,
+}
+
 /// `F(M)` exactly, as a decimal: `(x + 1)² + (y − ½)² − R²` is an integer plus ¼.
 fn exact_f_of_m(offset: IVec2, radius: i64) -> String {
     let (x, y, r) = (
@@ -581,6 +677,9 @@ impl Lesson for CirclesUi {
             .id_salt("circle-variants")
             .default_open(true)
             .show(ui, |ui| self.variant_ui(ui));
+        egui::CollapsingHeader::new("Variants side by side")
+            .id_salt("circle-compare")
+            .show(ui, |ui| self.compare_ui(ui));
         egui::CollapsingHeader::new("Where the notes are wrong (§2)")
             .id_salt("circle-errata")
             .show(ui, |ui| {
@@ -669,7 +768,9 @@ impl Lesson for CirclesUi {
                 size: UVec2::new(px.x as u32, px.y as u32),
                 style: env.style,
             };
-            if let Some(texture) = self.preview.texture(ui.ctx(), &canvas, render) {
+            let trace = self.trace();
+            let draw = |c: &CircleCanvas| render_trace(c, &trace);
+            if let Some(texture) = self.preview.texture(ui.ctx(), &canvas, draw) {
                 grid.paint_texture(ui, texture);
             }
             self.last_canvas = Some(canvas);
