@@ -197,17 +197,22 @@ impl CirclesUi {
     }
 
     fn fit_view(&mut self, size: DVec2) {
-        let r = self.lesson.radius.min(1 << 20) as i32;
-        let c = self.lesson.center;
-        let (a, b) = (
-            c.saturating_sub(IVec2::splat(r)),
-            c.saturating_add(IVec2::splat(r)),
-        );
-        self.view = GridView::fit(a, b, size);
-        if self.view.cell < 6.0 {
-            // Too large to show whole: look at the start of the first octant, (0, R).
-            self.view.center =
-                (c.as_i64vec2() + glam::I64Vec2::new(0, self.lesson.radius)).as_dvec2();
+        let (c, r) = (self.lesson.center, self.lesson.radius);
+        let span = 2.0 * r as f64 + 3.0;
+        if span * 6.0 <= size.min_element() {
+            let r = r as i32;
+            self.view = GridView::fit(
+                c.saturating_sub(IVec2::splat(r)),
+                c.saturating_add(IVec2::splat(r)),
+                size,
+            );
+        } else {
+            // Too large to show whole at a readable size: look at the start of the first
+            // octant, (0, R) from the centre, where stepping begins.
+            self.view = GridView {
+                center: (c.as_i64vec2() + glam::I64Vec2::new(0, r)).as_dvec2(),
+                cell: 24.0,
+            };
         }
     }
 
