@@ -10,6 +10,7 @@ use tiny_skia::Pixmap;
 use super::{Lesson, LessonEnv};
 use crate::app::history::History;
 use crate::app::preview::Preview;
+use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
 use crate::app::widgets::step_table::{Column, step_table_ui};
@@ -685,61 +686,32 @@ impl Lesson for CirclesUi {
         egui::CollapsingHeader::new("Variants side by side")
             .id_salt("circle-compare")
             .show(ui, |ui| self.compare_ui(ui));
-        egui::CollapsingHeader::new("Where the notes are wrong (§2)")
-            .id_salt("circle-errata")
-            .show(ui, |ui| {
-                for (claim, correction) in ERRATA {
-                    ui.label(RichText::new(claim).strong());
-                    ui.label(correction);
-                    ui.add_space(4.0);
-                }
-            });
+        errata_ui(
+            ui,
+            "circle-errata",
+            "Where the notes are wrong (§2)",
+            &ERRATA,
+        );
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
-        egui::Panel::bottom("circles-bottom")
-            .resizable(true)
-            .default_size(ui.available_height() * 0.36)
-            .show(ui, |ui| {
-                let size = ui.available_size();
-                ui.horizontal_top(|ui| {
-                    let layout = egui::Layout::top_down(egui::Align::Min);
-                    ui.allocate_ui_with_layout(egui::vec2(size.x * 0.6, size.y), layout, |ui| {
-                        self.code_ui(ui)
-                    });
-                    ui.separator();
-                    ui.vertical(|ui| self.table_ui(ui));
-                });
-            });
+        bottom_split_ui(
+            ui,
+            "circles-bottom",
+            self,
+            |s, ui| s.code_ui(ui),
+            |s, ui| s.table_ui(ui),
+        );
         egui::CentralPanel::default().show(ui, |ui| {
-            ui.horizontal(|ui| {
-                let size = ui.available_size();
-                let size = DVec2::new(f64::from(size.x), f64::from(size.y) - 30.0);
-                if ui.button("Fit circle").clicked() {
-                    self.fit_view(size);
-                }
-                if ui.button("Go to current pixel").clicked() {
+            match view_toolbar_ui(ui, &mut self.view, "Fit circle") {
+                Some(ViewRequest::Fit(size)) => self.fit_view(size),
+                Some(ViewRequest::GoToCurrent) => {
                     let trace = self.trace();
                     let step = self.lesson.current_in(&trace);
                     self.view.center = trace.pixel(step.offset).as_dvec2();
                 }
-                if ui
-                    .button("−")
-                    .on_hover_text("Zoom out (or use the wheel)")
-                    .clicked()
-                {
-                    self.view.cell = (self.view.cell / 1.25).max(*GridView::CELL_RANGE.start());
-                }
-                if ui
-                    .button("+")
-                    .on_hover_text("Zoom in (or use the wheel)")
-                    .clicked()
-                {
-                    self.view.cell = (self.view.cell * 1.25).min(*GridView::CELL_RANGE.end());
-                }
-                ui.label(format!("{:.0} pt per pixel", self.view.cell))
-                    .on_hover_text("The size of one pixel cell on screen; the wheel zooms");
-            });
+                None => {}
+            }
             let grid = PixelGrid::allocate(ui, &self.view);
             if std::mem::take(&mut self.fit_pending) {
                 self.fit_view(grid.size());

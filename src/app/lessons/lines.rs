@@ -9,6 +9,7 @@ use tiny_skia::Pixmap;
 use super::{Lesson, LessonEnv};
 use crate::app::history::History;
 use crate::app::preview::Preview;
+use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
 use crate::app::widgets::step_table::{Column, step_table_ui};
@@ -514,60 +515,30 @@ impl Lesson for LinesUi {
             .id_salt("lines-ties")
             .default_open(true)
             .show(ui, |ui| self.tie_ui(ui));
-        egui::CollapsingHeader::new("Where the notes are wrong (§1)")
-            .id_salt("lines-errata")
-            .show(ui, |ui| {
-                for (claim, correction) in ERRATA {
-                    ui.label(RichText::new(claim).strong());
-                    ui.label(correction);
-                    ui.add_space(4.0);
-                }
-            });
+        errata_ui(
+            ui,
+            "lines-errata",
+            "Where the notes are wrong (§1)",
+            &ERRATA,
+        );
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
-        egui::Panel::bottom("lines-bottom")
-            .resizable(true)
-            .default_size(ui.available_height() * 0.36)
-            .show(ui, |ui| {
-                // The listing's comments carry the values, so it gets the larger share.
-                let size = ui.available_size();
-                ui.horizontal_top(|ui| {
-                    let layout = egui::Layout::top_down(egui::Align::Min);
-                    ui.allocate_ui_with_layout(egui::vec2(size.x * 0.6, size.y), layout, |ui| {
-                        self.code_ui(ui)
-                    });
-                    ui.separator();
-                    ui.vertical(|ui| self.table_ui(ui));
-                });
-            });
+        bottom_split_ui(
+            ui,
+            "lines-bottom",
+            self,
+            |s, ui| s.code_ui(ui),
+            |s, ui| s.table_ui(ui),
+        );
         egui::CentralPanel::default().show(ui, |ui| {
-            ui.horizontal(|ui| {
-                let size = ui.available_size();
-                let size = DVec2::new(f64::from(size.x), f64::from(size.y) - 30.0);
-                if ui.button("Fit line").clicked() {
-                    self.fit_view(size);
-                }
-                if ui.button("Go to current pixel").clicked() {
+            match view_toolbar_ui(ui, &mut self.view, "Fit line") {
+                Some(ViewRequest::Fit(size)) => self.fit_view(size),
+                Some(ViewRequest::GoToCurrent) => {
                     self.view.center = self.lesson.current().pixel.as_dvec2();
                 }
-                if ui
-                    .button("−")
-                    .on_hover_text("Zoom out (or use the wheel)")
-                    .clicked()
-                {
-                    self.view.cell = (self.view.cell / 1.25).max(*GridView::CELL_RANGE.start());
-                }
-                if ui
-                    .button("+")
-                    .on_hover_text("Zoom in (or use the wheel)")
-                    .clicked()
-                {
-                    self.view.cell = (self.view.cell * 1.25).min(*GridView::CELL_RANGE.end());
-                }
-                ui.label(format!("{:.0} pt per pixel", self.view.cell))
-                    .on_hover_text("The size of one pixel cell on screen; the wheel zooms");
-            });
+                None => {}
+            }
             let grid = PixelGrid::allocate(ui, &self.view);
             if std::mem::take(&mut self.fit_pending) {
                 self.fit_view(grid.size());

@@ -1,0 +1,92 @@
+//! Layout pieces every stepped lesson shares: the bottom split of listing and table, the canvas
+//! toolbar, and the errata section.
+
+use egui::RichText;
+use glam::DVec2;
+
+use crate::canvas::grid::GridView;
+
+/// What the canvas toolbar asks the lesson to do with the view.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ViewRequest {
+    /// Fit the figure into a canvas of this size, in points.
+    Fit(DVec2),
+    /// Centre the view on the current pixel.
+    GoToCurrent,
+}
+
+/// The bottom panel: the notes' listing on the larger left share (its comments carry the
+/// values), the step table on the right; both draw from `lesson`.
+pub fn bottom_split_ui<T>(
+    ui: &mut egui::Ui,
+    id: &str,
+    lesson: &mut T,
+    listing: impl FnOnce(&mut T, &mut egui::Ui),
+    table: impl FnOnce(&mut T, &mut egui::Ui),
+) {
+    egui::Panel::bottom(id.to_owned())
+        .resizable(true)
+        .default_size(ui.available_height() * 0.36)
+        .show(ui, |ui| {
+            let size = ui.available_size();
+            ui.horizontal_top(|ui| {
+                let layout = egui::Layout::top_down(egui::Align::Min);
+                ui.allocate_ui_with_layout(egui::vec2(size.x * 0.6, size.y), layout, |ui| {
+                    listing(lesson, ui)
+                });
+                ui.separator();
+                ui.vertical(|ui| table(lesson, ui));
+            });
+        });
+}
+
+/// Fit, go-to-current and zoom buttons above a canvas; zooming is applied to `view` here, the
+/// rest is returned for the lesson, which knows its figure.
+pub fn view_toolbar_ui(
+    ui: &mut egui::Ui,
+    view: &mut GridView,
+    fit_label: &str,
+) -> Option<ViewRequest> {
+    let mut request = None;
+    ui.horizontal(|ui| {
+        let size = ui.available_size();
+        let size = DVec2::new(f64::from(size.x), f64::from(size.y) - 30.0);
+        if ui.button(fit_label).clicked() {
+            request = Some(ViewRequest::Fit(size));
+        }
+        if ui.button("Go to current pixel").clicked() {
+            request = Some(ViewRequest::GoToCurrent);
+        }
+        let (low, high) = (*GridView::CELL_RANGE.start(), *GridView::CELL_RANGE.end());
+        if ui
+            .button("−")
+            .on_hover_text("Zoom out (or use the wheel)")
+            .clicked()
+        {
+            view.cell = (view.cell / 1.25).max(low);
+        }
+        if ui
+            .button("+")
+            .on_hover_text("Zoom in (or use the wheel)")
+            .clicked()
+        {
+            view.cell = (view.cell * 1.25).min(high);
+        }
+        ui.label(format!("{:.0} pt per pixel", view.cell))
+            .on_hover_text("The size of one pixel cell on screen; the wheel zooms");
+    });
+    request
+}
+
+/// The lesson's errata: each claim of the notes with what is right instead.
+pub fn errata_ui(ui: &mut egui::Ui, id: &str, title: &str, errata: &[(&str, &str)]) {
+    egui::CollapsingHeader::new(title)
+        .id_salt(id)
+        .show(ui, |ui| {
+            for (claim, correction) in errata {
+                ui.label(RichText::new(*claim).strong());
+                ui.label(*correction);
+                ui.add_space(4.0);
+            }
+        });
+}
