@@ -12,7 +12,7 @@ pub struct History<T> {
 /// How many edits undo remembers.
 const DEPTH: usize = 200;
 
-impl<T: Clone> History<T> {
+impl<T: Clone + PartialEq> History<T> {
     /// Starts with `state` as the committed state and nothing to undo.
     pub fn new(state: T) -> Self {
         History {
@@ -22,16 +22,23 @@ impl<T: Clone> History<T> {
         }
     }
 
-    /// Records `state` as a new edit if `changed(committed, state)`; call when no drag or text
-    /// edit is in progress, so one gesture makes one undo step.
-    pub fn commit(&mut self, state: &T, changed: impl Fn(&T, &T) -> bool) {
-        if changed(&self.committed, state) {
+    /// Records `state` as a new edit if it differs from the committed one; call when no drag or
+    /// text edit is in progress, so one gesture makes one undo step.
+    pub fn commit(&mut self, state: &T) {
+        if *state != self.committed {
             let previous = std::mem::replace(&mut self.committed, state.clone());
             self.past.push(previous);
             if self.past.len() > DEPTH {
                 self.past.remove(0);
             }
             self.future.clear();
+        }
+    }
+
+    /// Commits `state` at the end of a frame unless a drag or a text edit is still under way.
+    pub fn commit_finished(&mut self, ctx: &egui::Context, state: &T) {
+        if !(ctx.egui_is_using_pointer() || ctx.egui_wants_keyboard_input()) {
+            self.commit(state);
         }
     }
 
@@ -68,16 +75,15 @@ mod tests {
 
     #[test]
     fn undo_then_redo_restores_each_state() {
-        let differs = |a: &i32, b: &i32| a != b;
         let mut h = History::new(0);
-        h.commit(&1, differs);
-        h.commit(&1, differs);
-        h.commit(&2, differs);
+        h.commit(&1);
+        h.commit(&1);
+        h.commit(&2);
         assert_eq!(h.undo(&2), Some(1));
         assert_eq!(h.undo(&1), Some(0));
         assert_eq!(h.undo(&0), None);
         assert_eq!(h.redo(&0), Some(1));
-        h.commit(&5, differs);
+        h.commit(&5);
         assert!(!h.can_redo(), "a new edit drops the redo branch");
     }
 }

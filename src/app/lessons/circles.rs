@@ -776,15 +776,8 @@ impl Lesson for CirclesUi {
 
     fn end_frame(&mut self, ctx: &egui::Context) {
         let len = self.trace().decision_count();
-        if self.lesson.quiz.enabled {
-            // A question waits for its answer: playback would skip it.
-            self.lesson.stepper.playing = false;
-        }
-        stepper::play(ctx, &mut self.lesson.stepper, len);
-        let busy = ctx.egui_is_using_pointer() || ctx.egui_wants_keyboard_input();
-        if !busy {
-            self.history.commit(&self.lesson.setup(), |a, b| a != b);
-        }
+        stepper::play(ctx, &mut self.lesson.stepper, len, self.lesson.quiz.enabled);
+        self.history.commit_finished(ctx, &self.lesson.setup());
     }
 
     fn undo(&mut self) {

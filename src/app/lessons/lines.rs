@@ -592,15 +592,8 @@ impl Lesson for LinesUi {
 
     fn end_frame(&mut self, ctx: &egui::Context) {
         let len = self.lesson.trace().decision_count();
-        if self.lesson.quiz.enabled {
-            // A question waits for its answer: playback would skip it.
-            self.lesson.stepper.playing = false;
-        }
-        stepper::play(ctx, &mut self.lesson.stepper, len);
-        let busy = ctx.egui_is_using_pointer() || ctx.egui_wants_keyboard_input();
-        if !busy {
-            self.history.commit(&self.lesson.setup(), |a, b| a != b);
-        }
+        stepper::play(ctx, &mut self.lesson.stepper, len, self.lesson.quiz.enabled);
+        self.history.commit_finished(ctx, &self.lesson.setup());
     }
 
     fn undo(&mut self) {
@@ -662,7 +655,7 @@ mod tests {
     fn undo_restores_the_endpoints_but_not_the_step_or_the_score() {
         let mut ui = LinesUi::from_saved(LinesSaved::default());
         ui.lesson.to = IVec2::new(5, 5);
-        ui.history.commit(&ui.lesson.setup(), |a, b| a != b);
+        ui.history.commit(&ui.lesson.setup());
         ui.lesson.quiz.enabled = true;
         ui.lesson.answer(Choice::Diagonal);
         ui.lesson.answer(Choice::Diagonal);

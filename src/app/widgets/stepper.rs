@@ -86,7 +86,11 @@ pub fn step_key(stepper: &mut Stepper, key: Key, len: u64) {
 }
 
 /// Advances playback by this frame's time and asks for a repaint when the next step is due.
-pub fn play(ctx: &egui::Context, stepper: &mut Stepper, len: u64) {
+/// An open quiz pauses playback: a question waits for its answer.
+pub fn play(ctx: &egui::Context, stepper: &mut Stepper, len: u64, quiz_open: bool) {
+    if quiz_open {
+        stepper.playing = false;
+    }
     if !stepper.playing {
         return;
     }
