@@ -24,6 +24,7 @@
 
 pub mod accuracy;
 pub mod canvas;
+#[cfg(not(target_arch = "wasm32"))]
 pub mod cli;
 pub mod colour;
 pub mod error;

@@ -1,11 +1,22 @@
-//! With no arguments, opens the app; with a subcommand, runs the CLI.
+//! With no arguments, opens the app; with a subcommand, runs the CLI. In the web build (wasm32)
+//! there is no command line: `main` starts the app in the page's canvas.
 
+#[cfg(not(target_arch = "wasm32"))]
 use std::process::ExitCode;
 
+#[cfg(not(target_arch = "wasm32"))]
 use clap::Parser;
+#[cfg(not(target_arch = "wasm32"))]
 use clap::error::ErrorKind;
+#[cfg(not(target_arch = "wasm32"))]
 use rasterlab::cli::{self, Cli};
 
+#[cfg(all(target_arch = "wasm32", feature = "gui"))]
+fn main() {
+    rasterlab::app::web::start();
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -36,7 +47,7 @@ fn main() -> ExitCode {
     }
 }
 
-#[cfg(feature = "gui")]
+#[cfg(all(not(target_arch = "wasm32"), feature = "gui"))]
 fn open_app() -> ExitCode {
     match rasterlab::app::run_native() {
         Ok(()) => ExitCode::SUCCESS,
@@ -44,7 +55,7 @@ fn open_app() -> ExitCode {
     }
 }
 
-#[cfg(not(feature = "gui"))]
+#[cfg(all(not(target_arch = "wasm32"), not(feature = "gui")))]
 fn open_app() -> ExitCode {
     cli::fail("this build has no app (built without the `gui` feature); try rasterlab --help")
 }

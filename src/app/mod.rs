@@ -9,6 +9,8 @@ pub mod job;
 pub mod lessons;
 pub mod preview;
 pub mod scene_view;
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 pub mod widgets;
 
 use std::io::Write;
@@ -25,6 +27,7 @@ use lessons::{
 };
 
 /// Opens the app in a native window.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn run_native() -> eframe::Result {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()

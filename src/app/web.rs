@@ -1,0 +1,57 @@
+//! The app as a static web page: eframe's web runner draws [`RasterlabApp`] into the page's
+//! canvas (`index.html`, written by `scripts/web-build`). Everything computes in the student's
+//! own tab; the page needs no server code.
+
+use wasm_bindgen::JsCast;
+
+use super::RasterlabApp;
+
+/// The id of the page's canvas, as `web/index.html` names it.
+const CANVAS_ID: &str = "rasterlab_canvas";
+/// The id of the page's loading line, replaced by the app or by the reason it could not start.
+const STATUS_ID: &str = "rasterlab_status";
+
+/// Starts the app in the page; a page without the canvas, or a browser without WebGL, gets the
+/// reason written where the loading line was.
+pub fn start() {
+    // Warnings and errors reach the browser console, where the browser test looks for them.
+    let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+    wasm_bindgen_futures::spawn_local(async {
+        let status = status_line();
+        let outcome = match canvas() {
+            Ok(canvas) => eframe::WebRunner::new()
+                .start(
+                    canvas,
+                    eframe::WebOptions::default(),
+                    Box::new(|cc| Ok(Box::new(RasterlabApp::new(cc)))),
+                )
+                .await
+                .map_err(|e| format!("{e:?}")),
+            Err(message) => Err(message),
+        };
+        if let Some(status) = status {
+            match outcome {
+                Ok(()) => status.remove(),
+                Err(message) => {
+                    status.set_text_content(Some(&format!("rasterlab could not start: {message}")))
+                }
+            }
+        }
+    });
+}
+
+fn document() -> Option<web_sys::Document> {
+    web_sys::window()?.document()
+}
+
+fn canvas() -> Result<web_sys::HtmlCanvasElement, String> {
+    document()
+        .and_then(|d| d.get_element_by_id(CANVAS_ID))
+        .ok_or_else(|| format!("the page has no canvas with id '{CANVAS_ID}'"))?
+        .dyn_into::<web_sys::HtmlCanvasElement>()
+        .map_err(|_| format!("'{CANVAS_ID}' is not a canvas"))
+}
+
+fn status_line() -> Option<web_sys::Element> {
+    document()?.get_element_by_id(STATUS_ID)
+}
