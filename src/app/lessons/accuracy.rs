@@ -61,6 +61,8 @@ pub struct AccuracyUi {
     /// The last export's outcome, or a screenshot's, once it arrives.
     message: Arc<Mutex<Option<Result<String, String>>>>,
     plot_rect: Option<egui::Rect>,
+    /// Space asked for a measurement; started by the next `controls_ui`, which has the context.
+    measure_requested: bool,
 }
 
 impl AccuracyUi {
@@ -73,6 +75,7 @@ impl AccuracyUi {
             pages: Topic::ALL.iter().map(|_| Page::default()).collect(),
             message: Arc::new(Mutex::new(None)),
             plot_rect: None,
+            measure_requested: false,
         }
     }
 
@@ -318,10 +321,12 @@ impl Lesson for AccuracyUi {
         ui.checkbox(&mut self.quick, "Quick (smaller inputs, a few seconds)");
         let ctx = ui.ctx().clone();
         let measuring = self.measuring();
-        if ui
+        let asked = std::mem::take(&mut self.measure_requested);
+        let clicked = ui
             .add_enabled(!measuring, egui::Button::new("Measure"))
-            .clicked()
-        {
+            .on_hover_text("Space measures, and cancels a running measurement")
+            .clicked();
+        if (clicked || asked) && !measuring {
             self.start(&ctx);
         }
         if let Some(job) = &self.page().job
@@ -408,6 +413,10 @@ impl Lesson for AccuracyUi {
         match key {
             Key::ArrowRight => self.topic = Topic::ALL[(i + 1) % n],
             Key::ArrowLeft => self.topic = Topic::ALL[(i + n - 1) % n],
+            Key::Space => match &self.page().job {
+                Some(job) => job.cancel(),
+                None => self.measure_requested = true,
+            },
             _ => {}
         }
     }

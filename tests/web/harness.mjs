@@ -1,0 +1,169 @@
+// Shared by the browser test and the web budget: serves dist/ on localhost, starts Debian's
+// Chromium headless through playwright-core, opens the app, and reads the page's pixels.
+import { createServer } from "node:http";
+import { readFile } from "node:fs/promises";
+import { extname, join, normalize, resolve } from "node:path";
+import { chromium } from "playwright-core";
+
+export const DIST = resolve(
+  process.env.RASTERLAB_DIST ?? new URL("../../dist", import.meta.url).pathname,
+);
+const CHROMIUM = process.env.CHROMIUM ?? "/usr/bin/chromium";
+const TYPES = {
+  ".html": "text/html; charset=utf-8",
+  ".js": "text/javascript",
+  ".wasm": "application/wasm",
+  ".svg": "image/svg+xml",
+};
+
+/** Serves dist/ on an ephemeral localhost port; resolves to {base, close}. */
+export async function serve() {
+  const server = createServer(async (req, res) => {
+    const path = normalize(decodeURIComponent(new URL(req.url, "http://x").pathname));
+    const file = join(DIST, path === "/" ? "index.html" : path);
+    if (!file.startsWith(DIST)) {
+      res.writeHead(403).end();
+      return;
+    }
+    try {
+      const body = await readFile(file);
+      res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream" });
+      res.end(body);
+    } catch {
+      res.writeHead(404).end();
+    }
+  });
+  await new Promise((ok) => server.listen(0, "127.0.0.1", ok));
+  return {
+    base: `http://127.0.0.1:${server.address().port}/`,
+    close: () => new Promise((ok) => server.close(ok)),
+  };
+}
+
+/** Debian's Chromium, headless, with no network of its own and WebGL in software. */
+export function launch() {
+  return chromium.launch({
+    executablePath: CHROMIUM,
+    headless: true,
+    args: [
+      "--no-sandbox",
+      "--disable-background-networking",
+      "--disable-component-update",
+      "--no-first-run",
+      "--enable-unsafe-swiftshader",
+      "--use-angle=swiftshader",
+    ],
+  });
+}
+
+/**
+ * Opens the app at `url`, collecting console errors and timing every animation frame (each
+ * frame the app draws runs in a requestAnimationFrame callback). Resolves once the app drew and
+ * went idle; `loadedMs` is the time from navigation to the first frame the app drew.
+ */
+export async function open(browser, url, viewport = { width: 1280, height: 800 }) {
+  const page = await browser.newPage({ viewport });
+  const errors = [];
+  page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+  page.on("pageerror", (e) => errors.push(String(e)));
+  await page.addInitScript(() => {
+    window.__frames = [];
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (cb) =>
+      raf((t) => {
+        const start = performance.now();
+        cb(t);
+        window.__frames.push({ at: start, ms: performance.now() - start });
+      });
+  });
+  await page.goto(url);
+  await page.waitForFunction(() => !document.getElementById("rasterlab_status"), null, {
+    timeout: 120_000,
+  });
+  await settle(page);
+  const loadedMs = await page.evaluate(() => window.__frames[0].at);
+  return { page, errors, loadedMs };
+}
+
+/** Waits until the app stopped asking for frames for `quietMs` (it idles when nothing moves). */
+export async function settle(page, quietMs = 500, timeout = 60_000) {
+  await page.waitForFunction(
+    (quiet) => {
+      const f = window.__frames;
+      return f.length > 0 && performance.now() - (f[f.length - 1].at + f[f.length - 1].ms) > quiet;
+    },
+    quietMs,
+    { timeout, polling: 100 },
+  );
+}
+
+/** The frames drawn since index `from`: {count, maxMs, spanMs}. */
+export async function frames(page, from = 0) {
+  return page.evaluate((from) => {
+    const f = window.__frames.slice(from);
+    const maxMs = f.reduce((m, x) => Math.max(m, x.ms), 0);
+    const spanMs = f.length ? f[f.length - 1].at + f[f.length - 1].ms - f[0].at : 0;
+    return { count: f.length, maxMs, spanMs, total: window.__frames.length };
+  }, from);
+}
+
+/** The page as pixels {width, height, data} (RGBA), decoded by the browser from a screenshot. */
+export async function pixels(browser, page) {
+  const png = (await page.screenshot()).toString("base64");
+  const decoder = await browser.newPage();
+  const result = await decoder.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = "data:image/png;base64," + b64;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height);
+    const g = c.getContext("2d");
+    g.drawImage(img, 0, 0);
+    const d = g.getImageData(0, 0, img.width, img.height);
+    return { width: d.width, height: d.height, data: Array.from(d.data) };
+  }, png);
+  await decoder.close();
+  return result;
+}
+
+/** How many distinct RGB colours the picture has. */
+export function distinctColours({ data }) {
+  const seen = new Set();
+  for (let i = 0; i < data.length; i += 4) seen.add((data[i] << 16) | (data[i + 1] << 8) | data[i + 2]);
+  return seen.size;
+}
+
+/** Bounding boxes {x0, y0, x1, y1, n} of the 4-connected regions within `tol` of colour `rgb`. */
+export function regions({ width, height, data }, rgb, tol = 6) {
+  const near = (i) =>
+    Math.abs(data[i] - rgb[0]) <= tol &&
+    Math.abs(data[i + 1] - rgb[1]) <= tol &&
+    Math.abs(data[i + 2] - rgb[2]) <= tol;
+  const seen = new Uint8Array(width * height);
+  const boxes = [];
+  for (let p = 0; p < width * height; p++) {
+    if (seen[p] || !near(p * 4)) continue;
+    const box = { x0: width, y0: height, x1: 0, y1: 0, n: 0 };
+    const stack = [p];
+    seen[p] = 1;
+    while (stack.length) {
+      const q = stack.pop();
+      const x = q % width;
+      const y = (q - x) / width;
+      box.x0 = Math.min(box.x0, x);
+      box.x1 = Math.max(box.x1, x);
+      box.y0 = Math.min(box.y0, y);
+      box.y1 = Math.max(box.y1, y);
+      box.n++;
+      for (const [nx, ny] of [[x + 1, y], [x - 1, y], [x, y + 1], [x, y - 1]]) {
+        if (nx < 0 || ny < 0 || nx >= width || ny >= height) continue;
+        const r = ny * width + nx;
+        if (!seen[r] && near(r * 4)) {
+          seen[r] = 1;
+          stack.push(r);
+        }
+      }
+    }
+    boxes.push(box);
+  }
+  return boxes;
+}
