@@ -29,6 +29,7 @@ pub mod cli;
 pub mod colour;
 pub mod error;
 pub mod export;
+pub mod input;
 pub mod lessons;
 pub mod light;
 pub mod raster;

@@ -492,7 +492,7 @@ impl Scene {
     /// the folder of the scene file (and stored joined to that folder), so a scene and its
     /// meshes can move together; absolute paths and built-in asset names are kept as they are.
     pub fn load(path: &Path) -> Result<Scene, Error> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
+        let text = crate::input::read_text(path)?;
         let mut scene = Scene::parse_ron(&text).map_err(|e| Error::file(path, e))?;
         let folder = path.parent().unwrap_or(Path::new(""));
         for object in &mut scene.objects {

@@ -74,7 +74,7 @@ impl ColorCommand {
             return Spectrum::black_body(kelvin);
         }
         if let Some(path) = &self.spectrum {
-            let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
+            let text = crate::input::read_text(path)?;
             return parse_csv(&text).map_err(|e| Error::file(path, e));
         }
         Ok(match self.illuminant {

@@ -270,11 +270,10 @@ pub fn light_case(text: &str) -> Result<Vec<[f64; 4]>, crate::Error> {
 /// Runs `rasterlab light`.
 pub fn run(args: LightArgs, out: &mut impl Write) -> Result<(), Failure> {
     let text = if args.case.as_os_str() == "-" {
-        std::io::read_to_string(std::io::stdin())
+        crate::input::text_from(std::io::stdin(), crate::input::MAX_TEXT_BYTES)
             .map_err(|e| Failure::Input(format!("cannot read standard input: {e}")))?
     } else {
-        std::fs::read_to_string(&args.case)
-            .map_err(|e| Failure::Input(format!("{}: {e}", args.case.display())))?
+        crate::input::read_text(&args.case).map_err(|e| Failure::Input(e.to_string()))?
     };
     let colors = light_case(&text).map_err(|e| match args.case.as_os_str() == "-" {
         true => Failure::from(e),

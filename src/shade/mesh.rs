@@ -57,7 +57,7 @@ impl Mesh {
                 Some((_, text)) => Mesh::from_obj(text)?,
                 None => {
                     let path = std::path::Path::new(asset);
-                    let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
+                    let text = crate::input::read_text(path)?;
                     Mesh::from_obj(&text).map_err(|e| Error::file(path, e))?
                 }
             },

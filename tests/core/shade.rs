@@ -334,3 +334,18 @@ fn a_mirrored_cube_draws_its_outside_faces() {
         "pixels that differ between the cube and its mirror image"
     );
 }
+
+#[test]
+fn a_scene_naming_an_endless_file_as_its_mesh_is_refused_by_size() {
+    // A scene may name any path as its OBJ mesh; reading `/dev/zero` whole would never end.
+    let mut scene = rasterlab::scene::preset("phong_sphere").unwrap();
+    scene.objects[0].shape = rasterlab::scene::Shape::Obj {
+        asset: "/dev/zero".into(),
+    };
+    let message = scene.validate().unwrap_err().to_string();
+    assert!(
+        message.contains("/dev/zero") && message.contains("larger than"),
+        "{message}"
+    );
+    assert_eq!(message.lines().count(), 1, "{message}");
+}
