@@ -26,8 +26,8 @@ pub enum TraceCommand {
         x1: i32,
         /// Last endpoint, y.
         y1: i32,
-        /// What d = 0 does: symmetric (reversible), diagonal (the notes), straight.
-        #[arg(long, default_value = "symmetric", value_parser = parse_tie)]
+        /// What d = 0 does: diagonal (the notes' Figure 1), symmetric (reversible), straight.
+        #[arg(long, default_value = "diagonal", value_parser = parse_tie)]
         tie: TieRule,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]

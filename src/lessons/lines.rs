@@ -164,12 +164,16 @@ pub fn presets() -> Vec<LinePreset> {
     let max = i32::MAX;
     let min = i32::MIN;
     vec![
-        preset(
-            "Figure 1 case",
-            "0 < dy/dx < 1, the case the notes derive: dx = 8, dy = 3.",
-            IVec2::new(0, 0),
-            IVec2::new(8, 3),
-        ),
+        LinePreset {
+            tie: Some(TieRule::Diagonal),
+            ..preset(
+                "Figure 1 case",
+                "0 < dy/dx < 1, the case the notes derive: dx = 8, dy = 3, under the notes' \
+                 rule. The tie at k = 3 takes NE to (4, 2), as Figure 1 does.",
+                IVec2::new(0, 0),
+                IVec2::new(8, 3),
+            )
+        },
         LinePreset {
             tie: Some(TieRule::Diagonal),
             show_reverse: true,
@@ -177,6 +181,17 @@ pub fn presets() -> Vec<LinePreset> {
                 "Slope ½ (ties)",
                 "Every other midpoint lies exactly on the line (d = 0). With the notes' rule \
                  the line drawn backwards lights different pixels.",
+                IVec2::new(0, 0),
+                IVec2::new(10, 5),
+            )
+        },
+        LinePreset {
+            tie: Some(TieRule::Symmetric),
+            show_reverse: true,
+            ..preset(
+                "Slope ½, symmetric fix",
+                "The same ties under the symmetric rule: every tie rounds toward the smaller \
+                 y, whichever end the line starts from, so both directions light one set.",
                 IVec2::new(0, 0),
                 IVec2::new(10, 5),
             )
@@ -260,8 +275,9 @@ pub const ERRATA: [(&str, &str); 4] = [
     ),
     (
         "Treating every tie like d > 0 is not reversible.",
-        "It rounds ties away from the start, so B→A lights other pixels than A→B. The default \
-         “symmetric” rule rounds toward the smaller minor coordinate in both directions.",
+        "It rounds ties away from the start, so B→A lights other pixels than A→B. The notes' \
+         rule is the default here, so the app lights what the notes do; the “symmetric” rule \
+         is the fix: it rounds toward the smaller minor coordinate in both directions.",
     ),
     (
         "Figure 1 is for “slope less than 1”.",
@@ -321,10 +337,110 @@ fn move_code(step: IVec2) -> String {
         .join(" ")
 }
 
-/// The notes' Figure 1, generalized to every octant, with this line's values and the lines that
-/// run at `step` marked. At the last pixel, only the final `pixel(x1, y1)` runs. Without
-/// `reveal` (a quiz question still open) `d` and the branch taken stay hidden.
+/// Whether the notes' Figure 1, exactly as printed, draws this line: `0 ≤ dy ≤ dx` (it only
+/// increments x and y) under the notes' tie rule (`if (d < 0) … else …`).
+pub fn figure_1_verbatim(trace: &LineTrace) -> bool {
+    trace.tie == TieRule::Diagonal
+        && !trace.steep
+        && trace.major_step.x >= 0
+        && trace.minor_step.y >= 0
+}
+
+/// The listing's title: the notes' figure, or its generalization.
+pub fn figure_1_title(trace: &LineTrace) -> &'static str {
+    if figure_1_verbatim(trace) {
+        "Figure 1"
+    } else {
+        "Figure 1, generalized to this octant and tie rule"
+    }
+}
+
+/// The Figure 1 listing for this line, with its values and the lines that run at `step` marked:
+/// the notes' code as printed when it draws this line ([`figure_1_verbatim`]), otherwise its
+/// generalization to every octant and tie rule. At the last pixel, only the final
+/// `pixel(x1, y1)` runs. Without `reveal` (a quiz question still open) `d` and the branch taken
+/// stay hidden.
 pub fn figure_1(trace: &LineTrace, step: &LineStep, reveal: bool) -> Vec<CodeLine> {
+    if figure_1_verbatim(trace) {
+        notes_figure_1(trace, step, reveal)
+    } else {
+        generalized_figure_1(trace, step, reveal)
+    }
+}
+
+/// The notes' Figure 1, line for line.
+fn notes_figure_1(trace: &LineTrace, step: &LineStep, reveal: bool) -> Vec<CodeLine> {
+    let decision = step.decision;
+    let in_loop = decision.is_some();
+    let shown = decision.filter(|_| reveal);
+    let straight = shown.is_some_and(|d| d.choice == Choice::Straight);
+    let diagonal = shown.is_some_and(|d| d.choice == Choice::Diagonal);
+    let when = |active: bool, values: String| if active { values } else { String::new() };
+    let fixed = |code: &str| CodeLine::new(code, "", false);
+    vec![
+        fixed("void line (int x0, int y0, int x1, int y1)"),
+        fixed("{"),
+        CodeLine::new("    int dx = x1 - x0;", format!("dx = {}", trace.du), false),
+        CodeLine::new("    int dy = y1 - y0;", format!("dy = {}", trace.dv), false),
+        CodeLine::new(
+            "    int d = 2 * dy - dx;",
+            format!("d = {}", trace.d_initial()),
+            false,
+        ),
+        CodeLine::new(
+            "    int L = 2 * dy;",
+            format!("L = {}", trace.l_increment()),
+            false,
+        ),
+        CodeLine::new(
+            "    int H = 2 * (dy - dx);",
+            format!("H = {}", trace.h_increment()),
+            false,
+        ),
+        fixed("    int x = x0;"),
+        fixed("    int y = y0;"),
+        CodeLine::new(
+            "    for (; x < x1; x++)",
+            when(in_loop, format!("x = {}", step.pixel.x)),
+            in_loop,
+        ),
+        fixed("    {"),
+        CodeLine::new(
+            "        pixel(x, y);",
+            when(in_loop, format!("({}, {})", step.pixel.x, step.pixel.y)),
+            in_loop,
+        ),
+        CodeLine::new(
+            "        if (d < 0)",
+            shown.map_or(String::new(), |d| format!("d = {}", d.d)),
+            in_loop,
+        ),
+        CodeLine::new(
+            "            d += L;",
+            when(straight, trace.choice_name(Choice::Straight).to_owned()),
+            straight,
+        ),
+        CodeLine::new("        else", "", diagonal),
+        fixed("        {"),
+        CodeLine::new(
+            "            d += H;",
+            when(diagonal, trace.choice_name(Choice::Diagonal).to_owned()),
+            diagonal,
+        ),
+        CodeLine::new("            y++;", "", diagonal),
+        fixed("        }"),
+        fixed("    }"),
+        CodeLine::new(
+            "    pixel(x1, y1);",
+            when(!in_loop, format!("({}, {})", trace.to.x, trace.to.y)),
+            !in_loop,
+        ),
+        fixed("}"),
+    ]
+}
+
+/// Figure 1 generalized to every octant (by the major and minor axes) and every tie rule.
+fn generalized_figure_1(trace: &LineTrace, step: &LineStep, reveal: bool) -> Vec<CodeLine> {
     let straight = move_code(trace.major_step);
     let diagonal = move_code(trace.major_step + trace.minor_step);
     let straight = if straight.is_empty() {
@@ -466,6 +582,99 @@ mod tests {
         assert!(table_csv(&trace, u64::MAX).is_err());
     }
 
+    /// The notes' Figure 1, ported line for line: what the listing must show and light.
+    fn notes_figure_1_pixels(x0: i32, y0: i32, x1: i32, y1: i32) -> Vec<IVec2> {
+        let mut pixels = Vec::new();
+        let (dx, dy) = (x1 - x0, y1 - y0);
+        let (mut d, l, h) = (2 * dy - dx, 2 * dy, 2 * (dy - dx));
+        let (mut x, mut y) = (x0, y0);
+        while x < x1 {
+            pixels.push(IVec2::new(x, y));
+            if d < 0 {
+                d += l;
+            } else {
+                d += h;
+                y += 1;
+            }
+            x += 1;
+        }
+        pixels.push(IVec2::new(x1, y1));
+        pixels
+    }
+
+    const NOTES_FIGURE_1: &str = "void line (int x0, int y0, int x1, int y1)
+{
+    int dx = x1 - x0;
+    int dy = y1 - y0;
+    int d = 2 * dy - dx;
+    int L = 2 * dy;
+    int H = 2 * (dy - dx);
+    int x = x0;
+    int y = y0;
+    for (; x < x1; x++)
+    {
+        pixel(x, y);
+        if (d < 0)
+            d += L;
+        else
+        {
+            d += H;
+            y++;
+        }
+    }
+    pixel(x1, y1);
+}";
+
+    #[test]
+    fn the_default_is_the_notes_figure_1() {
+        let lesson = LineLesson::default();
+        let trace = lesson.trace();
+        let pixels: Vec<IVec2> = trace.steps().map(|s| s.pixel).collect();
+        assert_eq!(pixels, notes_figure_1_pixels(0, 0, 8, 3));
+        assert!(
+            pixels.contains(&IVec2::new(4, 2)),
+            "the tie at k = 3 goes NE"
+        );
+        assert_eq!(figure_1_title(&trace), "Figure 1");
+        let code: Vec<String> = figure_1(&trace, &lesson.current(), true)
+            .into_iter()
+            .map(|l| l.code)
+            .collect();
+        assert_eq!(code.join("\n"), NOTES_FIGURE_1);
+    }
+
+    #[test]
+    fn the_figure_1_preset_lights_what_the_notes_light_under_any_rule() {
+        let case = presets()
+            .into_iter()
+            .find(|p| p.name == "Figure 1 case")
+            .expect("the preset");
+        for tie in TieRule::ALL {
+            let mut lesson = LineLesson {
+                tie,
+                ..LineLesson::default()
+            };
+            lesson.apply(&case);
+            let pixels: Vec<IVec2> = lesson.trace().steps().map(|s| s.pixel).collect();
+            assert_eq!(pixels, notes_figure_1_pixels(0, 0, 8, 3), "from {tie:?}");
+        }
+    }
+
+    #[test]
+    fn other_octants_and_rules_get_the_generalized_listing() {
+        let steep = LineTrace::new(IVec2::ZERO, IVec2::new(2, 9), TieRule::Diagonal);
+        let symmetric = LineTrace::new(IVec2::ZERO, IVec2::new(8, 3), TieRule::Symmetric);
+        for trace in [steep, symmetric] {
+            assert_ne!(figure_1_title(&trace), "Figure 1");
+        }
+        let first = symmetric.step(0).expect("first step");
+        let code: Vec<String> = figure_1(&symmetric, &first, true)
+            .into_iter()
+            .map(|l| l.code.trim().to_owned())
+            .collect();
+        assert!(code.contains(&"if (d <= 0)".to_owned()));
+    }
+
     #[test]
     fn figure_1_marks_the_branch_taken_and_the_final_pixel() {
         let mut lesson = LineLesson::default();
@@ -477,9 +686,11 @@ mod tests {
                 .map(|l| l.code.trim().to_owned())
                 .collect()
         };
-        assert!(active(&lesson).contains(&"{ d += L; x++; }".to_owned()));
+        assert!(active(&lesson).contains(&"d += L;".to_owned()));
+        assert!(!active(&lesson).contains(&"y++;".to_owned()));
         lesson.stepper.position = 1;
-        assert!(active(&lesson).contains(&"{ d += H; x++; y++; }".to_owned()));
+        assert!(active(&lesson).contains(&"d += H;".to_owned()));
+        assert!(active(&lesson).contains(&"y++;".to_owned()));
         lesson.stepper.position = trace.decision_count();
         assert_eq!(active(&lesson), ["pixel(x1, y1);"]);
     }

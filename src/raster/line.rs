@@ -24,21 +24,26 @@ use glam::IVec2;
 use serde::{Deserialize, Serialize};
 
 /// What to do when the midpoint lies exactly on the line (`d = 0`).
+///
+/// The default is the notes' Figure 1, so the app, the CLI and the notes light the same pixels;
+/// [`TieRule::Symmetric`] is the fix the notes' remark "we might need a more careful choice" asks
+/// for when the line must look the same drawn either way.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum TieRule {
+    /// The notes' Figure 1: `d = 0` counts as `d > 0`, a diagonal step. Not reversible: ties
+    /// round away from the start, so `B→A` can light other pixels than `A→B`.
+    #[default]
+    Diagonal,
     /// Ties round toward the smaller minor coordinate, whichever way the line is drawn, so `A→B`
     /// and `B→A` light the same pixels.
-    #[default]
     Symmetric,
-    /// The notes' Figure 1: `d = 0` counts as `d > 0`, a diagonal step. Not reversible.
-    Diagonal,
     /// `d = 0` counts as `d < 0`, a straight step. Not reversible either.
     Straight,
 }
 
 impl TieRule {
     /// Every rule, in the order a menu lists them.
-    pub const ALL: [TieRule; 3] = [TieRule::Symmetric, TieRule::Diagonal, TieRule::Straight];
+    pub const ALL: [TieRule; 3] = [TieRule::Diagonal, TieRule::Symmetric, TieRule::Straight];
 
     /// The name the CLI takes (`--tie`).
     pub fn cli_name(self) -> &'static str {
@@ -59,8 +64,10 @@ impl TieRule {
     /// A one-line description for menus and tooltips.
     pub fn describe(self) -> &'static str {
         match self {
-            TieRule::Symmetric => "symmetric: a tie rounds toward the smaller minor coordinate",
-            TieRule::Diagonal => "diagonal (the notes): d = 0 is treated like d > 0",
+            TieRule::Diagonal => "diagonal (the notes' Figure 1): d = 0 is treated like d > 0",
+            TieRule::Symmetric => {
+                "symmetric (reversible): a tie rounds toward the smaller minor coordinate"
+            }
             TieRule::Straight => "straight: d = 0 is treated like d < 0",
         }
     }

@@ -27,6 +27,18 @@ fn json_trace_has_the_documented_shape() {
 }
 
 #[test]
+fn trace_line_defaults_to_the_notes_tie_rule() {
+    // The notes' Figure 1 takes the tie at k = 3 (d = 0) diagonally, to (4, 2).
+    let out = rasterlab(&["trace", "line", "0", "0", "8", "3", "--format", "json"]);
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["pixels"][4], serde_json::json!([4, 2]));
+    let symmetric = ["trace", "line", "0", "0", "8", "3", "--tie", "symmetric"];
+    let out = rasterlab(&[&symmetric[..], &["--format", "json"]].concat());
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
+    assert_eq!(v["pixels"][4], serde_json::json!([4, 1]));
+}
+
+#[test]
 fn json_agrees_with_the_library_near_the_i32_limits() {
     let (x0, y0, x1, y1) = (i32::MAX - 40, i32::MIN, i32::MAX, i32::MIN + 17);
     let args = [x0, y0, x1, y1].map(|v| v.to_string());

@@ -103,9 +103,9 @@ proptest! {
     }
 
     #[test]
-    fn the_default_rule_is_reversible((from, to) in short_line_anywhere()) {
-        let forward: Vec<IVec2> = LineTrace::new(from, to, TieRule::default()).steps().map(|s| s.pixel).collect();
-        let backward: Vec<IVec2> = LineTrace::new(to, from, TieRule::default()).steps().map(|s| s.pixel).collect();
+    fn the_symmetric_rule_is_reversible_anywhere((from, to) in short_line_anywhere()) {
+        let forward: Vec<IVec2> = LineTrace::new(from, to, TieRule::Symmetric).steps().map(|s| s.pixel).collect();
+        let backward: Vec<IVec2> = LineTrace::new(to, from, TieRule::Symmetric).steps().map(|s| s.pixel).collect();
         prop_assert_eq!(sorted(forward), sorted(backward));
     }
 

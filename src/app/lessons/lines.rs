@@ -18,7 +18,9 @@ use crate::app::widgets::step_table::{Column, step_table_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::grid::GridView;
 use crate::canvas::lines::{LineCanvas, render};
-use crate::lessons::lines::{ERRATA, LineLesson, LineSetup, figure_1, presets, table_csv};
+use crate::lessons::lines::{
+    ERRATA, LineLesson, LineSetup, figure_1, figure_1_title, presets, table_csv,
+};
 use crate::raster::line::{Choice, LineTrace, TieRule};
 
 /// What the Lines lesson saves between runs.
@@ -153,7 +155,7 @@ impl LinesUi {
             "Overlay the line drawn backwards (to → from)",
         )
         .on_hover_text("Rings mark the reversed line's pixels; thick rings mark where it differs");
-        egui::CollapsingHeader::new("Why the notes' rule is not reversible")
+        egui::CollapsingHeader::new("Why the notes' rule is not reversible, and the fix")
             .id_salt("why-reversible")
             .show(ui, |ui| {
                 ui.label(
@@ -162,7 +164,9 @@ impl LinesUi {
                      ties round away from the start. Drawn backwards, 'away from the start' is the \
                      other way, so the same tie picks the other pixel. The symmetric rule decides \
                      ties by position instead — always toward the smaller minor coordinate — so \
-                     both directions agree. Try the 'Slope ½ (ties)' preset with the overlay on.",
+                     both directions agree. The notes' rule is the default, so the pixels match \
+                     Figure 1; choose symmetric when a line must look the same drawn either way. \
+                     Compare the 'Slope ½ (ties)' and 'Slope ½, symmetric fix' presets.",
                 );
             });
     }
@@ -324,7 +328,7 @@ impl LinesUi {
     fn code_ui(&self, ui: &mut egui::Ui) {
         let trace = self.lesson.trace();
         let lines = figure_1(&trace, &self.lesson.current(), !self.lesson.quiz.enabled);
-        listing_ui(ui, "figure-1", "Figure 1, for every octant", &lines);
+        listing_ui(ui, "figure-1", figure_1_title(&trace), &lines);
     }
 
     fn table_ui(&mut self, ui: &mut egui::Ui) {
