@@ -7,10 +7,15 @@
 //! lesson, the `rasterlab bench` command and the benches share.
 //!
 //! **Method.** Each topic builds its input from a fixed seed ([`SplitMix64`]), so every variant
-//! and every run sees the same data. A variant is run once to compute its error, then repeated
-//! at least three times and until enough time has passed for a stable figure (`quick`: 20 ms;
-//! otherwise 150 ms); its time is the median run's, divided by the items in one run. The times
-//! are wall-clock on the user's machine and vary with its load; the errors are deterministic.
+//! and every run sees the same data. A variant is run once to compute its error; then
+//! [`Run::time`] runs it once more untimed (warm-up: first-call initialisation, thread start-up,
+//! caches), finds how many runs make a batch of at least [`MIN_SAMPLE_NS`] (10 ms, so that even a
+//! browser's coarse clock resolves a sample to 1 % or better), and times several such batches
+//! (`quick`: 5; otherwise 15; the lesson's readout: 3). A row reports the median, fastest and
+//! slowest sample, per item, with the number of samples and runs, and the clock's measured
+//! resolution. Two rows whose min–max intervals overlap are tied: [`speed_ranks`] gives them the
+//! same place and [`pareto_front`] does not let either dominate the other on time. The times are
+//! wall-clock on the user's machine and vary with its load; the errors are deterministic.
 //!
 //! **Invariant.** Every error value is finite and non-negative (counts are whole numbers stored
 //! as `f64`), and rows come out in a fixed order per topic.
@@ -28,7 +33,6 @@ pub mod transforms;
 
 use std::fmt::Write as _;
 use std::hint::black_box;
-use std::time::{Duration, Instant};
 
 use serde::{Serialize, Serializer};
 
@@ -41,8 +45,18 @@ pub struct Row {
     pub variant: String,
     /// Items in one run of the workload, in the topic's [`Topic::item_unit`].
     pub items: u64,
-    /// Wall-clock nanoseconds per item, averaged over the repetitions.
+    /// Wall-clock nanoseconds per item: the median sample.
     pub ns_per_item: f64,
+    /// Nanoseconds per item in the fastest sample.
+    pub ns_min: f64,
+    /// Nanoseconds per item in the slowest sample.
+    pub ns_max: f64,
+    /// Timed samples (batches).
+    pub samples: u32,
+    /// Runs of the workload in each sample.
+    pub runs_per_sample: u64,
+    /// The clock's resolution as measured before timing, in nanoseconds.
+    pub clock_ns: f64,
     /// Error metrics, in a fixed order: `(name, value)`, each finite and ≥ 0.
     #[serde(serialize_with = "errors_as_map")]
     pub error: Vec<(&'static str, f64)>,
@@ -53,6 +67,77 @@ impl Row {
     pub fn error(&self, name: &str) -> Option<f64> {
         self.error.iter().find(|(n, _)| *n == name).map(|&(_, v)| v)
     }
+
+    /// Whether the two rows' min–max intervals overlap: neither is measurably faster.
+    pub fn tied_with(&self, other: &Row) -> bool {
+        self.ns_min <= other.ns_max && other.ns_min <= self.ns_max
+    }
+
+    /// Whether this row is measurably faster than `other`: its slowest sample beats the other's
+    /// fastest.
+    pub fn faster_than(&self, other: &Row) -> bool {
+        self.ns_max < other.ns_min
+    }
+
+    /// The spread and the count, for tables: `min–max, samples × runs`.
+    pub fn spread(&self) -> String {
+        format!(
+            "{}–{}, {} × {}",
+            ns(self.ns_min),
+            ns(self.ns_max),
+            self.samples,
+            self.runs_per_sample
+        )
+    }
+}
+
+/// Nanoseconds with three or four significant digits (`12.3`, `4 170`, `1.23e6`), for the
+/// tables, the CLI and the readout alike.
+pub fn ns(v: f64) -> String {
+    if !v.is_finite() {
+        return format!("{v}");
+    }
+    let a = v.abs();
+    if a >= 1e6 {
+        format!("{v:.3e}")
+    } else if a >= 1000.0 {
+        format!("{v:.0}")
+    } else if a >= 100.0 {
+        format!("{v:.1}")
+    } else {
+        format!("{v:.2}")
+    }
+}
+
+/// A row's place by time among its topic's rows: one more than the number of rows measurably
+/// faster ([`Row::faster_than`]), and whether another row is tied with it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SpeedRank {
+    /// 1 for the rows nothing is measurably faster than.
+    pub place: usize,
+    /// Another row's interval overlaps this one's, so the two are not ranked against each other.
+    pub tied: bool,
+}
+
+impl std::fmt::Display for SpeedRank {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let tie = if self.tied { "=" } else { "" };
+        write!(f, "{tie}{}", self.place)
+    }
+}
+
+/// The [`SpeedRank`] of each row, in the rows' order.
+pub fn speed_ranks(rows: &[Row]) -> Vec<SpeedRank> {
+    rows.iter()
+        .enumerate()
+        .map(|(i, row)| SpeedRank {
+            place: 1 + rows.iter().filter(|other| other.faster_than(row)).count(),
+            tied: rows
+                .iter()
+                .enumerate()
+                .any(|(j, other)| j != i && other.tied_with(row)),
+        })
+        .collect()
 }
 
 /// Serializes the error list as a JSON object `{"name": value, ...}` in its order.
@@ -116,8 +201,8 @@ impl Topic {
     }
 }
 
-/// Measures every variant of `topic`; `quick` uses smaller inputs and shorter timing (about a
-/// fifth of a second per topic in a release build, the full run a few seconds). `progress`
+/// Measures every variant of `topic`; `quick` uses smaller inputs and fewer samples (well under
+/// a second per topic in a release build, the full run a few seconds). `progress`
 /// receives the fraction done (0–1) and stops the work by returning `false`, in which case the
 /// answer is `None`. Meant for a background thread; nothing here touches shared state.
 pub fn measure(
@@ -137,7 +222,7 @@ pub fn measure(
 pub fn readout(topic: Topic, variant: &str) -> Option<Row> {
     let mut always = |_| true;
     let mut run = Run::new(true, Some(variant), &mut always);
-    run.min_time = Duration::from_millis(5);
+    run.samples = READOUT_SAMPLES;
     measure_with(topic, &mut run)?.into_iter().next()
 }
 
@@ -153,33 +238,43 @@ fn measure_with(topic: Topic, run: &mut Run) -> Option<Vec<Row>> {
 }
 
 /// The indices of the rows that have the error metric `error` and are not dominated in
-/// (`ns_per_item`, that error): no other such row is at least as fast and at least as accurate
-/// and strictly better in one. Sorted by time, fastest first; rows with a non-finite value are
-/// left out.
+/// (time, that error): no other such row is at least as fast and at least as accurate and
+/// strictly better in one. "At least as fast" is measurably faster or tied
+/// ([`Row::tied_with`]), and "strictly better" in time means measurably faster, so of two tied
+/// rows only a lower error can decide; the front does not flip between them from run to run.
+/// Sorted by median time, fastest first; rows with a non-finite value are left out.
 pub fn pareto_front(rows: &[Row], error: &str) -> Vec<usize> {
-    let points: Vec<(usize, f64, f64)> = rows
+    let points: Vec<(usize, &Row, f64)> = rows
         .iter()
         .enumerate()
         .filter_map(|(i, r)| {
             let e = r.error(error)?;
-            (e.is_finite() && r.ns_per_item.is_finite()).then_some((i, r.ns_per_item, e))
+            let finite = [r.ns_per_item, r.ns_min, r.ns_max]
+                .iter()
+                .all(|t| t.is_finite());
+            (e.is_finite() && finite).then_some((i, r, e))
         })
         .collect();
-    let mut front: Vec<(usize, f64, f64)> = points
+    let dominates = |(_, a, e_a): (usize, &Row, f64), (_, b, e_b): (usize, &Row, f64)| {
+        let faster = a.faster_than(b);
+        (faster || a.tied_with(b)) && e_a <= e_b && (faster || e_a < e_b)
+    };
+    let mut front: Vec<(usize, &Row, f64)> = points
         .iter()
         .copied()
-        .filter(|&(i, t, e)| {
-            !points
-                .iter()
-                .any(|&(j, u, f)| j != i && u <= t && f <= e && (u < t || f < e))
-        })
+        .filter(|&p| !points.iter().any(|&q| q.0 != p.0 && dominates(q, p)))
         .collect();
-    front.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.cmp(&b.0)));
+    front.sort_by(|a, b| {
+        a.1.ns_per_item
+            .total_cmp(&b.1.ns_per_item)
+            .then(a.0.cmp(&b.0))
+    });
     front.into_iter().map(|(i, _, _)| i).collect()
 }
 
-/// The rows as CSV: `topic,variant,items,ns_per_item` and then one column per error metric
-/// (the union over the rows, in first-seen order), empty where a row lacks it.
+/// The rows as CSV: `topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,
+/// clock_ns` and then one column per error metric (the union over the rows, in first-seen
+/// order), empty where a row lacks it.
 pub fn to_csv(rows: &[Row]) -> String {
     let mut names: Vec<&'static str> = Vec::new();
     for (name, _) in rows.iter().flat_map(|r| &r.error) {
@@ -187,7 +282,9 @@ pub fn to_csv(rows: &[Row]) -> String {
             names.push(name);
         }
     }
-    let mut out = String::from("topic,variant,items,ns_per_item");
+    let mut out = String::from(
+        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns",
+    );
     for name in &names {
         out.push(',');
         out.push_str(name);
@@ -197,11 +294,16 @@ pub fn to_csv(rows: &[Row]) -> String {
         // Writing to a String cannot fail.
         let _ = write!(
             out,
-            "{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{}",
             row.topic,
             csv_field(&row.variant),
             row.items,
-            row.ns_per_item
+            row.ns_per_item,
+            row.ns_min,
+            row.ns_max,
+            row.samples,
+            row.runs_per_sample,
+            row.clock_ns
         );
         for name in &names {
             out.push(',');
@@ -255,13 +357,88 @@ impl SplitMix64 {
     }
 }
 
-/// A measurement in progress: which variants to run, how long to time them, and where to report.
+/// The shortest timed sample: long enough that a clock of 100 µs (a browser's, coarsened against
+/// timing attacks) measures it to 1 %, and that a short variant is not timed by the clock's tick.
+pub const MIN_SAMPLE_NS: u64 = 10_000_000;
+
+/// Samples per variant in a quick run, a full run and the lesson's readout.
+const QUICK_SAMPLES: u32 = 5;
+const FULL_SAMPLES: u32 = 15;
+const READOUT_SAMPLES: u32 = 3;
+
+/// A monotonic clock in nanoseconds from an arbitrary start. The timing routine takes it as a
+/// parameter so that a test can give it a deterministic cost model.
+pub trait Clock: Send {
+    /// Nanoseconds since this clock's start; never decreases.
+    fn now_ns(&mut self) -> u64;
+}
+
+/// The wall clock: `web_time::Instant`, which is std's natively and `performance.now()` in a
+/// browser (where std's `Instant::now` panics).
+pub struct WallClock(web_time::Instant);
+
+impl WallClock {
+    /// A clock starting now.
+    pub fn new() -> WallClock {
+        WallClock(web_time::Instant::now())
+    }
+}
+
+impl Default for WallClock {
+    fn default() -> Self {
+        WallClock::new()
+    }
+}
+
+impl Clock for WallClock {
+    fn now_ns(&mut self) -> u64 {
+        // u64 nanoseconds last 584 years.
+        self.0.elapsed().as_nanos() as u64
+    }
+}
+
+/// The smallest step of `clock` seen in three ticks, in nanoseconds (0 if it never moved in
+/// 10⁷ reads).
+fn clock_resolution_ns(clock: &mut dyn Clock) -> u64 {
+    let mut best = u64::MAX;
+    for _ in 0..3 {
+        let start = clock.now_ns();
+        let mut now = start;
+        for _ in 0..10_000_000 {
+            now = clock.now_ns();
+            if now != start {
+                break;
+            }
+        }
+        if now > start {
+            best = best.min(now - start);
+        }
+    }
+    if best == u64::MAX { 0 } else { best }
+}
+
+/// What [`Run::time`] measured for one variant, per item.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Timing {
+    median_ns: f64,
+    min_ns: f64,
+    max_ns: f64,
+    samples: u32,
+    runs_per_sample: u64,
+    clock_ns: f64,
+}
+
+/// A measurement in progress: which variants to run, how to time them, and where to report.
 pub(crate) struct Run<'a> {
     /// Smaller inputs.
     pub quick: bool,
     /// Run only the variant of this name (the readout).
     only: Option<&'a str>,
-    min_time: Duration,
+    /// Timed samples per variant.
+    samples: u32,
+    clock: Box<dyn Clock>,
+    /// Measured on first use.
+    clock_resolution_ns: Option<u64>,
     progress: &'a mut dyn FnMut(f32) -> bool,
     /// Variants finished and expected, for the fraction reported.
     done: usize,
@@ -274,11 +451,22 @@ impl<'a> Run<'a> {
         only: Option<&'a str>,
         progress: &'a mut dyn FnMut(f32) -> bool,
     ) -> Run<'a> {
-        let min_time = Duration::from_millis(if quick { 20 } else { 150 });
+        Run::with_clock(quick, only, progress, Box::new(WallClock::new()))
+    }
+
+    /// A run timed by `clock` instead of the wall clock.
+    fn with_clock(
+        quick: bool,
+        only: Option<&'a str>,
+        progress: &'a mut dyn FnMut(f32) -> bool,
+        clock: Box<dyn Clock>,
+    ) -> Run<'a> {
         Run {
             quick,
             only,
-            min_time,
+            samples: if quick { QUICK_SAMPLES } else { FULL_SAMPLES },
+            clock,
+            clock_resolution_ns: None,
             progress,
             done: 0,
             total: 1,
@@ -303,31 +491,68 @@ impl<'a> Run<'a> {
         (self.progress)(fraction.clamp(0.0, 1.0))
     }
 
-    /// Times `work` (one run of the workload, `items` items, returning anything to keep the
-    /// optimizer honest) at least three times and until [`Run::min_time`] has passed; the median
-    /// run's nanoseconds per item (the median, because another program's burst on a shared
-    /// machine lengthens a few runs, not all), or `None` if cancelled. Counts one variant done.
-    pub fn time<T>(&mut self, items: u64, mut work: impl FnMut() -> T) -> Option<f64> {
-        let start = Instant::now();
-        let mut runs: Vec<f64> = Vec::new();
-        loop {
-            let run_start = Instant::now();
+    /// Nanoseconds taken by `runs` runs of `work`, back to back.
+    fn batch_ns<T>(&mut self, runs: u64, work: &mut impl FnMut() -> T) -> u64 {
+        let start = self.clock.now_ns();
+        for _ in 0..runs {
             black_box(work());
-            runs.push(run_start.elapsed().as_nanos() as f64);
-            let elapsed = start.elapsed();
-            let within = (elapsed.as_secs_f64() / self.min_time.as_secs_f64()).min(1.0) as f32;
+        }
+        self.clock.now_ns().saturating_sub(start)
+    }
+
+    /// Times `work` (one run of the workload, `items` items, returning anything to keep the
+    /// optimizer honest): one untimed warm-up run; batches grown until one takes
+    /// [`MIN_SAMPLE_NS`], which is the first sample; then more batches of that size, `samples`
+    /// in all. The median, fastest and slowest
+    /// sample per item (the median, because another program's burst on a shared machine
+    /// lengthens a few samples, not all), or `None` if cancelled. Counts one variant done.
+    pub fn time<T>(&mut self, items: u64, mut work: impl FnMut() -> T) -> Option<Timing> {
+        let resolution = match self.clock_resolution_ns {
+            Some(r) => r,
+            None => *self
+                .clock_resolution_ns
+                .insert(clock_resolution_ns(self.clock.as_mut())),
+        };
+        black_box(work());
+        let per_item =
+            |elapsed: u64, runs: u64| elapsed as f64 / (runs as f64 * items.max(1) as f64);
+        let mut samples: Vec<f64> = Vec::with_capacity(self.samples as usize);
+        let mut runs: u64 = 1;
+        loop {
+            let elapsed = self.batch_ns(runs, &mut work);
+            if !self.keep_going() {
+                return None;
+            }
+            if elapsed >= MIN_SAMPLE_NS {
+                // A batch of the final size: the first sample.
+                samples.push(per_item(elapsed, runs));
+                break;
+            }
+            // Aim a fifth past the target; grow at most 100-fold a round, so that a batch the
+            // clock saw as 0 ns cannot jump to an absurd size.
+            let per_run = elapsed.max(1) as f64 / runs as f64;
+            let wanted = (1.2 * MIN_SAMPLE_NS as f64 / per_run).ceil() as u64;
+            runs = wanted.clamp(runs + 1, runs.saturating_mul(100));
+        }
+        for i in 1..self.samples {
+            let elapsed = self.batch_ns(runs, &mut work);
+            samples.push(per_item(elapsed, runs));
+            let within = (i + 1) as f32 / self.samples as f32;
             let fraction = (self.done as f32 + within) / self.total as f32;
             if !self.report(fraction) {
                 return None;
             }
-            if elapsed >= self.min_time && runs.len() >= 3 {
-                self.done += 1;
-                runs.sort_by(f64::total_cmp);
-                let median = runs[runs.len() / 2];
-                // A run too short for the clock to see still took some time.
-                return Some(median.max(1.0) / items.max(1) as f64);
-            }
         }
+        self.done += 1;
+        samples.sort_by(f64::total_cmp);
+        Some(Timing {
+            median_ns: samples[samples.len() / 2],
+            min_ns: samples[0],
+            max_ns: samples[samples.len() - 1],
+            samples: self.samples,
+            runs_per_sample: runs,
+            clock_ns: resolution as f64,
+        })
     }
 
     /// Checks for a cancel between stages that are not timed.
@@ -342,20 +567,28 @@ pub(crate) fn row(
     topic: Topic,
     variant: impl Into<String>,
     items: u64,
-    ns_per_item: f64,
+    timing: Timing,
     error: Vec<(&'static str, f64)>,
 ) -> Row {
     Row {
         topic: topic.name(),
         variant: variant.into(),
         items,
-        ns_per_item,
+        ns_per_item: timing.median_ns,
+        ns_min: timing.min_ns,
+        ns_max: timing.max_ns,
+        samples: timing.samples,
+        runs_per_sample: timing.runs_per_sample,
+        clock_ns: timing.clock_ns,
         error,
     }
 }
 
 #[cfg(test)]
 mod tests {
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicU64, Ordering};
+
     use super::*;
 
     #[test]
@@ -375,6 +608,119 @@ mod tests {
         let x = SplitMix64::new(7).next_f64();
         assert!((0.0..1.0).contains(&x));
         assert!((0..1000).all(|_| g.below(10) < 10));
+    }
+
+    /// A deterministic cost model: a shared counter of nanoseconds that the work advances and
+    /// the clock reads, `tick` at a time (a coarse clock rounds down to its tick), and that
+    /// every read advances by 1 ns.
+    struct FakeClock {
+        now: Arc<AtomicU64>,
+        tick: u64,
+    }
+
+    impl Clock for FakeClock {
+        fn now_ns(&mut self) -> u64 {
+            let t = self.now.fetch_add(1, Ordering::Relaxed);
+            t / self.tick * self.tick
+        }
+    }
+
+    /// Times work whose first call costs `first` ns and every later call `steady` ns.
+    fn time_fake(tick: u64, first: u64, steady: u64, items: u64) -> Timing {
+        let now = Arc::new(AtomicU64::new(0));
+        let clock = FakeClock {
+            now: Arc::clone(&now),
+            tick,
+        };
+        let mut calls = 0;
+        let work = || {
+            calls += 1;
+            now.fetch_add(if calls == 1 { first } else { steady }, Ordering::Relaxed);
+        };
+        let mut always = |_| true;
+        let mut run = Run::with_clock(true, None, &mut always, Box::new(clock));
+        run.time(items, work).expect("not cancelled")
+    }
+
+    #[test]
+    fn a_slow_first_call_does_not_reach_the_reported_cost() {
+        // First call 50 ms (initialisation), then 2 µs a run of 10 items: 200 ns per item.
+        let t = time_fake(1, 50_000_000, 2_000, 10);
+        for v in [t.median_ns, t.min_ns, t.max_ns] {
+            assert!((v - 200.0).abs() < 0.01, "{t:?}");
+        }
+        assert_eq!(t.samples, QUICK_SAMPLES);
+        assert!(t.runs_per_sample * 2_000 >= MIN_SAMPLE_NS, "{t:?}");
+        assert_eq!(t.clock_ns, 1.0);
+    }
+
+    #[test]
+    fn a_coarse_clock_still_measures_a_short_run() {
+        // A 100 µs clock (a browser's, coarsened) and a run of 3 µs, 30 times shorter.
+        let t = time_fake(100_000, 3_000, 3_000, 1);
+        assert_eq!(t.clock_ns, 100_000.0);
+        assert!(
+            t.min_ns >= 3_000.0 * 0.98 && t.max_ns <= 3_000.0 * 1.02,
+            "{t:?}"
+        );
+    }
+
+    fn timed(variant: &str, min: f64, median: f64, max: f64, e: f64) -> Row {
+        Row {
+            topic: "lines",
+            variant: variant.to_owned(),
+            items: 1,
+            ns_per_item: median,
+            ns_min: min,
+            ns_max: max,
+            samples: 5,
+            runs_per_sample: 1,
+            clock_ns: 1.0,
+            error: vec![("e", e)],
+        }
+    }
+
+    #[test]
+    fn overlapping_intervals_are_tied_and_do_not_flip_the_front() {
+        // b's median is below a's, but the intervals overlap: a is as fast and more accurate,
+        // and b drops off the front whichever median happens to be lower.
+        for (a_median, b_median) in [(10.0, 9.5), (9.5, 10.0)] {
+            let rows = [
+                timed("a", 9.0, a_median, 11.0, 0.0),
+                timed("b", 9.2, b_median, 10.5, 1.0),
+                timed("c", 20.0, 21.0, 22.0, 0.0),
+            ];
+            assert_eq!(pareto_front(&rows, "e"), [0]);
+            let ranks = speed_ranks(&rows);
+            assert_eq!(
+                ranks[0],
+                SpeedRank {
+                    place: 1,
+                    tied: true
+                }
+            );
+            assert_eq!(
+                ranks[1],
+                SpeedRank {
+                    place: 1,
+                    tied: true
+                }
+            );
+            assert_eq!(
+                ranks[2],
+                SpeedRank {
+                    place: 3,
+                    tied: false
+                }
+            );
+            assert_eq!(ranks[0].to_string(), "=1");
+        }
+        // Measurably faster and less accurate: both on the front.
+        let rows = [
+            timed("fast", 1.0, 1.1, 1.2, 5.0),
+            timed("exact", 9.0, 9.5, 10.0, 0.0),
+        ];
+        assert_eq!(pareto_front(&rows, "e"), [0, 1]);
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! `rasterlab bench`: the cost-of-accuracy measurements ([`crate::accuracy`]) as aligned tables,
-//! CSV, or a JSON array of rows `{"topic", "variant", "items", "ns_per_item", "error": {…}}`.
+//! CSV, or a JSON array of rows `{"topic", "variant", "items", "ns_per_item", "ns_min",
+//! "ns_max", "samples", "runs_per_sample", "clock_ns", "error": {…}}`.
 
 use std::io::Write;
 
@@ -56,10 +57,20 @@ pub(super) fn run(args: BenchArgs, out: &mut impl Write) -> Result<(), Failure> 
     Ok(())
 }
 
-/// One topic's rows, in runs of rows that share their error metrics; `*` marks the rows on the
-/// Pareto front of time against the run's first metric.
+/// One topic's rows, in runs of rows that share their error metrics: the median time, its spread
+/// and count, the place by time (`=` where intervals overlap: tied, not ranked), and `*` for
+/// the rows on the Pareto front of time against the run's first metric.
 fn write_table(topic: Topic, rows: &[Row], out: &mut impl Write) -> Result<(), Failure> {
     writeln!(out, "{} (time per {})", topic.name(), topic.item_unit())?;
+    if let Some(first) = rows.first() {
+        writeln!(
+            out,
+            "  ns: median of samples of at least {} ms each; clock resolution {} ns",
+            accuracy::MIN_SAMPLE_NS / 1_000_000,
+            accuracy::ns(first.clock_ns)
+        )?;
+    }
+    let ranks = accuracy::speed_ranks(rows);
     let mut start = 0;
     while start < rows.len() {
         let names: Vec<&str> = rows[start].error.iter().map(|(n, _)| *n).collect();
@@ -73,17 +84,26 @@ fn write_table(topic: Topic, rows: &[Row], out: &mut impl Write) -> Result<(), F
             .map(|first| accuracy::pareto_front(group, first))
             .unwrap_or_default();
         let mut lines: Vec<Vec<String>> = vec![
-            ["variant", "items", "ns", "front"]
-                .into_iter()
-                .map(str::to_owned)
-                .chain(names.iter().map(|n| (*n).to_owned()))
-                .collect(),
+            [
+                "variant",
+                "items",
+                "ns",
+                "min–max, samples × runs",
+                "place",
+                "front",
+            ]
+            .into_iter()
+            .map(str::to_owned)
+            .chain(names.iter().map(|n| (*n).to_owned()))
+            .collect(),
         ];
         for (i, row) in group.iter().enumerate() {
             let mut cells = vec![
                 row.variant.clone(),
                 row.items.to_string(),
-                format!("{:.2}", row.ns_per_item),
+                accuracy::ns(row.ns_per_item),
+                row.spread(),
+                ranks[start + i].to_string(),
                 if front.contains(&i) { "*" } else { "" }.to_owned(),
             ];
             cells.extend(row.error.iter().map(|&(_, v)| number(v)));

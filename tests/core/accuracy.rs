@@ -271,6 +271,11 @@ fn hand_row(variant: &str, ns: f64, e: f64) -> Row {
         variant: variant.to_owned(),
         items: 1,
         ns_per_item: ns,
+        ns_min: ns,
+        ns_max: ns,
+        samples: 5,
+        runs_per_sample: 1,
+        clock_ns: 1.0,
         error: vec![("e", e)],
     }
 }
@@ -299,9 +304,15 @@ fn csv_has_a_column_per_metric() {
     });
     let csv = to_csv(&rows);
     let lines: Vec<&str> = csv.lines().collect();
-    assert_eq!(lines[0], "topic,variant,items,ns_per_item,e,other");
-    assert_eq!(lines[1], "lines,\"a, with comma\",1,1.5,0.25,");
-    assert_eq!(lines[2], "lines,b,1,2,,2");
+    assert_eq!(
+        lines[0],
+        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns,e,other"
+    );
+    assert_eq!(
+        lines[1],
+        "lines,\"a, with comma\",1,1.5,1.5,1.5,5,1,1,0.25,"
+    );
+    assert_eq!(lines[2], "lines,b,1,2,2,2,5,1,1,,2");
 }
 
 #[test]
@@ -310,7 +321,8 @@ fn json_rows_have_the_documented_shape() {
     assert_eq!(
         v,
         serde_json::json!({"topic": "lines", "variant": "midpoint", "items": 1,
-            "ns_per_item": 2.5, "error": {"e": 0.5}})
+            "ns_per_item": 2.5, "ns_min": 2.5, "ns_max": 2.5, "samples": 5,
+            "runs_per_sample": 1, "clock_ns": 1.0, "error": {"e": 0.5}})
     );
 }
 

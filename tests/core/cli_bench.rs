@@ -35,10 +35,31 @@ fn quick_lines_json_is_an_array_of_documented_rows() {
             .map(String::as_str)
             .collect();
         keys.sort_unstable();
-        assert_eq!(keys, ["error", "items", "ns_per_item", "topic", "variant"]);
+        assert_eq!(
+            keys,
+            [
+                "clock_ns",
+                "error",
+                "items",
+                "ns_max",
+                "ns_min",
+                "ns_per_item",
+                "runs_per_sample",
+                "samples",
+                "topic",
+                "variant"
+            ]
+        );
         assert_eq!(row["topic"], "lines");
         assert!(row["items"].as_u64().is_some_and(|n| n > 0));
-        assert!(row["ns_per_item"].as_f64().is_some_and(|t| t > 0.0));
+        let ns = |key: &str| row[key].as_f64().expect("a time");
+        assert!(ns("ns_min") > 0.0 && ns("ns_min") <= ns("ns_per_item"));
+        assert!(ns("ns_per_item") <= ns("ns_max"));
+        assert!(row["samples"].as_u64().is_some_and(|n| n >= 3));
+        let runs = row["runs_per_sample"].as_u64().expect("runs");
+        // Calibrated to 10 ms; the machine's noise may shorten a later sample a little.
+        let sample_ns = ns("ns_per_item") * runs as f64 * row["items"].as_f64().expect("items");
+        assert!(sample_ns >= 0.5e7, "a median sample of {sample_ns} ns");
         let error = row["error"].as_object().expect("an error object");
         let names: Vec<&str> = error.keys().map(String::as_str).collect();
         assert_eq!(names.len(), 3);
@@ -57,12 +78,15 @@ fn csv_and_table_list_every_variant() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "topic,variant,items,ns_per_item,rmse_blurred,mean_error"
+        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns,\
+         rmse_blurred,mean_error"
     );
     assert_eq!(lines.len(), 1 + 4);
     let table = rasterlab(&["bench", "--quick", "--topic", "halftone"]);
     let text = String::from_utf8(table.stdout).expect("utf-8");
     assert!(text.starts_with("halftone (time per pixel)"));
+    assert!(text.contains("clock resolution"));
+    assert!(text.contains("min–max, samples × runs"));
     assert!(text.contains("Floyd–Steinberg"));
 }
 

@@ -12,7 +12,7 @@ use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv};
-use crate::accuracy::{Row, Topic, measure, pareto_front, to_csv};
+use crate::accuracy::{MIN_SAMPLE_NS, Row, Topic, measure, ns, pareto_front, speed_ranks, to_csv};
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::export::write_atomic;
 
@@ -193,13 +193,20 @@ impl AccuracyUi {
             .id_salt("accuracy-table")
             .max_height(ui.available_height() * 0.45)
             .show(ui, |ui| {
+                let ranks = speed_ranks(rows);
                 egui::Grid::new("accuracy-rows")
                     .striped(true)
-                    .num_columns(3 + metrics.len())
+                    .num_columns(5 + metrics.len())
                     .show(ui, |ui| {
                         ui.label(RichText::new("variant").strong());
                         ui.label(
                             RichText::new(format!("ns per {}", self.topic.item_unit())).strong(),
+                        )
+                        .on_hover_text("The median sample");
+                        ui.label(RichText::new("min–max, samples × runs").strong());
+                        ui.label(RichText::new("place").strong()).on_hover_text(
+                            "1 + the variants measurably faster (their slowest sample beats this \
+                             one's fastest); = marks a tie: another variant's interval overlaps",
                         );
                         ui.label(RichText::new("items").strong());
                         for m in &metrics {
@@ -214,9 +221,13 @@ impl AccuracyUi {
                             };
                             ui.label(name);
                             if env.timings {
-                                ui.monospace(format!("{:.2}", row.ns_per_item));
+                                ui.monospace(ns(row.ns_per_item));
+                                ui.monospace(row.spread());
+                                ui.monospace(ranks[i].to_string());
                             } else {
-                                ui.monospace("—");
+                                for _ in 0..3 {
+                                    ui.monospace("—");
+                                }
                             }
                             ui.monospace(row.items.to_string());
                             for m in &metrics {
@@ -228,8 +239,22 @@ impl AccuracyUi {
             });
         ui.label(
             "★ marks the Pareto front for the plotted error: no other variant is both at least \
-             as fast and at least as accurate.",
+             as fast and at least as accurate. Variants whose min–max intervals overlap are tied \
+             (=): neither counts as faster.",
         );
+        if env.timings
+            && let Some(first) = rows.first()
+        {
+            ui.label(
+                RichText::new(format!(
+                    "Each sample times a batch of runs lasting at least {} ms, after one untimed \
+                     warm-up run; the clock's measured resolution is {} ns.",
+                    MIN_SAMPLE_NS / 1_000_000,
+                    ns(first.clock_ns)
+                ))
+                .small(),
+            );
+        }
     }
 
     fn plot_ui(&mut self, ui: &mut egui::Ui, rows: &[Row], metric: &str, front: &[usize]) {

@@ -4,7 +4,7 @@
 
 use egui::RichText;
 
-use crate::accuracy::{Row, Topic, readout};
+use crate::accuracy::{Row, Topic, ns, readout};
 use crate::app::job::{Job, Poll};
 
 /// One lesson's readout, remeasured when the variant changes.
@@ -55,9 +55,11 @@ impl Readout {
                     .map(|(n, v)| format!("{} {}", n.replace('_', " "), short(*v)))
                     .collect();
                 format!(
-                    "Measured here: {:.1} ns per {}; {}",
-                    row.ns_per_item,
+                    "Measured here: {} ns per {} (median; {}; clock {} ns); {}",
+                    ns(row.ns_per_item),
                     self.topic.item_unit(),
+                    row.spread(),
+                    ns(row.clock_ns),
                     errors.join(", ")
                 )
             }
@@ -66,8 +68,10 @@ impl Readout {
             }
             _ => "Measuring this variant's time and error…".to_owned(),
         };
-        ui.label(RichText::new(text).small())
-            .on_hover_text("The same measurement as the Cost of accuracy lesson, quick inputs");
+        ui.label(RichText::new(text).small()).on_hover_text(
+            "The same measurement as the Cost of accuracy lesson, quick inputs: min–max of \
+                 the samples, samples × runs in each",
+        );
     }
 }
 
