@@ -132,6 +132,20 @@ fn no_colour_reason(command: &ColorCommand, spectrum: &Spectrum, name: &str) -> 
     )
 }
 
+/// How the XYZ sums were formed: a line spectrum reads the tables at each line, so the
+/// integration step and rule play no part and are not printed.
+fn sum_description(command: &ColorCommand, spectrum: &Spectrum) -> String {
+    if spectrum.lines().is_some() {
+        "CIE 1931 2°, the 1 nm tables read at each line (no integration), k = 683 lm/W".to_owned()
+    } else {
+        format!(
+            "CIE 1931 2°, {} nm steps, {} rule, k = 683 lm/W",
+            command.step,
+            command.rule.name()
+        )
+    }
+}
+
 /// Prints the colour of the light `command` names.
 pub fn run(command: ColorCommand, out: &mut impl Write) -> Result<(), Failure> {
     if !STEPS_NM.contains(&command.step) {
@@ -183,14 +197,7 @@ pub fn run(command: ColorCommand, out: &mut impl Write) -> Result<(), Failure> {
             };
             let lines = [
                 ("light", name),
-                (
-                    "sum",
-                    format!(
-                        "CIE 1931 2°, {} nm steps, {} rule, k = 683 lm/W",
-                        command.step,
-                        command.rule.name()
-                    ),
-                ),
+                ("sum", sum_description(&command, &spectrum)),
                 (
                     "XYZ",
                     format!(

@@ -214,7 +214,8 @@ pub fn presets() -> Vec<CirclePreset> {
         ),
         preset(
             "R = 1",
-            "One decision (d = 0, so SE): four pixels, each plotted twice by circlepoints.",
+            "One decision (d = 1 − R = 0, so SE): four pixels, each plotted four times by \
+             circlepoints (twice at (0, 1), twice again at (1, 0)).",
             1,
         ),
         preset(
@@ -225,14 +226,10 @@ pub fn presets() -> Vec<CirclePreset> {
         preset("R = 3", "Ends on the diagonal at (2, 2).", 3),
         preset(
             "Even R = 10",
-            "The worked example: d = −9, −6, −1, 6, −3, 8, 5.",
+            "d = 1 − R = −9, then −6, −1, 6, −3, 8, 5: eight pixels in the first octant.",
             10,
         ),
-        preset(
-            "Odd R = 11",
-            "One more pixel of radius than the worked example.",
-            11,
-        ),
+        preset("Odd R = 11", "One more pixel of radius than R = 10.", 11),
         CirclePreset {
             show_duplicates: true,
             ..preset(
@@ -305,8 +302,8 @@ pub const ERRATA: [(&str, &str); 4] = [
     ),
     (
         "The loop can step past the diagonal.",
-        "For R = 2, 5, 12, … the last SE step lands on (x + 1, x), the mirror of the pixel \
-         before, and circlepoints plots those eight pixels again.",
+        "For R = 1, 2, 5, 8, 9, 12, 15, 16, 18, 19, 22, … the last SE step lands on (x + 1, x), \
+         the mirror of the pixel before, and circlepoints plots those eight pixels again.",
     ),
     (
         "Figures 3 and 4 only draw around the origin.",
@@ -513,6 +510,85 @@ pub fn figure_4(trace: &CircleTrace, step: &CircleStep) -> Vec<CodeLine> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The notes' Figure 3, ported line for line (in `f64`, as printed): the first octant.
+    fn notes_figure_3(radius: i32) -> Vec<(i32, i32)> {
+        let (mut x, mut y) = (0, radius);
+        let mut d = 1.25 - f64::from(radius);
+        let mut octant = vec![(x, y)];
+        while y > x {
+            if d < 0.0 {
+                d += 2.0 * f64::from(x) + 3.0;
+            } else {
+                d += 2.0 * f64::from(x - y) + 5.0;
+                y -= 1;
+            }
+            x += 1;
+            octant.push((x, y));
+        }
+        octant
+    }
+
+    /// The radii an erratum lists after "R = ", up to its "…".
+    fn listed_radii(text: &str) -> Vec<i32> {
+        let start = text.find("R = 1, 2, 5").expect("the list") + "R = ".len();
+        let end = start + text[start..].find('…').expect("an open list");
+        text[start..end]
+            .split(',')
+            .filter_map(|r| r.trim().parse().ok())
+            .collect()
+    }
+
+    #[test]
+    fn the_diagonal_crossing_radii_are_those_of_figure_3() {
+        let crossing = |r: i32| {
+            let &(x, y) = notes_figure_3(r).last().expect("a pixel");
+            y < x
+        };
+        let erratum = ERRATA
+            .iter()
+            .find(|(claim, _)| claim.contains("past the diagonal"))
+            .expect("the erratum")
+            .1;
+        let errata = include_str!("../../docs/errata.md");
+        let lesson = include_str!("../../docs/lessons/circles.md");
+        for listed in [erratum, errata, lesson].map(listed_radii) {
+            let last = *listed.last().expect("radii");
+            let derived: Vec<i32> = (1..=last).filter(|&r| crossing(r)).collect();
+            assert_eq!(listed, derived);
+        }
+        for r in 0..=300 {
+            let trace = CircleTrace::new(IVec2::ZERO, i64::from(r), CircleVariant::Integer)
+                .expect("small circle");
+            assert_eq!(trace.crosses_diagonal(), crossing(r), "R = {r}");
+        }
+    }
+
+    #[test]
+    fn circlepoints_plots_each_pixel_of_r_1_four_times() {
+        let mut counts = std::collections::HashMap::new();
+        for (x, y) in notes_figure_3(1) {
+            for p in [
+                (x, y),
+                (-x, y),
+                (x, -y),
+                (-x, -y),
+                (y, x),
+                (-y, x),
+                (y, -x),
+                (-y, -x),
+            ] {
+                *counts.entry(p).or_insert(0) += 1;
+            }
+        }
+        assert_eq!(counts.len(), 4);
+        assert!(counts.values().all(|&n| n == 4));
+        let r1 = presets()
+            .into_iter()
+            .find(|p| p.radius == 1)
+            .expect("preset");
+        assert!(r1.why.contains("four times"), "{}", r1.why);
+    }
 
     #[test]
     fn csv_lists_the_decisions_made() {

@@ -282,7 +282,8 @@ pub const ERRATA: [(&str, &str); 4] = [
     (
         "Figure 1 is for “slope less than 1”.",
         "It needs 0 ≤ dy ≤ dx (it only increments x and y) and handles slopes 0 and 1 too. The \
-         listing here is generalized to all eight octants.",
+         listing here is the notes' code where it applies, and generalized to all eight octants \
+         elsewhere.",
     ),
     (
         "L and H name pixels in the text but increments in Figure 1.",

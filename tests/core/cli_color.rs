@@ -185,3 +185,17 @@ fn bad_input_exits_2_with_one_line() {
     assert_refused(&["color", "--illuminant", "A"], "illuminant");
     assert_refused(&["color", "--mono", "580", "--format", "csv"], "csv");
 }
+
+#[test]
+fn a_line_spectrum_reports_no_integration_step_or_rule() {
+    let out = rasterlab(&["color", "--mono", "580"]);
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    let sum = text
+        .lines()
+        .find(|l| l.starts_with("sum"))
+        .expect("sum line");
+    assert!(!sum.contains("steps") && !sum.contains("rule"), "{sum}");
+    let out = rasterlab(&["color", "--illuminant", "D65"]);
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    assert!(text.contains("5 nm steps, trapezoid rule"), "{text}");
+}

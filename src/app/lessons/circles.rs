@@ -603,7 +603,9 @@ fn d_meaning(variant: CircleVariant) -> &'static str {
     match variant {
         CircleVariant::Integer | CircleVariant::SecondOrder => "F(M) − ¼: same sign, integers only",
         CircleVariant::Float => "F(M) in f64, from 5/4 − R",
-        CircleVariant::F32 => "F(M) in f32: rounded once it passes 2²⁴",
+        CircleVariant::F32 => {
+            "F(M) in f32: its ¼ is lost from 2²², harmlessly; from 2²⁴ odd values round too"
+        }
     }
 }
 
