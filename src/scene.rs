@@ -760,7 +760,7 @@ impl Light {
 }
 
 /// The scenes shipped in `assets/scenes/`: (file stem, what it shows, RON text).
-const PRESET_FILES: [(&str, &str, &str); 17] = [
+const PRESET_FILES: [(&str, &str, &str); 20] = [
     (
         "phong_sphere",
         "A Phong-shaded sphere of 6,048 triangles lit by three coloured lights.",
@@ -781,6 +781,24 @@ const PRESET_FILES: [(&str, &str, &str); 17] = [
         "mach_bands",
         "A low-poly flat-shaded sphere: the eye exaggerates each step between faces.",
         include_str!("../assets/scenes/mach_bands.ron"),
+    ),
+    (
+        "flat_curved",
+        "Flat shading assumes the polygon is really flat: on a coarse sphere each face gets one \
+         normal and the facets show.",
+        include_str!("../assets/scenes/flat_curved.ron"),
+    ),
+    (
+        "flat_near_light",
+        "Flat shading assumes the light is infinitely far: a lamp just above a square lights \
+         its middle, but each triangle gets one N·L.",
+        include_str!("../assets/scenes/flat_near_light.ron"),
+    ),
+    (
+        "flat_near_viewer",
+        "Flat shading assumes the viewer is infinitely far: a close local viewer sees a \
+         highlight that one V per triangle cannot place.",
+        include_str!("../assets/scenes/flat_near_viewer.ron"),
     ),
     (
         "eight_lights",

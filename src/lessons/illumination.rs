@@ -5,11 +5,61 @@
 //! [`crate::scene::Technique::formula`] and [`crate::scene::Technique::substituted`], the click
 //! probe [`crate::shade::render::probe`].
 
+use super::Reasoning;
 use crate::scene::{Light, LightKind, Material};
+
+/// Technique #3: where `N·L` comes from, and why `V` is not in it.
+pub const LAMBERT: Reasoning = Reasoning {
+    title: "Why N·L, and why the viewer drops out (technique #3)",
+    body: "A beam of cross-section A that meets the surface at an angle θ from the normal \
+           spreads over an area A/cos θ, so each unit of surface receives cos θ = N·L of what it \
+           would receive head-on. A matte (Lambertian) surface scatters what it receives so that \
+           it looks equally bright from every direction: seen at an angle a patch looks smaller, \
+           by the cosine of the viewing angle, and it sends out less light that way, by the same \
+           cosine, and the two cancel. So the brightness is I_p·k_d·(N·L) wherever the eye is: V \
+           drops out. (The notes' \"scattered uniformly in all directions\" means this equal \
+           brightness, not equal power per direction.) N·L < 0 means the light is behind the \
+           surface, hence max(N·L, 0).",
+};
+
+/// Technique #4: the roles of the three attenuation terms.
+pub const ATTENUATION: Reasoning = Reasoning {
+    title: "What C, L and Q are for (technique #4)",
+    body: "A point source's light spreads over a sphere of area 4πd², so it falls as 1/d²: the \
+           quadratic term Q·d² is the physics. Alone it would give infinite light as d → 0, so \
+           the constant term C keeps a close light finite: f ≤ 1/C (so C < 1 lets f exceed 1 \
+           near the light, brightening rather than dimming). Real lamps are not points, and a \
+           scene lit by one lamp lacks the light that everything else would reflect, so a pure \
+           1/d² falls off too harshly; the linear term L·d gives a gentler fall. In the app the \
+           three are OpenGL's k_c, k_l and k_q; set k_q alone to see the theory, k_c = 1 alone \
+           for no attenuation at all.",
+};
+
+/// Technique #6: why the specular term has no object colour in it.
+pub const HIGHLIGHT_COLOUR: Reasoning = Reasoning {
+    title: "Why a highlight takes the light's colour (technique #6)",
+    body: "Diffuse light enters the surface, meets the pigment, which absorbs some wavelengths, \
+           and leaves in all directions coloured by the object: hence O_dλ in the diffuse term. \
+           Specular light is reflected at the surface itself, before it reaches the pigment, so \
+           it keeps the colour of the light: a polished brown dresser under a white light has \
+           white highlights, not brown. That is why technique #6 multiplies k_s by I_pλ only. \
+           Technique #7's O_sλ allows for surfaces, such as metals, whose reflection is coloured.",
+};
+
+/// Technique #6: the specular exponent between its two limits.
+pub const SHININESS: Reasoning = Reasoning {
+    title: "n = 1 versus n → ∞",
+    body: "(R·V)ⁿ = cosⁿ α, with α the angle between the mirror direction R and the viewer V. \
+           At n = 1 the highlight falls off as slowly as cos α does: half brightness at α = 60°, \
+           a broad sheen over much of the object, a slightly glossy surface. The larger n, the \
+           faster cosⁿ α falls away from α = 0: half brightness at 21° for n = 10, 6.7° for \
+           n = 100, 0.67° for n = 10⁴. As n → ∞ only α = 0 is lit: the light is seen only in the \
+           exact mirror direction, as in a perfect mirror, where a point light is a point.",
+};
 
 /// Where §5.3–5.4 of the notes and the math disagree: (what the notes say, what is right and
 /// what the app does). The same entries, longer, are in `docs/errata.md`.
-pub const ERRATA: [(&str, &str); 7] = [
+pub const ERRATA: [(&str, &str); 10] = [
     (
         "Technique #3: “we should use min(N·L, 0) to keep negative values out”.",
         "min keeps only the negative values. max(N·L, 0) is meant, and is what the app computes.",
@@ -44,6 +94,22 @@ pub const ERRATA: [(&str, &str); 7] = [
         "§5.4: “reduce all values in proportion so that the greatest value is 1”.",
         "Read per pixel: its three components are divided by the largest when that exceeds 1, \
          which keeps the hue. Clamping each component shifts bright colours towards white.",
+    ),
+    (
+        "Technique #6: Phong shading “developed by Phong Bui-Tong”.",
+        "His name is Bùi Tường Phong, family name first as in Vietnamese; the model and the \
+         shading carry his given name, Phong.",
+    ),
+    (
+        "Technique #2 writes the ambient intensity I_a, technique #3 i_a.",
+        "One quantity, two spellings (and I_aλ from technique #5 on). The app writes I_a, \
+         OpenGL's global ambient M_a.",
+    ),
+    (
+        "n is the specular exponent (technique #6) and the number of lights (OpenGL's sum to \
+         n − 1).",
+        "And, earlier, the n × n pattern size (§5.1) and a space's dimension (§3.1). Technique #7 \
+         already writes the exponent σ; the app calls it the shininess and counts lights by i.",
     ),
 ];
 

@@ -31,3 +31,13 @@ impl CodeLine {
         }
     }
 }
+
+/// A piece of the notes' reasoning — why a formula has the form it has — shown beside the
+/// control it explains, so the student meets the argument where they meet the formula.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Reasoning {
+    /// The heading: what is explained.
+    pub title: &'static str,
+    /// The argument, in a few sentences.
+    pub body: &'static str,
+}

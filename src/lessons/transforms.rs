@@ -15,6 +15,7 @@
 use glam::{DMat4, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
+use super::Reasoning;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{
     from_rows, notes_rotation_y_deg, notes_scale, rotation_x_deg, rotation_y_deg, rotation_z_deg,
@@ -586,6 +587,52 @@ pub fn presets() -> Vec<TransformPreset> {
     ]
 }
 
+/// §3's opening examples of a change of frame, and the two readings they mix.
+pub const FRAME_CHANGES: Reasoning = Reasoning {
+    title: "The notes' opening examples: moving from one frame to another",
+    body: "§3 opens with three ways to go from a frame (x, y, z) to a new frame (x′, y′, z′). \
+           Move the origin to (a, b, c): x′ = x − a, y′ = y − b, z′ = z − c, the coordinates of \
+           a fixed point in the new frame. Rotate the frame about z by θ: x′ = x cos θ − y sin θ, \
+           y′ = x sin θ + y cos θ. Scale the axes by r, s, t: x′ = rx, y′ = sy, z′ = tz. Read \
+           like the first, as new coordinates of a fixed point, the other two would be \
+           x′ = x cos θ + y sin θ, y′ = −x sin θ + y cos θ and x′ = x/r: as printed they move the \
+           point instead (turn it counterclockwise, stretch it r times). Both readings are \
+           useful and each is consistent alone; the app's matrices move points, and the frames \
+           animation shows the other reading.",
+};
+
+/// §3.1: what spanning and dimension mean.
+pub const SPAN_AND_DIMENSION: Reasoning = Reasoning {
+    title: "Span and dimension",
+    body: "Vectors u₁, …, uₙ span a space when every vector in it is some combination \
+           α₁u₁ + … + αₙuₙ. The dimension is the size of the smallest spanning set (a basis), and \
+           the coefficients on a basis are the vector's coordinates: that is why a vector of a \
+           3-dimensional space is a triple (x, y, z). In the plane, u and v span everything \
+           unless one is a multiple of the other (u·v = ±‖u‖‖v‖), when they span only a line.",
+};
+
+/// §3 and §3.1: why translation needs the fourth coordinate.
+pub const NO_TRANSLATION_3X3: Reasoning = Reasoning {
+    title: "Why a 3 × 3 matrix cannot translate",
+    body: "A 3 × 3 matrix is linear: M·0 = 0 for every M, so whatever it does it leaves the \
+           origin where it is, and a translation by t ≠ 0 moves the origin to t. In the 4 × 4 \
+           form the translation sits in the last column, which multiplies w: w = 1 for a point, \
+           so points move; w = 0 for a vector, so vectors do not. That is right, since a vector \
+           is a displacement with no position to move. What the linear part does to vectors is \
+           not only scaling and rotation: shears and mirrorings are linear too.",
+};
+
+/// §3.1: what affine maps preserve.
+pub const AFFINE_RATIOS: Reasoning = Reasoning {
+    title: "Affine maps preserve ratios",
+    body: "An affine map A (a linear part plus a translation) takes P + α(Q − P) to \
+           A(P) + α(A(Q) − A(P)) with the same α, because the translation cancels in A(Q) − A(P) \
+           and the linear part commutes with the scalar. So the point a fraction α of the way \
+           from P to Q goes to the point a fraction α of the way from A(P) to A(Q): midpoints \
+           stay midpoints and ratios along a line are kept, while lengths and angles may \
+           change (a scale or shear changes them, a rotation does not).",
+};
+
 /// Where the notes' §3 is wrong or misleading; the lesson shows these beside the matrices.
 pub const ERRATA: &[&str] = &[
     "Figure 5's scale matrix has 0 in its bottom-right corner. It must be 1: with 0 every point \
@@ -608,6 +655,16 @@ pub const ERRATA: &[&str] = &[
      change of coordinates (x′ = Mx), T moves the origin to −t but R turns the frame clockwise; \
      read as moving points (or the frame, as in OpenGL), T moves the origin to +t and R turns \
      counterclockwise. The app moves points: T(t) adds t, R turns counterclockwise.",
+    "§3's opening scale example mixes the readings the same way: \"Scale the axes by factors r, \
+     s, and t\" with x′ = rx. Scaling the axes (the frame) by r gives a fixed point the new \
+     coordinate x′ = x/r; x′ = rx scales the point. Only the first example, x′ = x − a, reads \
+     as a change of frame.",
+    "§3.1: \"The only operations we can perform on vectors are scaling and rotation.\" Every \
+     linear map acts on vectors: shears, mirrorings and projections as well as scalings and \
+     rotations (try the Shear and Mirror presets). What a vector space lacks is translation.",
+    "§3.1 uses α for two things: the scalar of the affine combination P + α(Q − P) and, a page \
+     later, the angle between two vectors (cos α = u·v / (‖u‖‖v‖)). On the affine page the \
+     scalar is α, as in the notes, and the angle is θ.",
 ];
 
 #[cfg(test)]

@@ -11,6 +11,7 @@
 use glam::{DMat3, DVec2, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
+use super::Reasoning;
 use crate::space::projection::{BehindEye, W_MIN, depth, homogenize, perspective};
 
 /// The lesson as the student left it.
@@ -300,6 +301,20 @@ pub fn presets() -> Vec<ViewingPreset> {
     ]
 }
 
+/// §4: why the perspective matrix keeps z.
+pub const KEEPING_Z: Reasoning = Reasoning {
+    title: "Why keeping z makes P(d) invertible",
+    body: "Every point on one ray from the eye lands on the same screen point (x′, y′): a map \
+           to (x′, y′) alone sends a whole line to one point, and nothing can undo it (as a \
+           matrix it has a zero row, determinant 0). P(d) keeps a third coordinate, \
+           z′ = zd/(z + d), which differs along the ray (it increases with z in front of the \
+           eye), so no two points of the ray collide: from (x′, y′, z′) come back \
+           z = z′d/(d − z′), then x = x′(z + d)/d and y = y′(z + d)/d. As a matrix, P(d) has \
+           determinant 1 and its inverse is the same matrix with −1/d in place of 1/d. That is \
+           what picking needs: a click gives (x′, y′), the depth buffer gives z′, and P(d)⁻¹ \
+           gives back the point in the scene.",
+};
+
 /// Where the notes' §4 is wrong or incomplete; the lesson shows these beside the plot and the
 /// table.
 pub const ERRATA: &[&str] = &[
@@ -311,6 +326,11 @@ pub const ERRATA: &[&str] = &[
      has w = 0 and no image; behind the eye w < 0 and the division turns the point through the \
      centre of the screen. Renderers clip edges at a near plane w = w_min > 0 before dividing; \
      the app does so with w_min = 0.001.",
+    "§4: inverting P(d) \"is useful for transforming normal vectors\". Normals are not \
+     transformed by P(d) or its inverse: lighting is computed before the projection, and a \
+     normal goes through the model-view matrix's inverse transpose (of its 3 × 3 linear part), \
+     which keeps it perpendicular to the surface when the model-view scales unevenly or \
+     shears. P(d)⁻¹ is what picking (\"selecting objects\") needs.",
 ];
 
 #[cfg(test)]

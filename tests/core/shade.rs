@@ -334,3 +334,52 @@ fn a_mirrored_cube_draws_its_outside_faces() {
         "pixels that differ between the cube and its mirror image"
     );
 }
+
+/// The largest difference in any channel between the flat- and Phong-shaded pictures (0–255).
+fn flat_against_phong(scene: &Scene) -> u8 {
+    let shaded = |shading| {
+        let mut s = scene.clone();
+        s.shading = shading;
+        render(&s, 48, 48).unwrap().pixmap
+    };
+    let (flat, phong) = (shaded(Shading::Flat), shaded(Shading::Phong));
+    flat.pixels()
+        .iter()
+        .zip(phong.pixels())
+        .map(|(a, b)| {
+            [
+                a.red().abs_diff(b.red()),
+                a.green().abs_diff(b.green()),
+                a.blue().abs_diff(b.blue()),
+            ]
+            .into_iter()
+            .max()
+            .unwrap()
+        })
+        .max()
+        .unwrap()
+}
+
+#[test]
+fn each_flat_shading_assumption_fails_in_its_scene_and_holds_once_restored() {
+    let preset = |name| rasterlab::scene::preset(name).unwrap();
+    // 1. Not really flat: the coarse sphere's facets; a real square is flat.
+    let curved = preset("flat_curved");
+    assert!(flat_against_phong(&curved) > 40);
+    let mut square = curved.clone();
+    square.objects[0].shape = Shape::Plane;
+    square.camera = preset("flat_near_light").camera;
+    assert!(flat_against_phong(&square) <= 1);
+    // 2. The light is near: a directional light from the same side restores N·L constant.
+    let near_light = preset("flat_near_light");
+    assert!(flat_against_phong(&near_light) > 40);
+    let mut far_light = near_light.clone();
+    far_light.lights[0].kind = LightKind::Directional;
+    assert!(flat_against_phong(&far_light) <= 1);
+    // 3. The viewer is near: OpenGL's viewer at infinity restores V constant.
+    let near_viewer = preset("flat_near_viewer");
+    assert!(flat_against_phong(&near_viewer) > 40);
+    let mut far_viewer = near_viewer.clone();
+    far_viewer.local_viewer = false;
+    assert!(flat_against_phong(&far_viewer) <= 1);
+}

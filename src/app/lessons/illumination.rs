@@ -13,11 +13,13 @@ use super::{Lesson, LessonEnv, snapshot_undo};
 use crate::app::history::History;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
-use crate::app::widgets::layout::errata_ui;
+use crate::app::widgets::layout::{errata_ui, reasoning_ui};
 use crate::app::widgets::scene_controls::{
     file_ui, light_ui, material_ui, orbit, output_ui, plan_ui, presets_ui, shading_ui, shape_ui,
 };
-use crate::lessons::illumination::{ERRATA, light_presets};
+use crate::lessons::illumination::{
+    ATTENUATION, ERRATA, HIGHLIGHT_COLOUR, LAMBERT, SHININESS, light_presets,
+};
 use crate::scene::{Overflow, Scene, SpecularModel, Technique};
 use crate::shade::render::{Probe, ProbeVector, probe};
 
@@ -141,6 +143,8 @@ impl IlluminationUi {
                 ui.label("Click the picture to see this formula with the numbers of that point; drag it to turn the camera.");
             }
         }
+        reasoning_ui(ui, &LAMBERT, |_| {});
+        reasoning_ui(ui, &HIGHLIGHT_COLOUR, |_| {});
         shading_ui(ui, &mut self.scene.shading);
         ui.horizontal(|ui| {
             ui.label("Specular model");
@@ -392,10 +396,12 @@ impl Lesson for IlluminationUi {
                     shape_ui(ui, &mut object.shape);
                     material_ui(ui, &mut object.material);
                 }
+                reasoning_ui(ui, &SHININESS, |_| {});
             });
         egui::CollapsingHeader::new(format!("Lights ({})", self.scene.lights.len()))
             .id_salt("lights")
             .show(ui, |ui| {
+                reasoning_ui(ui, &ATTENUATION, |_| {});
                 let mut remove = None;
                 for (i, light) in self.scene.lights.iter_mut().enumerate() {
                     if light_ui(ui, i, light) {

@@ -15,12 +15,12 @@ use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
-use crate::app::widgets::layout::errata_ui;
+use crate::app::widgets::layout::{errata_ui, reasoning_ui};
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::scene_controls::{plan_ui, presets_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::triangle::{TriangleCanvas, render};
-use crate::lessons::shading::ERRATA;
+use crate::lessons::shading::{APP_NOTES, ERRATA, FLAT_ASSUMPTIONS};
 use crate::raster::stepper::Stepper;
 use crate::raster::triangle::{TriangleStepKind, TriangleTrace};
 use crate::scene::{Normals, Scene, Shading, Shape};
@@ -128,6 +128,24 @@ impl ShadingUi {
             [DVec3::splat(0.9), DVec3::splat(0.35), DVec3::splat(0.1)]
         };
         TriangleTrace::new(vertices, values, TRACE_GRID.0, TRACE_GRID.1)
+    }
+
+    /// Flat shading's three assumptions, each with the scene where it fails.
+    fn flat_assumptions_ui(&mut self, ui: &mut egui::Ui) {
+        ui.label(RichText::new("What flat shading assumes").strong());
+        for (reasoning, scene) in FLAT_ASSUMPTIONS {
+            let mut load = false;
+            reasoning_ui(ui, &reasoning, |ui| {
+                load = ui
+                    .button("Show where it fails")
+                    .on_hover_text("Load the scene in all three shadings")
+                    .clicked();
+            });
+            if load && let Some(preset) = crate::scene::preset(scene) {
+                self.saved.scene = preset;
+                self.note = Some(reasoning.title.to_owned());
+            }
+        }
     }
 
     fn tessellation_ui(&mut self, ui: &mut egui::Ui) {
@@ -385,6 +403,8 @@ impl Lesson for ShadingUi {
             ui.label(RichText::new(note).italics());
         }
         ui.separator();
+        self.flat_assumptions_ui(ui);
+        ui.separator();
         self.tessellation_ui(ui);
         self.readouts_ui(ui, env.timings);
         ui.separator();
@@ -395,6 +415,7 @@ impl Lesson for ShadingUi {
         }
         ui.separator();
         errata_ui(ui, "shading-errata", "Where the notes are wrong", &ERRATA);
+        errata_ui(ui, "shading-app-notes", "Notes on the app", &APP_NOTES);
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

@@ -14,13 +14,14 @@ use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
-use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui};
+use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui, reasoning_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_edit_ui, matrix_ui};
 use crate::canvas::affine::AffineCanvas;
 use crate::canvas::palette::Palette;
 use crate::canvas::transforms::{TransformCanvas, render, screen_from_world};
 use crate::lessons::transforms::{
-    ERRATA, Object, Reading, Step, StepKind, TransformLesson, presets, templates, validate_cell,
+    AFFINE_RATIOS, ERRATA, FRAME_CHANGES, NO_TRANSLATION_3X3, Object, Reading, SPAN_AND_DIMENSION,
+    Step, StepKind, TransformLesson, presets, templates, validate_cell,
 };
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{DriftReport, rotation_drift};
@@ -506,6 +507,9 @@ impl TransformsUi {
     }
 
     fn affine_controls_ui(&mut self, ui: &mut egui::Ui) {
+        reasoning_ui(ui, &FRAME_CHANGES, |_| {});
+        reasoning_ui(ui, &NO_TRANSLATION_3X3, |_| {});
+        ui.separator();
         let l = &mut self.lesson;
         ui.horizontal(|ui| {
             let label = ui.label("α");
@@ -535,7 +539,9 @@ impl TransformsUi {
         } else {
             "α outside [0, 1]: still on the line through P and Q, but not between them."
         });
+        reasoning_ui(ui, &AFFINE_RATIOS, |_| {});
         ui.separator();
+        reasoning_ui(ui, &SPAN_AND_DIMENSION, |_| {});
         let u = Vector(DVec3::new(l.u[0], l.u[1], 0.0));
         let v = Vector(DVec3::new(l.v[0], l.v[1], 0.0));
         ui.label(
@@ -562,7 +568,7 @@ impl TransformsUi {
             Some(angle) => {
                 ui.label(
                     RichText::new(format!(
-                        "cos α = u·v / (‖u‖‖v‖) = {} → α = {}°",
+                        "cos θ = u·v / (‖u‖‖v‖) = {} → θ = {}°",
                         cell_text(angle.cos()),
                         cell_text(angle.to_degrees())
                     ))
@@ -571,7 +577,7 @@ impl TransformsUi {
                 if u.is_orthogonal(v, 1e-9) {
                     ui.colored_label(
                         Color32::from_rgb(0x00, 0x9e, 0x73),
-                        "u·v = 0: u and v are orthogonal (α = 90°).",
+                        "u·v = 0: u and v are orthogonal (θ = 90°).",
                     );
                 }
             }

@@ -12,11 +12,11 @@ use super::{Lesson, LessonEnv, snapshot_undo};
 use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
-use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui};
+use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui, reasoning_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_ui};
 use crate::canvas::viewing::{Figure6Canvas, SceneStats, ViewCanvas, render_figure6, render_scene};
 use crate::lessons::viewing::{
-    ERRATA, Projection, ViewingLesson, depth_curve, figure6, presets, project_vertex,
+    ERRATA, KEEPING_Z, Projection, ViewingLesson, depth_curve, figure6, presets, project_vertex,
     scene_vertices,
 };
 use crate::space::projection::{depth, depth_step, perspective};
@@ -459,6 +459,7 @@ impl Lesson for ViewingUi {
         ui.separator();
         ui.label(RichText::new("Transformed depth").strong());
         self.depth_ui(ui);
+        reasoning_ui(ui, &KEEPING_Z, |_| {});
         ui.separator();
         errata_notes_ui(ui, "viewing-errata", "Where the notes are wrong", ERRATA);
     }

@@ -1,9 +1,10 @@
 //! Layout pieces every stepped lesson shares: the bottom split of listing and table, the canvas
-//! toolbar, and the errata section.
+//! toolbar, the errata section and the notes' reasoning.
 
 use egui::RichText;
 
 use crate::canvas::grid::GridView;
+use crate::lessons::Reasoning;
 
 /// What the canvas toolbar asks the lesson to do with the view.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -85,6 +86,17 @@ pub fn errata_ui(ui: &mut egui::Ui, id: &str, title: &str, errata: &[(&str, &str
                 ui.label(*correction);
                 ui.add_space(4.0);
             }
+        });
+}
+
+/// A piece of the notes' reasoning, collapsed under its title beside the control it explains;
+/// `below` adds to the open body (a button that loads a scene, say).
+pub fn reasoning_ui(ui: &mut egui::Ui, reasoning: &Reasoning, below: impl FnOnce(&mut egui::Ui)) {
+    egui::CollapsingHeader::new(reasoning.title)
+        .id_salt(reasoning.title)
+        .show(ui, |ui| {
+            ui.label(reasoning.body);
+            below(ui);
         });
 }
 
