@@ -14,7 +14,9 @@
 //! **Input.** The scene of [`scene`]: a white sphere with a specular highlight under one
 //! directional light, `stacks` bands of latitude and `2·stacks` of longitude for `stacks` in
 //! [`QUICK_LEVELS`] or [`LEVELS`], rendered at 96 × 96 (quick) or 256 × 256. One item is one
-//! frame, so the time is per frame (with the renderer's setup and both cores).
+//! frame, so the time is per frame (with the renderer's setup), timed with every band on one
+//! thread ([`crate::shade::render::render_on_this_thread`]): handing a small frame's bands to
+//! another thread costs a scheduler wait on a busy machine, milliseconds that would swamp it.
 //!
 //! Variant names: `flat 8×16`, `gouraud 8×16`, `phong 8×16` ([`variant_name`]).
 
@@ -25,7 +27,7 @@ use crate::colour::rgb::srgb_encode;
 use crate::scene::{Light, Material, Object, Scene, Shading, Shape};
 use crate::shade::lighting::{EyeLight, Shader, TermCounts, apply_overflow, rgb};
 use crate::shade::plan::Plan;
-use crate::shade::render::{clip_from_view, render, view_from_world};
+use crate::shade::render::{clip_from_view, render, render_on_this_thread, view_from_world};
 
 /// The background, a blue that the grey sphere can never produce, so coverage can be read back
 /// from the picture.
@@ -185,8 +187,10 @@ pub(super) fn measure(run: &mut Run) -> Option<Vec<Row>> {
             if !run.keep_going() {
                 return None;
             }
+            // On this thread: a frame handed to another thread waits for the scheduler on a
+            // busy machine, which would time the machine's load, not the shading.
             let ns = run.time(1, || {
-                render(&scene, size, size).map(|r| r.counters.fragments)
+                render_on_this_thread(&scene, size, size).map(|r| r.counters.fragments)
             })?;
             rows.push(row(
                 Topic::Shading,

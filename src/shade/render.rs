@@ -229,22 +229,36 @@ struct Frame {
 /// Renders `scene` into a `width × height` pixmap (each 1 to [`MAX_SIZE`]), following its
 /// compiled plan.
 pub fn render(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
-    render_with(scene, width, height, Plan::compile(scene))
+    render_with(scene, width, height, Plan::compile(scene), true)
+}
+
+/// [`render`] with every band on the calling thread: the same pixels, without handing bands to
+/// other threads. On a busy machine each hand-off waits for the scheduler (milliseconds, far
+/// more than a small frame), so the Cost of accuracy lesson times this to compare the shading
+/// methods themselves.
+pub fn render_on_this_thread(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
+    render_with(scene, width, height, Plan::compile(scene), false)
 }
 
 /// The same picture with nothing skipped that the picture does not rule out (see
 /// [`Plan::all_stages`]): bit-identical to [`render`], and slower.
 pub fn render_all_stages(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
-    render_with(scene, width, height, Plan::all_stages(scene))
+    render_with(scene, width, height, Plan::all_stages(scene), true)
 }
 
-fn render_with(scene: &Scene, width: u32, height: u32, plan: Plan) -> Result<Render, Error> {
+fn render_with(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    plan: Plan,
+    parallel: bool,
+) -> Result<Render, Error> {
     let start = Instant::now();
     let frame = Frame::new(scene, width, height, &plan)?;
     let mut pixmap = Pixmap::new(width, height)
         .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?;
     let mut overflow = vec![false; (width as usize) * (height as usize)];
-    let counters = frame.run_bands(pixmap.data_mut(), &mut overflow);
+    let counters = frame.run_bands(pixmap.data_mut(), &mut overflow, parallel);
     let mut total = frame.counters;
     total.add(&counters);
     Ok(Render {
@@ -422,9 +436,11 @@ impl Frame {
         (threads, band)
     }
 
-    /// Rasterizes and post-processes every band, in parallel, into `rgba` and `overflow`.
-    fn run_bands(&self, rgba: &mut [u8], overflow: &mut [bool]) -> Counters {
+    /// Rasterizes and post-processes every band into `rgba` and `overflow`, in parallel or all
+    /// on this thread (the same bands either way, so the same pixels).
+    fn run_bands(&self, rgba: &mut [u8], overflow: &mut [bool], parallel: bool) -> Counters {
         let (threads, band) = self.band_rows();
+        let threads = if parallel { threads } else { 1 };
         let w = self.width as usize;
         let mut work: Vec<Vec<Band>> = (0..threads).map(|_| Vec::new()).collect();
         for (i, (px, ov)) in rgba

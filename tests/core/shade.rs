@@ -383,3 +383,14 @@ fn each_flat_shading_assumption_fails_in_its_scene_and_holds_once_restored() {
     far_viewer.local_viewer = false;
     assert!(flat_against_phong(&far_viewer) <= 1);
 }
+
+#[test]
+fn rendering_on_one_thread_gives_the_same_pixels() {
+    for name in ["phong_sphere", "flat_near_viewer", "eight_lights"] {
+        let scene = rasterlab::scene::preset(name).unwrap();
+        let parallel = render(&scene, 67, 45).unwrap();
+        let serial = rasterlab::shade::render::render_on_this_thread(&scene, 67, 45).unwrap();
+        assert_eq!(parallel.pixmap.data(), serial.pixmap.data(), "{name}");
+        assert_eq!(parallel.overflow, serial.overflow, "{name}");
+    }
+}
