@@ -217,8 +217,8 @@ pub fn measure(
 
 /// The quick measurement of one variant of `topic`, for the readout beside a lesson's variant
 /// switch: `variant` is a [`Row::variant`] name as [`measure`] reports it (see each topic
-/// module for the names). Takes well under 100 ms in a release build; `None` for an unknown
-/// name.
+/// module for the names). Spends the error run, a warm-up run and three samples of at least
+/// 10 ms each (so 30 ms and more); `None` for an unknown name.
 pub fn readout(topic: Topic, variant: &str) -> Option<Row> {
     let mut always = |_| true;
     let mut run = Run::new(true, Some(variant), &mut always);
