@@ -65,8 +65,12 @@ pub struct Scene {
     pub shading: Shading,
     /// Which of the notes' lighting formulas colours the surfaces.
     pub technique: Technique,
-    /// `(R·V)^n` (the notes) or `(N·H)^n` (OpenGL).
+    /// `(R·V)^n` (the notes) or `(N·H)^n` (OpenGL); by default each technique's own.
     pub specular_model: SpecularModel,
+    /// Clamp the notes' attenuation to 1, `min(1/(C + Ld + Qd²), 1)` as Foley does, in
+    /// techniques #4–#7 (not in the OpenGL equation, which has no clamp). Off: the notes'
+    /// formula, which brightens a light whose denominator is below 1.
+    pub clamp_attenuation: bool,
     /// What happens to a colour component above 1.
     pub overflow: Overflow,
     /// Colour, grey, or black-and-white halftone.
@@ -92,6 +96,7 @@ impl Default for Scene {
             shading: Shading::default(),
             technique: Technique::default(),
             specular_model: SpecularModel::default(),
+            clamp_attenuation: false,
             overflow: Overflow::default(),
             output: Output::default(),
             gamma: 1.0,
@@ -403,12 +408,27 @@ impl Technique {
 /// How the specular highlight's brightness is measured.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum SpecularModel {
-    /// Phong lighting: `(R·V)^n`, the notes' formula.
-    Phong,
-    /// Blinn–Phong: `(N·H)^n` with `H = normalize(L + V)`, what OpenGL computes. A highlight of
-    /// the same size needs about four times the Phong exponent.
+    /// Each formula as written: `(R·V)^n` in the notes' techniques #6 and #7, `(N·H)^σ` in the
+    /// OpenGL equation, as OpenGL computes it.
     #[default]
+    ByTechnique,
+    /// Phong lighting: `(R·V)^n`, the notes' formula, in every technique.
+    Phong,
+    /// Blinn–Phong: `(N·H)^n` with `H = normalize(L + V)`, what OpenGL computes, in every
+    /// technique. A highlight of the same size needs about four times the Phong exponent.
     BlinnPhong,
+}
+
+impl SpecularModel {
+    /// The model `technique` is evaluated with: [`SpecularModel::Phong`] or
+    /// [`SpecularModel::BlinnPhong`], never [`SpecularModel::ByTechnique`].
+    pub fn for_technique(self, technique: Technique) -> SpecularModel {
+        match (self, technique) {
+            (SpecularModel::ByTechnique, Technique::OpenGl) => SpecularModel::BlinnPhong,
+            (SpecularModel::ByTechnique, _) => SpecularModel::Phong,
+            (model, _) => model,
+        }
+    }
 }
 
 /// What happens when a colour component exceeds 1 (notes §5.4).

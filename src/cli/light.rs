@@ -17,7 +17,9 @@ use glam::DVec3;
 use serde::Deserialize;
 
 use super::{Failure, Format};
-use crate::scene::{MAX_EXPONENT, MAX_LIGHTS, Material, Overflow, SpecularModel};
+use crate::lessons::explain::Explanation;
+use crate::lessons::explain::lighting::{PointLighting, lighting_at_point};
+use crate::scene::{MAX_EXPONENT, MAX_LIGHTS, Material, Overflow, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, Shader, TermCounts, apply_overflow, rgb};
 
 /// The command's arguments.
@@ -28,6 +30,9 @@ pub struct LightArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,
+    /// Print each vertex's explanation (the OpenGL equation with its numbers) instead.
+    #[arg(long, conflicts_with = "format")]
+    pub explain: bool,
 }
 
 #[derive(Debug, Default, Deserialize)]
@@ -123,8 +128,59 @@ fn default_normal() -> [f64; 3] {
     [0.0, 0.0, 1.0]
 }
 
+/// A parsed case: the shader OpenGL would use, what it was built from, and the vertices.
+struct Lit {
+    shader: Shader,
+    material: Material,
+    m_a: DVec3,
+    lights: Vec<EyeLight>,
+    /// `(position, unit normal)`, eye space.
+    vertices: Vec<(DVec3, DVec3)>,
+}
+
 /// The lit, clamped RGBA colour of each vertex of the JSON case `text`.
 pub fn light_case(text: &str) -> Result<Vec<[f64; 4]>, crate::Error> {
+    let lit = parse_case(text)?;
+    let alpha = lit.material.diffuse[3].clamp(0.0, 1.0);
+    let mut counts = TermCounts::default();
+    Ok(lit
+        .vertices
+        .iter()
+        .map(|&(p, n)| {
+            let c = lit.shader.shade(p, n, &mut counts);
+            let (c, _) = apply_overflow(c, Overflow::Clamp);
+            [c.x, c.y, c.z, alpha]
+        })
+        .collect())
+}
+
+/// The explanation of each vertex's colour in the JSON case `text`: the OpenGL equation with
+/// the vertex's numbers substituted, as the Illumination lesson shows a clicked point.
+pub fn explain_case(text: &str) -> Result<Vec<Explanation>, crate::Error> {
+    let lit = parse_case(text)?;
+    Ok(lit
+        .vertices
+        .iter()
+        .enumerate()
+        .map(|(i, &(p, n))| {
+            let breakdown = lit.shader.breakdown(p, n, Overflow::Clamp);
+            let mut e = lighting_at_point(&PointLighting {
+                technique: Technique::OpenGl,
+                specular_model: lit.shader.specular_model,
+                clamp_attenuation: false,
+                material: &lit.material,
+                global_ambient: lit.m_a,
+                lights: &lit.lights,
+                breakdown: &breakdown,
+                interpolated: false,
+            });
+            e.title = format!("vertex {i}: {}", e.title);
+            e
+        })
+        .collect())
+}
+
+fn parse_case(text: &str) -> Result<Lit, crate::Error> {
     let bad = |m: String| crate::Error::Input(m);
     // serde reads a struct from a JSON array too (fields in order), so `[]` would be a case
     // with every default; the documented form is an object.
@@ -246,25 +302,31 @@ pub fn light_case(text: &str) -> Result<Vec<[f64; 4]>, crate::Error> {
     if numbers.iter().any(|x| !x.is_finite()) {
         return Err(bad("every number in the case must be finite".into()));
     }
+    let m_a = rgb(case.light_model.ambient);
     let shader = Shader::opengl(
         &material,
-        rgb(case.light_model.ambient),
+        m_a,
         &lights,
         model,
         case.light_model.local_viewer,
     );
-    let alpha = m.diffuse[3].clamp(0.0, 1.0);
-    let mut counts = TermCounts::default();
-    Ok(case
+    let vertices = case
         .vertices
         .iter()
         .map(|v| {
-            let n = DVec3::from(v.normal).normalize_or_zero();
-            let c = shader.shade(DVec3::from(v.position), n, &mut counts);
-            let (c, _) = apply_overflow(c, Overflow::Clamp);
-            [c.x, c.y, c.z, alpha]
+            (
+                DVec3::from(v.position),
+                DVec3::from(v.normal).normalize_or_zero(),
+            )
         })
-        .collect())
+        .collect();
+    Ok(Lit {
+        shader,
+        material,
+        m_a,
+        lights,
+        vertices,
+    })
 }
 
 /// Runs `rasterlab light`.
@@ -276,10 +338,17 @@ pub fn run(args: LightArgs, out: &mut impl Write) -> Result<(), Failure> {
         std::fs::read_to_string(&args.case)
             .map_err(|e| Failure::Input(format!("{}: {e}", args.case.display())))?
     };
-    let colors = light_case(&text).map_err(|e| match args.case.as_os_str() == "-" {
+    let located = |e: crate::Error| match args.case.as_os_str() == "-" {
         true => Failure::from(e),
         false => Failure::Input(format!("{}: {e}", args.case.display())),
-    })?;
+    };
+    if args.explain {
+        for e in explain_case(&text).map_err(located)? {
+            write!(out, "{e}")?;
+        }
+        return Ok(());
+    }
+    let colors = light_case(&text).map_err(located)?;
     match args.format {
         Format::Json => {
             let json = serde_json::json!({ "colors": colors });

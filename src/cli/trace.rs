@@ -9,6 +9,8 @@ use clap::Subcommand;
 use glam::IVec2;
 
 use super::{Failure, Format};
+use crate::lessons::explain::circle::circle_step;
+use crate::lessons::explain::line::line_step;
 use crate::raster::circle::{CircleTrace, CircleVariant};
 use crate::raster::line::{LineTrace, TieRule};
 
@@ -36,6 +38,9 @@ pub enum TraceCommand {
         /// is streamed, so even 2³² pixels run in constant memory).
         #[arg(long)]
         limit: Option<u64>,
+        /// Print each decision's explanation (the lesson's lines) instead of the table.
+        #[arg(long, conflicts_with = "format")]
+        explain: bool,
     },
     /// The midpoint circle of radius R (0 to 2^30) around a centre, first octant and whole circle.
     #[command(allow_negative_numbers = true)]
@@ -54,6 +59,9 @@ pub enum TraceCommand {
         /// Refuse circles with more distinct pixels than this (R = 2^30 has about 6·10^9).
         #[arg(long, default_value_t = 1_000_000)]
         limit: u64,
+        /// Print each decision's explanation (the lesson's lines) instead of the table.
+        #[arg(long, conflicts_with = "format")]
+        explain: bool,
     },
 }
 
@@ -90,6 +98,7 @@ pub fn run(command: TraceCommand, out: &mut impl Write) -> Result<(), Failure> {
             tie,
             format,
             limit,
+            explain,
         } => {
             let trace = LineTrace::new(IVec2::new(x0, y0), IVec2::new(x1, y1), tie);
             if let Some(limit) = limit
@@ -100,6 +109,12 @@ pub fn run(command: TraceCommand, out: &mut impl Write) -> Result<(), Failure> {
                     trace.pixel_count()
                 )));
             }
+            if explain {
+                for step in trace.steps() {
+                    write!(out, "{}", line_step(&trace, &step))?;
+                }
+                return Ok(());
+            }
             Ok(write_line_trace(out, &trace, format)?)
         }
         TraceCommand::Circle {
@@ -108,6 +123,7 @@ pub fn run(command: TraceCommand, out: &mut impl Write) -> Result<(), Failure> {
             variant,
             format,
             limit,
+            explain,
         } => {
             let trace = CircleTrace::new(center, radius, variant)?;
             if trace.pixel_count() > limit {
@@ -115,6 +131,12 @@ pub fn run(command: TraceCommand, out: &mut impl Write) -> Result<(), Failure> {
                     "the circle has {} pixels, more than --limit {limit}; raise --limit to print them",
                     trace.pixel_count()
                 )));
+            }
+            if explain {
+                for step in trace.steps() {
+                    write!(out, "{}", circle_step(&trace, &step))?;
+                }
+                return Ok(());
             }
             Ok(write_circle_trace(out, &trace, format)?)
         }

@@ -510,6 +510,73 @@ pub fn figure_4(trace: &CircleTrace, step: &CircleStep) -> Vec<CodeLine> {
     lines
 }
 
+/// The comparison checks first octants pixel by pixel up to this many steps (past the f32
+/// divergence radius, whose octant has about 5.9 million).
+pub const COMPARE_STEPS_MAX: u64 = 8_000_000;
+
+/// One variant in the side-by-side comparison of [`compare_variants`].
+#[derive(Clone, Debug)]
+pub struct VariantRow {
+    /// The variant.
+    pub variant: CircleVariant,
+    /// Its trace; `None` where the variant refuses the radius (f32 past 2²⁴).
+    pub trace: Option<CircleTrace>,
+    /// Whether it walks the same first octant as the integer form.
+    pub verdict: &'static str,
+}
+
+/// Every variant on the circle of `setup` (its own variant ignored), each compared pixel by
+/// pixel with the integer form. Costs up to a few runs of an octant of
+/// [`COMPARE_STEPS_MAX`] steps, so the app runs it off the UI thread; `keep_going` is told the
+/// fraction done and stops the work (`None`) when it returns false.
+pub fn compare_variants(
+    setup: &CircleSetup,
+    keep_going: &mut dyn FnMut(f32) -> bool,
+) -> Option<Vec<VariantRow>> {
+    let count = CircleVariant::ALL.len() as f32;
+    let mut traces = Vec::new();
+    for (i, variant) in CircleVariant::ALL.into_iter().enumerate() {
+        if !keep_going(i as f32 / (2.0 * count)) {
+            return None;
+        }
+        traces.push((
+            variant,
+            CircleTrace::new(setup.center, setup.radius, variant).ok(),
+        ));
+    }
+    let reference = traces
+        .first()
+        .and_then(|(_, t)| t.clone())
+        .filter(|t| t.decision_count() <= COMPARE_STEPS_MAX);
+    let mut rows = Vec::new();
+    for (i, (variant, trace)) in traces.into_iter().enumerate() {
+        if !keep_going(0.5 + i as f32 / (2.0 * count)) {
+            return None;
+        }
+        let verdict = match (&trace, &reference) {
+            (None, _) => "not available for this radius",
+            (Some(t), Some(reference)) => {
+                if t.steps()
+                    .map(|s| s.offset)
+                    .eq(reference.steps().map(|s| s.offset))
+                {
+                    "same pixels"
+                } else {
+                    "DIFFERENT pixels"
+                }
+            }
+            (Some(_), None) if variant.is_exact() => "same pixels (proved by the tests)",
+            (Some(_), None) => "too long to compare here",
+        };
+        rows.push(VariantRow {
+            variant,
+            trace,
+            verdict,
+        });
+    }
+    Some(rows)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

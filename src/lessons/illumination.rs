@@ -1,15 +1,41 @@
 //! What the Illumination lesson shows beside the renderer (notes §5.3–5.4): the errata of the
 //! notes' formulas, and material and light presets to start from.
 //!
-//! The lesson's state is a [`crate::scene::Scene`]; the formulas with numbers substituted are
-//! [`crate::scene::Technique::formula`] and [`crate::scene::Technique::substituted`], the click
-//! probe [`crate::shade::render::probe`].
+//! The lesson's state is a [`crate::scene::Scene`]; the formula is
+//! [`crate::scene::Technique::formula`], its numbers at a clicked point
+//! [`crate::lessons::explain::lighting::lighting_at_point`], the click probe
+//! [`crate::shade::render::probe`].
 
-use crate::scene::{Light, LightKind, Material};
+use serde::{Deserialize, Serialize};
+
+use crate::scene::{Light, LightKind, Material, Scene};
+
+/// The Illumination lesson as the student left it: the scene the panels edit and the two
+/// display choices. The clicked point, the previews and the undo history are the app's.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct IlluminationLesson {
+    /// The scene the panels edit.
+    pub scene: Scene,
+    /// Whether Phong and Blinn–Phong are shown side by side.
+    pub compare_specular: bool,
+    /// Whether pixels that overflowed are marked.
+    pub show_overflow: bool,
+}
+
+impl Default for IlluminationLesson {
+    fn default() -> Self {
+        IlluminationLesson {
+            scene: crate::scene::preset("phong_sphere").unwrap_or_default(),
+            compare_specular: false,
+            show_overflow: false,
+        }
+    }
+}
 
 /// Where §5.3–5.4 of the notes and the math disagree: (what the notes say, what is right and
 /// what the app does). The same entries, longer, are in `docs/errata.md`.
-pub const ERRATA: [(&str, &str); 7] = [
+pub const ERRATA: [(&str, &str); 8] = [
     (
         "Technique #3: “we should use min(N·L, 0) to keep negative values out”.",
         "min keeps only the negative values. max(N·L, 0) is meant, and is what the app computes.",
@@ -44,6 +70,12 @@ pub const ERRATA: [(&str, &str); 7] = [
         "§5.4: “reduce all values in proportion so that the greatest value is 1”.",
         "Read per pixel: its three components are divided by the largest when that exceeds 1, \
          which keeps the hue. Clamping each component shifts bright colours towards white.",
+    ),
+    (
+        "Technique #4 dims the light with distance: f = 1/(C + Ld + Qd²).",
+        "Where C + Ld + Qd² < 1, f > 1 and the light brightens (the techniques scene has C = 0.5). \
+         The notes write no clamp; Foley uses min(f, 1). The app computes the notes' formula \
+         unless the scene asks for the clamp, as the techniques scene does.",
     ),
 ];
 

@@ -189,14 +189,6 @@ impl CircleChoice {
             CircleChoice::SE => IVec2::new(1, -1),
         }
     }
-
-    /// The update of `d` in the notes' symbols.
-    pub fn update_formula(self) -> &'static str {
-        match self {
-            CircleChoice::E => "d + 2x_p + 3",
-            CircleChoice::SE => "d + 2(x_p − y_p) + 5",
-        }
-    }
 }
 
 /// One decision at `(x_p, y_p)`: the value of `d`, the move and the update.

@@ -476,6 +476,12 @@ impl TriangleTrace {
         self.vertices
     }
 
+    /// The vertices as the trace uses them, snapped to the 1/256-pixel grid of the fill rule.
+    pub fn snapped_vertices(&self) -> [DVec2; 3] {
+        self.vertices
+            .map(|v| DVec2::new(snap(v.x) as f64, snap(v.y) as f64) / ONE as f64)
+    }
+
     /// The values at the vertices as given.
     pub fn values(&self) -> [DVec3; 3] {
         self.values

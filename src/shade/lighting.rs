@@ -11,7 +11,9 @@
 //! with the products `e, g, a_i, d_i, s_i` chosen per technique (see [`Technique`] and
 //! [`Shader::new`]); `f_i = 0` where `N·L_i ≤ 0` (no highlight from a light behind the surface),
 //! `dot_i = max(N·H_i, 0)` (Blinn–Phong, what OpenGL computes) or `max(R_i·V, 0)` (Phong, the
-//! notes); `att_i = 1/(k_c + k_l d + k_q d²)` for positional lights and 1 for directional ones;
+//! notes; by default each formula as written, [`SpecularModel::for_technique`]);
+//! `att_i = 1/(k_c + k_l d + k_q d²)` for positional lights and 1 for directional ones (clamped
+//! to 1 in #4–#7 when the scene asks for Foley's `min(·, 1)`);
 //! `spot_i = max(−L_i·D_i, 0)^e` inside the cone, 0 outside, 1 when the cutoff is 180°.
 //!
 //! # Hard cases (each defined, none gives NaN or ∞)
@@ -38,7 +40,7 @@
 use glam::{DMat4, DVec3};
 use serde::Serialize;
 
-use crate::scene::{LightKind, Material, Overflow, Scene, SpecularModel, Technique};
+use crate::scene::{LightKind, Material, Overflow, SpecularModel, Technique};
 
 /// Luminance of a linear RGB colour (ITU-R BT.709 weights).
 pub fn luminance(c: DVec3) -> f64 {
@@ -308,10 +310,12 @@ pub struct Shader {
     pub lights: Vec<ShaderLight>,
     /// σ (the notes' `n`).
     pub shininess: f64,
-    /// `(N·H)` or `(R·V)`.
+    /// `(N·H)` or `(R·V)`, resolved for the technique (never `ByTechnique`).
     pub specular_model: SpecularModel,
     /// `V` from the point to the eye, or (0, 0, 1).
     pub local_viewer: bool,
+    /// Whether attenuation is clamped to 1 (Foley's `min(·, 1)`; techniques #4–#7 only).
+    pub clamp_attenuation: bool,
 }
 
 /// The per-term geometry of one light at one point.
@@ -469,8 +473,18 @@ impl Shader {
             global_ambient,
             lights,
             shininess: material.shininess,
-            specular_model,
+            specular_model: specular_model.for_technique(technique),
             local_viewer,
+            clamp_attenuation: false,
+        }
+    }
+
+    /// The shader with the notes' attenuation clamped to 1 when `clamp` is set and the
+    /// technique is one of the notes' (#4–#7); OpenGL's equation is left as OpenGL has it.
+    pub fn with_attenuation_clamp(self, clamp: bool, technique: Technique) -> Shader {
+        Shader {
+            clamp_attenuation: clamp && technique != Technique::OpenGl,
+            ..self
         }
     }
 
@@ -611,6 +625,9 @@ impl Shader {
             count[3] += 1;
             if let Some(d) = distance {
                 parts.attenuation = attenuation(light.k, d);
+                if self.clamp_attenuation {
+                    parts.attenuation = parts.attenuation.min(1.0);
+                }
             }
         }
         if t.spot {
@@ -706,7 +723,7 @@ impl Technique {
     /// The technique's formula as the notes write it, for the lesson (with the specular dot
     /// product of `model`).
     pub fn formula(self, model: SpecularModel) -> &'static str {
-        let blinn = model == SpecularModel::BlinnPhong;
+        let blinn = model.for_technique(self) == SpecularModel::BlinnPhong;
         match self {
             Technique::T1 => "I = k_i",
             Technique::T2 => "I = I_a k_a",
@@ -732,117 +749,6 @@ impl Technique {
             Technique::OpenGl => {
                 "V_λ = O_eλ + M_aλ O_aλ + Σ_i att_i spot_i [I_aλ O_aλ + max(N·L, 0) I_dλ O_dλ \
                  + f_i max(R·V, 0)^σ I_sλ O_sλ]_i"
-            }
-        }
-    }
-
-    /// The formula with the numbers of `breakdown` (a probe of object `object` of `scene`)
-    /// substituted, one line per colour channel for the colour techniques, ending in the
-    /// result before the overflow rule.
-    pub fn substituted(self, scene: &Scene, object: usize, breakdown: &Breakdown) -> String {
-        let material = scene
-            .objects
-            .get(object)
-            .map(|o| o.material.clone())
-            .unwrap_or_default();
-        let m_a = rgb(scene.global_ambient);
-        let light_of = |t: &LightTerms| scene.lights.get(t.index).cloned().unwrap_or_default();
-        let sum = breakdown.sum_before_clamp;
-        let f = |x: f64| format!("{x:.3}");
-        match self {
-            Technique::T1 => format!("I = k_i = {}", f(material.k_i)),
-            Technique::T2 => format!(
-                "I = I_a k_a = {}·{} = {}",
-                f(luminance(m_a)),
-                f(material.k_a),
-                f(sum.x)
-            ),
-            Technique::T3 | Technique::T4 => {
-                let mut text = format!("I = {}·{}", f(luminance(m_a)), f(material.k_a));
-                for t in &breakdown.per_light {
-                    let att = if self == Technique::T4 {
-                        format!("{}·", f(t.attenuation))
-                    } else {
-                        String::new()
-                    };
-                    text += &format!(
-                        " + {att}{}·{}·max({}, 0)",
-                        f(luminance(rgb(light_of(t).diffuse))),
-                        f(material.k_d),
-                        f(t.geometry.n_dot_l)
-                    );
-                }
-                text + &format!(" = {}", f(sum.x))
-            }
-            Technique::T5 | Technique::T6 | Technique::T7 | Technique::OpenGl => {
-                let mut lines = Vec::new();
-                for (channel, name) in ["r", "g", "b"].iter().enumerate() {
-                    let at = |c: DVec3| c[channel];
-                    let mut text = if self == Technique::OpenGl {
-                        format!(
-                            "V_{name} = {} + {}·{}",
-                            f(material.emission[channel]),
-                            f(at(m_a)),
-                            f(material.ambient[channel])
-                        )
-                    } else {
-                        format!(
-                            "I_{name} = {}·{}·{}",
-                            f(at(m_a)),
-                            f(material.k_a),
-                            f(material.diffuse[channel])
-                        )
-                    };
-                    for t in &breakdown.per_light {
-                        let light = light_of(t);
-                        let spec_on = t.geometry.n_dot_l > 0.0;
-                        let ndl = format!("max({}, 0)", f(t.geometry.n_dot_l));
-                        let spec_dot = format!(
-                            "{}{}^{}",
-                            if spec_on { "" } else { "0·" },
-                            f(t.geometry.specular_dot),
-                            f(material.shininess)
-                        );
-                        text += &match self {
-                            Technique::T5 => format!(
-                                " + {}·{}·{}·{}·{ndl}",
-                                f(t.attenuation),
-                                f(light.diffuse[channel]),
-                                f(material.k_d),
-                                f(material.diffuse[channel])
-                            ),
-                            Technique::T6 | Technique::T7 => {
-                                let o_s = if self == Technique::T7 {
-                                    format!("·{}", f(material.specular[channel]))
-                                } else {
-                                    String::new()
-                                };
-                                format!(
-                                    " + {}·{}·({}·{}·{ndl} + {}{o_s}·{spec_dot})",
-                                    f(t.attenuation),
-                                    f(light.diffuse[channel]),
-                                    f(material.k_d),
-                                    f(material.diffuse[channel]),
-                                    f(material.k_s)
-                                )
-                            }
-                            _ => format!(
-                                " + {}·{}·[{}·{} + {ndl}·{}·{} + {spec_dot}·{}·{}]",
-                                f(t.attenuation),
-                                f(t.spot),
-                                f(light.ambient[channel]),
-                                f(material.ambient[channel]),
-                                f(light.diffuse[channel]),
-                                f(material.diffuse[channel]),
-                                f(light.specular[channel]),
-                                f(material.specular[channel])
-                            ),
-                        };
-                    }
-                    text += &format!(" = {}", f(at(sum)));
-                    lines.push(text);
-                }
-                lines.join("\n")
             }
         }
     }
@@ -1164,37 +1070,6 @@ mod tests {
         close(total, b.sum_before_clamp);
         assert!(b.per_light[0].spot > 0.0 && b.per_light[0].spot < 1.0);
         assert!(b.per_light[0].attenuation < 1.0);
-    }
-
-    #[test]
-    fn substituted_formulas_end_in_the_result() {
-        let scene = crate::scene::preset("techniques").unwrap();
-        let view = DMat4::look_at_rh(
-            DVec3::from(scene.camera.eye),
-            DVec3::from(scene.camera.target),
-            DVec3::from(scene.camera.up),
-        );
-        let lights = EyeLight::all_from_scene(&scene.lights, &view);
-        for t in Technique::ALL {
-            let shader = Shader::new(
-                t,
-                &scene.objects[0].material,
-                rgb(scene.global_ambient),
-                &lights,
-                &[Terms::ALL],
-                &[true],
-                scene.specular_model,
-                scene.local_viewer,
-            );
-            let b = shader.breakdown(DVec3::new(0.0, 0.0, -4.0), DVec3::Z, Overflow::Clamp);
-            let text = t.substituted(&scene, 0, &b);
-            let last = format!("{:.3}", b.sum_before_clamp.x);
-            assert!(
-                text.lines().next().unwrap().ends_with(&last),
-                "{t:?}: {text} vs {last}"
-            );
-            assert!(!t.formula(scene.specular_model).is_empty());
-        }
     }
 
     proptest! {

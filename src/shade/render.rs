@@ -298,7 +298,8 @@ impl Frame {
                 &enabled,
                 scene.specular_model,
                 scene.local_viewer,
-            );
+            )
+            .with_attenuation_clamp(scene.clamp_attenuation, scene.technique);
             objects.push(ObjectData {
                 vertex_colour: vec![None; mesh.positions.len()],
                 mesh,

@@ -9,6 +9,7 @@ mod cli_color;
 mod cli_shade;
 mod cli_transform;
 mod colour;
+mod explain;
 mod light;
 mod lines;
 mod run;

@@ -64,7 +64,9 @@ fn dragging_k_s_to_zero_changes_the_picture_and_drops_specular_from_the_plan() {
     settle(&mut harness, illumination_busy);
 
     assert_eq!(
-        harness.state().illumination.scene.objects[0].material.k_s,
+        harness.state().illumination.lesson.scene.objects[0]
+            .material
+            .k_s,
         0.0
     );
     let after = harness
@@ -107,7 +109,7 @@ fn the_shading_lesson_steps_through_one_triangle() {
         harness.get_by_role_and_label(Role::Button, "Step").click();
         harness.run();
     }
-    assert_eq!(harness.state().shading.saved.stepper.position, 3);
+    assert_eq!(harness.state().shading.lesson.stepper.position, 3);
     assert!(
         harness
             .query_by_label_contains("the span covers pixels")

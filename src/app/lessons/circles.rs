@@ -10,7 +10,9 @@ use tiny_skia::Pixmap;
 use super::{Lesson, LessonEnv};
 use crate::accuracy::Topic;
 use crate::app::history::History;
+use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
+use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
@@ -21,8 +23,10 @@ use crate::canvas::circles::{CircleCanvas, render, render_trace};
 use crate::canvas::grid::GridView;
 use crate::canvas::palette::Palette;
 use crate::lessons::circles::{
-    CircleLesson, CircleSetup, ERRATA, figure_3, figure_4, presets, table_csv,
+    CircleLesson, CircleSetup, ERRATA, VariantRow, compare_variants, figure_3, figure_4, presets,
+    table_csv,
 };
+use crate::lessons::explain::circle::circle_step;
 use crate::raster::circle::{CircleChoice, CircleTrace, CircleVariant, Octant, max_radius};
 
 /// What the Circles lesson saves between runs.
@@ -44,8 +48,10 @@ pub struct CirclesUi {
     fit_pending: bool,
     /// The trace of the current setup: the `f32` variant costs a run of the octant to build.
     trace: Option<(CircleSetup, CircleTrace)>,
-    /// Every variant's trace of the current circle, for the side-by-side comparison.
+    /// Every variant's trace of a circle, for the side-by-side comparison: the last finished.
     variants: Option<(CircleSetup, Vec<VariantRow>)>,
+    /// The comparison under way, and the circle it is for.
+    compare_job: Option<(CircleSetup, Job<Vec<VariantRow>>)>,
     history: History<CircleSetup>,
     /// The canvas texture.
     pub preview: Preview<CircleCanvas>,
@@ -72,6 +78,7 @@ impl CirclesUi {
             fit_pending,
             trace: None,
             variants: None,
+            compare_job: None,
             history: History::new(lesson.setup()),
             followed_position: lesson.stepper.position,
             lesson,
@@ -105,61 +112,45 @@ impl CirclesUi {
         }
     }
 
-    /// The four variants on the current circle, with whether each walks the same first octant
-    /// as the integer form. Built when the circle changes, only while the comparison is open.
-    fn variant_traces(&mut self) -> Vec<VariantRow> {
+    /// Shows every variant on the current circle at the current step, compared in a
+    /// background job (the `f32` variant's octant can take seconds) when the circle changed.
+    fn compare_ui(&mut self, ui: &mut egui::Ui) {
         let setup = CircleSetup {
             variant: CircleVariant::Integer,
+            show_duplicates: false,
             ..self.lesson.setup()
         };
-        if let Some((cached, rows)) = &self.variants
-            && *cached == setup
-        {
-            return rows.clone();
+        let current = self.variants.as_ref().is_some_and(|(s, _)| *s == setup);
+        let running = self.compare_job.as_ref().is_some_and(|(s, _)| *s == setup);
+        if !current && !running {
+            self.compare_job = Some((
+                setup,
+                Job::spawn(ui.ctx(), "Comparing the variants…", move |progress| {
+                    compare_variants(&setup, &mut |f| progress.report(f))
+                }),
+            ));
         }
-        let traces: Vec<_> = CircleVariant::ALL
-            .into_iter()
-            .map(|variant| {
-                (
-                    variant,
-                    CircleTrace::new(setup.center, setup.radius, variant).ok(),
-                )
-            })
-            .collect();
-        let reference: Option<Vec<IVec2>> = traces
-            .first()
-            .and_then(|(_, t)| t.as_ref())
-            .filter(|t| t.decision_count() <= COMPARE_STEPS_MAX)
-            .map(|t| t.steps().map(|s| s.offset).collect());
-        let rows: Vec<VariantRow> = traces
-            .into_iter()
-            .map(|(variant, trace)| {
-                let verdict = match (&trace, &reference) {
-                    (None, _) => "not available for this radius",
-                    (Some(t), Some(reference)) => {
-                        if t.steps().map(|s| s.offset).eq(reference.iter().copied()) {
-                            "same pixels"
-                        } else {
-                            "DIFFERENT pixels"
-                        }
+        if let Some((for_setup, job)) = &mut self.compare_job {
+            match job.poll() {
+                Poll::Running(fraction) => {
+                    if progress_ui(ui, &job.label, fraction) {
+                        job.cancel();
                     }
-                    (Some(_), None) if variant.is_exact() => "same pixels (proved by the tests)",
-                    (Some(_), None) => "too long to compare here",
-                };
-                VariantRow {
-                    variant,
-                    trace,
-                    verdict,
                 }
-            })
-            .collect();
-        self.variants = Some((setup, rows.clone()));
-        rows
-    }
-
-    fn compare_ui(&mut self, ui: &mut egui::Ui) {
+                Poll::Done(rows) => {
+                    self.variants = Some((*for_setup, rows));
+                    self.compare_job = None;
+                }
+                Poll::Stopped => self.compare_job = None,
+            }
+        }
+        let Some((shown, rows)) = &self.variants else {
+            return;
+        };
         let k = self.lesson.stepper.position;
-        let rows = self.variant_traces();
+        if *shown != setup {
+            ui.label(RichText::new("(for the previous circle)").weak());
+        }
         ui.label(format!("At step {k}, every variant on this circle:"));
         egui::Grid::new("variants-side-by-side")
             .striped(true)
@@ -170,7 +161,7 @@ impl CirclesUi {
                 ui.strong("choice");
                 ui.strong("first octant vs integer");
                 ui.end_row();
-                for row in &rows {
+                for row in rows {
                     ui.label(row.variant.cli_name());
                     let decision = row
                         .trace
@@ -381,68 +372,11 @@ impl CirclesUi {
     fn step_ui(&mut self, ui: &mut egui::Ui) {
         let trace = self.trace();
         let step = self.lesson.current_in(&trace);
-        ui.strong(format!("Step {} of {}", step.k, trace.decision_count()));
-        let (x, y) = (step.offset.x, step.offset.y);
-        let Some(decision) = step.decision else {
-            ui.label(format!(
-                "The loop has ended (y ≤ x): (x_p, y_p) = ({x}, {y}) is the last first-octant \
-                 pixel. With its mirrors the circle has {} distinct pixels.",
-                trace.pixel_count()
-            ));
-            return;
-        };
-        let [e, se] = step.candidates();
-        let m = step.midpoint();
         let quiz = self.lesson.quiz.enabled;
-        let mut lines = vec![
-            format!("Plotted: (x_p, y_p) = ({x}, {y}), with its 7 mirrors"),
-            format!(
-                "Candidates: E = ({}, {}) and SE = ({}, {})",
-                e.x, e.y, se.x, se.y
-            ),
-            format!("M = (x_p + 1, y_p − ½) = ({}, {})", m.x, fmt_half(m.y)),
-            "F(M) = (x_p + 1)² + (y_p − ½)² − R²".to_owned(),
-            format!(
-                "     = {}² + {}² − {}² = {}",
-                m.x,
-                fmt_half(m.y),
-                trace.radius,
-                exact_f_of_m(step.offset, trace.radius)
-            ),
-            format!("d = {}  ({})", decision.d, d_meaning(trace.variant)),
-        ];
-        if quiz {
-            // The sign of d is the answer: leave the arithmetic to the student.
-            lines.truncate(4);
-        }
-        for line in lines {
-            ui.label(RichText::new(line).monospace());
-        }
-        if quiz {
+        explanation_ui(ui, &circle_step(&trace, &step), quiz);
+        if quiz && step.decision.is_some() {
             ui.label("Work out the sign of F(M), then choose; the answer is revealed after.");
-            return;
         }
-        let why = if decision.d.is_negative() {
-            "d < 0: M is inside the circle, so the circle passes above M → E"
-        } else {
-            "d ≥ 0: M is outside the circle, so the circle passes below M → SE"
-        };
-        ui.add(egui::Label::new(why).wrap());
-        let (symbol, value) = match decision.choice {
-            CircleChoice::E => ("2x_p + 3", decision.delta_e),
-            CircleChoice::SE => ("2(x_p − y_p) + 5", decision.delta_se),
-        };
-        ui.label(
-            RichText::new(format!(
-                "→ {}: d ← d + {symbol} = {} + {} = {}",
-                decision.choice.name(),
-                decision.d,
-                signed(value),
-                decision.d_next
-            ))
-            .monospace()
-            .strong(),
-        );
     }
 
     fn mirrors_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
@@ -567,61 +501,6 @@ impl CirclesUi {
         {
             self.view.center = pixel.as_dvec2();
         }
-    }
-}
-
-/// The comparison checks first octants pixel by pixel up to this many steps (past the f32
-/// divergence radius, whose octant has about 5.9 million).
-const COMPARE_STEPS_MAX: u64 = 8_000_000;
-
-/// One variant in the side-by-side comparison.
-#[derive(Clone)]
-struct VariantRow {
-    variant: CircleVariant,
-    /// `None` where the variant refuses the radius (f32 past 2²⁴).
-    trace: Option<CircleTrace>,
-    verdict: &'static str,
-}
-
-/// `F(M)` exactly, as a decimal: `(x + 1)² + (y − ½)² − R²` is an integer plus ¼.
-fn exact_f_of_m(offset: IVec2, radius: i64) -> String {
-    let (x, y, r) = (
-        i128::from(offset.x),
-        i128::from(offset.y),
-        i128::from(radius),
-    );
-    // 4·F(M) = 4(x + 1)² + (2y − 1)² − 4R², an integer ≡ 1 (mod 4).
-    let four_f = 4 * (x + 1) * (x + 1) + (2 * y - 1) * (2 * y - 1) - 4 * r * r;
-    let sign = if four_f < 0 { "-" } else { "" };
-    let (whole, quarters) = (four_f.abs() / 4, four_f.abs() % 4);
-    let fraction = ["", ".25", ".5", ".75"][quarters as usize];
-    format!("{sign}{whole}{fraction}")
-}
-
-/// What `d` is in each variant, relative to `F(M)`.
-fn d_meaning(variant: CircleVariant) -> &'static str {
-    match variant {
-        CircleVariant::Integer | CircleVariant::SecondOrder => "F(M) − ¼: same sign, integers only",
-        CircleVariant::Float => "F(M) in f64, from 5/4 − R",
-        CircleVariant::F32 => "F(M) in f32: rounded once it passes 2²⁴",
-    }
-}
-
-/// Formats a multiple of ½ exactly.
-fn fmt_half(v: f64) -> String {
-    if v.fract() == 0.0 {
-        format!("{v:.0}")
-    } else {
-        format!("{v:.1}")
-    }
-}
-
-/// A number as it stands after a plus sign: negative ones in parentheses.
-fn signed(v: i64) -> String {
-    if v < 0 {
-        format!("({v})")
-    } else {
-        v.to_string()
     }
 }
 
@@ -807,18 +686,5 @@ impl Lesson for CirclesUi {
 
     fn export_pixmap(&self) -> Option<Pixmap> {
         self.last_canvas.as_ref().and_then(render)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn f_of_m_is_printed_exactly() {
-        // R = 10, first step: F(1, 9.5) = 1 + 90.25 − 100 = −8.75.
-        assert_eq!(exact_f_of_m(IVec2::new(0, 10), 10), "-8.75");
-        // R = 1: F(1, 0.5) = 1 + 0.25 − 1 = 0.25.
-        assert_eq!(exact_f_of_m(IVec2::new(0, 1), 1), "0.25");
     }
 }

@@ -5,53 +5,36 @@
 //! by side, and the clamp versus scale-to-max overflow view.
 
 use egui::{Color32, Key, RichText, Stroke, Vec2};
-use glam::{DVec2, IVec2};
-use serde::{Deserialize, Serialize};
+use glam::{DMat4, DVec2, IVec2};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, snapshot_undo};
 use crate::app::history::History;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::layout::errata_ui;
 use crate::app::widgets::scene_controls::{
     file_ui, light_ui, material_ui, orbit, output_ui, plan_ui, presets_ui, shading_ui, shape_ui,
 };
-use crate::lessons::illumination::{ERRATA, light_presets};
-use crate::scene::{Overflow, Scene, SpecularModel, Technique};
+use crate::lessons::explain::Explanation;
+use crate::lessons::explain::lighting::{PointLighting, lighting_at_point};
+use crate::lessons::illumination::{ERRATA, IlluminationLesson, light_presets};
+use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
+use crate::shade::lighting::{EyeLight, rgb};
 use crate::shade::render::{Probe, ProbeVector, probe};
 
-/// What the Illumination lesson saves between runs.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(default)]
-pub struct IlluminationSaved {
-    /// The scene the panels edit.
-    pub scene: Scene,
-    /// Whether Phong and Blinn–Phong are shown side by side.
-    pub compare_specular: bool,
-    /// Whether pixels that overflowed are marked.
-    pub show_overflow: bool,
-}
-
-impl Default for IlluminationSaved {
-    fn default() -> Self {
-        IlluminationSaved {
-            scene: crate::scene::preset("phong_sphere").unwrap_or_default(),
-            compare_specular: false,
-            show_overflow: false,
-        }
-    }
-}
+/// What the Illumination lesson saves between runs: the lesson state (the same fields as
+/// before the state moved into the core, so saved state still loads).
+pub type IlluminationSaved = IlluminationLesson;
 
 /// A clicked pixel, what the probe found there, and the scene and size it was taken at.
 type Probed = (IVec2, Option<Probe>, (Scene, u32, u32));
 
 /// The Illumination lesson in the app.
 pub struct IlluminationUi {
-    /// The scene the panels edit.
-    pub scene: Scene,
-    compare_specular: bool,
-    show_overflow: bool,
+    /// The lesson state the panels edit.
+    pub lesson: IlluminationLesson,
     /// The object whose material the panel edits.
     object: usize,
     history: History<Scene>,
@@ -69,9 +52,7 @@ impl IlluminationUi {
     pub fn from_saved(saved: IlluminationSaved) -> IlluminationUi {
         IlluminationUi {
             history: History::new(saved.scene.clone()),
-            scene: saved.scene,
-            compare_specular: saved.compare_specular,
-            show_overflow: saved.show_overflow,
+            lesson: saved,
             object: 0,
             views: [
                 SceneView::new("illumination"),
@@ -87,11 +68,7 @@ impl IlluminationUi {
 
     /// What to save.
     pub fn saved(&self) -> IlluminationSaved {
-        IlluminationSaved {
-            scene: self.scene.clone(),
-            compare_specular: self.compare_specular,
-            show_overflow: self.show_overflow,
-        }
+        self.lesson.clone()
     }
 
     /// The main preview's last finished render (for tests).
@@ -108,10 +85,15 @@ impl IlluminationUi {
     /// size: (N·H)^(4n) ≈ (R·V)^n near the highlight, since the angle to H is half the angle
     /// between R and V.
     fn other_model(&self) -> Scene {
-        let mut other = self.scene.clone();
-        let (model, factor) = match self.scene.specular_model {
-            SpecularModel::Phong => (SpecularModel::BlinnPhong, 4.0),
+        let mut other = self.lesson.scene.clone();
+        let (model, factor) = match self
+            .lesson
+            .scene
+            .specular_model
+            .for_technique(self.lesson.scene.technique)
+        {
             SpecularModel::BlinnPhong => (SpecularModel::Phong, 0.25),
+            _ => (SpecularModel::BlinnPhong, 4.0),
         };
         other.specular_model = model;
         for o in &mut other.objects {
@@ -123,58 +105,74 @@ impl IlluminationUi {
     fn technique_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
             for technique in Technique::ALL {
-                ui.selectable_value(&mut self.scene.technique, technique, technique.label());
+                ui.selectable_value(
+                    &mut self.lesson.scene.technique,
+                    technique,
+                    technique.label(),
+                );
             }
         });
-        let t = self.scene.technique;
-        ui.label(
-            RichText::new(t.formula(self.scene.specular_model))
-                .monospace()
-                .strong(),
-        );
         match &self.probe {
             Some((_, Some(p), _)) => {
                 ui.label("At the clicked point:");
-                ui.monospace(t.substituted(&self.scene, p.object, &p.breakdown));
+                explanation_ui(ui, &point_explanation(&self.lesson.scene, p), false);
             }
             _ => {
+                let t = self.lesson.scene.technique;
+                ui.label(RichText::new(t.formula(self.lesson.scene.specular_model)).monospace());
                 ui.label("Click the picture to see this formula with the numbers of that point; drag it to turn the camera.");
             }
         }
-        shading_ui(ui, &mut self.scene.shading);
-        ui.horizontal(|ui| {
+        shading_ui(ui, &mut self.lesson.scene.shading);
+        ui.horizontal_wrapped(|ui| {
             ui.label("Specular model");
             ui.selectable_value(
-                &mut self.scene.specular_model,
+                &mut self.lesson.scene.specular_model,
+                SpecularModel::ByTechnique,
+                "as written (R·V in #6, #7; N·H in OpenGL)",
+            );
+            ui.selectable_value(
+                &mut self.lesson.scene.specular_model,
                 SpecularModel::Phong,
                 "Phong (R·V)ⁿ",
             );
             ui.selectable_value(
-                &mut self.scene.specular_model,
+                &mut self.lesson.scene.specular_model,
                 SpecularModel::BlinnPhong,
                 "Blinn–Phong (N·H)ⁿ",
             );
         });
-        ui.checkbox(&mut self.scene.local_viewer, "Local viewer")
+        ui.checkbox(
+            &mut self.lesson.scene.clamp_attenuation,
+            "Clamp the attenuation: min(1/(C + Ld + Qd²), 1), as Foley does",
+        )
+        .on_hover_text(
+            "The notes write no clamp, so with C < 1 a near light brightens the surface; \
+             #4–#7 only (OpenGL's equation has none)",
+        );
+        ui.checkbox(&mut self.lesson.scene.local_viewer, "Local viewer")
             .on_hover_text("V from the point to the eye; off: V = (0, 0, 1), OpenGL's default");
         ui.checkbox(
-            &mut self.compare_specular,
+            &mut self.lesson.compare_specular,
             "Phong and Blinn–Phong side by side (n_Blinn = 4·n_Phong)",
         );
         ui.horizontal(|ui| {
             ui.label("Overflow");
             ui.selectable_value(
-                &mut self.scene.overflow,
+                &mut self.lesson.scene.overflow,
                 Overflow::Clamp,
                 "clamp each component",
             );
             ui.selectable_value(
-                &mut self.scene.overflow,
+                &mut self.lesson.scene.overflow,
                 Overflow::ScaleToMax,
                 "scale so the largest is 1",
             );
         });
-        ui.checkbox(&mut self.show_overflow, "Mark where the sum exceeded 1");
+        ui.checkbox(
+            &mut self.lesson.show_overflow,
+            "Mark where the sum exceeded 1",
+        );
     }
 
     fn probe_ui(&self, ui: &mut egui::Ui) {
@@ -248,14 +246,14 @@ impl IlluminationUi {
         let view = &self.views[which];
         if let Some(shown) = &view.shown {
             area.paint(ui, &shown.texture);
-            if self.show_overflow
+            if self.lesson.show_overflow
                 && let Some(overflow) = &shown.overflow
             {
                 area.paint(ui, overflow);
             }
-            let model = match scene.specular_model {
-                SpecularModel::Phong => "Phong (R·V)ⁿ",
+            let model = match scene.specular_model.for_technique(scene.technique) {
                 SpecularModel::BlinnPhong => "Blinn–Phong (N·H)ⁿ",
+                _ => "Phong (R·V)ⁿ",
             };
             let caption = if env.timings {
                 format!(
@@ -281,7 +279,7 @@ impl IlluminationUi {
             );
         }
         if area.response.dragged() {
-            orbit(&mut self.scene.camera, area.response.drag_delta());
+            orbit(&mut self.lesson.scene.camera, area.response.drag_delta());
         }
         if which == 0 {
             if area.response.clicked()
@@ -291,13 +289,13 @@ impl IlluminationUi {
                 self.clicked = Some(IVec2::new(at.x as i32, at.y as i32));
             }
             if let Some(pixel) = self.clicked {
-                let key = (self.scene.clone(), w, h);
+                let key = (self.lesson.scene.clone(), w, h);
                 if self
                     .probe
                     .as_ref()
                     .is_none_or(|(p, _, k)| *p != pixel || *k != key)
                 {
-                    let found = probe(&self.scene, w, h, pixel);
+                    let found = probe(&self.lesson.scene, w, h, pixel);
                     self.probe = Some((pixel, found, key));
                 }
             }
@@ -306,9 +304,14 @@ impl IlluminationUi {
             }
             area.describe(&format!(
                 "rendered scene, {} objects, {} lights, {}",
-                self.scene.objects.len(),
-                self.scene.lights.iter().filter(|l| l.enabled).count(),
-                self.scene.technique.label()
+                self.lesson.scene.objects.len(),
+                self.lesson
+                    .scene
+                    .lights
+                    .iter()
+                    .filter(|l| l.enabled)
+                    .count(),
+                self.lesson.scene.technique.label()
             ));
         }
     }
@@ -345,6 +348,27 @@ fn draw_vectors(ui: &egui::Ui, area: &CanvasArea, p: &Probe) {
     ui.painter().circle_filled(from, 4.0, Color32::WHITE);
 }
 
+/// The explanation of the lighting at probe `p` of `scene`.
+fn point_explanation(scene: &Scene, p: &Probe) -> Explanation {
+    let material = scene
+        .objects
+        .get(p.object)
+        .map(|o| o.material.clone())
+        .unwrap_or_default();
+    // Only the lights' colours and coefficients are read, which no view changes.
+    let lights = EyeLight::all_from_scene(&scene.lights, &DMat4::IDENTITY);
+    lighting_at_point(&PointLighting {
+        technique: scene.technique,
+        specular_model: scene.specular_model.for_technique(scene.technique),
+        clamp_attenuation: scene.clamp_attenuation,
+        material: &material,
+        global_ambient: rgb(scene.global_ambient),
+        lights: &lights,
+        breakdown: &p.breakdown,
+        interpolated: scene.shading == Shading::Gouraud,
+    })
+}
+
 impl Lesson for IlluminationUi {
     fn title(&self) -> &'static str {
         "Illumination"
@@ -356,7 +380,7 @@ impl Lesson for IlluminationUi {
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Illumination");
-        if let Some(name) = presets_ui(ui, "illumination-presets", &mut self.scene) {
+        if let Some(name) = presets_ui(ui, "illumination-presets", &mut self.lesson.scene) {
             self.note = Some(name);
             self.clicked = None;
             self.probe = None;
@@ -366,7 +390,7 @@ impl Lesson for IlluminationUi {
         }
         file_ui(
             ui,
-            &mut self.scene,
+            &mut self.lesson.scene,
             &mut self.path_text,
             &mut self.file_message,
         );
@@ -379,7 +403,7 @@ impl Lesson for IlluminationUi {
             .id_salt("material")
             .default_open(true)
             .show(ui, |ui| {
-                let count = self.scene.objects.len();
+                let count = self.lesson.scene.objects.len();
                 if count > 1 {
                     ui.horizontal(|ui| {
                         let label = ui.label("Object");
@@ -388,30 +412,30 @@ impl Lesson for IlluminationUi {
                     });
                 }
                 self.object = self.object.min(count.saturating_sub(1));
-                if let Some(object) = self.scene.objects.get_mut(self.object) {
+                if let Some(object) = self.lesson.scene.objects.get_mut(self.object) {
                     shape_ui(ui, &mut object.shape);
                     material_ui(ui, &mut object.material);
                 }
             });
-        egui::CollapsingHeader::new(format!("Lights ({})", self.scene.lights.len()))
+        egui::CollapsingHeader::new(format!("Lights ({})", self.lesson.scene.lights.len()))
             .id_salt("lights")
             .show(ui, |ui| {
                 let mut remove = None;
-                for (i, light) in self.scene.lights.iter_mut().enumerate() {
+                for (i, light) in self.lesson.scene.lights.iter_mut().enumerate() {
                     if light_ui(ui, i, light) {
                         remove = Some(i);
                     }
                     ui.separator();
                 }
                 if let Some(i) = remove {
-                    self.scene.lights.remove(i);
+                    self.lesson.scene.lights.remove(i);
                 }
-                if self.scene.lights.len() < crate::scene::MAX_LIGHTS {
+                if self.lesson.scene.lights.len() < crate::scene::MAX_LIGHTS {
                     ui.horizontal_wrapped(|ui| {
                         ui.label("Add");
                         for (name, light) in light_presets() {
                             if ui.button(name).clicked() {
-                                self.scene.lights.push(light);
+                                self.lesson.scene.lights.push(light);
                             }
                         }
                     });
@@ -419,7 +443,7 @@ impl Lesson for IlluminationUi {
             });
         egui::CollapsingHeader::new("Output and gamma")
             .id_salt("output")
-            .show(ui, |ui| output_ui(ui, &mut self.scene));
+            .show(ui, |ui| output_ui(ui, &mut self.lesson.scene));
         ui.separator();
         if let Some(shown) = &self.views[0].shown {
             plan_ui(ui, &shown.render, env.timings);
@@ -436,16 +460,16 @@ impl Lesson for IlluminationUi {
     fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         egui::CentralPanel::default().show(ui, |ui| {
             let available = ui.available_size();
-            if self.compare_specular {
+            if self.lesson.compare_specular {
                 let size = Vec2::new((available.x - 8.0) / 2.0, available.y);
-                let scene = self.scene.clone();
+                let scene = self.lesson.scene.clone();
                 let other = self.other_model();
                 ui.horizontal_top(|ui| {
                     self.preview_ui(ui, env, size, 0, &scene);
                     self.preview_ui(ui, env, size, 1, &other);
                 });
             } else {
-                let scene = self.scene.clone();
+                let scene = self.lesson.scene.clone();
                 self.preview_ui(ui, env, available, 0, &scene);
             }
         });
@@ -463,7 +487,7 @@ impl Lesson for IlluminationUi {
     }
 
     fn end_frame(&mut self, ctx: &egui::Context) {
-        self.history.commit_finished(ctx, &self.scene);
+        self.history.commit_finished(ctx, &self.lesson.scene);
     }
 
     snapshot_undo!(scene);

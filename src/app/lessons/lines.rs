@@ -10,6 +10,7 @@ use super::{Lesson, LessonEnv};
 use crate::accuracy::Topic;
 use crate::app::history::History;
 use crate::app::preview::Preview;
+use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
@@ -18,8 +19,9 @@ use crate::app::widgets::step_table::{Column, step_table_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::grid::GridView;
 use crate::canvas::lines::{LineCanvas, render};
+use crate::lessons::explain::line::{distance_from_line, line_step};
 use crate::lessons::lines::{ERRATA, LineLesson, LineSetup, figure_1, presets, table_csv};
-use crate::raster::line::{Choice, LineTrace, TieRule};
+use crate::raster::line::{Choice, TieRule};
 
 /// What the Lines lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -233,92 +235,11 @@ impl LinesUi {
 
     fn step_ui(&self, ui: &mut egui::Ui) {
         let trace = self.lesson.trace();
-        let step = self.lesson.current();
-        let n = trace.decision_count();
-        ui.strong(format!("Step {} of {n}", step.k));
-        let p = step.pixel;
-        let Some(decision) = step.decision else {
-            ui.label(format!(
-                "The loop has ended: the last pixel (x1, y1) = ({}, {}) is plotted after it, \
-                 as in Figure 1. The line has {} pixels.",
-                p.x,
-                p.y,
-                trace.pixel_count()
-            ));
-            return;
-        };
-        let [straight, diagonal] = trace.candidates(p);
-        let (straight_name, diagonal_name) = (
-            trace.choice_name(Choice::Straight),
-            trace.choice_name(Choice::Diagonal),
-        );
-        let m = straight.as_dvec2() + trace.minor_step.as_dvec2() * 0.5;
-        let offset = p.as_i64vec2() - self.lesson.from.as_i64vec2();
-        let v = offset.dot(trace.minor_step.as_i64vec2());
-        let k = step.k;
         let quiz = self.lesson.quiz.enabled;
-        let mut lines = vec![
-            format!("Plotted: (x_p, y_p) = ({}, {})", p.x, p.y),
-            format!(
-                "Candidates: {straight_name} = ({}, {}) and {diagonal_name} = ({}, {})",
-                straight.x, straight.y, diagonal.x, diagonal.y
-            ),
-            format!(
-                "Midpoint between them: M = ({}, {})",
-                fmt_half(m.x),
-                fmt_half(m.y)
-            ),
-            "d = 2F(M) = 2(k + 1)·dv − (2v + 1)·du".to_owned(),
-            format!(
-                "  = 2·({k} + 1)·{} − (2·{v} + 1)·{} = {}",
-                trace.dv, trace.du, decision.d
-            ),
-            format!("F(M) = d / 2 = {}", fmt_half(decision.d as f64 / 2.0)),
-        ];
-        if let Some(notes) = notes_form(&trace, p) {
-            lines.push(notes);
-        }
-        if quiz {
-            // The sign of d is the answer: leave the arithmetic to the student.
-            lines.truncate(4);
-        }
-        for line in lines {
-            ui.label(RichText::new(line).monospace());
-        }
-        ui.label(
-            RichText::new(format!(
-                "k = {k} steps along the major axis, v = {v} along the minor axis, from (x0, y0)."
-            ))
-            .weak(),
-        );
-        if quiz {
+        explanation_ui(ui, &line_step(&trace, &self.lesson.current()), quiz);
+        if quiz && self.lesson.current().decision.is_some() {
             ui.label("Work out the sign of d, then choose; the answer is revealed after.");
-            return;
         }
-        let why = match decision.d.signum() {
-            -1 => format!("d < 0: the line passes on the {straight_name} side of M"),
-            1 => format!("d > 0: the line passes on the {diagonal_name} side of M"),
-            _ => format!(
-                "d = 0: M is on the line, a tie; the {} rule takes {}",
-                trace.tie.cli_name(),
-                trace.choice_name(decision.choice)
-            ),
-        };
-        ui.add(egui::Label::new(why).wrap());
-        let (name, symbol) = match decision.choice {
-            Choice::Straight => (straight_name, "L"),
-            Choice::Diagonal => (diagonal_name, "H"),
-        };
-        ui.label(
-            RichText::new(format!(
-                "→ {name}: d ← d + {symbol} = {} + {} = {}",
-                decision.d,
-                signed(decision.increment.value()),
-                decision.d_next
-            ))
-            .monospace()
-            .strong(),
-        );
     }
 
     fn code_ui(&self, ui: &mut egui::Ui) {
@@ -395,70 +316,16 @@ impl LinesUi {
         if step.pixel != pixel {
             return;
         }
-        let (num, den) = trace.minor_error(k);
-        let g = gcd(num.unsigned_abs(), den.unsigned_abs()).max(1) as i128;
         let axis = if trace.steep { "x" } else { "y" };
-        let exact = if num == 0 {
-            "0".to_owned()
-        } else {
-            format!("{}/{}", num.abs() / g, den / g)
-        };
         ui.label(format!("step k = {k} of the line"));
         ui.label(format!(
-            "distance from the ideal line along {axis}: {exact} = {:.4} (never more than ½)",
-            num.abs() as f64 / den as f64
+            "distance from the ideal line along {axis}: {} (never more than ½)",
+            distance_from_line(&trace, k)
         ));
         if k > self.lesson.stepper.position {
             ui.label(RichText::new("not plotted yet").weak());
         }
     }
-}
-
-/// In the notes' own octant (0 ≤ dy ≤ dx), `F(M)` in the notes' form
-/// `(x_p + 1)·dy − (y_p + ½)·dx + B·dx` with the current values.
-fn notes_form(trace: &LineTrace, p: IVec2) -> Option<String> {
-    let (dx, dy) = (
-        i128::from(trace.to.x) - i128::from(trace.from.x),
-        i128::from(trace.to.y) - i128::from(trace.from.y),
-    );
-    if !(dx > 0 && (0..=dx).contains(&dy)) {
-        return None;
-    }
-    let (x0, y0) = (i128::from(trace.from.x), i128::from(trace.from.y));
-    let b_dx = y0 * dx - x0 * dy;
-    let (xp, yp) = (i128::from(p.x), i128::from(p.y));
-    let two_f = 2 * (xp + 1) * dy - (2 * yp + 1) * dx + 2 * b_dx;
-    Some(format!(
-        "Notes: F(M) = (x_p + 1)·dy − (y_p + ½)·dx + B·dx\n  = {}·{dy} − {}·{dx} + {b_dx} = {}",
-        xp + 1,
-        fmt_half(yp as f64 + 0.5),
-        fmt_half(two_f as f64 / 2.0)
-    ))
-}
-
-/// Formats a multiple of ½ exactly: `3`, `1.5`, `-0.5`.
-fn fmt_half(v: f64) -> String {
-    if v.fract() == 0.0 {
-        format!("{v:.0}")
-    } else {
-        format!("{v:.1}")
-    }
-}
-
-/// A number as it stands after a plus sign: negative ones in parentheses.
-fn signed(v: i64) -> String {
-    if v < 0 {
-        format!("({v})")
-    } else {
-        v.to_string()
-    }
-}
-
-fn gcd(mut a: u128, mut b: u128) -> u128 {
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    a
 }
 
 impl Lesson for LinesUi {
@@ -648,13 +515,6 @@ impl LinesUi {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn halves_print_exactly() {
-        assert_eq!(fmt_half(3.0), "3");
-        assert_eq!(fmt_half(-0.5), "-0.5");
-        assert_eq!(fmt_half(2_147_483_647.5), "2147483647.5");
-    }
 
     #[test]
     fn undo_restores_the_endpoints_but_not_the_step_or_the_score() {

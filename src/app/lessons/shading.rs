@@ -4,8 +4,7 @@
 
 use egui::{Color32, Key, RichText, Stroke, Vec2};
 use egui_plot::{Line, Plot, PlotPoints};
-use glam::{DVec2, DVec3};
-use serde::{Deserialize, Serialize};
+use glam::DVec2;
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, snapshot_undo};
@@ -15,44 +14,21 @@ use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::layout::errata_ui;
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::scene_controls::{plan_ui, presets_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::triangle::{TriangleCanvas, render};
-use crate::lessons::shading::ERRATA;
-use crate::raster::stepper::Stepper;
-use crate::raster::triangle::{TriangleStepKind, TriangleTrace};
+use crate::lessons::explain::triangle::triangle_step;
+use crate::lessons::shading::{ERRATA, ShadingLesson, TRACE_GRID};
+use crate::raster::triangle::TriangleTrace;
 use crate::scene::{Normals, Scene, Shading, Shape};
 use crate::shade::render::{normal_segments, profile};
 
-/// What the Shading lesson saves between runs.
-#[derive(Clone, Debug, Serialize, Deserialize)]
-#[serde(default)]
-pub struct ShadingSaved {
-    /// The scene shown three ways.
-    pub scene: Scene,
-    /// Where the Mach-band profile is taken, as a fraction of the height (0 top, 1 bottom).
-    pub scanline: f64,
-    /// Whether vertex normals are drawn.
-    pub show_normals: bool,
-    /// Whether the traced triangle interpolates normals (Phong) rather than intensities.
-    pub trace_normals: bool,
-    /// The triangle stepper.
-    pub stepper: Stepper,
-}
-
-impl Default for ShadingSaved {
-    fn default() -> Self {
-        ShadingSaved {
-            scene: crate::scene::preset("mach_bands").unwrap_or_default(),
-            scanline: 0.5,
-            show_normals: false,
-            trace_normals: false,
-            stepper: Stepper::default(),
-        }
-    }
-}
+/// What the Shading lesson saves between runs: the lesson state (the same fields as before the
+/// state moved into the core, so saved state still loads).
+pub type ShadingSaved = ShadingLesson;
 
 /// The three shading modes, left to right.
 const MODES: [(Shading, &str); 3] = [
@@ -64,13 +40,10 @@ const MODES: [(Shading, &str); 3] = [
 /// The tessellation the readouts are measured at, one of the accuracy lesson's quick levels.
 const READOUT_STACKS: u32 = 8;
 
-/// The traced triangle's grid, in pixels.
-const TRACE_GRID: (u32, u32) = (20, 14);
-
 /// The Shading lesson in the app.
 pub struct ShadingUi {
     /// The lesson state the panels edit.
-    pub saved: ShadingSaved,
+    pub lesson: ShadingLesson,
     history: History<Scene>,
     views: [SceneView; 3],
     trace_preview: Preview<TriangleCanvas>,
@@ -83,7 +56,7 @@ impl ShadingUi {
     pub fn from_saved(saved: ShadingSaved) -> ShadingUi {
         ShadingUi {
             history: History::new(saved.scene.clone()),
-            saved,
+            lesson: saved,
             views: [
                 SceneView::new("shading-flat"),
                 SceneView::new("shading-gouraud"),
@@ -97,7 +70,7 @@ impl ShadingUi {
 
     /// What to save.
     pub fn saved(&self) -> ShadingSaved {
-        self.saved.clone()
+        self.lesson.clone()
     }
 
     /// Whether any of the three previews is rendering (for tests).
@@ -110,28 +83,13 @@ impl ShadingUi {
         self.views.iter().filter(|v| v.shown.is_some()).count()
     }
 
-    /// The traced triangle: fixed vertices on the grid, with the values Gouraud shading would
-    /// interpolate (three intensities) or Phong shading (three normals).
+    /// The traced triangle (see [`ShadingLesson::trace`]).
     pub fn trace(&self) -> TriangleTrace {
-        let vertices = [
-            DVec2::new(2.4, 1.3),
-            DVec2::new(17.7, 5.6),
-            DVec2::new(6.2, 12.8),
-        ];
-        let values = if self.saved.trace_normals {
-            [
-                DVec3::new(-0.6, 0.5, 0.62),
-                DVec3::new(0.7, 0.2, 0.69),
-                DVec3::new(0.0, -0.7, 0.71),
-            ]
-        } else {
-            [DVec3::splat(0.9), DVec3::splat(0.35), DVec3::splat(0.1)]
-        };
-        TriangleTrace::new(vertices, values, TRACE_GRID.0, TRACE_GRID.1)
+        self.lesson.trace()
     }
 
     fn tessellation_ui(&mut self, ui: &mut egui::Ui) {
-        let Some(object) = self.saved.scene.objects.first_mut() else {
+        let Some(object) = self.lesson.scene.objects.first_mut() else {
             return;
         };
         if let Shape::Sphere { stacks, slices } = &mut object.shape {
@@ -162,7 +120,7 @@ impl ShadingUi {
                 "averaged face normals",
             );
         });
-        ui.checkbox(&mut self.saved.show_normals, "Draw the vertex normals");
+        ui.checkbox(&mut self.lesson.show_normals, "Draw the vertex normals");
     }
 
     /// Each mode's measured cost and error on the accuracy lesson's sphere of 8 × 16.
@@ -180,50 +138,29 @@ impl ShadingUi {
     fn trace_ui(&mut self, ui: &mut egui::Ui) {
         ui.label(RichText::new("Scan conversion of one triangle").strong());
         ui.horizontal(|ui| {
-            ui.selectable_value(&mut self.saved.trace_normals, false, "Gouraud: intensities");
-            ui.selectable_value(&mut self.saved.trace_normals, true, "Phong: normals");
+            ui.selectable_value(
+                &mut self.lesson.trace_normals,
+                false,
+                "Gouraud: intensities",
+            );
+            ui.selectable_value(&mut self.lesson.trace_normals, true, "Phong: normals");
         });
         let trace = self.trace();
         let len = trace.len();
-        self.saved.stepper.clamp(len);
-        stepper_ui(ui, &mut self.saved.stepper, len);
-        let position = self.saved.stepper.position;
-        let Some(step) = position.checked_sub(1).and_then(|k| trace.step(k)) else {
+        self.lesson.stepper.clamp(len);
+        stepper_ui(ui, &mut self.lesson.stepper, len);
+        let position = self.lesson.stepper.position;
+        let explanation = position
+            .checked_sub(1)
+            .and_then(|k| triangle_step(&trace, k, self.lesson.trace_normals));
+        let Some(explanation) = explanation else {
             ui.label(
                 "Step to begin: each scanline first interpolates the vertex values along the two \
                  edges it crosses, then along the span between them, pixel by pixel.",
             );
             return;
         };
-        let value = if self.saved.trace_normals {
-            let n = step.value;
-            format!(
-                "N = ({:.3}, {:.3}, {:.3}), normalized before lighting",
-                n.x, n.y, n.z
-            )
-        } else {
-            format!("I = {:.3}", step.value.x)
-        };
-        let text = match step.kind {
-            TriangleStepKind::Edge { from, to, x } => format!(
-                "Scanline y = {}: the edge from vertex {from} to vertex {to} crosses it at \
-                 x = {x:.2}; interpolated along the edge, {value}",
-                step.pixel.y
-            ),
-            TriangleStepKind::Span { first, last } if first <= last => format!(
-                "Scanline y = {}: the span covers pixels x = {first} to {last}; it starts at {value}",
-                step.pixel.y
-            ),
-            TriangleStepKind::Span { .. } => format!(
-                "Scanline y = {}: no pixel centre lies between the crossings",
-                step.pixel.y
-            ),
-            TriangleStepKind::Pixel => format!(
-                "Pixel ({}, {}): interpolated along the span, {value}",
-                step.pixel.x, step.pixel.y
-            ),
-        };
-        ui.label(RichText::new(text).monospace());
+        explanation_ui(ui, &explanation, false);
     }
 
     fn trace_canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv, size: Vec2) {
@@ -232,8 +169,8 @@ impl ShadingUi {
         let cell_px = ((cell_points * ppp).floor() as u32).max(4);
         let canvas = TriangleCanvas {
             trace: self.trace(),
-            position: self.saved.stepper.position,
-            normals: self.saved.trace_normals,
+            position: self.lesson.stepper.position,
+            normals: self.lesson.trace_normals,
             grid: TRACE_GRID,
             cell_px,
             style: env.style,
@@ -282,7 +219,7 @@ impl ShadingUi {
             for (i, (mode, caption)) in MODES.into_iter().enumerate() {
                 ui.vertical(|ui| {
                     ui.label(RichText::new(caption).strong());
-                    let mut scene = self.saved.scene.clone();
+                    let mut scene = self.lesson.scene.clone();
                     scene.shading = mode;
                     let area = CanvasArea::allocate(ui, size);
                     let (w, h) = area.pixel_size();
@@ -306,7 +243,7 @@ impl ShadingUi {
                             ui.visuals().error_fg_color,
                         );
                     }
-                    let y = self.saved.scanline * f64::from(h);
+                    let y = self.lesson.scanline * f64::from(h);
                     if mode == Shading::Flat {
                         let at = area.screen_from_pixmap(DVec2::new(0.0, y)).y;
                         ui.painter().hline(
@@ -315,7 +252,7 @@ impl ShadingUi {
                             Stroke::new(1.5, Color32::from_rgb(0xe6, 0x9f, 0x00)),
                         );
                     }
-                    if self.saved.show_normals && mode != Shading::Flat {
+                    if self.lesson.show_normals && mode != Shading::Flat {
                         let length = f64::from(w.min(h)) * 0.04;
                         if let Ok(segments) = normal_segments(&scene, w, h, 0, length) {
                             let stroke = Stroke::new(1.0, Color32::from_rgb(0x00, 0x9e, 0x73));
@@ -337,14 +274,14 @@ impl ShadingUi {
         ui.label(RichText::new("Mach bands: the intensity along a scanline").strong());
         ui.horizontal(|ui| {
             let label = ui.label("Scanline");
-            ui.add(egui::Slider::new(&mut self.saved.scanline, 0.0..=1.0).show_value(false))
+            ui.add(egui::Slider::new(&mut self.lesson.scanline, 0.0..=1.0).show_value(false))
                 .labelled_by(label.id);
         });
         let Some(shown) = &self.views[0].shown else {
             return;
         };
         let h = shown.render.pixmap.height();
-        let y = ((self.saved.scanline * f64::from(h)) as u32).min(h.saturating_sub(1));
+        let y = ((self.lesson.scanline * f64::from(h)) as u32).min(h.saturating_sub(1));
         let samples = profile(&shown.render, y);
         let points: Vec<[f64; 2]> = samples
             .iter()
@@ -378,7 +315,7 @@ impl Lesson for ShadingUi {
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Polygon shading");
-        if let Some(name) = presets_ui(ui, "shading-presets", &mut self.saved.scene) {
+        if let Some(name) = presets_ui(ui, "shading-presets", &mut self.lesson.scene) {
             self.note = Some(name);
         }
         if let Some(note) = &self.note {
@@ -414,13 +351,13 @@ impl Lesson for ShadingUi {
 
     fn step_key(&mut self, key: Key) {
         let len = self.trace().len();
-        stepper::step_key(&mut self.saved.stepper, key, len);
+        stepper::step_key(&mut self.lesson.stepper, key, len);
     }
 
     fn end_frame(&mut self, ctx: &egui::Context) {
-        self.history.commit_finished(ctx, &self.saved.scene);
+        self.history.commit_finished(ctx, &self.lesson.scene);
         let len = self.trace().len();
-        stepper::play(ctx, &mut self.saved.stepper, len, false);
+        stepper::play(ctx, &mut self.lesson.stepper, len, false);
     }
 
     snapshot_undo!(saved.scene);

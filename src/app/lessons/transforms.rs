@@ -14,11 +14,14 @@ use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_edit_ui, matrix_ui};
 use crate::canvas::affine::AffineCanvas;
 use crate::canvas::palette::Palette;
 use crate::canvas::transforms::{TransformCanvas, render, screen_from_world};
+use crate::lessons::explain::Explanation;
+use crate::lessons::explain::transform::product_readings;
 use crate::lessons::transforms::{
     ERRATA, Object, Reading, Step, StepKind, TransformLesson, presets, templates, validate_cell,
 };
@@ -311,30 +314,14 @@ impl TransformsUi {
     }
 
     fn product_ui(&mut self, ui: &mut egui::Ui) {
-        let label = self.lesson.product_label();
-        ui.label(RichText::new(format!("M = {label}")).strong().size(18.0));
+        let readings = product_readings(&self.lesson);
+        ui.label(RichText::new(&readings.title).strong().size(18.0));
         matrix_ui(ui, "product", &self.lesson.product());
-        let enabled: Vec<String> = self
-            .lesson
-            .steps
-            .iter()
-            .filter(|s| s.enabled)
-            .map(|s| s.kind.label())
-            .collect();
-        if enabled.len() > 1 {
-            let mut right_to_left = enabled.clone();
-            right_to_left.reverse();
-            ui.label(format!(
-                "On points (right to left, M·p = S₁(S₂(…p))): first {}.",
-                right_to_left.join(", then ")
-            ));
-            ui.label(format!(
-                "On the frame (left to right): first {} moves the frame, then each next step \
-                 acts in the frame already moved: {}.",
-                enabled[0],
-                enabled.join(" → ")
-            ));
-        }
+        let body = Explanation {
+            title: String::new(),
+            ..readings
+        };
+        explanation_ui(ui, &body, false);
         self.animation_ui(ui);
     }
 

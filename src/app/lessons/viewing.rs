@@ -12,9 +12,11 @@ use super::{Lesson, LessonEnv, snapshot_undo};
 use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_ui};
 use crate::canvas::viewing::{Figure6Canvas, SceneStats, ViewCanvas, render_figure6, render_scene};
+use crate::lessons::explain::viewing::vertex_pipeline;
 use crate::lessons::viewing::{
     ERRATA, Projection, ViewingLesson, depth_curve, figure6, presets, project_vertex,
     scene_vertices,
@@ -130,64 +132,7 @@ impl ViewingUi {
             .labelled_by(label.id);
         });
         let row = project_vertex(vertices[self.lesson.picked], self.lesson.d);
-        let m = row.model;
-        let c = row.clip;
-        egui::Grid::new("vertex-table")
-            .num_columns(2)
-            .striped(true)
-            .show(ui, |ui| {
-                ui.label("model [x, y, z, 1]");
-                ui.monospace(format!(
-                    "[{}, {}, {}, 1]",
-                    cell_text(m.x),
-                    cell_text(m.y),
-                    cell_text(m.z)
-                ));
-                ui.end_row();
-                ui.label("P(d)·p = [x, y, z, z/d + 1]");
-                ui.monospace(format!(
-                    "[{}, {}, {}, {}/{} + 1 = {}]",
-                    cell_text(c.x),
-                    cell_text(c.y),
-                    cell_text(c.z),
-                    cell_text(m.z),
-                    cell_text(self.lesson.d),
-                    cell_text(c.w)
-                ));
-                ui.end_row();
-                ui.label("÷ w (homogenize)");
-                match &row.homogenized {
-                    Ok(h) => {
-                        ui.monospace(format!(
-                            "[{}, {}, {}, 1]",
-                            cell_text(h.x),
-                            cell_text(h.y),
-                            cell_text(h.z)
-                        ));
-                    }
-                    Err(_) => {
-                        ui.colored_label(
-                            ui.visuals().error_fg_color,
-                            format!("w = {} ≤ 0: not divided", cell_text(c.w)),
-                        );
-                    }
-                }
-                ui.end_row();
-                ui.label("screen (x′, y′)");
-                match row.screen {
-                    Some(s) => ui.monospace(format!("({}, {})", cell_text(s.x), cell_text(s.y))),
-                    None => ui.label("none: the vertex is on or behind the eye plane"),
-                };
-                ui.end_row();
-            });
-        if row.homogenized.is_err() {
-            ui.label(
-                "At z = −d the vertex is in the plane of the eye: w = 0 and x′ = xd/(z + d) would \
-                 be infinite. Behind the eye (z < −d) w is negative and dividing flips the point \
-                 through the centre of the screen. The renderer never divides such a vertex: it \
-                 clips each edge at the near plane first and draws only the part in front.",
-            );
-        }
+        explanation_ui(ui, &vertex_pipeline(&row, self.lesson.d), false);
     }
 
     fn depth_ui(&mut self, ui: &mut egui::Ui) {

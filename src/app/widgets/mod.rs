@@ -1,6 +1,7 @@
 //! Widgets shared by lessons.
 
 pub mod canvas;
+pub mod explanation;
 pub mod layout;
 pub mod listing;
 pub mod matrix;
