@@ -490,7 +490,7 @@ impl Lesson for IlluminationUi {
         self.history.commit_finished(ctx, &self.lesson.scene);
     }
 
-    snapshot_undo!(scene);
+    snapshot_undo!(lesson.scene);
 
     fn export_pixmap(&self) -> Option<Pixmap> {
         self.views[0]

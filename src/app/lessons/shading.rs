@@ -360,7 +360,7 @@ impl Lesson for ShadingUi {
         stepper::play(ctx, &mut self.lesson.stepper, len, false);
     }
 
-    snapshot_undo!(saved.scene);
+    snapshot_undo!(lesson.scene);
 
     fn export_pixmap(&self) -> Option<Pixmap> {
         self.views[2]
