@@ -425,3 +425,16 @@ fn technique_4_in_the_techniques_scene_dims_where_the_notes_formula_brightens() 
     let (brighter, _) = brighter_and_dimmer(&at(Technique::T4, false), &t3);
     assert!(brighter > 300, "{brighter}");
 }
+
+#[test]
+fn illumination_and_shading_state_saved_before_the_move_still_loads() {
+    // The fields of the app's former IlluminationSaved and ShadingSaved, as eframe saved them.
+    let old = "(scene: (version: 1, technique: T7), compare_specular: true, show_overflow: true)";
+    let lesson: rasterlab::lessons::illumination::IlluminationLesson = ron::from_str(old).unwrap();
+    assert!(lesson.compare_specular && lesson.show_overflow);
+    assert_eq!(lesson.scene.technique, Technique::T7);
+    let old = "(scanline: 0.25, show_normals: true, trace_normals: true)";
+    let lesson: rasterlab::lessons::shading::ShadingLesson = ron::from_str(old).unwrap();
+    assert!(lesson.show_normals && lesson.trace_normals && lesson.scanline == 0.25);
+    assert!(!lesson.trace().is_empty());
+}
