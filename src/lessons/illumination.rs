@@ -1,12 +1,38 @@
 //! What the Illumination lesson shows beside the renderer (notes §5.3–5.4): the errata of the
 //! notes' formulas, and material and light presets to start from.
 //!
-//! The lesson's state is a [`crate::scene::Scene`]; the formulas with numbers substituted are
-//! [`crate::scene::Technique::formula`] and [`crate::scene::Technique::substituted`], the click
-//! probe [`crate::shade::render::probe`].
+//! The lesson's state is a [`crate::scene::Scene`]; the formula is
+//! [`crate::scene::Technique::formula`], its numbers at a clicked point
+//! [`crate::lessons::explain::lighting::lighting_at_point`], the click probe
+//! [`crate::shade::render::probe`].
 
 use super::Reasoning;
-use crate::scene::{Light, LightKind, Material};
+use serde::{Deserialize, Serialize};
+
+use crate::scene::{Light, LightKind, Material, Scene};
+
+/// The Illumination lesson as the student left it: the scene the panels edit and the two
+/// display choices. The clicked point, the previews and the undo history are the app's.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default)]
+pub struct IlluminationLesson {
+    /// The scene the panels edit.
+    pub scene: Scene,
+    /// Whether Phong and Blinn–Phong are shown side by side.
+    pub compare_specular: bool,
+    /// Whether pixels that overflowed are marked.
+    pub show_overflow: bool,
+}
+
+impl Default for IlluminationLesson {
+    fn default() -> Self {
+        IlluminationLesson {
+            scene: crate::scene::preset("phong_sphere").unwrap_or_default(),
+            compare_specular: false,
+            show_overflow: false,
+        }
+    }
+}
 
 /// Technique #3: where `N·L` comes from, and why `V` is not in it.
 pub const LAMBERT: Reasoning = Reasoning {
@@ -59,7 +85,7 @@ pub const SHININESS: Reasoning = Reasoning {
 
 /// Where §5.3–5.4 of the notes and the math disagree: (what the notes say, what is right and
 /// what the app does). The same entries, longer, are in `docs/errata.md`.
-pub const ERRATA: [(&str, &str); 10] = [
+pub const ERRATA: [(&str, &str); 11] = [
     (
         "Technique #3: “we should use min(N·L, 0) to keep negative values out”.",
         "min keeps only the negative values. max(N·L, 0) is meant, and is what the app computes.",
@@ -110,6 +136,12 @@ pub const ERRATA: [(&str, &str); 10] = [
          n − 1).",
         "And, earlier, the n × n pattern size (§5.1) and a space's dimension (§3.1). Technique #7 \
          already writes the exponent σ; the app calls it the shininess and counts lights by i.",
+    ),
+    (
+        "Technique #4 dims the light with distance: f = 1/(C + Ld + Qd²).",
+        "Where C + Ld + Qd² < 1, f > 1 and the light brightens (the techniques scene has C = 0.5). \
+         The notes write no clamp; Foley uses min(f, 1). The app computes the notes' formula \
+         unless the scene asks for the clamp, as the techniques scene does.",
     ),
 ];
 
