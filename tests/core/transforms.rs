@@ -193,7 +193,7 @@ fn the_notes_variants_exist_only_where_they_differ() {
         .expect("differs");
     assert_eq!(rows(&notes_scale)[3][3], 0.0);
     assert_eq!(try_inverse(&notes_scale), None);
-    assert_eq!(ERRATA.len(), 5);
+    assert_eq!(ERRATA.len(), 8);
 }
 
 #[test]

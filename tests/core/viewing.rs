@@ -104,7 +104,7 @@ fn the_depth_plot_is_monotonic_and_skips_the_pole() {
     assert!(curve.iter().all(|&[z, _]| (z + d) / d >= W_MIN));
     assert!(curve.windows(2).all(|w| w[0][1] < w[1][1]));
     assert!(curve.iter().all(|&[_, zp]| zp < d));
-    assert_eq!(ERRATA.len(), 2);
+    assert_eq!(ERRATA.len(), 3);
 }
 
 #[test]
