@@ -52,7 +52,8 @@ fn halftoning_is_measured_in_the_background_and_the_table_fills() {
     let mut frames = 0;
     while harness.state().achromatic.comparison().is_none() && frames < 2000 {
         std::thread::sleep(std::time::Duration::from_millis(5));
-        harness.run();
+        // A running job asks for repaints: one frame at a time, not run-until-settled.
+        harness.step();
         frames += 1;
     }
     let rows = harness
@@ -90,7 +91,8 @@ fn an_unreadable_picture_is_reported_and_the_lesson_keeps_working() {
     let mut frames = 0;
     while harness.state().achromatic.measuring() || frames < 2 {
         std::thread::sleep(std::time::Duration::from_millis(5));
-        harness.run();
+        // A running job asks for repaints: one frame at a time, not run-until-settled.
+        harness.step();
         frames += 1;
         assert!(frames < 2000, "the failure is reported in time");
     }
