@@ -24,16 +24,20 @@ pub fn rgba8_from_pixmap(pixmap: &Pixmap) -> Vec<u8> {
 /// Encodes `pixmap` as PNG and writes it to `path` through a temporary file in the same folder,
 /// renamed into place only once complete.
 pub fn write_png_atomic(pixmap: &Pixmap, path: &Path) -> Result<(), Error> {
-    let mut png = Vec::new();
-    PngEncoder::new(&mut png)
-        .write_image(
-            &rgba8_from_pixmap(pixmap),
-            pixmap.width(),
-            pixmap.height(),
-            image::ExtendedColorType::Rgba8,
-        )
-        .map_err(|e| Error::file(path, e))?;
+    let png = png_from_pixmap(pixmap).map_err(|e| Error::file(path, e))?;
     write_atomic(path, &png)
+}
+
+/// The PNG file of `pixmap`, in memory (for a download, where there is no path to write).
+pub fn png_from_pixmap(pixmap: &Pixmap) -> Result<Vec<u8>, image::ImageError> {
+    let mut png = Vec::new();
+    PngEncoder::new(&mut png).write_image(
+        &rgba8_from_pixmap(pixmap),
+        pixmap.width(),
+        pixmap.height(),
+        image::ExtendedColorType::Rgba8,
+    )?;
+    Ok(png)
 }
 
 /// Writes `bytes` to `path` via a sibling temporary file and a rename.

@@ -35,6 +35,7 @@ pub mod raster;
 pub mod scene;
 pub mod shade;
 pub mod space;
+pub mod work;
 
 #[cfg(feature = "gui")]
 pub mod app;

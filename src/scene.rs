@@ -492,8 +492,16 @@ impl Scene {
     /// the folder of the scene file (and stored joined to that folder), so a scene and its
     /// meshes can move together; absolute paths and built-in asset names are kept as they are.
     pub fn load(path: &Path) -> Result<Scene, Error> {
-        let text = std::fs::read_to_string(path).map_err(|e| Error::file(path, e))?;
-        let mut scene = Scene::parse_ron(&text).map_err(|e| Error::file(path, e))?;
+        let bytes = std::fs::read(path).map_err(|e| Error::file(path, e))?;
+        Scene::from_ron_bytes(&bytes, path)
+    }
+
+    /// [`Scene::load`] of a file's bytes (a browser hands over bytes, not paths): `path` names
+    /// the file in messages and is the folder relative OBJ paths are read from.
+    pub fn from_ron_bytes(bytes: &[u8], path: &Path) -> Result<Scene, Error> {
+        let text = std::str::from_utf8(bytes)
+            .map_err(|e| Error::file(path, format!("not a text file ({e})")))?;
+        let mut scene = Scene::parse_ron(text).map_err(|e| Error::file(path, e))?;
         let folder = path.parent().unwrap_or(Path::new(""));
         for object in &mut scene.objects {
             if let Shape::Obj { asset } = &mut object.shape
@@ -1075,6 +1083,22 @@ mod tests {
         std::fs::write(&path, "(version: 1, gamma: oops)").unwrap();
         let err = Scene::load(&path).unwrap_err().to_string();
         assert!(err.contains("s.ron") && err.contains("line 1"), "{err}");
+        let from_bytes = Scene::from_ron_bytes(b"(version: 1, gamma: oops)", &path);
+        assert_eq!(from_bytes.unwrap_err().to_string(), err);
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn bytes_are_read_as_a_file_is() {
+        let scene = preset("phong_sphere").unwrap();
+        let named = Path::new("picked.ron");
+        let read = Scene::from_ron_bytes(scene.to_ron().as_bytes(), named).unwrap();
+        assert_eq!(read, scene);
+        let binary = Scene::from_ron_bytes(&[0x89, b'P', 0xff], named).unwrap_err();
+        let message = binary.to_string();
+        assert!(
+            message.contains("picked.ron") && !message.contains('\n'),
+            "{message}"
+        );
     }
 }

@@ -15,9 +15,10 @@
 //! **Invariant.** Every error value is finite and non-negative (counts are whole numbers stored
 //! as `f64`), and rows come out in a fixed order per topic.
 //!
-//! **Threads.** [`measure`] is meant to run on a background thread: it reports the fraction done
-//! through `progress` at least once per repetition and stops, returning `None`, as soon as the
-//! callback returns `false`.
+//! **Steps.** A measurement is a [`Measurement`] task, one variant per step (see
+//! [`crate::work`]), so it runs on a background thread or a variant per frame in a browser;
+//! [`measure`] runs it to the end, reporting the fraction done after each variant and stopping,
+//! with `None`, as soon as the callback returns `false`.
 
 pub mod circles;
 pub mod colour;
@@ -31,6 +32,8 @@ use std::hint::black_box;
 use std::time::{Duration, Instant};
 
 use serde::{Serialize, Serializer};
+
+use crate::work::{self, Step, Task};
 
 /// One variant's measurement.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -118,16 +121,58 @@ impl Topic {
 
 /// Measures every variant of `topic`; `quick` uses smaller inputs and shorter timing (about a
 /// fifth of a second per topic in a release build, the full run a few seconds). `progress`
-/// receives the fraction done (0–1) and stops the work by returning `false`, in which case the
-/// answer is `None`. Meant for a background thread; nothing here touches shared state.
+/// receives the fraction done (0–1) after each variant and stops the work by returning `false`,
+/// in which case the answer is `None`. Nothing here touches shared state.
 pub fn measure(
     topic: Topic,
     quick: bool,
     progress: &mut dyn FnMut(f32) -> bool,
 ) -> Option<Vec<Row>> {
-    let mut run = Run::new(quick, None, progress);
-    let rows = measure_with(topic, &mut run)?;
-    run.report(1.0).then_some(rows)
+    let rows = work::run(&mut Measurement::new(topic, quick), &mut *progress)??;
+    progress(1.0).then_some(rows)
+}
+
+/// [`measure`] as a [`Task`]: each step measures the next variant, alone, as [`readout`] does
+/// (the topic's input is built again for it, which costs little beside the timing). Yields
+/// `None` if the topic could not be measured.
+pub struct Measurement {
+    topic: Topic,
+    quick: bool,
+    /// The index of the next variant in the topic's order.
+    next: usize,
+    rows: Vec<Row>,
+}
+
+impl Measurement {
+    /// The measurement of every variant of `topic`, nothing measured yet.
+    pub fn new(topic: Topic, quick: bool) -> Measurement {
+        Measurement {
+            topic,
+            quick,
+            next: 0,
+            rows: Vec::new(),
+        }
+    }
+}
+
+impl Task for Measurement {
+    type Output = Option<Vec<Row>>;
+
+    fn step(&mut self) -> Step<Option<Vec<Row>>> {
+        let mut always = |_| true;
+        let mut run = Run::new(self.quick, Some(Only::Index(self.next)), &mut always);
+        let Some(rows) = measure_with(self.topic, &mut run) else {
+            return Step::Done(None);
+        };
+        self.rows.extend(rows);
+        self.next += 1;
+        // `seen` counts every variant the topic offered, wanted or not.
+        if self.next >= run.seen {
+            Step::Done(Some(std::mem::take(&mut self.rows)))
+        } else {
+            Step::Pending(self.next as f32 / run.seen as f32)
+        }
+    }
 }
 
 /// The quick measurement of one variant of `topic`, for the readout beside a lesson's variant
@@ -136,7 +181,7 @@ pub fn measure(
 /// name.
 pub fn readout(topic: Topic, variant: &str) -> Option<Row> {
     let mut always = |_| true;
-    let mut run = Run::new(true, Some(variant), &mut always);
+    let mut run = Run::new(true, Some(Only::Name(variant)), &mut always);
     run.min_time = Duration::from_millis(5);
     measure_with(topic, &mut run)?.into_iter().next()
 }
@@ -255,12 +300,22 @@ impl SplitMix64 {
     }
 }
 
+/// Which one variant a [`Run`] measures.
+enum Only<'a> {
+    /// The variant of this name (the readout).
+    Name(&'a str),
+    /// The variant at this index in the topic's order (a [`Measurement`] step).
+    Index(usize),
+}
+
 /// A measurement in progress: which variants to run, how long to time them, and where to report.
 pub(crate) struct Run<'a> {
     /// Smaller inputs.
     pub quick: bool,
-    /// Run only the variant of this name (the readout).
-    only: Option<&'a str>,
+    /// Run only this variant; every variant when `None`.
+    only: Option<Only<'a>>,
+    /// Variants offered so far through [`Run::wants`].
+    seen: usize,
     min_time: Duration,
     progress: &'a mut dyn FnMut(f32) -> bool,
     /// Variants finished and expected, for the fraction reported.
@@ -271,13 +326,14 @@ pub(crate) struct Run<'a> {
 impl<'a> Run<'a> {
     fn new(
         quick: bool,
-        only: Option<&'a str>,
+        only: Option<Only<'a>>,
         progress: &'a mut dyn FnMut(f32) -> bool,
     ) -> Run<'a> {
         let min_time = Duration::from_millis(if quick { 20 } else { 150 });
         Run {
             quick,
             only,
+            seen: 0,
             min_time,
             progress,
             done: 0,
@@ -292,7 +348,13 @@ impl<'a> Run<'a> {
 
     /// Whether `variant` is to be measured; a skipped variant still counts as done.
     pub fn wants(&mut self, variant: &str) -> bool {
-        let wanted = self.only.is_none_or(|only| only == variant);
+        let index = self.seen;
+        self.seen += 1;
+        let wanted = match self.only {
+            None => true,
+            Some(Only::Name(name)) => name == variant,
+            Some(Only::Index(i)) => i == index,
+        };
         if !wanted {
             self.done += 1;
         }
@@ -375,6 +437,29 @@ mod tests {
         let x = SplitMix64::new(7).next_f64();
         assert!((0.0..1.0).contains(&x));
         assert!((0..1000).all(|_| g.below(10) < 10));
+    }
+
+    #[test]
+    fn a_measurement_in_steps_has_the_rows_of_one_whole_run() {
+        let strip = |rows: Vec<Row>| -> Vec<(String, u64, Vec<(&'static str, f64)>)> {
+            rows.into_iter()
+                .map(|r| (r.variant, r.items, r.error))
+                .collect()
+        };
+        for topic in [Topic::Lines, Topic::Transforms] {
+            let mut always = |_| true;
+            let mut run = Run::new(true, None, &mut always);
+            let whole = measure_with(topic, &mut run).expect("not cancelled");
+            let mut task = Measurement::new(topic, true);
+            let mut steps = 0;
+            let stepped = work::run(&mut task, |_| {
+                steps += 1;
+                true
+            });
+            let stepped = stepped.expect("not cancelled").expect("measured");
+            assert_eq!(steps + 1, whole.len(), "{topic:?}: one variant per step");
+            assert_eq!(strip(stepped), strip(whole), "{topic:?}");
+        }
     }
 
     #[test]

@@ -1,28 +1,25 @@
-//! Work that may take longer than a frame runs on a background thread, so dragging a slider never
-//! waits for it: the lesson shows the last finished result and a progress bar with Cancel.
+//! Work that may take longer than a frame runs as a [`Task`] beside the UI, so dragging a slider
+//! never waits for it: the lesson shows the last finished result and a progress bar with Cancel.
+//!
+//! Two engines give the same behaviour (progress, cancel, one result):
+//!
+//! - **Native**: a thread runs the task's steps one after another, storing the fraction done
+//!   and checking for a cancel between steps.
+//! - **Browser** (wasm32, where a tab has no threads): [`Job::poll`], called by the lesson once
+//!   per frame, runs steps for up to [`SLICE_BUDGET`] and then asks for another frame. Since
+//!   every step is bounded, a frame stays within the budget plus one step per running job.
+//!
+//! A job runs only while it is wanted: a replaced or dropped job stops at its next step.
 
-use std::sync::Arc;
-use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
-use std::sync::mpsc::{self, Receiver, TryRecvError};
+use crate::work::Task;
 
-/// What a running job can see: where to report progress and whether it was cancelled.
-#[derive(Clone)]
-pub struct Progress {
-    fraction: Arc<AtomicU32>,
-    cancelled: Arc<AtomicBool>,
-    ctx: egui::Context,
-}
+/// How long one [`Job::poll`] may run steps in the browser before it yields the frame.
+pub const SLICE_BUDGET: std::time::Duration = std::time::Duration::from_millis(8);
 
-impl Progress {
-    /// Records `fraction` done (0–1) and wakes the UI; returns false once the user cancelled, so
-    /// the work can stop at its next check.
-    pub fn report(&self, fraction: f32) -> bool {
-        self.fraction
-            .store(fraction.clamp(0.0, 1.0).to_bits(), Ordering::Relaxed);
-        self.ctx.request_repaint();
-        !self.cancelled.load(Ordering::Relaxed)
-    }
-}
+#[cfg(not(target_arch = "wasm32"))]
+type Engine<T> = threaded::Threaded<T>;
+#[cfg(target_arch = "wasm32")]
+type Engine<T> = sliced::Sliced<T>;
 
 /// Where a job stands when polled.
 pub enum Poll<T> {
@@ -34,72 +31,165 @@ pub enum Poll<T> {
     Stopped,
 }
 
-/// A background computation producing one `T`.
+/// A computation beside the UI producing one `T`.
 pub struct Job<T> {
-    progress: Progress,
-    result: Receiver<Option<T>>,
+    engine: Engine<T>,
     /// What the job is doing, shown beside its progress bar.
     pub label: String,
 }
 
 impl<T: Send + 'static> Job<T> {
-    /// Starts `work` on a new thread; it reports through the [`Progress`] it is given and returns
-    /// `None` when cancelled.
-    pub fn spawn(
+    /// Starts `task`; `ctx` is woken as it progresses and when it ends.
+    pub fn start(
         ctx: &egui::Context,
         label: impl Into<String>,
-        work: impl FnOnce(&Progress) -> Option<T> + Send + 'static,
+        task: impl Task<Output = T> + Send + 'static,
     ) -> Job<T> {
-        let progress = Progress {
-            fraction: Arc::new(AtomicU32::new(0)),
-            cancelled: Arc::new(AtomicBool::new(false)),
-            ctx: ctx.clone(),
-        };
-        let (sender, result) = mpsc::channel();
-        let worker = progress.clone();
-        let spawned = std::thread::Builder::new()
-            .name("rasterlab-job".to_owned())
-            .spawn(move || {
-                let outcome = work(&worker);
-                // The receiver is gone only if the lesson dropped the job: nobody wants it.
-                let _ = sender.send(outcome);
-                worker.ctx.request_repaint();
-            });
-        if spawned.is_err() {
-            // No thread could be started: the job reports Stopped on its first poll.
-            progress.cancelled.store(true, Ordering::Relaxed);
-        }
         Job {
-            progress,
-            result,
+            engine: Engine::start(ctx, task),
             label: label.into(),
         }
     }
 
-    /// Checks without blocking whether the job has finished.
+    /// Checks whether the job has finished; in the browser this is where its steps run.
     pub fn poll(&mut self) -> Poll<T> {
-        match self.result.try_recv() {
-            Ok(Some(value)) => Poll::Done(value),
-            Ok(None) | Err(TryRecvError::Disconnected) => Poll::Stopped,
-            Err(TryRecvError::Empty) => Poll::Running(self.fraction()),
-        }
+        self.engine.poll()
     }
 
     /// The fraction done (0–1) last reported.
     pub fn fraction(&self) -> f32 {
-        f32::from_bits(self.progress.fraction.load(Ordering::Relaxed))
+        self.engine.fraction()
     }
 
-    /// Asks the job to stop at its next progress check.
-    pub fn cancel(&self) {
-        self.progress.cancelled.store(true, Ordering::Relaxed);
+    /// Stops the job at its next step; the next poll says [`Poll::Stopped`].
+    pub fn cancel(&mut self) {
+        self.engine.cancel();
     }
 }
 
-impl<T> Drop for Job<T> {
-    /// A replaced or abandoned job stops working instead of finishing for nobody.
-    fn drop(&mut self) {
-        self.progress.cancelled.store(true, Ordering::Relaxed);
+#[cfg(not(target_arch = "wasm32"))]
+mod threaded {
+    use std::sync::Arc;
+    use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
+    use std::sync::mpsc::{self, Receiver, TryRecvError};
+
+    use super::Poll;
+    use crate::work::{Task, run};
+
+    /// The task's steps on a thread of their own.
+    pub struct Threaded<T> {
+        fraction: Arc<AtomicU32>,
+        cancelled: Arc<AtomicBool>,
+        result: Receiver<Option<T>>,
+    }
+
+    impl<T: Send + 'static> Threaded<T> {
+        pub fn start(
+            ctx: &egui::Context,
+            mut task: impl Task<Output = T> + Send + 'static,
+        ) -> Threaded<T> {
+            let fraction = Arc::new(AtomicU32::new(0));
+            let cancelled = Arc::new(AtomicBool::new(false));
+            let (sender, result) = mpsc::channel();
+            let (f, c, ctx) = (fraction.clone(), cancelled.clone(), ctx.clone());
+            // If no thread could be started, the sender is gone with the closure and the first
+            // poll says Stopped.
+            let _ = std::thread::Builder::new()
+                .name("rasterlab-job".to_owned())
+                .spawn(move || {
+                    let outcome = run(&mut task, |done| {
+                        f.store(done.clamp(0.0, 1.0).to_bits(), Ordering::Relaxed);
+                        ctx.request_repaint();
+                        !c.load(Ordering::Relaxed)
+                    });
+                    // The receiver is gone only if the lesson dropped the job: nobody wants it.
+                    let _ = sender.send(outcome);
+                    ctx.request_repaint();
+                });
+            Threaded {
+                fraction,
+                cancelled,
+                result,
+            }
+        }
+
+        pub fn poll(&mut self) -> Poll<T> {
+            match self.result.try_recv() {
+                Ok(Some(value)) => Poll::Done(value),
+                Ok(None) | Err(TryRecvError::Disconnected) => Poll::Stopped,
+                Err(TryRecvError::Empty) => Poll::Running(self.fraction()),
+            }
+        }
+
+        pub fn fraction(&self) -> f32 {
+            f32::from_bits(self.fraction.load(Ordering::Relaxed))
+        }
+
+        pub fn cancel(&mut self) {
+            self.cancelled.store(true, Ordering::Relaxed);
+        }
+    }
+
+    impl<T> Drop for Threaded<T> {
+        /// A replaced or abandoned job stops working instead of finishing for nobody.
+        fn drop(&mut self) {
+            self.cancelled.store(true, Ordering::Relaxed);
+        }
+    }
+}
+
+/// Built natively for its tests: the engine is plain Rust.
+#[cfg(any(target_arch = "wasm32", test))]
+mod sliced {
+    use web_time::Instant;
+
+    use super::{Poll, SLICE_BUDGET};
+    use crate::work::{Step, Task, run_until};
+
+    /// The task's steps, run from the UI's frames.
+    pub struct Sliced<T> {
+        /// `None` once finished or cancelled.
+        task: Option<Box<dyn Task<Output = T>>>,
+        fraction: f32,
+        ctx: egui::Context,
+    }
+
+    impl<T: 'static> Sliced<T> {
+        pub fn start(ctx: &egui::Context, task: impl Task<Output = T> + 'static) -> Sliced<T> {
+            // The first steps run in the next frame's poll.
+            ctx.request_repaint();
+            Sliced {
+                task: Some(Box::new(task)),
+                fraction: 0.0,
+                ctx: ctx.clone(),
+            }
+        }
+
+        pub fn poll(&mut self) -> Poll<T> {
+            let Some(task) = &mut self.task else {
+                return Poll::Stopped;
+            };
+            let start = Instant::now();
+            match run_until(task.as_mut(), || start.elapsed() >= SLICE_BUDGET) {
+                Step::Pending(fraction) => {
+                    self.fraction = fraction.clamp(0.0, 1.0);
+                    self.ctx.request_repaint();
+                    Poll::Running(self.fraction)
+                }
+                Step::Done(value) => {
+                    self.task = None;
+                    Poll::Done(value)
+                }
+            }
+        }
+
+        pub fn fraction(&self) -> f32 {
+            self.fraction
+        }
+
+        pub fn cancel(&mut self) {
+            self.task = None;
+        }
     }
 }
 
@@ -120,12 +210,20 @@ pub fn progress_ui(ui: &mut egui::Ui, label: &str, fraction: f32) -> bool {
 
 #[cfg(test)]
 mod tests {
+    use std::sync::mpsc;
+    use std::time::Duration;
+
+    use web_time::Instant;
+
+    use super::sliced::Sliced;
     use super::*;
+    use crate::work::tests::Squares;
+    use crate::work::{Step, once};
 
     fn wait<T: Send + 'static>(job: &mut Job<T>) -> Poll<T> {
         loop {
             match job.poll() {
-                Poll::Running(_) => std::thread::sleep(std::time::Duration::from_millis(1)),
+                Poll::Running(_) => std::thread::sleep(Duration::from_millis(1)),
                 other => return other,
             }
         }
@@ -134,23 +232,99 @@ mod tests {
     #[test]
     fn a_job_delivers_its_result() {
         let ctx = egui::Context::default();
-        let mut job = Job::spawn(&ctx, "sum", |p| {
-            p.report(0.5);
-            Some(2 + 2)
-        });
-        assert!(matches!(wait(&mut job), Poll::Done(4)));
+        let mut job = Job::start(&ctx, "sum", Squares::new(1000, 7));
+        assert!(matches!(wait(&mut job), Poll::Done(332_833_500)));
+        assert!(matches!(job.poll(), Poll::Stopped), "a job is spent");
+    }
+
+    /// Waits on a gate in its first step, then counts forever.
+    struct Gated(mpsc::Receiver<()>);
+
+    impl Task for Gated {
+        type Output = ();
+        fn step(&mut self) -> Step<()> {
+            let _ = self.0.recv();
+            Step::Pending(0.5)
+        }
     }
 
     #[test]
     fn a_cancelled_job_stops() {
         let ctx = egui::Context::default();
         let (go, gate) = mpsc::channel::<()>();
-        let mut job = Job::spawn(&ctx, "loop", move |p| {
-            let _ = gate.recv();
-            p.report(0.1).then_some(())
-        });
+        let mut job = Job::start(&ctx, "loop", Gated(gate));
         job.cancel();
         let _ = go.send(());
         assert!(matches!(wait(&mut job), Poll::Stopped));
+    }
+
+    /// A step of about a millisecond.
+    struct Slow(u32);
+
+    impl Task for Slow {
+        type Output = u32;
+        fn step(&mut self) -> Step<u32> {
+            std::thread::sleep(Duration::from_millis(1));
+            self.0 -= 1;
+            if self.0 == 0 {
+                Step::Done(7)
+            } else {
+                Step::Pending(1.0 / f32::from(u16::try_from(self.0).unwrap_or(u16::MAX)))
+            }
+        }
+    }
+
+    #[test]
+    fn a_sliced_poll_yields_the_frame_after_its_budget() {
+        let ctx = egui::Context::default();
+        let mut job = Sliced::start(&ctx, Slow(200));
+        let mut polls = 0;
+        let mut last = 0.0;
+        let result = loop {
+            let start = Instant::now();
+            let poll = job.poll();
+            // The budget plus one step, with room for a busy machine.
+            assert!(start.elapsed() < SLICE_BUDGET + Duration::from_millis(40));
+            polls += 1;
+            match poll {
+                Poll::Running(f) => {
+                    assert!(f >= last, "progress went from {last} back to {f}");
+                    assert_eq!(job.fraction(), f);
+                    last = f;
+                }
+                Poll::Done(v) => break v,
+                Poll::Stopped => panic!("stopped without a cancel"),
+            }
+        };
+        assert_eq!(result, 7);
+        assert!(polls > 1, "200 ms of work took {polls} polls");
+        assert!(matches!(job.poll(), Poll::Stopped), "a job is spent");
+    }
+
+    #[test]
+    fn a_sliced_job_gives_the_threaded_result_and_stops_when_cancelled() {
+        let ctx = egui::Context::default();
+        let mut sliced = Sliced::start(&ctx, Squares::new(100_000, 10));
+        let from_slices = loop {
+            match sliced.poll() {
+                Poll::Running(_) => {}
+                Poll::Done(v) => break Some(v),
+                Poll::Stopped => break None,
+            }
+        };
+        let mut threaded = Job::start(&ctx, "sum", Squares::new(100_000, 10));
+        let from_thread = match wait(&mut threaded) {
+            Poll::Done(v) => Some(v),
+            _ => None,
+        };
+        assert_eq!(from_slices, from_thread);
+        assert!(from_slices.is_some());
+
+        let mut cancelled = Sliced::start(&ctx, Slow(1000));
+        assert!(matches!(cancelled.poll(), Poll::Running(_)));
+        cancelled.cancel();
+        assert!(matches!(cancelled.poll(), Poll::Stopped));
+        let mut one = Sliced::start(&ctx, once(|| "done"));
+        assert!(matches!(one.poll(), Poll::Done("done")));
     }
 }

@@ -4,6 +4,7 @@
 //! The app owns no lesson logic: each lesson's state is core data (`crate::lessons`), its canvas
 //! is rasterized by `crate::canvas` and shown through [`preview::Preview`].
 
+pub mod files;
 pub mod history;
 pub mod job;
 pub mod lessons;
@@ -565,12 +566,13 @@ impl RasterlabApp {
         let pixmap = self.lesson().export_pixmap().ok_or_else(|| {
             "Nothing to export yet: this lesson has not drawn a picture.".to_owned()
         })?;
-        crate::export::write_png_atomic(&pixmap, &path).map_err(|e| e.to_string())?;
+        let png = crate::export::png_from_pixmap(&pixmap)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        let saved = files::save(&path, &png, "image/png")?;
         Ok(format!(
-            "Saved {}×{} pixels to {}",
+            "{saved} ({}×{} pixels)",
             pixmap.width(),
-            pixmap.height(),
-            path.display()
+            pixmap.height()
         ))
     }
 

@@ -1,4 +1,5 @@
-//! A scene preview rendered on a background thread. The newest request wins: while one render
+//! A scene preview rendered beside the UI, as a [`Job`] (a thread natively, a few bands per
+//! frame in a browser tab). The newest request wins: while one render
 //! runs, requests are not queued; when it finishes, the frame it wakes asks for the scene as it
 //! is then. Dragging a slider never queues stale frames, and the UI always shows the last
 //! finished image.
@@ -7,7 +8,8 @@ use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
 
 use crate::app::job::{Job, Poll};
 use crate::scene::Scene;
-use crate::shade::render::{Render, render};
+use crate::shade::render::{Render, Rendering};
+use crate::work::map;
 
 /// What one render is made from.
 type Request = (Scene, u32, u32);
@@ -77,9 +79,10 @@ impl SceneView {
         }
         let request = wanted;
         let (scene, w, h) = request.clone();
-        let job = Job::spawn(ctx, "Rendering…", move |_| {
-            Some(render(&scene, w, h).map_err(|e| e.to_string()))
+        let rendering = map(Rendering::new(scene, w, h), |r| {
+            r.map_err(|e| e.to_string())
         });
+        let job = Job::start(ctx, "Rendering…", rendering);
         self.job = Some((job, request));
     }
 

@@ -25,15 +25,19 @@
 //! Intensities are linear light (0 = black, 1 = white); an image is decoded from sRGB before
 //! dithering, because the eye averages light, not codes.
 
+use std::borrow::Cow;
+use std::io::{BufRead, Cursor, Seek};
 use std::ops::RangeInclusive;
 use std::path::Path;
-use std::time::Instant;
+use std::time::Duration;
 
 use image::{DynamicImage, ImageDecoder, ImageReader};
 use serde::{Deserialize, Serialize};
+use web_time::Instant;
 
 use crate::colour::rgb::{linear_from_srgb8, srgb_decode};
 use crate::error::Error;
+use crate::work::{self, Step, Task};
 
 /// The largest image accepted, in pixels (40 megapixels).
 pub const MAX_PIXELS: u64 = 40_000_000;
@@ -71,17 +75,17 @@ fn checked_size(width: u32, height: u32) -> Result<usize, Error> {
         )));
     }
     if count > MAX_PIXELS {
-        return Err(Error::Input(too_large(width, height)));
+        return Err(Error::Input(too_large(width, height, MAX_PIXELS)));
     }
     // At most 40 million, which fits any usize the crate builds for.
     Ok(count as usize)
 }
 
-fn too_large(width: u32, height: u32) -> String {
+fn too_large(width: u32, height: u32, max_pixels: u64) -> String {
     let megapixels = u64::from(width) as f64 * f64::from(height) / 1e6;
     format!(
         "the image is {width} × {height} ({megapixels:.1} megapixels); at most {} are supported",
-        MAX_PIXELS / 1_000_000
+        max_pixels / 1_000_000
     )
 }
 
@@ -196,20 +200,61 @@ impl GreyImage {
 }
 
 /// Reads a PNG or JPEG file as linear luminance (see [`GreyImage::from_image`]), applying its
-/// EXIF orientation. Images over [`MAX_PIXELS`] are refused from the header, before decoding.
+/// EXIF orientation. Images over [`MAX_DECODED_PIXELS`] are refused from the header, before
+/// decoding.
 pub fn load_grey(path: &Path) -> Result<GreyImage, Error> {
-    let reader = ImageReader::open(path)
-        .and_then(|r| r.with_guessed_format())
-        .map_err(|e| Error::file(path, format!("cannot open: {e}")))?;
-    let mut decoder = reader.into_decoder().map_err(|e| match e {
-        image::ImageError::Unsupported(_) => {
-            Error::file(path, format!("not a PNG or JPEG image ({e})"))
-        }
-        e => Error::file(path, format!("cannot decode: {e}")),
-    })?;
+    GreyImage::from_image(&open_picture(path)?).map_err(|e| Error::file(path, e))
+}
+
+/// [`load_grey`] of a file's bytes (a browser hands over bytes, not paths); `path` names the
+/// file in errors, which are the same as [`load_grey`]'s.
+pub fn load_grey_from_bytes(bytes: &[u8], path: &Path) -> Result<GreyImage, Error> {
+    GreyImage::from_image(&picture_from_bytes(bytes, path)?).map_err(|e| Error::file(path, e))
+}
+
+/// Decodes the PNG or JPEG file at `path`, with its EXIF orientation applied; a picture over
+/// [`MAX_DECODED_PIXELS`] is refused from its header.
+pub fn open_picture(path: &Path) -> Result<DynamicImage, Error> {
+    let reader =
+        ImageReader::open(path).map_err(|e| Error::file(path, format!("cannot open: {e}")))?;
+    decode_picture(reader, path)
+}
+
+/// [`open_picture`] of a file's bytes; `path` names the file in errors.
+pub fn picture_from_bytes(bytes: &[u8], path: &Path) -> Result<DynamicImage, Error> {
+    decode_picture(ImageReader::new(Cursor::new(bytes)), path)
+}
+
+/// The largest picture decoded from a file, in pixels: [`MAX_PIXELS`] natively; in a browser
+/// tab, where decoding runs in one frame (it cannot be split into steps), one megapixel, which
+/// keeps that frame short.
+pub const MAX_DECODED_PIXELS: u64 = if cfg!(target_arch = "wasm32") {
+    1_000_000
+} else {
+    MAX_PIXELS
+};
+
+/// Decodes a PNG or JPEG from `reader` (`path` names it in errors).
+fn decode_picture<R: BufRead + Seek>(
+    reader: ImageReader<R>,
+    path: &Path,
+) -> Result<DynamicImage, Error> {
+    let mut decoder = reader
+        .with_guessed_format()
+        .map_err(|e| Error::file(path, format!("cannot open: {e}")))?
+        .into_decoder()
+        .map_err(|e| match e {
+            image::ImageError::Unsupported(_) => {
+                Error::file(path, format!("not a PNG or JPEG image ({e})"))
+            }
+            e => Error::file(path, format!("cannot decode: {e}")),
+        })?;
     let (width, height) = decoder.dimensions();
-    if u64::from(width) * u64::from(height) > MAX_PIXELS {
-        return Err(Error::file(path, too_large(width, height)));
+    if u64::from(width) * u64::from(height) > MAX_DECODED_PIXELS {
+        return Err(Error::file(
+            path,
+            too_large(width, height, MAX_DECODED_PIXELS),
+        ));
     }
     let orientation = decoder
         .orientation()
@@ -217,7 +262,7 @@ pub fn load_grey(path: &Path) -> Result<GreyImage, Error> {
     let mut image = DynamicImage::from_decoder(decoder)
         .map_err(|e| Error::file(path, format!("cannot decode: {e}")))?;
     image.apply_orientation(orientation);
-    GreyImage::from_image(&image).map_err(|e| Error::file(path, e))
+    Ok(image)
 }
 
 /// The layout of [`GreyImage::test_chart`], in pixels of a `width × height` picture.
@@ -580,13 +625,17 @@ fn halftone_checked(
     n: u32,
     progress: &mut Progress,
 ) -> Result<Option<Bitmap>, Error> {
-    let ink = match method {
-        Method::Threshold => ordered(image, &[0.5], 1, progress),
-        Method::Bayer => ordered(image, &thresholds(&bayer_order(n)?, n), n, progress),
-        Method::ClusteredDot => ordered(image, &thresholds(&clustered_order(n)?, n), n, progress),
-        Method::FloydSteinberg => floyd_steinberg(image, progress),
-    };
-    Ok(ink.map(|ink| Bitmap {
+    let mut dither = Dither::new(method, n, image.width)?;
+    let (width, height) = (image.width as usize, image.height as usize);
+    let mut ink = vec![false; image.pixels.len()];
+    let every = rows_per_report(width);
+    for (y, out) in ink.chunks_exact_mut(width).enumerate() {
+        if y % every == 0 && !progress.at(y as f32 / height as f32) {
+            return Ok(None);
+        }
+        dither.row(image, y, out);
+    }
+    Ok(Some(Bitmap {
         width: image.width,
         height: image.height,
         ink,
@@ -598,82 +647,78 @@ fn rows_per_report(width: usize) -> usize {
     (PIXELS_PER_REPORT / width.max(1)).max(1)
 }
 
-/// Ordered dither with the `n × n` `thresholds` tiled from the top-left corner: black where the
-/// intensity is below the cell's threshold (so NaN is black).
-fn ordered(
-    image: &GreyImage,
-    thresholds: &[f32],
-    n: u32,
-    progress: &mut Progress,
-) -> Option<Vec<bool>> {
-    let (width, n) = (image.width as usize, n as usize);
-    let height = image.height as usize;
-    let mut ink = vec![false; image.pixels.len()];
-    let every = rows_per_report(width);
-    for (y, (row, out)) in image
-        .pixels
-        .chunks_exact(width)
-        .zip(ink.chunks_exact_mut(width))
-        .enumerate()
-    {
-        if y % every == 0 && !progress.at(y as f32 / height as f32) {
-            return None;
-        }
-        let cell_row = &thresholds[(y % n) * n..][..n];
-        for ((p, dot), t) in row.iter().zip(out.iter_mut()).zip(cell_row.iter().cycle()) {
-            let white = *p >= *t;
-            *dot = !white;
-        }
-    }
-    Some(ink)
+/// A halftoning in progress, row by row from the top, so that a long one can be spread over
+/// several steps.
+#[derive(Clone, Debug)]
+enum Dither {
+    /// Ordered dither with the `n × n` `thresholds` tiled from the top-left corner: black where
+    /// the intensity is below the cell's threshold (so NaN is black).
+    Ordered { thresholds: Vec<f32>, n: usize },
+    /// Floyd–Steinberg error diffusion, serpentine: even rows left to right, odd rows right to
+    /// left; the error carried into this row and into the next.
+    FloydSteinberg { here: Vec<f32>, below: Vec<f32> },
 }
 
-/// Floyd–Steinberg error diffusion, serpentine: even rows left to right, odd rows right to left.
-fn floyd_steinberg(image: &GreyImage, progress: &mut Progress) -> Option<Vec<bool>> {
-    let width = image.width as usize;
-    let height = image.height as usize;
-    let mut ink = vec![false; image.pixels.len()];
-    // The error carried into this row and into the next.
-    let mut here = vec![0.0f32; width];
-    let mut below = vec![0.0f32; width];
-    let every = rows_per_report(width);
-    for (y, (row, out)) in image
-        .pixels
-        .chunks_exact(width)
-        .zip(ink.chunks_exact_mut(width))
-        .enumerate()
-    {
-        if y % every == 0 && !progress.at(y as f32 / height as f32) {
-            return None;
-        }
-        below.fill(0.0);
-        let forward = y % 2 == 0;
-        for step in 0..width {
-            let x = if forward { step } else { width - 1 - step };
-            let p = row[x];
-            let p = if p.is_nan() { 0.0 } else { p.clamp(0.0, 1.0) };
-            let value = p + here[x];
-            let white = value >= 0.5;
-            out[x] = !white;
-            let error = value - if white { 1.0 } else { 0.0 };
-            // "Ahead" is the next pixel in scan order, "behind" the one just done.
-            let (ahead, behind) = if forward {
-                (x.checked_add(1).filter(|&a| a < width), x.checked_sub(1))
-            } else {
-                (x.checked_sub(1), x.checked_add(1).filter(|&b| b < width))
-            };
-            if let Some(a) = ahead {
-                here[a] += error * (7.0 / 16.0);
-                below[a] += error * (1.0 / 16.0);
-            }
-            if let Some(b) = behind {
-                below[b] += error * (3.0 / 16.0);
-            }
-            below[x] += error * (5.0 / 16.0);
-        }
-        std::mem::swap(&mut here, &mut below);
+impl Dither {
+    /// `method` for rows of `width` pixels; `n` as in [`halftone`], already checked.
+    fn new(method: Method, n: u32, width: u32) -> Result<Dither, Error> {
+        let ordered = |thresholds: Vec<f32>, n: u32| Dither::Ordered {
+            thresholds,
+            n: n as usize,
+        };
+        Ok(match method {
+            Method::Threshold => ordered(vec![0.5], 1),
+            Method::Bayer => ordered(thresholds(&bayer_order(n)?, n), n),
+            Method::ClusteredDot => ordered(thresholds(&clustered_order(n)?, n), n),
+            Method::FloydSteinberg => Dither::FloydSteinberg {
+                here: vec![0.0; width as usize],
+                below: vec![0.0; width as usize],
+            },
+        })
     }
-    Some(ink)
+
+    /// Dithers row `y` of `image` into `out`, that row's dots; rows come in order from 0.
+    fn row(&mut self, image: &GreyImage, y: usize, out: &mut [bool]) {
+        let width = image.width as usize;
+        let row = &image.pixels[y * width..][..width];
+        match self {
+            Dither::Ordered { thresholds, n } => {
+                let cell_row = &thresholds[(y % *n) * *n..][..*n];
+                for ((p, dot), t) in row.iter().zip(out.iter_mut()).zip(cell_row.iter().cycle()) {
+                    let white = *p >= *t;
+                    *dot = !white;
+                }
+            }
+            Dither::FloydSteinberg { here, below } => {
+                below.fill(0.0);
+                let forward = y % 2 == 0;
+                for step in 0..width {
+                    let x = if forward { step } else { width - 1 - step };
+                    let p = row[x];
+                    let p = if p.is_nan() { 0.0 } else { p.clamp(0.0, 1.0) };
+                    let value = p + here[x];
+                    let white = value >= 0.5;
+                    out[x] = !white;
+                    let error = value - if white { 1.0 } else { 0.0 };
+                    // "Ahead" is the next pixel in scan order, "behind" the one just done.
+                    let (ahead, behind) = if forward {
+                        (x.checked_add(1).filter(|&a| a < width), x.checked_sub(1))
+                    } else {
+                        (x.checked_sub(1), x.checked_add(1).filter(|&b| b < width))
+                    };
+                    if let Some(a) = ahead {
+                        here[a] += error * (7.0 / 16.0);
+                        below[a] += error * (1.0 / 16.0);
+                    }
+                    if let Some(b) = behind {
+                        below[b] += error * (3.0 / 16.0);
+                    }
+                    below[x] += error * (5.0 / 16.0);
+                }
+                std::mem::swap(here, below);
+            }
+        }
+    }
 }
 
 /// `|mean(original) − mean(result)|`, the error in overall intensity (0–1); `None` if the sizes
@@ -734,50 +779,81 @@ fn gaussian_kernel(sigma_px: f64) -> Vec<f32> {
 /// The image blurred by the separable `kernel`, rows then columns, with the edge pixels
 /// repeated outside the image; `None` if cancelled.
 fn blur(image: &GreyImage, kernel: &[f32], progress: &mut Progress) -> Option<Vec<f32>> {
-    let width = image.width as usize;
-    let height = image.height as usize;
-    let radius = (kernel.len() / 2) as isize;
-    let clamp = |i: isize, len: usize| i.clamp(0, len as isize - 1) as usize;
-    let every = rows_per_report(width);
-    let mut rows = vec![0.0f32; image.pixels.len()];
-    // One row with its edge pixels repeated `radius` times on each side, so every tap is a
-    // plain offset and the inner loop runs over contiguous memory.
-    let r = radius as usize;
-    let mut padded = vec![0.0f32; width + 2 * r];
-    for (y, (row, out)) in image
-        .pixels
-        .chunks_exact(width)
-        .zip(rows.chunks_exact_mut(width))
-        .enumerate()
-    {
-        if y % every == 0 && !progress.at(0.5 * y as f32 / height as f32) {
+    let mut blur = Blur::new(kernel, image.width, image.height);
+    let every = rows_per_report(image.width as usize);
+    let total = blur.rows();
+    for i in 0..total {
+        if i % every == 0 && !progress.at(i as f32 / total as f32) {
             return None;
         }
-        padded[..r].fill(row[0]);
-        padded[r..r + width].copy_from_slice(row);
-        padded[r + width..].fill(row[width - 1]);
-        for (t, &w) in kernel.iter().enumerate() {
-            for (o, &p) in out.iter_mut().zip(&padded[t..t + width]) {
-                *o += w * p;
+        blur.row(&image.pixels, i);
+    }
+    Some(blur.out)
+}
+
+/// A separable blur in progress, one row at a time: rows `0..height` of the horizontal pass,
+/// then rows `height..2·height` of the vertical one.
+#[derive(Clone, Debug)]
+struct Blur {
+    kernel: Vec<f32>,
+    width: usize,
+    height: usize,
+    /// The horizontal pass's result.
+    rows: Vec<f32>,
+    /// The vertical pass's result: the blurred image.
+    out: Vec<f32>,
+    /// One row with its edge pixels repeated `radius` times on each side, so every tap is a
+    /// plain offset and the inner loop runs over contiguous memory.
+    padded: Vec<f32>,
+}
+
+impl Blur {
+    fn new(kernel: &[f32], width: u32, height: u32) -> Blur {
+        let (width, height) = (width as usize, height as usize);
+        Blur {
+            kernel: kernel.to_vec(),
+            width,
+            height,
+            rows: vec![0.0; width * height],
+            out: vec![0.0; width * height],
+            padded: vec![0.0; width + 2 * (kernel.len() / 2)],
+        }
+    }
+
+    /// Rows in both passes.
+    fn rows(&self) -> usize {
+        2 * self.height
+    }
+
+    /// Row `i` of the two passes over `pixels` (the image's); rows come in order from 0.
+    fn row(&mut self, pixels: &[f32], i: usize) {
+        let (width, height) = (self.width, self.height);
+        let r = self.kernel.len() / 2;
+        if i < height {
+            let row = &pixels[i * width..][..width];
+            let out = &mut self.rows[i * width..][..width];
+            self.padded[..r].fill(row[0]);
+            self.padded[r..r + width].copy_from_slice(row);
+            self.padded[r + width..].fill(row[width - 1]);
+            for (t, &w) in self.kernel.iter().enumerate() {
+                for (o, &p) in out.iter_mut().zip(&self.padded[t..t + width]) {
+                    *o += w * p;
+                }
+            }
+        } else {
+            // Columns by whole rows: each output row is a weighted sum of input rows, which
+            // keeps the inner loop sequential in memory.
+            let y = i - height;
+            let out_row = &mut self.out[y * width..][..width];
+            for (t, &w) in self.kernel.iter().enumerate() {
+                let source = (y + t).saturating_sub(r).min(height - 1);
+                let in_row = &self.rows[source * width..][..width];
+                for (o, &p) in out_row.iter_mut().zip(in_row) {
+                    *o += w * p;
+                }
             }
         }
     }
-    // Columns by whole rows: each output row is a weighted sum of input rows, which keeps the
-    // inner loop sequential in memory.
-    let mut out = vec![0.0f32; image.pixels.len()];
-    for (y, out_row) in out.chunks_exact_mut(width).enumerate() {
-        if y % every == 0 && !progress.at(0.5 + 0.5 * y as f32 / height as f32) {
-            return None;
-        }
-        for (t, &w) in kernel.iter().enumerate() {
-            let source = clamp(y as isize + t as isize - radius, height);
-            let in_row = &rows[source * width..][..width];
-            for (o, &p) in out_row.iter_mut().zip(in_row) {
-                *o += w * p;
-            }
-        }
-    }
-    Some(out)
 }
 
 /// One method's result in [`compare`].
@@ -797,56 +873,193 @@ pub struct Comparison {
 
 /// Halftones `image` with every method (in [`Method::ALL`] order) and measures each: time per
 /// pixel, mean intensity error, and RMSE after the eye's blur. `progress` is as in
-/// [`halftone`]; `Ok(None)` if cancelled.
+/// [`halftone`]; `Ok(None)` if cancelled. This is [`Comparing`] run to the end.
 pub fn compare(
     image: &GreyImage,
     n: u32,
     progress: &mut dyn FnMut(f32) -> bool,
 ) -> Result<Option<Vec<Comparison>>, Error> {
-    check_image(image)?;
-    check_n(n)?;
-    let kernel = gaussian_kernel(EYE_SIGMA_PX);
-    // Stages: blur the original, then halftone and blur each result.
-    let stages = 1 + 2 * Method::ALL.len();
-    let span = 1.0 / stages as f32;
-    fn stage<'a>(index: usize, span: f32, report: &'a mut dyn FnMut(f32) -> bool) -> Progress<'a> {
-        Progress {
-            report,
-            start: index as f32 * span,
-            span,
-        }
+    let mut task = Comparing::new(Cow::Borrowed(image), n)?;
+    let results = work::run(&mut task, &mut *progress);
+    if results.is_some() {
+        progress(1.0);
     }
-    let Some(original_blurred) = blur(image, &kernel, &mut stage(0, span, progress)) else {
-        return Ok(None);
-    };
-    let pixels = image.pixels.len() as f64;
-    let mean = image.mean();
-    let mut results = Vec::with_capacity(Method::ALL.len());
-    for (i, method) in Method::ALL.into_iter().enumerate() {
-        let start = Instant::now();
-        let Some(bitmap) =
-            halftone_checked(image, method, n, &mut stage(1 + 2 * i, span, progress))?
-        else {
-            return Ok(None);
+    Ok(results)
+}
+
+/// [`compare`] as a [`Task`]: the original's blur, then each method's halftoning and the blur
+/// of its result, each step about [`PIXELS_PER_REPORT`] pixels' worth of rows of one of them.
+/// A method's time is the sum of its own steps' times.
+pub struct Comparing<'a> {
+    image: Cow<'a, GreyImage>,
+    /// One per method, in [`Method::ALL`] order.
+    dithers: Vec<Dither>,
+    kernel: Vec<f32>,
+    rows_per_step: usize,
+    stage: Stage,
+    /// The row the stage continues at.
+    row: usize,
+    original_blurred: Vec<f32>,
+    results: Vec<Comparison>,
+}
+
+/// What a [`Comparing`] is doing.
+enum Stage {
+    BlurOriginal(Blur),
+    Halftone {
+        method: usize,
+        ink: Vec<bool>,
+        elapsed: Duration,
+    },
+    BlurResult {
+        method: usize,
+        bitmap: Bitmap,
+        intensity: GreyImage,
+        blur: Blur,
+        ns_per_pixel: f64,
+    },
+}
+
+impl<'a> Comparing<'a> {
+    /// The comparison of `image` with pattern size `n` (as in [`compare`]), nothing done yet;
+    /// refuses what [`compare`] refuses.
+    pub fn new(image: Cow<'a, GreyImage>, n: u32) -> Result<Comparing<'a>, Error> {
+        check_image(&image)?;
+        check_n(n)?;
+        let dithers = Method::ALL
+            .into_iter()
+            .map(|m| Dither::new(m, n, image.width))
+            .collect::<Result<_, _>>()?;
+        let kernel = gaussian_kernel(EYE_SIGMA_PX);
+        Ok(Comparing {
+            stage: Stage::BlurOriginal(Blur::new(&kernel, image.width, image.height)),
+            rows_per_step: rows_per_report(image.width as usize),
+            dithers,
+            kernel,
+            row: 0,
+            original_blurred: Vec::new(),
+            results: Vec::with_capacity(Method::ALL.len()),
+            image,
+        })
+    }
+
+    /// The picture compared, once the comparison is no longer needed.
+    pub fn into_image(self) -> GreyImage {
+        self.image.into_owned()
+    }
+
+    /// The fraction done: the stages are equal shares.
+    fn fraction(&self) -> f32 {
+        let stages = (1 + 2 * Method::ALL.len()) as f32;
+        let height = self.image.height as f32;
+        let (index, within) = match &self.stage {
+            Stage::BlurOriginal(blur) => (0, self.row as f32 / blur.rows() as f32),
+            Stage::Halftone { method, .. } => (1 + 2 * method, self.row as f32 / height),
+            Stage::BlurResult { method, blur, .. } => {
+                (2 + 2 * method, self.row as f32 / blur.rows() as f32)
+            }
         };
-        let ns_per_pixel = start.elapsed().as_nanos() as f64 / pixels;
-        let Some(blurred) = blur(
-            &bitmap.intensity(),
-            &kernel,
-            &mut stage(2 + 2 * i, span, progress),
-        ) else {
-            return Ok(None);
-        };
-        results.push(Comparison {
+        (index as f32 + within) / stages
+    }
+
+    fn start_halftone(&mut self, method: usize) {
+        self.row = 0;
+        self.stage = Stage::Halftone {
             method,
-            ns_per_pixel,
-            mean_error: (mean - bitmap.mean()).abs(),
-            rmse: rmse(&original_blurred, &blurred),
-            bitmap,
-        });
+            ink: vec![false; self.image.pixels.len()],
+            elapsed: Duration::ZERO,
+        };
     }
-    progress(1.0);
-    Ok(Some(results))
+}
+
+impl Task for Comparing<'_> {
+    type Output = Vec<Comparison>;
+
+    fn step(&mut self) -> Step<Vec<Comparison>> {
+        let image = &*self.image;
+        let width = image.width as usize;
+        let end = |row: usize, rows: usize| (row + self.rows_per_step).min(rows);
+        match &mut self.stage {
+            Stage::BlurOriginal(blur) => {
+                let stop = end(self.row, blur.rows());
+                for i in self.row..stop {
+                    blur.row(&image.pixels, i);
+                }
+                self.row = stop;
+                if stop == blur.rows() {
+                    self.original_blurred = std::mem::take(&mut blur.out);
+                    self.start_halftone(0);
+                }
+            }
+            Stage::Halftone {
+                method,
+                ink,
+                elapsed,
+            } => {
+                let start = Instant::now();
+                let stop = end(self.row, image.height as usize);
+                let dither = &mut self.dithers[*method];
+                for (y, out) in ink
+                    .chunks_exact_mut(width)
+                    .enumerate()
+                    .take(stop)
+                    .skip(self.row)
+                {
+                    dither.row(image, y, out);
+                }
+                *elapsed += start.elapsed();
+                self.row = stop;
+                if stop == image.height as usize {
+                    let bitmap = Bitmap {
+                        width: image.width,
+                        height: image.height,
+                        ink: std::mem::take(ink),
+                    };
+                    self.stage = Stage::BlurResult {
+                        method: *method,
+                        intensity: bitmap.intensity(),
+                        bitmap,
+                        blur: Blur::new(&self.kernel, image.width, image.height),
+                        ns_per_pixel: elapsed.as_nanos() as f64 / image.pixels.len() as f64,
+                    };
+                    self.row = 0;
+                }
+            }
+            Stage::BlurResult {
+                method,
+                bitmap,
+                intensity,
+                blur,
+                ns_per_pixel,
+            } => {
+                let stop = end(self.row, blur.rows());
+                for i in self.row..stop {
+                    blur.row(&intensity.pixels, i);
+                }
+                self.row = stop;
+                if stop == blur.rows() {
+                    let method = *method;
+                    let mean_error = (image.mean() - bitmap.mean()).abs();
+                    self.results.push(Comparison {
+                        method: Method::ALL[method],
+                        ns_per_pixel: *ns_per_pixel,
+                        mean_error,
+                        rmse: rmse(&self.original_blurred, &blur.out),
+                        bitmap: Bitmap {
+                            width: bitmap.width,
+                            height: bitmap.height,
+                            ink: std::mem::take(&mut bitmap.ink),
+                        },
+                    });
+                    if method + 1 == Method::ALL.len() {
+                        return Step::Done(std::mem::take(&mut self.results));
+                    }
+                    self.start_halftone(method + 1);
+                }
+            }
+        }
+        Step::Pending(self.fraction())
+    }
 }
 
 #[cfg(test)]
@@ -887,6 +1100,33 @@ mod tests {
         let mut middle = [order[5], order[6], order[9], order[10]];
         middle.sort_unstable();
         assert_eq!(middle, [0, 1, 2, 3]);
+    }
+
+    #[test]
+    fn comparing_in_steps_agrees_with_each_method_alone() {
+        let image = GreyImage::test_chart(300, 500).expect("valid");
+        let mut task = Comparing::new(Cow::Borrowed(&image), 4).expect("valid");
+        let (mut last, mut steps) = (0.0, 0);
+        let results = work::run(&mut task, |f| {
+            assert!((last..=1.0).contains(&f), "progress {last} then {f}");
+            last = f;
+            steps += 1;
+            true
+        })
+        .expect("not cancelled");
+        // 218 rows per step: five for each blur (two passes of 500 rows), three for each
+        // halftoning.
+        assert_eq!(steps + 1, 5 + 4 * (3 + 5));
+        for c in results {
+            let mut always = |_| true;
+            let bitmap = halftone(&image, c.method, 4, &mut always)
+                .expect("valid")
+                .expect("not cancelled");
+            let rmse = rmse_blurred(&image, &bitmap, EYE_SIGMA_PX).expect("same size");
+            let mean = mean_intensity_error(&image, &bitmap).expect("same size");
+            assert_eq!((c.rmse, c.mean_error), (rmse, mean), "{:?}", c.method);
+            assert_eq!(c.bitmap, bitmap, "{:?}", c.method);
+        }
     }
 
     #[test]

@@ -15,12 +15,14 @@
 //! The camera is `view_from_world = look_at(eye, target, up)` and the OpenGL perspective
 //! `clip_from_view` with the scene's vertical field of view and the pixmap's aspect ratio.
 
+#[cfg(not(target_arch = "wasm32"))]
 use std::sync::OnceLock;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4, IVec2};
 use serde::Serialize;
 use tiny_skia::Pixmap;
+use web_time::Instant;
 
 use crate::colour::rgb::{linear_from_srgb8, srgb_decode};
 use crate::error::Error;
@@ -32,6 +34,7 @@ use crate::shade::lighting::{
 };
 use crate::shade::mesh::Mesh;
 use crate::shade::plan::{Plan, Stage};
+use crate::work::{Step, Task};
 
 /// Largest render, pixels per side.
 pub const MAX_SIZE: u32 = 8192;
@@ -202,6 +205,7 @@ struct Prepared {
 }
 
 /// One band of rows: its first row, its RGBA bytes and its overflow flags.
+#[cfg(not(target_arch = "wasm32"))]
 type Band<'a> = (usize, &'a mut [u8], &'a mut [bool]);
 
 /// Where a probe records the fragment last written at its pixel: (prepared triangle, β).
@@ -240,20 +244,139 @@ pub fn render_all_stages(scene: &Scene, width: u32, height: u32) -> Result<Rende
 
 fn render_with(scene: &Scene, width: u32, height: u32, plan: Plan) -> Result<Render, Error> {
     let start = Instant::now();
-    let frame = Frame::new(scene, width, height, &plan)?;
-    let mut pixmap = Pixmap::new(width, height)
-        .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?;
-    let mut overflow = vec![false; (width as usize) * (height as usize)];
-    let counters = frame.run_bands(pixmap.data_mut(), &mut overflow);
-    let mut total = frame.counters;
-    total.add(&counters);
-    Ok(Render {
-        pixmap,
-        plan,
-        counters: total,
-        overflow,
-        elapsed: start.elapsed(),
-    })
+    let mut bands = Bands::new(scene, width, height, plan)?;
+    let rows = bands.frame.height as usize;
+    bands.rows(rows);
+    Ok(bands.finish(start.elapsed()))
+}
+
+/// [`render`] as a [`Task`]: the first step compiles the plan and prepares the triangles, the
+/// next ones render bands of rows. Natively one step renders every row, in parallel bands as
+/// [`render`] does; in a browser tab (one thread) a step renders about 4 ms of rows, as many as
+/// the last step's time per row predicts. The pixels never depend on the bands (each row is
+/// rendered on its own), and [`Render::elapsed`] is the time spent in the steps.
+pub struct Rendering {
+    /// The scene and size, until the first step.
+    request: Option<(Scene, u32, u32)>,
+    bands: Option<Bands>,
+    /// Rows per step: `None` adapts to the target time.
+    fixed_rows: Option<usize>,
+    /// Rows for the next step when adapting.
+    rows: usize,
+    elapsed: Duration,
+}
+
+/// How long a step of [`Rendering`] aims to take when it adapts its rows.
+const STEP_TARGET: Duration = Duration::from_millis(4);
+
+impl Rendering {
+    /// The render of `scene` at `width × height`, nothing done yet.
+    pub fn new(scene: Scene, width: u32, height: u32) -> Rendering {
+        let fixed_rows = if cfg!(target_arch = "wasm32") {
+            None
+        } else {
+            Some(height as usize)
+        };
+        Rendering {
+            request: Some((scene, width, height)),
+            bands: None,
+            fixed_rows,
+            rows: 1,
+            elapsed: Duration::ZERO,
+        }
+    }
+
+    /// The same render, `rows` rows (at least 1) per step.
+    pub fn rows_per_step(mut self, rows: usize) -> Rendering {
+        self.fixed_rows = Some(rows.max(1));
+        self
+    }
+}
+
+impl Task for Rendering {
+    type Output = Result<Render, Error>;
+
+    fn step(&mut self) -> Step<Result<Render, Error>> {
+        let start = Instant::now();
+        if let Some((scene, width, height)) = self.request.take() {
+            match Bands::new(&scene, width, height, Plan::compile(&scene)) {
+                Ok(bands) => self.bands = Some(bands),
+                Err(e) => return Step::Done(Err(e)),
+            }
+            self.elapsed += start.elapsed();
+            return Step::Pending(0.0);
+        }
+        let Some(bands) = &mut self.bands else {
+            // A finished task is not stepped again (see `Task`).
+            return Step::Pending(1.0);
+        };
+        let rows = self.fixed_rows.unwrap_or(self.rows);
+        let done = bands.rows(rows);
+        let spent = start.elapsed();
+        self.elapsed += spent;
+        if self.fixed_rows.is_none() {
+            let per_row = spent.as_secs_f64() / rows as f64;
+            let predicted = STEP_TARGET.as_secs_f64() / per_row.max(1e-9);
+            // At most doubling per step, so one slow band cannot be followed by a huge one.
+            self.rows = (predicted as usize).clamp(1, 2 * rows);
+        }
+        if done {
+            match self.bands.take() {
+                Some(bands) => Step::Done(Ok(bands.finish(self.elapsed))),
+                None => Step::Pending(1.0),
+            }
+        } else {
+            Step::Pending(bands.next_row as f32 / bands.frame.height as f32)
+        }
+    }
+}
+
+/// A render in progress: the prepared frame and the rows done so far.
+struct Bands {
+    frame: Frame,
+    plan: Plan,
+    pixmap: Pixmap,
+    overflow: Vec<bool>,
+    counters: Counters,
+    next_row: usize,
+}
+
+impl Bands {
+    fn new(scene: &Scene, width: u32, height: u32, plan: Plan) -> Result<Bands, Error> {
+        let frame = Frame::new(scene, width, height, &plan)?;
+        let pixmap = Pixmap::new(width, height)
+            .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?;
+        Ok(Bands {
+            counters: frame.counters,
+            frame,
+            plan,
+            pixmap,
+            overflow: vec![false; (width as usize) * (height as usize)],
+            next_row: 0,
+        })
+    }
+
+    /// Renders up to `rows` more rows; true when every row is done.
+    fn rows(&mut self, rows: usize) -> bool {
+        let (w, h) = (self.frame.width as usize, self.frame.height as usize);
+        let (y0, y1) = (self.next_row, (self.next_row + rows).min(h));
+        let rgba = &mut self.pixmap.data_mut()[y0 * w * 4..y1 * w * 4];
+        let overflow = &mut self.overflow[y0 * w..y1 * w];
+        let counters = self.frame.run_bands(y0, rgba, overflow);
+        self.counters.add(&counters);
+        self.next_row = y1;
+        y1 == h
+    }
+
+    fn finish(self, elapsed: Duration) -> Render {
+        Render {
+            pixmap: self.pixmap,
+            plan: self.plan,
+            counters: self.counters,
+            overflow: self.overflow,
+            elapsed,
+        }
+    }
 }
 
 impl Frame {
@@ -408,7 +531,9 @@ impl Frame {
         self.prepared = prepared;
     }
 
-    fn band_rows(&self) -> (usize, usize) {
+    /// Threads and rows per band for `height` rows.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn band_rows(height: usize) -> (usize, usize) {
         // Asking the system reads cgroup files on Linux, which costs more than a small frame.
         static THREADS: OnceLock<usize> = OnceLock::new();
         let threads = *THREADS.get_or_init(|| {
@@ -417,22 +542,23 @@ impl Frame {
                 .unwrap_or(1)
                 .clamp(1, 8)
         });
-        let h = self.height as usize;
-        let band = h.div_ceil(threads * 4).max(8);
+        let band = height.div_ceil(threads * 4).max(8);
         (threads, band)
     }
 
-    /// Rasterizes and post-processes every band, in parallel, into `rgba` and `overflow`.
-    fn run_bands(&self, rgba: &mut [u8], overflow: &mut [bool]) -> Counters {
-        let (threads, band) = self.band_rows();
+    /// Rasterizes and post-processes rows `y0..` (as many as `overflow` holds) into `rgba` and
+    /// `overflow`, in parallel bands.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn run_bands(&self, y0: usize, rgba: &mut [u8], overflow: &mut [bool]) -> Counters {
         let w = self.width as usize;
+        let (threads, band) = Frame::band_rows(overflow.len() / w);
         let mut work: Vec<Vec<Band>> = (0..threads).map(|_| Vec::new()).collect();
         for (i, (px, ov)) in rgba
             .chunks_mut(band * w * 4)
             .zip(overflow.chunks_mut(band * w))
             .enumerate()
         {
-            work[i % threads].push((i * band, px, ov));
+            work[i % threads].push((y0 + i * band, px, ov));
         }
         let mut total = Counters::default();
         std::thread::scope(|scope| {
@@ -459,6 +585,16 @@ impl Frame {
                 }
             }
         });
+        total
+    }
+
+    /// In a browser tab there are no threads: the rows are one band.
+    #[cfg(target_arch = "wasm32")]
+    fn run_bands(&self, y0: usize, rgba: &mut [u8], overflow: &mut [bool]) -> Counters {
+        let mut total = Counters::default();
+        if !overflow.is_empty() {
+            self.band(y0, rgba, overflow, &mut total, None);
+        }
         total
     }
 
@@ -864,6 +1000,46 @@ mod tests {
     use super::*;
     use crate::colour::rgb::srgb8_from_linear;
     use crate::scene::preset;
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(12))]
+        #[test]
+        fn a_render_in_bands_of_any_height_is_the_same_render(
+            rows in 1usize..40,
+            which in 0usize..3,
+            width in 1u32..60,
+            height in 1u32..50,
+        ) {
+            let name = ["phong_sphere", "gouraud_misses", "mach_bands"][which];
+            let Some(scene) = preset(name) else {
+                return Err(proptest::test_runner::TestCaseError::fail(format!("no preset {name}")));
+            };
+            let whole = render(&scene, width, height).unwrap();
+            let mut task = Rendering::new(scene, width, height).rows_per_step(rows);
+            let mut steps = 0;
+            let banded = crate::work::run(&mut task, |_| {
+                steps += 1;
+                true
+            });
+            let banded = banded.unwrap().unwrap();
+            proptest::prop_assert_eq!(banded.pixmap.data(), whole.pixmap.data());
+            proptest::prop_assert_eq!(&banded.overflow, &whole.overflow);
+            proptest::prop_assert_eq!(banded.counters, whole.counters);
+            proptest::prop_assert_eq!(steps, (height as usize).div_ceil(rows));
+        }
+    }
+
+    #[test]
+    fn a_refused_scene_ends_the_task_with_its_message() {
+        let mut scene = preset("phong_sphere").unwrap();
+        scene.gamma = -1.0;
+        let mut task = Rendering::new(scene.clone(), 8, 8);
+        let outcome = crate::work::run(&mut task, |_| true).unwrap();
+        assert_eq!(
+            outcome.map(|_| ()).unwrap_err().to_string(),
+            render(&scene, 8, 8).map(|_| ()).unwrap_err().to_string()
+        );
+    }
 
     #[test]
     fn the_encoder_is_srgb8_from_linear() {

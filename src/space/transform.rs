@@ -16,6 +16,8 @@
 
 use glam::{DMat3, DMat4, DVec3, DVec4, Mat3, Mat4, Vec3, Vec4};
 
+use crate::work::{Step, Task};
+
 /// The matrix whose rows are `rows`, as the notes write matrices (glam stores columns).
 pub fn from_rows(rows: [[f64; 4]; 4]) -> DMat4 {
     DMat4::from_cols_array_2d(&rows).transpose()
@@ -272,35 +274,98 @@ pub struct DriftReport {
 /// re-orthonormalizing every `renormalize_every` steps (`Some(0)` means never), and reports the
 /// orthonormality error. Costs O(`steps`); 10⁶ steps take a few milliseconds.
 pub fn rotation_drift(steps: u32, step_deg: f64, renormalize_every: Option<u32>) -> DriftReport {
-    let step64 = DMat3::from_axis_angle(DRIFT_AXIS, step_deg.to_radians());
-    let step32 = step64.as_mat3();
-    let every = renormalize_every.filter(|&n| n > 0);
-    let mut m64 = DMat3::IDENTITY;
-    let mut m32 = Mat3::IDENTITY;
-    let mut report = DriftReport {
-        f32_error: 0.0,
-        f64_error: 0.0,
-        f32_max_error: 0.0,
-        f64_max_error: 0.0,
-    };
-    for i in 1..=steps {
-        m64 *= step64;
-        m32 *= step32;
-        if every.is_some_and(|n| i % n == 0) {
-            m64 = reorthonormalize(&m64);
-            m32 = reorthonormalize_f32(&m32);
+    let mut drift = Drift::new(steps, step_deg, renormalize_every);
+    drift.advance(steps);
+    drift.report
+}
+
+/// [`rotation_drift`] in progress, resumable: as a [`Task`] it composes
+/// [`Drift::ROTATIONS_PER_STEP`] rotations per step.
+#[derive(Clone, Debug)]
+pub struct Drift {
+    step64: DMat3,
+    step32: Mat3,
+    every: Option<u32>,
+    m64: DMat3,
+    m32: Mat3,
+    done: u32,
+    steps: u32,
+    report: DriftReport,
+}
+
+impl Drift {
+    /// About a millisecond of work in a browser.
+    pub const ROTATIONS_PER_STEP: u32 = 20_000;
+
+    /// The experiment of [`rotation_drift`], nothing composed yet.
+    pub fn new(steps: u32, step_deg: f64, renormalize_every: Option<u32>) -> Drift {
+        let step64 = DMat3::from_axis_angle(DRIFT_AXIS, step_deg.to_radians());
+        Drift {
+            step64,
+            step32: step64.as_mat3(),
+            every: renormalize_every.filter(|&n| n > 0),
+            m64: DMat3::IDENTITY,
+            m32: Mat3::IDENTITY,
+            done: 0,
+            steps,
+            report: DriftReport {
+                f32_error: 0.0,
+                f64_error: 0.0,
+                f32_max_error: 0.0,
+                f64_max_error: 0.0,
+            },
         }
-        report.f64_error = orthonormality_error(&m64);
-        report.f32_error = orthonormality_error_f32(&m32);
-        report.f64_max_error = report.f64_max_error.max(report.f64_error);
-        report.f32_max_error = report.f32_max_error.max(report.f32_error);
     }
-    report
+
+    /// Composes up to `count` more rotations, stopping at the experiment's `steps`.
+    pub fn advance(&mut self, count: u32) {
+        let end = self.done.saturating_add(count).min(self.steps);
+        let report = &mut self.report;
+        for i in self.done + 1..=end {
+            self.m64 *= self.step64;
+            self.m32 *= self.step32;
+            if self.every.is_some_and(|n| i % n == 0) {
+                self.m64 = reorthonormalize(&self.m64);
+                self.m32 = reorthonormalize_f32(&self.m32);
+            }
+            report.f64_error = orthonormality_error(&self.m64);
+            report.f32_error = orthonormality_error_f32(&self.m32);
+            report.f64_max_error = report.f64_max_error.max(report.f64_error);
+            report.f32_max_error = report.f32_max_error.max(report.f32_error);
+        }
+        self.done = end;
+    }
+}
+
+impl Task for Drift {
+    type Output = DriftReport;
+
+    fn step(&mut self) -> Step<DriftReport> {
+        self.advance(Drift::ROTATIONS_PER_STEP);
+        if self.done == self.steps {
+            Step::Done(self.report)
+        } else {
+            Step::Pending(self.done as f32 / self.steps as f32)
+        }
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn drift_in_batches_is_drift_in_one_go() {
+        let whole = rotation_drift(50_000, 1.0, Some(100));
+        let mut task = Drift::new(50_000, 1.0, Some(100));
+        let mut steps = 0;
+        let sliced = crate::work::run(&mut task, |_| {
+            steps += 1;
+            true
+        });
+        assert_eq!(sliced, Some(whole));
+        assert_eq!(steps, 2, "50,000 rotations in batches of 20,000");
+    }
 
     #[test]
     fn rows_are_the_notes_order() {

@@ -12,9 +12,9 @@ use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv};
-use crate::accuracy::{Row, Topic, measure, pareto_front, to_csv};
+use crate::accuracy::{Measurement, Row, Topic, pareto_front, to_csv};
+use crate::app::files;
 use crate::app::job::{Job, Poll, progress_ui};
-use crate::export::write_atomic;
 
 /// What the lesson saves between runs: which topic and error metric are shown, and the export
 /// folder. Measurements are not saved: they belong to the machine and the moment.
@@ -47,7 +47,7 @@ impl Default for AccuracySaved {
 #[derive(Default)]
 struct Page {
     rows: Option<Vec<Row>>,
-    job: Option<Job<Vec<Row>>>,
+    job: Option<Job<Option<Vec<Row>>>>,
     /// The error metric plotted against time.
     metric: usize,
 }
@@ -114,9 +114,7 @@ impl AccuracyUi {
     fn start(&mut self, ctx: &egui::Context) {
         let (topic, quick) = (self.topic, self.quick);
         let label = format!("Measuring {} variants…", topic.name());
-        self.page_mut().job = Some(Job::spawn(ctx, label, move |progress| {
-            measure(topic, quick, &mut |f| progress.report(f))
-        }));
+        self.page_mut().job = Some(Job::start(ctx, label, Measurement::new(topic, quick)));
     }
 
     fn poll(&mut self) {
@@ -124,11 +122,11 @@ impl AccuracyUi {
             if let Some(job) = &mut page.job {
                 match job.poll() {
                     Poll::Running(_) => {}
-                    Poll::Done(rows) => {
+                    Poll::Done(Some(rows)) => {
                         page.rows = Some(rows);
                         page.job = None;
                     }
-                    Poll::Stopped => page.job = None,
+                    Poll::Done(None) | Poll::Stopped => page.job = None,
                 }
             }
         }
@@ -146,11 +144,7 @@ impl AccuracyUi {
         };
         let path = PathBuf::from(self.folder.trim())
             .join(format!("rasterlab-accuracy-{}.csv", self.topic.name()));
-        self.set_message(
-            write_atomic(&path, to_csv(rows).as_bytes())
-                .map(|()| format!("Saved {}", path.display()))
-                .map_err(|e| e.to_string()),
-        );
+        self.set_message(files::save(&path, to_csv(rows).as_bytes(), "text/csv"));
     }
 
     /// Asks for a screenshot and saves the plot's part of it, so the PNG has the axes and labels
@@ -174,9 +168,8 @@ impl AccuracyUi {
                     let mut png = Vec::new();
                     img.write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
                         .map_err(|e| e.to_string())?;
-                    write_atomic(&path, &png).map_err(|e| e.to_string())
-                })
-                .map(|()| format!("Saved {}", path.display()));
+                    files::save(&path, &png, "image/png")
+                });
             if let Ok(mut slot) = slot.lock() {
                 *slot = Some(outcome);
             }
@@ -324,7 +317,7 @@ impl Lesson for AccuracyUi {
         {
             self.start(&ctx);
         }
-        if let Some(job) = &self.page().job
+        if let Some(job) = &mut self.page_mut().job
             && progress_ui(ui, &job.label, job.fraction())
         {
             job.cancel();
@@ -347,11 +340,14 @@ impl Lesson for AccuracyUi {
                 }
             });
             ui.separator();
-            ui.horizontal(|ui| {
-                let label = ui.label("Export to folder");
-                ui.add(egui::TextEdit::singleline(&mut self.folder).desired_width(180.0))
-                    .labelled_by(label.id);
-            });
+            // In a browser both are downloads.
+            if files::PATHS {
+                ui.horizontal(|ui| {
+                    let label = ui.label("Export to folder");
+                    ui.add(egui::TextEdit::singleline(&mut self.folder).desired_width(180.0))
+                        .labelled_by(label.id);
+                });
+            }
             ui.horizontal(|ui| {
                 if ui.button("Save table as CSV").clicked() {
                     self.export_csv();

@@ -3,7 +3,9 @@
 //! halftoning — the pattern table and four methods side by side with their measured time and
 //! error, computed in the background so the panel never waits.
 
+use std::borrow::Cow;
 use std::path::PathBuf;
+use std::sync::Arc;
 
 use egui::{Color32, Key, RichText, TextureHandle, TextureOptions, Vec2};
 use egui_plot::{Line, Plot, PlotPoints, Points};
@@ -11,6 +13,7 @@ use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, snapshot_undo};
+use crate::app::files::{self, Inbox, Opened};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
@@ -23,9 +26,12 @@ use crate::canvas::achromatic::{
 use crate::canvas::palette::CanvasStyle;
 use crate::lessons::achromatic::{AchromaticLesson, ERRATA, Source, presets};
 use crate::light::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
-use crate::light::halftone::{Bitmap, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE, compare};
+use crate::light::halftone::{
+    Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE, load_grey_from_bytes,
+};
 use crate::light::levels::Levels;
 use crate::light::levels::MAX_LEVELS;
+use crate::work::{Step, Task};
 
 /// What the Achromatic lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -64,6 +70,51 @@ type PatternKey = (u32, u32, CanvasStyle);
 /// A finished measurement: the picture and every method's result, or why it failed.
 type Measured = Result<(GreyImage, Vec<Comparison>), String>;
 
+/// The file types the picture field opens.
+const PICTURE_TYPES: &str = ".png,.jpg,.jpeg";
+
+/// The picture, read (or made) in the first step, then [`Comparing`] the methods on it.
+enum Measuring {
+    Picture {
+        lesson: AchromaticLesson,
+        /// The bytes of a picture picked in a browser or dropped, for a `Source::File`.
+        picked: Option<Arc<[u8]>>,
+    },
+    Comparing(Comparing<'static>),
+    Spent,
+}
+
+impl Task for Measuring {
+    type Output = Measured;
+
+    fn step(&mut self) -> Step<Measured> {
+        match std::mem::replace(self, Measuring::Spent) {
+            Measuring::Picture { lesson, picked } => {
+                let image = match (&lesson.source, picked) {
+                    (Source::File(path), Some(bytes)) => load_grey_from_bytes(&bytes, path),
+                    _ => lesson.source_image(BUILT_IN_SIZE.0, BUILT_IN_SIZE.1),
+                };
+                match image.and_then(|image| Comparing::new(Cow::Owned(image), lesson.n)) {
+                    Ok(comparing) => {
+                        *self = Measuring::Comparing(comparing);
+                        Step::Pending(0.0)
+                    }
+                    Err(e) => Step::Done(Err(e.to_string())),
+                }
+            }
+            Measuring::Comparing(mut comparing) => match comparing.step() {
+                Step::Pending(f) => {
+                    *self = Measuring::Comparing(comparing);
+                    Step::Pending(f)
+                }
+                Step::Done(rows) => Step::Done(Ok((comparing.into_image(), rows))),
+            },
+            // A finished task is not stepped again (see `Task`).
+            Measuring::Spent => Step::Pending(1.0),
+        }
+    }
+}
+
 /// What a finished comparison shows.
 struct Results {
     key: (Source, u32),
@@ -89,6 +140,9 @@ pub struct AchromaticUi {
     /// The inputs for which the comparison could not run (e.g. an unreadable file), and why.
     failure: Option<((Source, u32), String)>,
     path_text: String,
+    /// Pictures picked in a browser or dropped on the window, and the last one opened so.
+    pictures: Inbox,
+    picked: Option<Opened>,
     note: Option<String>,
     last_export: Option<Exported>,
 }
@@ -118,6 +172,8 @@ impl AchromaticUi {
             results: None,
             failure: None,
             path_text,
+            pictures: Inbox::default(),
+            picked: None,
             note: None,
             last_export: None,
         }
@@ -264,12 +320,15 @@ impl AchromaticUi {
             ui.selectable_value(&mut self.lesson.source, Source::TestChart, "Test chart");
         });
         ui.horizontal(|ui| {
-            let label = ui.label("Image file");
-            ui.add(egui::TextEdit::singleline(&mut self.path_text).desired_width(200.0))
-                .labelled_by(label.id)
-                .on_hover_text("A PNG or JPEG file; you can also drop one on the window");
-            if ui.button("Open").clicked() {
-                self.open(PathBuf::from(self.path_text.trim()));
+            let what = (
+                "Image file",
+                "Open",
+                PICTURE_TYPES,
+                "A PNG or JPEG file; you can also drop one on the window",
+            );
+            if let Some(path) = files::open_ui(ui, &self.pictures, &mut self.path_text, what) {
+                self.picked = None;
+                self.open(path);
             }
         });
         if let Some((_, message)) = &self.failure {
@@ -283,6 +342,26 @@ impl AchromaticUi {
         self.page = Page::Halftoning;
     }
 
+    /// Opens the pictures picked in a browser or dropped on the window (the last one wins).
+    fn open_arrived(&mut self, ctx: &egui::Context) {
+        self.pictures.collect_dropped(ctx);
+        for file in self.pictures.take() {
+            match file {
+                Ok(file) => {
+                    // The same name may be another picture: measure it again.
+                    self.results = None;
+                    self.failure = None;
+                    self.open(file.path.clone());
+                    self.picked = Some(file);
+                }
+                Err(message) => {
+                    let key = (self.lesson.source.clone(), self.lesson.n);
+                    self.failure = Some((key, message));
+                }
+            }
+        }
+    }
+
     /// Starts a comparison when what it depends on changed, and collects a finished one.
     fn update_job(&mut self, ctx: &egui::Context) {
         let key = (self.lesson.source.clone(), self.lesson.n);
@@ -290,20 +369,15 @@ impl AchromaticUi {
         let running = self.job.as_ref().is_some_and(|(_, k)| *k == key);
         let failed = self.failure.as_ref().is_some_and(|(k, _)| *k == key);
         if self.page == Page::Halftoning && !shown && !running && !failed {
-            let n = key.1;
-            let lesson = self.lesson.clone();
-            let job = Job::spawn(ctx, "Halftoning with every method…", move |progress| {
-                let image = lesson.source_image(BUILT_IN_SIZE.0, BUILT_IN_SIZE.1);
-                let image = match image {
-                    Ok(image) => image,
-                    Err(e) => return Some(Err(e.to_string())),
-                };
-                match compare(&image, n, &mut |f| progress.report(f)) {
-                    Ok(Some(rows)) => Some(Ok((image, rows))),
-                    Ok(None) => None,
-                    Err(e) => Some(Err(e.to_string())),
-                }
-            });
+            let picked = match (&self.lesson.source, &self.picked) {
+                (Source::File(path), Some(file)) if file.path == *path => Some(file.bytes.clone()),
+                _ => None,
+            };
+            let task = Measuring::Picture {
+                lesson: self.lesson.clone(),
+                picked,
+            };
+            let job = Job::start(ctx, "Halftoning with every method…", task);
             self.job = Some((job, key));
             self.failure = None;
         }
@@ -651,12 +725,7 @@ impl Lesson for AchromaticUi {
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
-        let dropped = ui
-            .ctx()
-            .input(|i| i.raw.dropped_files.first().map(|f| f.path().to_path_buf()));
-        if let Some(path) = dropped {
-            self.open(path);
-        }
+        self.open_arrived(ui.ctx());
         self.update_job(&ui.ctx().clone());
         egui::CentralPanel::default().show(ui, |ui| match self.page {
             Page::Levels => self.levels_page_ui(ui, env),

@@ -2,6 +2,9 @@
 //! matching functions, XYZ = k∫P(λ)x̄(λ)dλ with the current sums, chromaticity in the diagram,
 //! RGB = M·XYZ with the gamut verdict, YIQ and a black-and-white receiver's view, and metamers.
 
+use std::path::PathBuf;
+use std::sync::Arc;
+
 use egui::{Color32, Key, RichText, TextureHandle, TextureOptions, Vec2};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::DVec2;
@@ -11,6 +14,7 @@ use tiny_skia::Pixmap;
 use super::{Lesson, LessonEnv, snapshot_undo};
 use crate::accuracy::Topic;
 use crate::accuracy::colour::cmf_variant_name;
+use crate::app::files::{self, Inbox};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
@@ -27,6 +31,8 @@ use crate::lessons::colour::{
     ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_SLIDER_RANGE, Source,
     WAVELENGTH_RANGE_NM, drawn_wavelength_nm, presets, test_card,
 };
+use crate::light::halftone::{open_picture, picture_from_bytes};
+use crate::work::{Step, Task};
 
 /// What the Colour lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -56,6 +62,8 @@ struct Receiver {
     /// Decoding a user's picture and splitting it, in the background.
     job: Option<Job<Result<[image::RgbaImage; 4], String>>>,
     path_text: String,
+    /// Pictures picked in a browser or dropped on the window.
+    pictures: Inbox,
     failure: Option<String>,
 }
 
@@ -465,17 +473,29 @@ impl ColourUi {
             }
         }
         ui.horizontal_wrapped(|ui| {
-            let label = ui.label("Picture file");
-            ui.add(egui::TextEdit::singleline(&mut r.path_text).desired_width(140.0))
-                .labelled_by(label.id)
-                .on_hover_text("A PNG or JPEG file; the built-in card is shown until one opens");
-            if ui.button("Open").clicked() {
-                let path = std::path::PathBuf::from(r.path_text.trim());
-                r.job = Some(Job::spawn(ui.ctx(), "Decoding…", move |_| {
-                    Some(decode(&path).map(split))
-                }));
+            let what = (
+                "Picture file",
+                "Open",
+                ".png,.jpg,.jpeg",
+                "A PNG or JPEG file, or drop one on the window; the built-in card is shown until \
+                 one opens",
+            );
+            if let Some(path) = files::open_ui(ui, &r.pictures, &mut r.path_text, what) {
+                let task = Receiving::Decode(path, None);
+                r.job = Some(Job::start(ui.ctx(), "Decoding…", task));
             }
         });
+        r.pictures.collect_dropped(ui.ctx());
+        for file in r.pictures.take() {
+            match file {
+                Ok(file) => {
+                    r.path_text = file.path.display().to_string();
+                    let task = Receiving::Decode(file.path, Some(file.bytes));
+                    r.job = Some(Job::start(ui.ctx(), "Decoding…", task));
+                }
+                Err(message) => r.failure = Some(message),
+            }
+        }
         if let Some(message) = &r.failure {
             ui.colored_label(ui.visuals().error_fg_color, message);
         }
@@ -508,19 +528,48 @@ fn split(image: image::RgbaImage) -> [image::RgbaImage; 4] {
     [image, y, i, q]
 }
 
-/// Reads a picture, scaled down to at most [`RECEIVER_MAX_SIDE`] on its longer side.
-fn decode(path: &std::path::Path) -> Result<image::RgbaImage, String> {
-    let image = image::ImageReader::open(path)
-        .and_then(|r| r.with_guessed_format())
-        .map_err(|e| format!("{}: {e}", path.display()))?
-        .decode()
-        .map_err(|e| format!("{}: {e}", path.display()))?;
+/// A picture decoded in one step (a browser bounds its size, see `MAX_DECODED_PIXELS`) and split
+/// into its channel views in the next.
+enum Receiving {
+    /// The file, and its bytes when a browser picked it or it was dropped.
+    Decode(PathBuf, Option<Arc<[u8]>>),
+    Split(image::RgbaImage),
+    Spent,
+}
+
+impl Task for Receiving {
+    type Output = Result<[image::RgbaImage; 4], String>;
+
+    fn step(&mut self) -> Step<Self::Output> {
+        match std::mem::replace(self, Receiving::Spent) {
+            Receiving::Decode(path, bytes) => {
+                let picture = match bytes {
+                    Some(bytes) => picture_from_bytes(&bytes, &path),
+                    None => open_picture(&path),
+                };
+                match picture {
+                    Ok(picture) => {
+                        *self = Receiving::Split(shown_size(picture));
+                        Step::Pending(0.5)
+                    }
+                    Err(e) => Step::Done(Err(e.to_string())),
+                }
+            }
+            Receiving::Split(image) => Step::Done(Ok(split(image))),
+            // A finished task is not stepped again (see `Task`).
+            Receiving::Spent => Step::Pending(1.0),
+        }
+    }
+}
+
+/// A picture scaled down to at most [`RECEIVER_MAX_SIDE`] on its longer side.
+fn shown_size(image: image::DynamicImage) -> image::RgbaImage {
     let image = if image.width().max(image.height()) > RECEIVER_MAX_SIDE {
         image.thumbnail(RECEIVER_MAX_SIDE, RECEIVER_MAX_SIDE)
     } else {
         image
     };
-    Ok(image.to_rgba8())
+    image.to_rgba8()
 }
 
 fn upload(ctx: &egui::Context, images: [image::RgbaImage; 4]) -> [TextureHandle; 4] {

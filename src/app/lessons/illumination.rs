@@ -10,6 +10,7 @@ use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, snapshot_undo};
+use crate::app::files::Inbox;
 use crate::app::history::History;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
@@ -61,6 +62,8 @@ pub struct IlluminationUi {
     clicked: Option<IVec2>,
     path_text: String,
     file_message: Option<Result<String, String>>,
+    /// Scene files picked in a browser or dropped on the window.
+    scene_files: Inbox,
     note: Option<String>,
 }
 
@@ -81,6 +84,7 @@ impl IlluminationUi {
             clicked: None,
             path_text: String::new(),
             file_message: None,
+            scene_files: Inbox::default(),
             note: None,
         }
     }
@@ -369,6 +373,7 @@ impl Lesson for IlluminationUi {
             &mut self.scene,
             &mut self.path_text,
             &mut self.file_message,
+            &self.scene_files,
         );
         ui.separator();
         self.technique_ui(ui);

@@ -23,7 +23,8 @@ use crate::lessons::transforms::{
     ERRATA, Object, Reading, Step, StepKind, TransformLesson, presets, templates, validate_cell,
 };
 use crate::space::affine::{Point, Vector};
-use crate::space::transform::{DriftReport, rotation_drift};
+use crate::space::transform::{self, DriftReport};
+use crate::work::pair;
 
 /// What the Transforms lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -111,7 +112,7 @@ pub struct TransformsUi {
 /// re-orthonormalization, run in the background.
 #[derive(Default)]
 struct Drift {
-    job: Option<Job<[DriftReport; 2]>>,
+    job: Option<Job<(DriftReport, DriftReport)>>,
     result: Option<[DriftReport; 2]>,
 }
 
@@ -421,21 +422,17 @@ impl TransformsUi {
                     }
                 }
                 Poll::Done(result) => {
-                    d.result = Some(result);
+                    d.result = Some([result.0, result.1]);
                     d.job = None;
                 }
                 Poll::Stopped => d.job = None,
             }
         } else if ui.button("Run the drift experiment").clicked() {
-            d.job = Some(Job::spawn(ui.ctx(), "Composing rotations…", |progress| {
-                let plain = rotation_drift(DRIFT_STEPS, 1.0, None);
-                progress.report(0.5).then(|| {
-                    [
-                        plain,
-                        rotation_drift(DRIFT_STEPS, 1.0, Some(DRIFT_RENORMALIZE_EVERY)),
-                    ]
-                })
-            }));
+            let experiment = pair(
+                transform::Drift::new(DRIFT_STEPS, 1.0, None),
+                transform::Drift::new(DRIFT_STEPS, 1.0, Some(DRIFT_RENORMALIZE_EVERY)),
+            );
+            d.job = Some(Job::start(ui.ctx(), "Composing rotations…", experiment));
         }
         if let Some([plain, bounded]) = &d.result {
             egui::Grid::new("drift")

@@ -6,6 +6,7 @@ use egui::RichText;
 
 use crate::accuracy::{Row, Topic, readout};
 use crate::app::job::{Job, Poll};
+use crate::work::once;
 
 /// One lesson's readout, remeasured when the variant changes.
 pub struct Readout {
@@ -44,7 +45,8 @@ impl Readout {
         let running = self.job.as_ref().is_some_and(|(_, n)| n == variant);
         if !current && !running {
             let (topic, name) = (self.topic, variant.to_owned());
-            let job = Job::spawn(ui.ctx(), "measuring", move |_| Some(readout(topic, &name)));
+            // One quick variant: a step of a few milliseconds (see `accuracy::readout`).
+            let job = Job::start(ui.ctx(), "measuring", once(move || readout(topic, &name)));
             self.job = Some((job, variant.to_owned()));
         }
         let text = match &self.measured {

@@ -1,10 +1,11 @@
 //! Editors for a scene, shared by the Illumination and Shading lessons: presets, the scene file,
 //! a material, a light, output and gamma, and the plan the renderer compiled.
 
-use std::path::PathBuf;
+use std::path::Path;
 
 use egui::{RichText, Slider};
 
+use crate::app::files::{self, Inbox};
 use crate::lessons::illumination::material_presets;
 use crate::scene::{
     Camera, Light, LightKind, MAX_EXPONENT, Material, Output, Rgba, Scene, Shading, Shape, presets,
@@ -42,37 +43,41 @@ fn display_name(name: &str) -> String {
     }
 }
 
-/// Load and save the scene as a RON file; a refused file leaves the scene as it was.
+/// Load and save the scene as a RON file (by path on the desktop; in a browser through its file
+/// picker and as a download), or drop one on the window; a refused file leaves the scene as it
+/// was.
 pub fn file_ui(
     ui: &mut egui::Ui,
     scene: &mut Scene,
     path_text: &mut String,
     message: &mut Option<Result<String, String>>,
+    inbox: &Inbox,
 ) {
+    inbox.collect_dropped(ui.ctx());
     ui.horizontal_wrapped(|ui| {
-        let label = ui.label("Scene file");
-        ui.add(egui::TextEdit::singleline(path_text).desired_width(180.0))
-            .labelled_by(label.id)
-            .on_hover_text("A .ron scene file");
-        let path = PathBuf::from(path_text.trim());
-        if ui.button("Load").clicked() {
-            *message = Some(match Scene::load(&path) {
-                Ok(loaded) => {
-                    *scene = loaded;
-                    Ok(format!("Loaded {}", path.display()))
-                }
-                Err(e) => Err(e.to_string()),
-            });
+        let what = ("Scene file", "Load", ".ron", "A .ron scene file");
+        if let Some(path) = files::open_ui(ui, inbox, path_text, what) {
+            *message = Some(take_loaded(scene, Scene::load(&path), &path));
         }
         if ui.button("Save").clicked() {
-            *message = Some(
-                scene
-                    .save(&path)
-                    .map(|()| format!("Saved {}", path.display()))
-                    .map_err(|e| e.to_string()),
-            );
+            let name = path_text.trim();
+            // A browser downloads the scene under the name it was loaded from, if any.
+            let name = if name.is_empty() && !files::PATHS {
+                "scene.ron"
+            } else {
+                name
+            };
+            let ron = scene.to_ron();
+            *message = Some(files::save(Path::new(name), ron.as_bytes(), "text/plain"));
         }
     });
+    for file in inbox.take() {
+        *message = Some(file.and_then(|file| {
+            *path_text = file.path.display().to_string();
+            let loaded = Scene::from_ron_bytes(&file.bytes, &file.path);
+            take_loaded(scene, loaded, &file.path)
+        }));
+    }
     match message {
         Some(Ok(text)) => {
             ui.label(text.as_str());
@@ -82,6 +87,17 @@ pub fn file_ui(
         }
         None => {}
     }
+}
+
+/// Replaces `scene` with a loaded one, or says why it was refused.
+fn take_loaded(
+    scene: &mut Scene,
+    loaded: Result<Scene, crate::Error>,
+    path: &Path,
+) -> Result<String, String> {
+    let loaded = loaded.map_err(|e| e.to_string())?;
+    *scene = loaded;
+    Ok(format!("Loaded {}", path.display()))
 }
 
 /// A colour of the scene (linear RGB, alpha kept) with a picker and its numbers.

@@ -1,0 +1,261 @@
+//! Files on the desktop and in a browser tab, in one place. The desktop writes where the user
+//! typed (atomically) and reads files by path. A tab has no file system: there a save is a
+//! download and an open is the browser's file picker, whose bytes arrive on a later frame. Files
+//! dropped on the window arrive as bytes on both, through the same [`Inbox`], so the lessons
+//! hand bytes to the core's readers (`load_grey_from_bytes`, `Scene::from_ron_bytes`) and get
+//! the same messages everywhere.
+
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
+
+/// Whether files are named by a path the user types (the desktop); in a browser the panels
+/// show no path fields.
+pub const PATHS: bool = !cfg!(target_arch = "wasm32");
+
+/// A file the user opened or dropped: where it came from (its path on the desktop, its name in
+/// a browser) and its contents.
+#[derive(Clone, Debug)]
+pub struct Opened {
+    /// The path, or the file name in a browser; messages name it.
+    pub path: PathBuf,
+    /// The file's bytes.
+    pub bytes: Arc<[u8]>,
+}
+
+/// Saves `bytes` as `path`: on the desktop written atomically there, in a browser downloaded
+/// under its file name (`mime` is its type there). Says where it went, or why it could not.
+#[cfg_attr(not(target_arch = "wasm32"), allow(unused_variables))]
+pub fn save(path: &Path, bytes: &[u8], mime: &str) -> Result<String, String> {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        crate::export::write_atomic(path, bytes)
+            .map(|()| format!("Saved {}", path.display()))
+            .map_err(|e| e.to_string())
+    }
+    #[cfg(target_arch = "wasm32")]
+    {
+        let name = path.file_name().map_or_else(
+            || "rasterlab".to_owned(),
+            |n| n.to_string_lossy().into_owned(),
+        );
+        web::download(&name, bytes, mime).map(|()| format!("Downloaded {name}"))
+    }
+}
+
+/// Files that arrive on a later frame: dropped on the window, or picked in the browser's file
+/// picker. One per panel that opens files.
+#[derive(Clone, Default)]
+pub struct Inbox {
+    arrived: Arc<Mutex<Vec<Result<Opened, String>>>>,
+}
+
+impl Inbox {
+    /// Takes the files dropped on the window in this frame: read at once on the desktop, and
+    /// delivered on a later frame in a browser, which reads files asynchronously.
+    pub fn collect_dropped(&self, ctx: &egui::Context) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        for file in dropped {
+            let path = file.path().to_path_buf();
+            #[cfg(not(target_arch = "wasm32"))]
+            self.deliver(
+                file.bytes()
+                    .map(|bytes| Opened {
+                        path: path.clone(),
+                        bytes: bytes.into(),
+                    })
+                    .map_err(|e| format!("{}: {e}", path.display())),
+            );
+            #[cfg(target_arch = "wasm32")]
+            {
+                let (inbox, ctx) = (self.clone(), ctx.clone());
+                wasm_bindgen_futures::spawn_local(async move {
+                    let read = file.bytes_async().await;
+                    inbox.deliver(
+                        read.map(|bytes| Opened {
+                            path: path.clone(),
+                            bytes: bytes.into(),
+                        })
+                        .map_err(|e| format!("{}: {e}", path.display())),
+                    );
+                    ctx.request_repaint();
+                });
+            }
+        }
+    }
+
+    /// Opens the browser's file picker for files matching `accept` (as in HTML, e.g.
+    /// `".png,.jpg,.jpeg"`); the chosen file arrives in [`Inbox::take`] on a later frame.
+    #[cfg(target_arch = "wasm32")]
+    pub fn pick(&self, ctx: &egui::Context, accept: &str) {
+        if let Err(message) = web::pick(self.clone(), ctx.clone(), accept) {
+            self.deliver(Err(message));
+        }
+    }
+
+    /// The files that arrived since the last call, oldest first.
+    pub fn take(&self) -> Vec<Result<Opened, String>> {
+        match self.arrived.lock() {
+            Ok(mut arrived) => std::mem::take(&mut *arrived),
+            Err(_) => Vec::new(),
+        }
+    }
+
+    fn deliver(&self, file: Result<Opened, String>) {
+        if let Ok(mut arrived) = self.arrived.lock() {
+            arrived.push(file);
+        }
+    }
+}
+
+/// The desktop's path field and `button`, or in a browser `button` alone, which opens the file
+/// picker (the file then arrives in `inbox`). Returns the typed path when the button was
+/// clicked on the desktop, for the caller to read.
+#[cfg_attr(not(target_arch = "wasm32"), allow(unused_variables))]
+pub fn open_ui(
+    ui: &mut egui::Ui,
+    inbox: &Inbox,
+    path_text: &mut String,
+    (label, button, accept, hint): (&str, &str, &str, &str),
+) -> Option<PathBuf> {
+    let mut clicked = None;
+    if PATHS {
+        let label = ui.label(label);
+        ui.add(egui::TextEdit::singleline(path_text).desired_width(160.0))
+            .labelled_by(label.id)
+            .on_hover_text(hint);
+        if ui.button(button).clicked() {
+            clicked = Some(PathBuf::from(path_text.trim()));
+        }
+    } else if ui
+        .button(format!("{button}…"))
+        .on_hover_text(hint)
+        .clicked()
+    {
+        #[cfg(target_arch = "wasm32")]
+        inbox.pick(ui.ctx(), accept);
+    }
+    clicked
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_desktop_save_writes_the_file_and_says_where() {
+        let path = std::env::temp_dir().join(format!("rasterlab-files-{}.csv", std::process::id()));
+        let said = save(&path, b"a,b\n", "text/csv");
+        let written = std::fs::read(&path);
+        std::fs::remove_file(&path).ok();
+        assert_eq!(said, Ok(format!("Saved {}", path.display())));
+        assert_eq!(written.expect("written"), b"a,b\n");
+        let refused = save(Path::new("/nonexistent-folder/x.csv"), b"", "text/csv");
+        assert!(refused.is_err_and(|m| !m.contains('\n')));
+    }
+
+    #[test]
+    fn an_inbox_hands_over_each_file_once() {
+        let inbox = Inbox::default();
+        let other = inbox.clone();
+        other.deliver(Err("x.png: cannot read".to_owned()));
+        let file = Opened {
+            path: PathBuf::from("scene.ron"),
+            bytes: Arc::from(&b"(version: 1)"[..]),
+        };
+        other.deliver(Ok(file));
+        let arrived = inbox.take();
+        assert_eq!(arrived.len(), 2);
+        assert!(arrived[0].is_err());
+        assert!(
+            arrived[1]
+                .as_ref()
+                .is_ok_and(|f| f.path == Path::new("scene.ron"))
+        );
+        assert!(inbox.take().is_empty());
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+mod web {
+    use wasm_bindgen::JsCast;
+    use wasm_bindgen::closure::Closure;
+
+    use super::{Inbox, Opened};
+
+    /// How long a download's object URL is kept before it is released, in milliseconds.
+    const URL_LIFETIME_MS: i32 = 60_000;
+
+    fn document() -> Result<web_sys::Document, String> {
+        web_sys::window()
+            .and_then(|w| w.document())
+            .ok_or_else(|| "the page has no document".to_owned())
+    }
+
+    fn js_error(what: &str) -> impl Fn(wasm_bindgen::JsValue) -> String + '_ {
+        move |e| format!("{what}: {e:?}")
+    }
+
+    /// Offers `bytes` as a download named `name`: a Blob, its object URL and a click on an
+    /// anchor with `download` set.
+    pub fn download(name: &str, bytes: &[u8], mime: &str) -> Result<(), String> {
+        let array = js_sys::Uint8Array::from(bytes);
+        let parts = js_sys::Array::of1(&array);
+        let options = web_sys::BlobPropertyBag::new();
+        options.set_type(mime);
+        let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)
+            .map_err(js_error("cannot make the download"))?;
+        let url = web_sys::Url::create_object_url_with_blob(&blob)
+            .map_err(js_error("cannot make the download"))?;
+        let anchor: web_sys::HtmlAnchorElement = document()?
+            .create_element("a")
+            .map_err(js_error("cannot make the download"))?
+            .dyn_into()
+            .map_err(|_| "cannot make the download link".to_owned())?;
+        anchor.set_href(&url);
+        anchor.set_download(name);
+        anchor.click();
+        // The browser reads the URL after this frame; release it once the download surely began.
+        let release = Closure::once_into_js(move || {
+            let _ = web_sys::Url::revoke_object_url(&url);
+        });
+        if let Some(window) = web_sys::window() {
+            let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(
+                release.unchecked_ref(),
+                URL_LIFETIME_MS,
+            );
+        }
+        Ok(())
+    }
+
+    /// Shows the browser's file picker; the chosen file's bytes go to `inbox`.
+    pub fn pick(inbox: Inbox, ctx: egui::Context, accept: &str) -> Result<(), String> {
+        let input: web_sys::HtmlInputElement = document()?
+            .create_element("input")
+            .map_err(js_error("cannot open the file picker"))?
+            .dyn_into()
+            .map_err(|_| "cannot open the file picker".to_owned())?;
+        input.set_type("file");
+        input.set_accept(accept);
+        let chosen = input.clone();
+        let on_change = Closure::once_into_js(move || {
+            let Some(file) = chosen.files().and_then(|files| files.get(0)) else {
+                return;
+            };
+            wasm_bindgen_futures::spawn_local(async move {
+                let path = std::path::PathBuf::from(file.name());
+                let read = wasm_bindgen_futures::JsFuture::from(file.array_buffer()).await;
+                inbox.deliver(
+                    read.map(|buffer| Opened {
+                        path: path.clone(),
+                        bytes: js_sys::Uint8Array::new(&buffer).to_vec().into(),
+                    })
+                    .map_err(|e| format!("{}: cannot read: {e:?}", path.display())),
+                );
+                ctx.request_repaint();
+            });
+        });
+        input.set_onchange(Some(on_change.unchecked_ref()));
+        input.click();
+        Ok(())
+    }
+}
