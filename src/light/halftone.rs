@@ -691,7 +691,7 @@ impl Dither {
             }
             Dither::FloydSteinberg { here, below } => {
                 below.fill(0.0);
-                let forward = y % 2 == 0;
+                let forward = y.is_multiple_of(2);
                 for step in 0..width {
                     let x = if forward { step } else { width - 1 - step };
                     let p = row[x];

@@ -15,7 +15,6 @@
 //! The camera is `view_from_world = look_at(eye, target, up)` and the OpenGL perspective
 //! `clip_from_view` with the scene's vertical field of view and the pixmap's aspect ratio.
 
-#[cfg(not(target_arch = "wasm32"))]
 use std::sync::OnceLock;
 use std::time::Duration;
 
