@@ -441,9 +441,13 @@ mod tests {
 
     #[test]
     fn a_measurement_in_steps_has_the_rows_of_one_whole_run() {
-        let strip = |rows: Vec<Row>| -> Vec<(String, u64, Vec<(&'static str, f64)>)> {
+        // Times differ from run to run; everything else is deterministic.
+        let strip = |rows: Vec<Row>| -> Vec<Row> {
             rows.into_iter()
-                .map(|r| (r.variant, r.items, r.error))
+                .map(|r| Row {
+                    ns_per_item: 0.0,
+                    ..r
+                })
                 .collect()
         };
         for topic in [Topic::Lines, Topic::Transforms] {

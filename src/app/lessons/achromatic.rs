@@ -80,7 +80,7 @@ enum Measuring {
         /// The bytes of a picture picked in a browser or dropped, for a `Source::File`.
         picked: Option<Arc<[u8]>>,
     },
-    Comparing(Comparing<'static>),
+    Comparing(Box<Comparing<'static>>),
     Spent,
 }
 
@@ -96,7 +96,7 @@ impl Task for Measuring {
                 };
                 match image.and_then(|image| Comparing::new(Cow::Owned(image), lesson.n)) {
                     Ok(comparing) => {
-                        *self = Measuring::Comparing(comparing);
+                        *self = Measuring::Comparing(Box::new(comparing));
                         Step::Pending(0.0)
                     }
                     Err(e) => Step::Done(Err(e.to_string())),
