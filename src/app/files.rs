@@ -12,6 +12,9 @@ use std::sync::{Arc, Mutex};
 /// show no path fields.
 pub const PATHS: bool = !cfg!(target_arch = "wasm32");
 
+/// The picture files the lessons open, for the browser's picker.
+pub const PICTURES: &str = ".png,.jpg,.jpeg";
+
 /// A file the user opened or dropped: where it came from (its path on the desktop, its name in
 /// a browser) and its contents.
 #[derive(Clone, Debug)]
@@ -107,7 +110,21 @@ impl Inbox {
     }
 }
 
-/// The desktop's path field and `button`, or in a browser `button` alone, which opens the file
+/// What [`open_ui`] shows.
+pub struct OpenField<'a> {
+    /// The path field's label (desktop).
+    pub label: &'a str,
+    /// The button's text.
+    pub button: &'a str,
+    /// The file types the browser's picker offers, as in HTML (`".png,.jpg,.jpeg"`).
+    pub accept: &'a str,
+    /// The tooltip.
+    pub hint: &'a str,
+    /// The path field's width, points.
+    pub width: f32,
+}
+
+/// The desktop's path field and button, or in a browser the button alone, which opens the file
 /// picker (the file then arrives in `inbox`). Returns the typed path when the button was
 /// clicked on the desktop, for the caller to read.
 #[cfg_attr(not(target_arch = "wasm32"), allow(unused_variables))]
@@ -115,12 +132,19 @@ pub fn open_ui(
     ui: &mut egui::Ui,
     inbox: &Inbox,
     path_text: &mut String,
-    (label, button, accept, hint): (&str, &str, &str, &str),
+    field: &OpenField,
 ) -> Option<PathBuf> {
+    let OpenField {
+        label,
+        button,
+        accept,
+        hint,
+        width,
+    } = *field;
     let mut clicked = None;
     if PATHS {
         let label = ui.label(label);
-        ui.add(egui::TextEdit::singleline(path_text).desired_width(160.0))
+        ui.add(egui::TextEdit::singleline(path_text).desired_width(width))
             .labelled_by(label.id)
             .on_hover_text(hint);
         if ui.button(button).clicked() {

@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, snapshot_undo};
-use crate::app::files::{self, Inbox, Opened};
+use crate::app::files::{self, Inbox, OpenField, Opened};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
@@ -69,9 +69,6 @@ type PatternKey = (u32, u32, CanvasStyle);
 
 /// A finished measurement: the picture and every method's result, or why it failed.
 type Measured = Result<(GreyImage, Vec<Comparison>), String>;
-
-/// The file types the picture field opens.
-const PICTURE_TYPES: &str = ".png,.jpg,.jpeg";
 
 /// The picture, read (or made) in the first step, then [`Comparing`] the methods on it.
 enum Measuring {
@@ -320,13 +317,14 @@ impl AchromaticUi {
             ui.selectable_value(&mut self.lesson.source, Source::TestChart, "Test chart");
         });
         ui.horizontal(|ui| {
-            let what = (
-                "Image file",
-                "Open",
-                PICTURE_TYPES,
-                "A PNG or JPEG file; you can also drop one on the window",
-            );
-            if let Some(path) = files::open_ui(ui, &self.pictures, &mut self.path_text, what) {
+            let field = OpenField {
+                label: "Image file",
+                button: "Open",
+                accept: files::PICTURES,
+                hint: "A PNG or JPEG file; you can also drop one on the window",
+                width: 200.0,
+            };
+            if let Some(path) = files::open_ui(ui, &self.pictures, &mut self.path_text, &field) {
                 self.picked = None;
                 self.open(path);
             }

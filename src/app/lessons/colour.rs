@@ -14,7 +14,7 @@ use tiny_skia::Pixmap;
 use super::{Lesson, LessonEnv, snapshot_undo};
 use crate::accuracy::Topic;
 use crate::accuracy::colour::cmf_variant_name;
-use crate::app::files::{self, Inbox};
+use crate::app::files::{self, Inbox, OpenField};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
@@ -473,14 +473,15 @@ impl ColourUi {
             }
         }
         ui.horizontal_wrapped(|ui| {
-            let what = (
-                "Picture file",
-                "Open",
-                ".png,.jpg,.jpeg",
-                "A PNG or JPEG file, or drop one on the window; the built-in card is shown until \
-                 one opens",
-            );
-            if let Some(path) = files::open_ui(ui, &r.pictures, &mut r.path_text, what) {
+            let field = OpenField {
+                label: "Picture file",
+                button: "Open",
+                accept: files::PICTURES,
+                hint: "A PNG or JPEG file, or drop one on the window; the built-in card is shown \
+                       until one opens",
+                width: 140.0,
+            };
+            if let Some(path) = files::open_ui(ui, &r.pictures, &mut r.path_text, &field) {
                 let task = Receiving::Decode(path, None);
                 r.job = Some(Job::start(ui.ctx(), "Decoding…", task));
             }

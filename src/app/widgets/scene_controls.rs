@@ -5,7 +5,7 @@ use std::path::Path;
 
 use egui::{RichText, Slider};
 
-use crate::app::files::{self, Inbox};
+use crate::app::files::{self, Inbox, OpenField};
 use crate::lessons::illumination::material_presets;
 use crate::scene::{
     Camera, Light, LightKind, MAX_EXPONENT, Material, Output, Rgba, Scene, Shading, Shape, presets,
@@ -55,8 +55,14 @@ pub fn file_ui(
 ) {
     inbox.collect_dropped(ui.ctx());
     ui.horizontal_wrapped(|ui| {
-        let what = ("Scene file", "Load", ".ron", "A .ron scene file");
-        if let Some(path) = files::open_ui(ui, inbox, path_text, what) {
+        let field = OpenField {
+            label: "Scene file",
+            button: "Load",
+            accept: ".ron",
+            hint: "A .ron scene file",
+            width: 180.0,
+        };
+        if let Some(path) = files::open_ui(ui, inbox, path_text, &field) {
             *message = Some(take_loaded(scene, Scene::load(&path), &path));
         }
         if ui.button("Save").clicked() {
