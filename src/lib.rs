@@ -36,6 +36,7 @@ pub mod raster;
 pub mod scene;
 pub mod shade;
 pub mod space;
+pub mod work;
 
 #[cfg(feature = "gui")]
 pub mod app;

@@ -20,9 +20,10 @@
 //! **Invariant.** Every error value is finite and non-negative (counts are whole numbers stored
 //! as `f64`), and rows come out in a fixed order per topic.
 //!
-//! **Threads.** [`measure`] is meant to run on a background thread: it reports the fraction done
-//! through `progress` at least once per repetition and stops, returning `None`, as soon as the
-//! callback returns `false`.
+//! **Steps.** A measurement is a [`Measurement`] task, one variant per step (see
+//! [`crate::work`]), so it runs on a background thread or a variant per frame in a browser;
+//! [`measure`] runs it to the end, reporting the fraction done after each variant and stopping,
+//! with `None`, as soon as the callback returns `false`.
 
 pub mod circles;
 pub mod colour;
@@ -35,6 +36,8 @@ use std::fmt::Write as _;
 use std::hint::black_box;
 
 use serde::{Serialize, Serializer};
+
+use crate::work::{self, Step, Task};
 
 /// One variant's measurement.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -201,18 +204,60 @@ impl Topic {
     }
 }
 
-/// Measures every variant of `topic`; `quick` uses smaller inputs and fewer samples (well under
-/// a second per topic in a release build, the full run a few seconds). `progress`
-/// receives the fraction done (0–1) and stops the work by returning `false`, in which case the
-/// answer is `None`. Meant for a background thread; nothing here touches shared state.
+/// Measures every variant of `topic`; `quick` uses smaller inputs and shorter timing (about a
+/// fifth of a second per topic in a release build, the full run a few seconds). `progress`
+/// receives the fraction done (0–1) after each variant and stops the work by returning `false`,
+/// in which case the answer is `None`. Nothing here touches shared state.
 pub fn measure(
     topic: Topic,
     quick: bool,
     progress: &mut dyn FnMut(f32) -> bool,
 ) -> Option<Vec<Row>> {
-    let mut run = Run::new(quick, None, progress);
-    let rows = measure_with(topic, &mut run)?;
-    run.report(1.0).then_some(rows)
+    let rows = work::run(&mut Measurement::new(topic, quick), &mut *progress)??;
+    progress(1.0).then_some(rows)
+}
+
+/// [`measure`] as a [`Task`]: each step measures the next variant, alone, as [`readout`] does
+/// (the topic's input is built again for it, which costs little beside the timing). Yields
+/// `None` if the topic could not be measured.
+pub struct Measurement {
+    topic: Topic,
+    quick: bool,
+    /// The index of the next variant in the topic's order.
+    next: usize,
+    rows: Vec<Row>,
+}
+
+impl Measurement {
+    /// The measurement of every variant of `topic`, nothing measured yet.
+    pub fn new(topic: Topic, quick: bool) -> Measurement {
+        Measurement {
+            topic,
+            quick,
+            next: 0,
+            rows: Vec::new(),
+        }
+    }
+}
+
+impl Task for Measurement {
+    type Output = Option<Vec<Row>>;
+
+    fn step(&mut self) -> Step<Option<Vec<Row>>> {
+        let mut always = |_| true;
+        let mut run = Run::new(self.quick, Some(Only::Index(self.next)), &mut always);
+        let Some(rows) = measure_with(self.topic, &mut run) else {
+            return Step::Done(None);
+        };
+        self.rows.extend(rows);
+        self.next += 1;
+        // `seen` counts every variant the topic offered, wanted or not.
+        if self.next >= run.seen {
+            Step::Done(Some(std::mem::take(&mut self.rows)))
+        } else {
+            Step::Pending(self.next as f32 / run.seen as f32)
+        }
+    }
 }
 
 /// The quick measurement of one variant of `topic`, for the readout beside a lesson's variant
@@ -221,7 +266,7 @@ pub fn measure(
 /// 10 ms each (so 30 ms and more); `None` for an unknown name.
 pub fn readout(topic: Topic, variant: &str) -> Option<Row> {
     let mut always = |_| true;
-    let mut run = Run::new(true, Some(variant), &mut always);
+    let mut run = Run::new(true, Some(Only::Name(variant)), &mut always);
     run.samples = READOUT_SAMPLES;
     measure_with(topic, &mut run)?.into_iter().next()
 }
@@ -428,12 +473,22 @@ pub(crate) struct Timing {
     clock_ns: f64,
 }
 
+/// Which one variant a [`Run`] measures.
+enum Only<'a> {
+    /// The variant of this name (the readout).
+    Name(&'a str),
+    /// The variant at this index in the topic's order (a [`Measurement`] step).
+    Index(usize),
+}
+
 /// A measurement in progress: which variants to run, how to time them, and where to report.
 pub(crate) struct Run<'a> {
     /// Smaller inputs.
     pub quick: bool,
-    /// Run only the variant of this name (the readout).
-    only: Option<&'a str>,
+    /// Run only this variant; every variant when `None`.
+    only: Option<Only<'a>>,
+    /// Variants offered so far through [`Run::wants`].
+    seen: usize,
     /// Timed samples per variant.
     samples: u32,
     clock: Box<dyn Clock>,
@@ -448,7 +503,7 @@ pub(crate) struct Run<'a> {
 impl<'a> Run<'a> {
     fn new(
         quick: bool,
-        only: Option<&'a str>,
+        only: Option<Only<'a>>,
         progress: &'a mut dyn FnMut(f32) -> bool,
     ) -> Run<'a> {
         Run::with_clock(quick, only, progress, Box::new(WallClock::new()))
@@ -457,7 +512,7 @@ impl<'a> Run<'a> {
     /// A run timed by `clock` instead of the wall clock.
     fn with_clock(
         quick: bool,
-        only: Option<&'a str>,
+        only: Option<Only<'a>>,
         progress: &'a mut dyn FnMut(f32) -> bool,
         clock: Box<dyn Clock>,
     ) -> Run<'a> {
@@ -467,6 +522,7 @@ impl<'a> Run<'a> {
             samples: if quick { QUICK_SAMPLES } else { FULL_SAMPLES },
             clock,
             clock_resolution_ns: None,
+            seen: 0,
             progress,
             done: 0,
             total: 1,
@@ -480,7 +536,13 @@ impl<'a> Run<'a> {
 
     /// Whether `variant` is to be measured; a skipped variant still counts as done.
     pub fn wants(&mut self, variant: &str) -> bool {
-        let wanted = self.only.is_none_or(|only| only == variant);
+        let index = self.seen;
+        self.seen += 1;
+        let wanted = match self.only {
+            None => true,
+            Some(Only::Name(name)) => name == variant,
+            Some(Only::Index(i)) => i == index,
+        };
         if !wanted {
             self.done += 1;
         }
@@ -721,6 +783,33 @@ mod tests {
             timed("exact", 9.0, 9.5, 10.0, 0.0),
         ];
         assert_eq!(pareto_front(&rows, "e"), [0, 1]);
+    }
+
+    #[test]
+    fn a_measurement_in_steps_has_the_rows_of_one_whole_run() {
+        // Times differ from run to run; everything else is deterministic.
+        let strip = |rows: Vec<Row>| -> Vec<Row> {
+            rows.into_iter()
+                .map(|r| Row {
+                    ns_per_item: 0.0,
+                    ..r
+                })
+                .collect()
+        };
+        for topic in [Topic::Lines, Topic::Transforms] {
+            let mut always = |_| true;
+            let mut run = Run::new(true, None, &mut always);
+            let whole = measure_with(topic, &mut run).expect("not cancelled");
+            let mut task = Measurement::new(topic, true);
+            let mut steps = 0;
+            let stepped = work::run(&mut task, |_| {
+                steps += 1;
+                true
+            });
+            let stepped = stepped.expect("not cancelled").expect("measured");
+            assert_eq!(steps + 1, whole.len(), "{topic:?}: one variant per step");
+            assert_eq!(strip(stepped), strip(whole), "{topic:?}");
+        }
     }
 
     #[test]

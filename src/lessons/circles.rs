@@ -524,33 +524,53 @@ pub struct VariantRow {
 
 /// Every variant on the circle of `setup` (its own variant ignored), each compared pixel by
 /// pixel with the integer form. Costs up to a few runs of an octant of
-/// [`COMPARE_STEPS_MAX`] steps, so the app runs it off the UI thread; `keep_going` is told the
-/// fraction done and stops the work (`None`) when it returns false.
+/// [`COMPARE_STEPS_MAX`] steps, so the app runs it as a background job ([`Comparing`]);
+/// `keep_going` is told the fraction done and stops the work (`None`) when it returns false.
 pub fn compare_variants(
     setup: &CircleSetup,
     keep_going: &mut dyn FnMut(f32) -> bool,
 ) -> Option<Vec<VariantRow>> {
-    let count = CircleVariant::ALL.len() as f32;
-    let mut traces = Vec::new();
-    for (i, variant) in CircleVariant::ALL.into_iter().enumerate() {
-        if !keep_going(i as f32 / (2.0 * count)) {
-            return None;
+    crate::work::run(&mut Comparing::new(*setup), keep_going)
+}
+
+/// [`compare_variants`] in steps: one variant's trace, then one variant's comparison, per step.
+pub struct Comparing {
+    setup: CircleSetup,
+    traces: Vec<(CircleVariant, Option<CircleTrace>)>,
+    rows: Vec<VariantRow>,
+}
+
+impl Comparing {
+    /// The comparison on the circle of `setup`, nothing done yet.
+    pub fn new(setup: CircleSetup) -> Comparing {
+        Comparing {
+            setup,
+            traces: Vec::new(),
+            rows: Vec::new(),
         }
-        traces.push((
-            variant,
-            CircleTrace::new(setup.center, setup.radius, variant).ok(),
-        ));
     }
-    let reference = traces
-        .first()
-        .and_then(|(_, t)| t.clone())
-        .filter(|t| t.decision_count() <= COMPARE_STEPS_MAX);
-    let mut rows = Vec::new();
-    for (i, (variant, trace)) in traces.into_iter().enumerate() {
-        if !keep_going(0.5 + i as f32 / (2.0 * count)) {
-            return None;
+}
+
+impl crate::work::Task for Comparing {
+    type Output = Vec<VariantRow>;
+
+    fn step(&mut self) -> crate::work::Step<Vec<VariantRow>> {
+        use crate::work::Step;
+        let all = CircleVariant::ALL;
+        let count = all.len();
+        if self.traces.len() < count {
+            let variant = all[self.traces.len()];
+            let trace = CircleTrace::new(self.setup.center, self.setup.radius, variant).ok();
+            self.traces.push((variant, trace));
+            return Step::Pending(self.traces.len() as f32 / (2 * count) as f32);
         }
-        let verdict = match (&trace, &reference) {
+        let reference = self
+            .traces
+            .first()
+            .and_then(|(_, t)| t.as_ref())
+            .filter(|t| t.decision_count() <= COMPARE_STEPS_MAX);
+        let (variant, trace) = &self.traces[self.rows.len()];
+        let verdict = match (trace, reference) {
             (None, _) => "not available for this radius",
             (Some(t), Some(reference)) => {
                 if t.steps()
@@ -565,13 +585,17 @@ pub fn compare_variants(
             (Some(_), None) if variant.is_exact() => "same pixels (proved by the tests)",
             (Some(_), None) => "too long to compare here",
         };
-        rows.push(VariantRow {
-            variant,
-            trace,
+        self.rows.push(VariantRow {
+            variant: *variant,
+            trace: trace.clone(),
             verdict,
         });
+        if self.rows.len() == count {
+            Step::Done(std::mem::take(&mut self.rows))
+        } else {
+            Step::Pending((count + self.rows.len()) as f32 / (2 * count) as f32)
+        }
     }
-    Some(rows)
 }
 
 #[cfg(test)]

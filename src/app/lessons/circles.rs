@@ -23,7 +23,7 @@ use crate::canvas::circles::{CircleCanvas, render, render_trace};
 use crate::canvas::grid::GridView;
 use crate::canvas::palette::Palette;
 use crate::lessons::circles::{
-    CircleLesson, CircleSetup, ERRATA, VariantRow, compare_variants, figure_3, figure_4, presets,
+    CircleLesson, CircleSetup, Comparing, ERRATA, VariantRow, figure_3, figure_4, presets,
     table_csv,
 };
 use crate::lessons::explain::circle::circle_step;
@@ -125,9 +125,7 @@ impl CirclesUi {
         if !current && !running {
             self.compare_job = Some((
                 setup,
-                Job::spawn(ui.ctx(), "Comparing the variants…", move |progress| {
-                    compare_variants(&setup, &mut |f| progress.report(f))
-                }),
+                Job::start(ui.ctx(), "Comparing the variants…", Comparing::new(setup)),
             ));
         }
         if let Some((for_setup, job)) = &mut self.compare_job {

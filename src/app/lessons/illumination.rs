@@ -9,6 +9,7 @@ use glam::{DMat4, DVec2, IVec2};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, snapshot_undo};
+use crate::app::files::Inbox;
 use crate::app::history::History;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
@@ -46,6 +47,8 @@ pub struct IlluminationUi {
     clicked: Option<IVec2>,
     path_text: String,
     file_message: Option<Result<String, String>>,
+    /// Scene files picked in a browser or dropped on the window.
+    scene_files: Inbox,
     note: Option<String>,
 }
 
@@ -64,6 +67,7 @@ impl IlluminationUi {
             clicked: None,
             path_text: String::new(),
             file_message: None,
+            scene_files: Inbox::default(),
             note: None,
         }
     }
@@ -397,6 +401,7 @@ impl Lesson for IlluminationUi {
             &mut self.lesson.scene,
             &mut self.path_text,
             &mut self.file_message,
+            &self.scene_files,
         );
         ui.separator();
         self.technique_ui(ui);
