@@ -31,6 +31,7 @@ pub mod error;
 pub mod export;
 pub mod lessons;
 pub mod light;
+pub mod link;
 pub mod raster;
 pub mod scene;
 pub mod shade;

@@ -7,6 +7,7 @@
 mod bench;
 mod color;
 mod light;
+pub mod open;
 mod render;
 mod trace;
 mod transform;
@@ -51,6 +52,8 @@ pub enum Command {
     Plan(PlanArgs),
     /// Measure every lesson's variants: time per item and error against an exact reference.
     Bench(BenchArgs),
+    /// Open the app at a link's setup (a link alone as the only argument does the same).
+    Open(open::OpenArgs),
 }
 
 /// How results are printed.
@@ -106,6 +109,15 @@ pub fn run(command: Command) -> ExitCode {
         Command::Render(args) => render::run_render(args, &mut out),
         Command::Plan(args) => render::run_plan(args, &mut out),
         Command::Bench(args) => bench::run(args, &mut out),
+        // The binary opens the app for `open` itself (see main.rs); here it can only be read.
+        Command::Open(args) => open::check(&args.link)
+            .and_then(|_| {
+                Err(
+                    "rasterlab open starts the app, which only the rasterlab program can"
+                        .to_owned(),
+                )
+            })
+            .map_err(Failure::Input),
     };
     match result.and_then(|()| out.flush().map_err(Failure::from)) {
         Ok(()) => ExitCode::SUCCESS,

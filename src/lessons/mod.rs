@@ -6,6 +6,7 @@ pub mod colour;
 pub mod illumination;
 pub mod lines;
 pub mod quiz;
+pub mod registry;
 pub mod shading;
 pub mod transforms;
 pub mod viewing;

@@ -11,6 +11,7 @@ mod cli_transform;
 mod colour;
 mod light;
 mod lines;
+mod link;
 mod run;
 mod shade;
 mod space;

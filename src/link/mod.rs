@@ -1,0 +1,389 @@
+//! Links to a lesson's setup: the fragment after `#` in the page's address names the lesson and
+//! everything the student set up in it, so a teacher can send "open this, press → and watch d".
+//!
+//! # Format
+//!
+//! ```text
+//! #v1/lines/from=0,0/to=8,3/tie=diagonal/step=3/check=…
+//! #v1/circles/center=0,0/r=10/variant=float/step=2/duplicates=on/check=…
+//! #v1/transforms/steps=T(3,0,0)*Rz(30)*!S(2,1,1)/object=f/point=1,1,0/…/check=…
+//! #v1/illumination/scene=phong_sphere~<patch>/present=on/theme=dark/check=…
+//! ```
+//!
+//! Segments are separated by `/`: the version `v1` ([`LINK_VERSION`]), the lesson's id from the
+//! registry ([`LessonId::id`]), then `key=value` fields in any order. Values are readable where
+//! they can be: integers, numbers written so they read back bit for bit ([`text::number`]),
+//! the names the CLI takes, the transform stack in the notes' product notation (`!` marks a step
+//! left out of the product); a scene is a shipped preset's name plus a compact patch
+//! ([`scene`]). The options `present=on|off` (presentation mode) and `theme=light|dark` may
+//! follow any lesson. The last field, `check=`, is a short hash of the rest: a link cut short or
+//! changed on the way still opens, but says so. Percent-encoding, added by some chat programs,
+//! is undone first; anything before the `#` (the page's address, or `rasterlab:` on the
+//! desktop) is ignored.
+//!
+//! # Reading never loses work silently
+//!
+//! [`parse`] fails only when the link names no lesson. Otherwise [`Parsed::open`] reads the
+//! fields over a *base* (the lesson's setup as the student has it): each field is checked with
+//! the lesson's own rules (NaN, too large, out of range, unknown names are refused by name); a
+//! refused, missing or unknown field keeps the base's value and is named in [`Opened::problem`],
+//! one line. A link from a newer version is read as far as it can be, and says so.
+//!
+//! Writing then reading gives back the same setup ([`Link::fragment`], tested by property over
+//! generated setups in `tests/core/link.rs`).
+
+pub mod scene;
+mod setups;
+pub mod text;
+
+use crate::accuracy::Topic;
+use crate::lessons::achromatic::AchromaticLesson;
+use crate::lessons::circles::{CircleLesson, CircleSetup};
+use crate::lessons::colour::ColourLesson;
+use crate::lessons::lines::{LineLesson, LineSetup};
+use crate::lessons::registry::LessonId;
+use crate::lessons::transforms::TransformLesson;
+use crate::lessons::viewing::ViewingLesson;
+use crate::scene::Scene;
+use text::{Fields, flag, parse_flag, parse_name};
+
+/// The link format this version writes, and the newest it reads in full.
+pub const LINK_VERSION: u32 = 1;
+
+/// The longest link read: far beyond any setup, short enough that reading costs nothing.
+pub const MAX_LINK_BYTES: usize = 16 * 1024;
+
+/// The Lines lesson's linked setup: what undo restores, and the step shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LinesSetup {
+    /// Endpoints, tie rule, reverse overlay.
+    pub setup: LineSetup,
+    /// Decisions made, at most the line's decision count.
+    pub step: u64,
+}
+
+/// The Circles lesson's linked setup: what undo restores, and the step shown.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CirclesSetup {
+    /// Centre, radius, variant, duplicates overlay.
+    pub setup: CircleSetup,
+    /// Decisions made, at most the circle's decision count.
+    pub step: u64,
+}
+
+/// One lesson's setup, as a link carries it.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Setup {
+    /// §1.
+    Lines(LinesSetup),
+    /// §2.
+    Circles(CirclesSetup),
+    /// §3: the whole lesson state (the step stack and the affine-space inputs).
+    Transforms(TransformLesson),
+    /// §4: the camera, `d`, the picked vertex and Figure 6's point.
+    Viewing(ViewingLesson),
+    /// §5.1: the whole lesson state; a picture file is not carried.
+    Achromatic(AchromaticLesson),
+    /// §5.2: the whole lesson state.
+    Colour(ColourLesson),
+    /// §5.3–5.4: the scene.
+    Illumination(Scene),
+    /// §5.5: the scene.
+    Shading(Scene),
+    /// The topic shown.
+    Accuracy(Topic),
+}
+
+impl Setup {
+    /// The lesson this setup belongs to.
+    pub fn lesson(&self) -> LessonId {
+        match self {
+            Setup::Lines(_) => LessonId::Lines,
+            Setup::Circles(_) => LessonId::Circles,
+            Setup::Transforms(_) => LessonId::Transforms,
+            Setup::Viewing(_) => LessonId::Viewing,
+            Setup::Achromatic(_) => LessonId::Achromatic,
+            Setup::Colour(_) => LessonId::Colour,
+            Setup::Illumination(_) => LessonId::Illumination,
+            Setup::Shading(_) => LessonId::Shading,
+            Setup::Accuracy(_) => LessonId::Accuracy,
+        }
+    }
+
+    /// A fresh lesson's setup. The scene lessons start from their first scene in the app; here
+    /// they start from [`Scene::default`], which a link's scene always replaces or patches.
+    pub fn default_of(lesson: LessonId) -> Setup {
+        match lesson {
+            LessonId::Lines => Setup::Lines(LinesSetup {
+                setup: LineLesson::default().setup(),
+                step: 0,
+            }),
+            LessonId::Circles => Setup::Circles(CirclesSetup {
+                setup: CircleLesson::default().setup(),
+                step: 0,
+            }),
+            LessonId::Transforms => Setup::Transforms(TransformLesson::default()),
+            LessonId::Viewing => Setup::Viewing(ViewingLesson::default()),
+            LessonId::Achromatic => Setup::Achromatic(AchromaticLesson::default()),
+            LessonId::Colour => Setup::Colour(ColourLesson::default()),
+            LessonId::Illumination => Setup::Illumination(Scene::default()),
+            LessonId::Shading => Setup::Shading(Scene::default()),
+            LessonId::Accuracy => Setup::Accuracy(Topic::Lines),
+        }
+    }
+
+    fn write(&self, out: &mut setups::Out) {
+        match self {
+            Setup::Lines(s) => setups::write_lines(s, out),
+            Setup::Circles(s) => setups::write_circles(s, out),
+            Setup::Transforms(l) => setups::write_transforms(l, out),
+            Setup::Viewing(l) => setups::write_viewing(l, out),
+            Setup::Achromatic(l) => setups::write_achromatic(l, out),
+            Setup::Colour(l) => setups::write_colour(l, out),
+            Setup::Illumination(s) | Setup::Shading(s) => setups::write_scene(s, out),
+            Setup::Accuracy(t) => setups::write_accuracy(*t, out),
+        }
+    }
+
+    fn read(&mut self, fields: &mut Fields) {
+        match self {
+            Setup::Lines(s) => setups::read_lines(fields, s),
+            Setup::Circles(s) => setups::read_circles(fields, s),
+            Setup::Transforms(l) => setups::read_transforms(fields, l),
+            Setup::Viewing(l) => setups::read_viewing(fields, l),
+            Setup::Achromatic(l) => setups::read_achromatic(fields, l),
+            Setup::Colour(l) => setups::read_colour(fields, l),
+            Setup::Illumination(s) | Setup::Shading(s) => setups::read_scene(fields, s),
+            Setup::Accuracy(t) => setups::read_accuracy(fields, t),
+        }
+    }
+}
+
+/// The app-wide options a link may set; `None` leaves the reader's own choice.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Options {
+    /// Presentation mode on or off.
+    pub presentation: Option<bool>,
+    /// The dark theme (`true`) or the light one.
+    pub dark: Option<bool>,
+}
+
+/// A lesson's setup and the options to open it with.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Link {
+    /// The lesson and its setup.
+    pub setup: Setup,
+    /// Presentation mode and theme.
+    pub options: Options,
+}
+
+impl Link {
+    /// The fragment, `#` included: `#v1/lines/from=0,0/to=8,3/tie=diagonal/step=0`.
+    pub fn fragment(&self) -> String {
+        let mut out = Vec::new();
+        self.setup.write(&mut out);
+        if let Some(on) = self.options.presentation {
+            out.push(("present", flag(on).to_owned()));
+        }
+        if let Some(dark) = self.options.dark {
+            out.push(("theme", if dark { "dark" } else { "light" }.to_owned()));
+        }
+        let mut body = format!("v{LINK_VERSION}/{}", self.setup.lesson().id());
+        for (key, value) in out {
+            body.push('/');
+            body.push_str(key);
+            body.push('=');
+            body.push_str(&value);
+        }
+        format!("#{body}/check={}", check(&body))
+    }
+}
+
+/// The check at the end of a link: 24 bits of FNV-1a over the text before it, in hex. It
+/// catches a link cut short or changed on its way (a chat program wrapping or truncating it);
+/// it is no protection against anyone, and a link edited by hand still opens, with a note.
+fn check(body: &str) -> String {
+    let hash = body.bytes().fold(0x811c_9dc5u32, |h, b| {
+        (h ^ u32::from(b)).wrapping_mul(0x0100_0193)
+    });
+    format!("{:06x}", hash & 0xff_ffff)
+}
+
+/// A link whose lesson is known, its fields not yet read.
+#[derive(Debug)]
+pub struct Parsed {
+    lesson: LessonId,
+    fields: Fields,
+    options: Options,
+}
+
+/// What opening a link gives: the setup to show, and one line on what could not be read.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Opened {
+    /// The setup, every unreadable field kept from the base.
+    pub link: Link,
+    /// `None` when the whole link was read; otherwise what was not, in one line.
+    pub problem: Option<String>,
+}
+
+/// Reads the lesson, version and options of a link: a full address (anything before `#` is
+/// ignored) or the bare fragment. Fails, with one line, only when no lesson can be named.
+pub fn parse(text: &str) -> Result<Parsed, String> {
+    let fragment = text.split_once('#').map_or(text, |(_, f)| f).trim();
+    if fragment.len() > MAX_LINK_BYTES {
+        return Err(format!(
+            "the link is {} bytes long; a setup's link is at most {MAX_LINK_BYTES}",
+            fragment.len()
+        ));
+    }
+    let fragment = text::percent_decode(fragment);
+    let mut problems = Vec::new();
+    let body = match fragment.rsplit_once("/check=") {
+        Some((body, sum)) if sum == check(body) => body,
+        Some((body, _)) => {
+            problems.push(
+                "the link was changed or cut short after it was made (its check does not \
+                 match), so its fields were read as they are"
+                    .to_owned(),
+            );
+            body
+        }
+        None => {
+            problems.push(
+                "the link has no check at its end, so it may be cut short; its fields were \
+                 read as they are"
+                    .to_owned(),
+            );
+            fragment.as_str()
+        }
+    };
+    let mut segments = body.split('/').filter(|s| !s.is_empty()).peekable();
+    let version = segments
+        .peek()
+        .and_then(|s| s.strip_prefix('v'))
+        .and_then(|v| v.parse::<u32>().ok());
+    if let Some(version) = version {
+        segments.next();
+        if version > LINK_VERSION {
+            problems.push(format!(
+                "the link is version {version}, newer than this rasterlab reads in full \
+                 ({LINK_VERSION})"
+            ));
+        }
+    }
+    let known = || {
+        let ids: Vec<&str> = LessonId::ALL.iter().map(|l| l.id()).collect();
+        ids.join(", ")
+    };
+    let lesson = match segments.next() {
+        None => return Err(format!("the link names no lesson (one of {})", known())),
+        Some(id) => LessonId::from_id(id)
+            .ok_or_else(|| format!("the link names no lesson: '{id}' is not one of {}", known()))?,
+    };
+    let mut fields = Fields::new(segments);
+    fields.problems.splice(0..0, problems);
+    let mut options = Options::default();
+    if let Some(text) = fields.take("present") {
+        match parse_flag(&text) {
+            Ok(on) => options.presentation = Some(on),
+            Err(why) => fields.refuse("present", &why),
+        }
+    }
+    if let Some(text) = fields.take("theme") {
+        match parse_name(&text, &[("light", false), ("dark", true)]) {
+            Ok(dark) => options.dark = Some(dark),
+            Err(why) => fields.refuse("theme", &why),
+        }
+    }
+    Ok(Parsed {
+        lesson,
+        fields,
+        options,
+    })
+}
+
+impl Parsed {
+    /// The lesson the link names.
+    pub fn lesson(&self) -> LessonId {
+        self.lesson
+    }
+
+    /// Reads the setup over `base`, the lesson's current setup (another lesson's setup is
+    /// replaced by the named lesson's default first).
+    pub fn open(mut self, base: Setup) -> Opened {
+        let mut setup = if base.lesson() == self.lesson {
+            base
+        } else {
+            Setup::default_of(self.lesson)
+        };
+        setup.read(&mut self.fields);
+        self.fields.finish();
+        let problems = &self.fields.problems;
+        let problem = (!problems.is_empty()).then(|| {
+            format!(
+                "The link to {} could not be read in full: {}. The rest was opened; Ctrl+Z \
+                 goes back.",
+                self.lesson.title(),
+                problems.join("; ")
+            )
+        });
+        Opened {
+            link: Link {
+                setup,
+                options: self.options,
+            },
+            problem,
+        }
+    }
+}
+
+/// Parses and opens `text` over the named lesson's default setup: what a link means by itself,
+/// for the CLI and tests.
+pub fn decode(text: &str) -> Result<Opened, String> {
+    let parsed = parse(text)?;
+    let base = Setup::default_of(parsed.lesson());
+    Ok(parsed.open(base))
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use glam::IVec2;
+
+    use super::*;
+
+    #[test]
+    fn the_figure_1_link_reads_as_written() {
+        let written = "#v1/lines/from=0,0/to=8,3/tie=diagonal/step=3";
+        let opened = decode(written).unwrap();
+        assert!(opened.problem.unwrap().contains("no check"));
+        let Setup::Lines(s) = opened.link.setup else {
+            panic!("not Lines")
+        };
+        assert_eq!(
+            (s.setup.from, s.setup.to, s.step),
+            (IVec2::ZERO, IVec2::new(8, 3), 3)
+        );
+        let fragment = opened.link.fragment();
+        assert_eq!(
+            fragment,
+            format!("{written}/check={}", check(&written[1..]))
+        );
+        assert_eq!(decode(&fragment).unwrap().problem, None);
+    }
+
+    #[test]
+    fn anything_before_the_hash_is_ignored_and_percent_encoding_undone() {
+        let sum = check("v1/accuracy/topic=shading");
+        for text in [
+            format!("https://example.org/rasterlab/?x=1#v1/accuracy/topic=shading/check={sum}"),
+            format!("rasterlab:#v1/accuracy/topic=shading/check={sum}"),
+            format!("  v1/accuracy/topic%3Dshading/check%3D{sum} "),
+        ] {
+            let text = text.as_str();
+            let opened = decode(text).unwrap();
+            assert_eq!(opened.problem, None, "{text}");
+            assert_eq!(opened.link.setup, Setup::Accuracy(Topic::Shading), "{text}");
+        }
+    }
+}

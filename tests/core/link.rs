@@ -1,0 +1,509 @@
+//! Links to a setup: every lesson's setup round-trips through its link, and a damaged link opens
+//! what it can and says, in one line, what it could not.
+
+use glam::IVec2;
+use proptest::prelude::*;
+use rasterlab::accuracy::Topic;
+use rasterlab::cli::open::{check, link_argument};
+use rasterlab::colour::cie::Rule;
+use rasterlab::lessons::achromatic::{AchromaticLesson, Source as Picture};
+use rasterlab::lessons::circles::CircleLesson;
+use rasterlab::lessons::colour::{ColourLesson, DRAWN_SAMPLES, Source as Light};
+use rasterlab::lessons::lines::LineLesson;
+use rasterlab::lessons::registry::LessonId;
+use rasterlab::lessons::transforms::{Object, Step, StepKind, TransformLesson};
+use rasterlab::lessons::viewing::ViewingLesson;
+use rasterlab::light::halftone::Method;
+use rasterlab::link::{CirclesSetup, LinesSetup, Link, Options, Setup, decode, parse};
+use rasterlab::raster::circle::{CircleTrace, CircleVariant};
+use rasterlab::raster::line::{LineTrace, TieRule};
+use rasterlab::scene::{Output, Overflow, Scene, Shading, SpecularModel, Technique, presets};
+
+use crate::run::assert_refused;
+
+/// Opens `link`'s fragment over the named lesson's default, which must read in full.
+fn round_trip(link: &Link) -> Link {
+    let text = link.fragment();
+    let opened = decode(&text).unwrap_or_else(|e| panic!("{text}: {e}"));
+    assert_eq!(opened.problem, None, "{text}");
+    opened.link
+}
+
+fn finite() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        -1e6..1e6f64,
+        any::<f64>().prop_filter("finite", |x| x.is_finite()),
+        Just(-0.0),
+        Just(0.1),
+    ]
+}
+
+fn options() -> impl Strategy<Value = Options> {
+    (any::<Option<bool>>(), any::<Option<bool>>())
+        .prop_map(|(presentation, dark)| Options { presentation, dark })
+}
+
+fn lines() -> impl Strategy<Value = Setup> {
+    let end = || (any::<i32>(), any::<i32>()).prop_map(|(x, y)| IVec2::new(x, y));
+    let small = || (-50..50, -50..50).prop_map(|(x, y)| IVec2::new(x, y));
+    let ends = prop_oneof![(small(), small()), (end(), end())];
+    (ends, 0..3usize, any::<bool>(), any::<u64>()).prop_map(|((from, to), tie, reverse, step)| {
+        let tie = TieRule::ALL[tie];
+        let len = LineTrace::new(from, to, tie).decision_count();
+        let mut setup = LineLesson::default().setup();
+        (setup.from, setup.to, setup.tie, setup.show_reverse) = (from, to, tie, reverse);
+        Setup::Lines(LinesSetup {
+            setup,
+            step: step % (len + 1),
+        })
+    })
+}
+
+fn circles() -> impl Strategy<Value = Setup> {
+    let center = (-1000..1000, -1000..1000).prop_map(|(x, y)| IVec2::new(x, y));
+    (center, 0i64..3000, 0..4usize, any::<bool>(), any::<u64>()).prop_map(
+        |(center, radius, variant, duplicates, step)| {
+            let variant = CircleVariant::ALL[variant];
+            let len = CircleTrace::new(center, radius, variant)
+                .expect("a valid circle")
+                .decision_count();
+            let mut setup = CircleLesson::default().setup();
+            (setup.center, setup.radius, setup.variant) = (center, radius, variant);
+            setup.show_duplicates = duplicates;
+            Setup::Circles(CirclesSetup {
+                setup,
+                step: step % (len + 1),
+            })
+        },
+    )
+}
+
+fn step_kind() -> impl Strategy<Value = StepKind> {
+    let triple = || [finite(), finite(), finite()];
+    prop_oneof![
+        triple().prop_map(|t| StepKind::Translate { t }),
+        triple().prop_map(|s| StepKind::Scale { s }),
+        finite().prop_map(|angle_deg| StepKind::RotateX { angle_deg }),
+        finite().prop_map(|angle_deg| StepKind::RotateY { angle_deg }),
+        finite().prop_map(|angle_deg| StepKind::RotateZ { angle_deg }),
+        proptest::array::uniform16(finite()).prop_map(|m| {
+            let rows = std::array::from_fn(|r| std::array::from_fn(|c| m[4 * r + c]));
+            StepKind::Matrix { rows }
+        }),
+    ]
+}
+
+fn transforms() -> impl Strategy<Value = Setup> {
+    let steps = proptest::collection::vec(
+        (step_kind(), any::<bool>()).prop_map(|(kind, enabled)| Step { kind, enabled }),
+        0..6,
+    );
+    let pair = || [finite(), finite()];
+    let triple = || [finite(), finite(), finite()];
+    (
+        steps,
+        any::<bool>(),
+        (triple(), triple()),
+        (pair(), pair(), finite(), pair(), pair()),
+        any::<bool>(),
+    )
+        .prop_map(
+            |(steps, cube, (point, vector), (p, q, alpha, u, v), reversed)| {
+                Setup::Transforms(TransformLesson {
+                    steps,
+                    object: if cube { Object::Cube } else { Object::LetterF },
+                    point,
+                    vector,
+                    p,
+                    q,
+                    alpha,
+                    u,
+                    v,
+                    compare_reversed: reversed,
+                })
+            },
+        )
+}
+
+fn viewing() -> impl Strategy<Value = Setup> {
+    (
+        1e-6..1e6f64,
+        0..32usize,
+        [finite(), finite()],
+        (finite(), finite(), finite()),
+    )
+        .prop_map(|(d, picked, figure_point, (yaw_deg, pitch_deg, scene_z))| {
+            Setup::Viewing(ViewingLesson {
+                d,
+                picked,
+                figure_point,
+                yaw_deg,
+                pitch_deg,
+                scene_z,
+            })
+        })
+}
+
+fn achromatic() -> impl Strategy<Value = Setup> {
+    let picture = prop_oneof![
+        Just(Picture::Gradient),
+        Just(Picture::TestChart),
+        (0.0..=1.0f32).prop_map(Picture::Flat),
+    ];
+    (
+        (1e-3..0.99f64, 2..=4096u32),
+        (1.0..=3.0f64, 1e-3..1e3f64),
+        2..=8u32,
+        0..4usize,
+        picture,
+    )
+        .prop_map(|((i0, k), (gamma, k_crt), n, method, source)| {
+            Setup::Achromatic(AchromaticLesson {
+                i0,
+                k,
+                gamma,
+                k_crt,
+                n,
+                method: Method::ALL[method],
+                source,
+            })
+        })
+}
+
+fn colour() -> impl Strategy<Value = Setup> {
+    let drawn = prop_oneof![
+        Just(ColourLesson::default().drawn),
+        proptest::collection::vec(0.0..100.0f64, DRAWN_SAMPLES),
+    ];
+    (
+        0..6usize,
+        360.0..=830.0f64,
+        1e-3..1e6f64,
+        (0..4usize, any::<bool>()),
+        drawn,
+        proptest::option::of([0.0..1.0f64, 0.0..1.0f64]),
+    )
+        .prop_map(|(light, nm, kelvin, (step, trapezoid), drawn, picked_xy)| {
+            Setup::Colour(ColourLesson {
+                source: Light::ALL[light],
+                wavelength_nm: nm,
+                kelvin,
+                drawn,
+                step_nm: [1, 5, 10, 20][step],
+                rule: if trapezoid {
+                    Rule::Trapezoid
+                } else {
+                    Rule::Rectangle
+                },
+                picked_xy,
+            })
+        })
+}
+
+/// A shipped scene with a few of its numbers and choices changed, as a student edits one.
+fn scene() -> impl Strategy<Value = Scene> {
+    let count = presets().len();
+    (
+        0..count,
+        proptest::option::of(0.0..1e4f64),
+        proptest::option::of([0.0..2.0f64, 0.0..2.0, 0.0..2.0, 0.0..1.0]),
+        proptest::option::of([-10.0..10.0f64, -10.0..10.0, -10.0..10.0]),
+        (0..3usize, 0..8usize, any::<bool>(), any::<bool>()),
+        proptest::option::of(0.1..=10.0f64),
+    )
+        .prop_map(
+            |(i, shininess, diffuse, position, (shading, technique, blinn, scale), gamma)| {
+                let mut scene = presets().swap_remove(i).2;
+                if let Some(object) = scene.objects.first_mut() {
+                    object.material.shininess = shininess.unwrap_or(object.material.shininess);
+                    object.material.diffuse = diffuse.unwrap_or(object.material.diffuse);
+                }
+                if let Some(light) = scene.lights.last_mut() {
+                    light.position = position.unwrap_or(light.position);
+                }
+                scene.shading = [Shading::Flat, Shading::Gouraud, Shading::Phong][shading];
+                scene.technique = Technique::ALL[technique];
+                if blinn {
+                    scene.specular_model = SpecularModel::BlinnPhong;
+                }
+                if scale {
+                    scene.overflow = Overflow::ScaleToMax;
+                    scene.output = Output::Grey;
+                }
+                scene.gamma = gamma.unwrap_or(scene.gamma);
+                scene
+            },
+        )
+}
+
+fn setup() -> impl Strategy<Value = Setup> {
+    prop_oneof![
+        lines(),
+        circles(),
+        transforms(),
+        viewing(),
+        achromatic(),
+        colour(),
+        scene().prop_map(Setup::Illumination),
+        scene().prop_map(Setup::Shading),
+        (0..Topic::ALL.len()).prop_map(|i| Setup::Accuracy(Topic::ALL[i])),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    #[test]
+    fn every_setup_round_trips_through_its_link(setup in setup(), options in options()) {
+        let link = Link { setup, options };
+        prop_assert_eq!(round_trip(&link), link);
+    }
+
+    #[test]
+    fn any_text_opens_or_is_refused_without_panicking(text in ".{0,200}") {
+        if let Ok(opened) = decode(&text) {
+            prop_assert!(opened.problem.is_none_or(|p| !p.contains('\n')));
+        }
+    }
+
+    #[test]
+    fn a_cut_or_altered_link_never_panics_and_is_never_silent(
+        setup in setup(), cut in any::<prop::sample::Index>(), byte in 0x21u8..0x7f,
+    ) {
+        let text = Link { setup, options: Options::default() }.fragment();
+        let at = cut.index(text.len());
+        let mut altered = text.clone().into_bytes();
+        altered[at] = byte;
+        let altered = String::from_utf8_lossy(&altered).into_owned();
+        for damaged in [text[..at].to_owned(), altered] {
+            if damaged != text && let Ok(opened) = decode(&damaged) {
+                prop_assert!(opened.problem.is_some(), "{} opened silently", damaged);
+            }
+        }
+    }
+}
+
+#[test]
+fn every_shipped_scene_fits_in_a_chat_message() {
+    for (name, _, scene) in presets() {
+        for link in [Setup::Illumination(scene.clone()), Setup::Shading(scene)] {
+            let text = Link {
+                setup: link,
+                options: Options::default(),
+            }
+            .fragment();
+            assert!(text.len() < 80, "{name}: {text}");
+        }
+    }
+}
+
+/// Opens `text`, which must name `lesson`, and returns its one-line problem.
+fn problem(text: &str) -> String {
+    let opened = decode(text).unwrap_or_else(|e| panic!("{text}: {e}"));
+    let problem = opened
+        .problem
+        .unwrap_or_else(|| panic!("{text} read in full"));
+    assert!(!problem.contains('\n'), "{problem}");
+    problem
+}
+
+#[test]
+fn refused_values_are_named_and_the_rest_is_read() {
+    let opened = decode("#v1/lines/from=1,2/to=8,NaN/tie=diagonal/step=3").expect("a lesson");
+    let Setup::Lines(s) = opened.link.setup else {
+        panic!("Lines")
+    };
+    assert_eq!(s.setup.from, IVec2::new(1, 2), "what could be read is read");
+    assert_eq!(
+        s.setup.to,
+        IVec2::new(8, 3),
+        "the base keeps the refused field"
+    );
+    assert_eq!(s.setup.tie, TieRule::Diagonal);
+    let p = opened.problem.expect("a problem");
+    assert!(p.contains("to: 'NaN' is not a 32-bit integer"), "{p}");
+    for (link, needle) in [
+        (
+            "#v1/lines/from=0,0/to=8,3/tie=sideways/step=0",
+            "tie: 'sideways'",
+        ),
+        (
+            "#v1/lines/from=0,0/to=8,3/tie=diagonal/step=9",
+            "step: 9 is past",
+        ),
+        ("#v1/lines/from=0,0/to=8,3/tie=diagonal", "step is missing"),
+        (
+            "#v1/lines/from=0,0/to=8,3/tie=diagonal/step=1/colour=red",
+            "colour is not a field",
+        ),
+        (
+            "#v1/lines/from=0,0/to=8,3/tie=diagonal/step=1/present=maybe",
+            "present: 'maybe'",
+        ),
+        ("#v1/circles/center=0,0/r=-1/variant=integer/step=0", "r: "),
+        (
+            "#v1/viewing/d=0/pick=6/p=1.5,3/yaw=25/pitch=15/z=0",
+            "d must be greater than 0",
+        ),
+        (
+            "#v1/viewing/d=1e309/pick=6/p=1.5,3/yaw=25/pitch=15/z=0",
+            "'1e309' is too large",
+        ),
+        (
+            "#v1/viewing/d=4/pick=32/p=1.5,3/yaw=25/pitch=15/z=0",
+            "32 is not a vertex",
+        ),
+        (
+            "#v1/viewing/d=4/pick=6/p=1.5,NaN/yaw=25/pitch=15/z=0",
+            "'NaN' is not a number",
+        ),
+        ("#v1/transforms/steps=T(1,2,3)*Q(4)/object=f", "step 2"),
+        (
+            "#v1/transforms/steps=P(4)/object=f",
+            "step 1: 'P(4)' is not one step",
+        ),
+        (
+            "#v1/achromatic/i0=2/k=64/gamma=2.2/K=1/n=4/method=bayer/picture=chart",
+            "I0",
+        ),
+        (
+            "#v1/achromatic/i0=0.02/k=64/gamma=9/K=1/n=4/method=bayer/picture=file",
+            "γ",
+        ),
+        (
+            "#v1/achromatic/i0=0.02/k=64/gamma=2/K=1/n=40/method=bayer/picture=chart",
+            "n: ",
+        ),
+        (
+            "#v1/colour/light=mono/nm=1e308/kelvin=6000/step=5/rule=trapezoid",
+            "outside the CIE",
+        ),
+        (
+            "#v1/colour/light=mono/nm=580/kelvin=-1/step=3/rule=trapezoid",
+            "step: '3'",
+        ),
+        (
+            "#v1/colour/light=mono/nm=580/kelvin=1/step=5/rule=trapezoid/drawn=1,2",
+            "2 samples",
+        ),
+        (
+            "#v1/illumination/scene=nowhere",
+            "no prepared scene is called 'nowhere'",
+        ),
+        ("#v1/shading/scene=teapot~AAAA", "damaged"),
+        ("#v1/accuracy/topic=everything", "topic: 'everything'"),
+        ("#v9/accuracy/topic=lines", "version 9, newer"),
+    ] {
+        let p = problem(link);
+        assert!(p.contains(needle), "{link}: {p}");
+    }
+}
+
+#[test]
+fn a_refused_circle_keeps_the_base_circle() {
+    let opened = decode("#v1/circles/center=5,5/r=-3/variant=f32/step=0").expect("a lesson");
+    let Setup::Circles(s) = opened.link.setup else {
+        panic!("Circles")
+    };
+    assert_eq!(s.setup, CircleLesson::default().setup());
+}
+
+#[test]
+fn a_link_that_names_no_lesson_is_refused() {
+    for text in ["", "#", "#v1", "#v1/painting/x=1", "https://example.org/"] {
+        let err = parse(text).expect_err(text);
+        assert!(err.contains("names no lesson"), "{text}: {err}");
+        assert!(err.contains("lines, circles"), "{err}");
+    }
+    let long = format!("#v1/lines/{}", "x".repeat(20_000));
+    assert!(parse(&long).expect_err("too long").contains("bytes long"));
+}
+
+#[test]
+fn options_travel_with_any_lesson() {
+    let options = Options {
+        presentation: Some(true),
+        dark: Some(false),
+    };
+    let link = Link {
+        setup: Setup::Accuracy(Topic::Colour),
+        options,
+    };
+    let text = link.fragment();
+    assert!(text.contains("/present=on/theme=light/"), "{text}");
+    let opened = decode(&text).expect("a lesson");
+    assert_eq!((opened.problem, opened.link), (None, link));
+}
+
+#[test]
+fn a_hand_written_link_opens_with_a_note() {
+    let opened = decode("#lines/from=0,0/to=8,3/tie=diagonal/step=3").expect("a lesson");
+    assert!(opened.problem.expect("a note").contains("no check"));
+    let Setup::Lines(s) = opened.link.setup else {
+        panic!("Lines")
+    };
+    assert_eq!((s.setup.to, s.step), (IVec2::new(8, 3), 3));
+}
+
+/// The link to Lines (0,0)→(8,3) with the notes' tie rule at step 3.
+fn figure_1_at_step_3() -> String {
+    let mut setup = LineLesson::default().setup();
+    setup.tie = TieRule::Diagonal;
+    Link {
+        setup: Setup::Lines(LinesSetup { setup, step: 3 }),
+        options: Options::default(),
+    }
+    .fragment()
+}
+
+#[test]
+fn open_reads_the_link_first_and_names_what_it_could_not_restore() {
+    let checked = check(&format!("rasterlab:{}", figure_1_at_step_3())).expect("ok");
+    assert_eq!((checked.lesson, checked.problem), (LessonId::Lines, None));
+    let checked = check("#v1/circles/center=0,0/r=oops/variant=integer/step=0").expect("ok");
+    assert_eq!(checked.lesson, LessonId::Circles);
+    assert!(checked.problem.expect("a problem").contains("r: 'oops'"));
+    assert!(
+        check("#v1/nothing")
+            .expect_err("no lesson")
+            .starts_with("cannot open the link")
+    );
+    assert_eq!(link_argument(&["#v1/lines".to_owned()]), Some("#v1/lines"));
+    assert_eq!(link_argument(&["trace".to_owned()]), None);
+    assert_eq!(link_argument(&["#a".to_owned(), "#b".to_owned()]), None);
+}
+
+#[test]
+fn rasterlab_open_refuses_a_link_to_no_lesson_before_any_window() {
+    assert_refused(&["open", "#v1/painting/x=1"], "names no lesson");
+    assert_refused(&["rasterlab:#v1/painting"], "names no lesson");
+    assert_refused(&["open"], "LINK");
+}
+
+#[test]
+fn every_link_in_the_docs_opens_in_full_as_the_app_writes_it() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut pages = vec![root.join("README.md")];
+    for entry in std::fs::read_dir(root.join("docs/lessons")).expect("the lesson pages") {
+        pages.push(entry.expect("a page").path());
+    }
+    let mut seen = std::collections::HashSet::new();
+    for page in pages {
+        let text = std::fs::read_to_string(&page).expect("a page");
+        for line in text.lines().filter(|l| l.starts_with("rasterlab:#v1/")) {
+            let opened = decode(line).unwrap_or_else(|e| panic!("{page:?}: {line}: {e}"));
+            assert_eq!(opened.problem, None, "{page:?}: {line}");
+            assert_eq!(
+                opened.link.fragment(),
+                line["rasterlab:".len()..],
+                "{page:?}"
+            );
+            seen.insert(opened.link.setup.lesson());
+        }
+    }
+    assert_eq!(
+        seen.len(),
+        LessonId::ALL.len(),
+        "every lesson's page shows its link"
+    );
+}
