@@ -42,6 +42,14 @@ impl<T: Clone + PartialEq> History<T> {
         }
     }
 
+    /// Replaces `state` with `new` as one edit (opening a link): any edit still pending is
+    /// committed first, so one undo returns to `state` exactly as it was.
+    pub fn replace(&mut self, state: &mut T, new: T) {
+        self.commit(state);
+        *state = new;
+        self.commit(state);
+    }
+
     /// The state before the last edit, if any; `current` becomes redoable.
     pub fn undo(&mut self, current: &T) -> Option<T> {
         let previous = self.past.pop()?;
@@ -95,5 +103,15 @@ mod tests {
         assert_eq!(h.redo(&0), Some(1));
         h.commit(&5);
         assert!(!h.can_redo(), "a new edit drops the redo branch");
+    }
+
+    #[test]
+    fn a_replacement_is_one_undo_step_after_the_pending_edit() {
+        let mut h = History::new(0);
+        let mut state = 1;
+        h.replace(&mut state, 9);
+        assert_eq!(state, 9);
+        assert_eq!(h.undo(&9), Some(1), "the pending edit is kept");
+        assert_eq!(h.undo(&1), Some(0));
     }
 }

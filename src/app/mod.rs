@@ -7,6 +7,7 @@
 pub mod history;
 pub mod job;
 pub mod lessons;
+pub mod page;
 pub mod preview;
 pub mod scene_view;
 #[cfg(target_arch = "wasm32")]
@@ -20,15 +21,17 @@ use egui::{Context, Key, KeyboardShortcut, Modifiers, ThemePreference};
 use serde::{Deserialize, Serialize};
 
 use crate::canvas::palette::CanvasStyle;
+use crate::lessons::registry::LessonId;
+use crate::link::{self, Link, Options};
 use lessons::{
     Lesson, LessonEnv, accuracy::AccuracyUi, achromatic::AchromaticUi, circles::CirclesUi,
     colour::ColourUi, illumination::IlluminationUi, lines::LinesUi, shading::ShadingUi,
     transforms::TransformsUi, viewing::ViewingUi,
 };
 
-/// Opens the app in a native window.
+/// Opens the app in a native window; with `link`, at that link's setup (see [`crate::link`]).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn run_native() -> eframe::Result {
+pub fn run_native(link: Option<String>) -> eframe::Result {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("rasterlab")
@@ -40,7 +43,13 @@ pub fn run_native() -> eframe::Result {
     eframe::run_native(
         "rasterlab",
         options,
-        Box::new(|cc| Ok(Box::new(RasterlabApp::new(cc)))),
+        Box::new(|cc| {
+            let mut app = RasterlabApp::new(cc);
+            if let Some(link) = link {
+                app.open_link(&link);
+            }
+            Ok(Box::new(app))
+        }),
     )
 }
 
@@ -85,7 +94,15 @@ pub struct Settings {
     /// Whether measured times are shown beside pictures (off for a calm projector, or for
     /// pictures that must not change from run to run).
     pub show_timings: bool,
+    /// What Edit → Copy link puts before the `#`: on the desktop [`DESKTOP_LINK_BASE`] unless
+    /// the teacher gives the address of the web version; on the web, the page's own address.
+    pub link_base: String,
 }
+
+/// The desktop's link address: `rasterlab:#v1/lines/…` opens with `rasterlab open` (or as the
+/// only argument), and anything before the `#` is ignored, so the fragment can also be put
+/// after any web copy's address.
+pub const DESKTOP_LINK_BASE: &str = "rasterlab:";
 
 impl Default for Settings {
     fn default() -> Self {
@@ -94,6 +111,7 @@ impl Default for Settings {
             dark: false,
             ui_zoom: 1.0,
             show_timings: true,
+            link_base: DESKTOP_LINK_BASE.to_owned(),
         }
     }
 }
@@ -128,7 +146,7 @@ impl Settings {
 #[serde(default)]
 struct Saved {
     settings: Settings,
-    current: usize,
+    current: LessonId,
     lines: lessons::lines::LinesSaved,
     circles: lessons::circles::CirclesSaved,
     transforms: lessons::transforms::TransformsSaved,
@@ -160,8 +178,8 @@ struct FrameLog {
 pub struct RasterlabApp {
     /// Theme, zoom and presentation mode.
     pub settings: Settings,
-    /// Index of the lesson shown, into [`RasterlabApp::lessons`].
-    pub current: usize,
+    /// The lesson shown.
+    pub current: LessonId,
     /// The Lines lesson.
     pub lines: LinesUi,
     /// The Circles lesson.
@@ -183,6 +201,9 @@ pub struct RasterlabApp {
     export: ExportDialog,
     show_shortcuts: bool,
     frame_log: Option<FrameLog>,
+    /// The last link's outcome: what could not be read, or that a link was copied.
+    pub link_message: Option<String>,
+    page: page::Page,
 }
 
 impl Default for RasterlabApp {
@@ -249,9 +270,9 @@ impl RasterlabApp {
         settings.ui_zoom = settings
             .ui_zoom
             .clamp(*Settings::ZOOM_RANGE.start(), *Settings::ZOOM_RANGE.end());
-        let mut app = RasterlabApp {
+        RasterlabApp {
             settings,
-            current: 0,
+            current: saved.current,
             lines: LinesUi::from_saved(saved.lines),
             circles: CirclesUi::from_saved(saved.circles),
             transforms: TransformsUi::from_saved(saved.transforms),
@@ -268,57 +289,75 @@ impl RasterlabApp {
             },
             show_shortcuts: false,
             frame_log,
-        };
-        app.current = saved.current.min(app.lessons().len() - 1);
-        app
+            link_message: None,
+            page: page::Page::default(),
+        }
     }
 
-    /// Every finished lesson, in the navigator's order.
-    pub fn lessons(&mut self) -> [&mut dyn Lesson; 9] {
-        [
-            &mut self.lines,
-            &mut self.circles,
-            &mut self.transforms,
-            &mut self.viewing,
-            &mut self.achromatic,
-            &mut self.colour,
-            &mut self.illumination,
-            &mut self.shading,
-            &mut self.accuracy,
-        ]
+    /// The lesson `id`: the one place that maps the registry to the app's lessons.
+    pub fn lesson_mut(&mut self, id: LessonId) -> &mut dyn Lesson {
+        match id {
+            LessonId::Lines => &mut self.lines,
+            LessonId::Circles => &mut self.circles,
+            LessonId::Transforms => &mut self.transforms,
+            LessonId::Viewing => &mut self.viewing,
+            LessonId::Achromatic => &mut self.achromatic,
+            LessonId::Colour => &mut self.colour,
+            LessonId::Illumination => &mut self.illumination,
+            LessonId::Shading => &mut self.shading,
+            LessonId::Accuracy => &mut self.accuracy,
+        }
     }
 
     fn lesson(&mut self) -> &mut dyn Lesson {
-        let current = self.current;
-        // `current` is kept in range by `from_saved` and the navigator; the last lesson answers
-        // for anything past the end.
-        let [
-            lines,
-            circles,
-            transforms,
-            viewing,
-            achromatic,
-            colour,
-            illumination,
-            shading,
-            accuracy,
-        ] = self.lessons();
-        match current {
-            0 => lines,
-            1 => circles,
-            2 => transforms,
-            3 => viewing,
-            4 => achromatic,
-            5 => colour,
-            6 => illumination,
-            7 => shading,
-            _ => accuracy,
+        self.lesson_mut(self.current)
+    }
+
+    /// Opens a link (a full address or the bare fragment): switches to its lesson and shows its
+    /// setup as one undoable edit, then applies its options. What could not be read is kept
+    /// from the lesson as it was and named in [`RasterlabApp::link_message`]; a link that names
+    /// no lesson changes nothing but the message.
+    pub fn open_link(&mut self, text: &str) {
+        match link::parse(text) {
+            Err(message) => self.link_message = Some(format!("Cannot open the link: {message}.")),
+            Ok(parsed) => {
+                let lesson = parsed.lesson();
+                let base = self.lesson_mut(lesson).link_setup();
+                let opened = parsed.open(base);
+                self.current = lesson;
+                self.lesson_mut(lesson).open_setup(opened.link.setup);
+                let Options { presentation, dark } = opened.link.options;
+                self.settings.presentation = presentation.unwrap_or(self.settings.presentation);
+                self.settings.dark = dark.unwrap_or(self.settings.dark);
+                self.link_message = opened.problem;
+            }
         }
+    }
+
+    /// The link to the current lesson's setup; presentation mode and the dark theme are
+    /// carried only when on, so a link never turns them off for its reader.
+    pub fn link(&mut self) -> Link {
+        Link {
+            setup: self.lesson().link_setup(),
+            options: Options {
+                presentation: self.settings.presentation.then_some(true),
+                dark: self.settings.dark.then_some(true),
+            },
+        }
+    }
+
+    /// The link as copied: the base address and the fragment.
+    pub fn link_text(&mut self) -> String {
+        let base = self.page.base(&self.settings.link_base);
+        format!("{base}{}", self.link().fragment())
     }
 
     /// Draws one frame: call from `eframe::App::ui` or a test harness.
     pub fn show(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
+        if let Some(link) = self.page.link_to_open(&ctx) {
+            self.open_link(&link);
+        }
         self.apply_settings(&ctx);
         self.shortcuts(&ctx);
         let env = LessonEnv {
@@ -327,6 +366,7 @@ impl RasterlabApp {
         };
 
         egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui));
+        self.link_message_ui(ui);
         // On a projector every point of width counts: the navigator folds into the top bar.
         if !self.settings.presentation {
             egui::Panel::left("lessons")
@@ -404,11 +444,9 @@ impl RasterlabApp {
         if consume(&HELP) {
             self.show_shortcuts = !self.show_shortcuts;
         }
-        for (index, key) in LESSON_KEYS.into_iter().enumerate() {
-            if index < self.lessons().len()
-                && consume(&KeyboardShortcut::new(Modifiers::COMMAND, key))
-            {
-                self.current = index;
+        for (lesson, key) in LessonId::ALL.into_iter().zip(LESSON_KEYS) {
+            if consume(&KeyboardShortcut::new(Modifiers::COMMAND, key)) {
+                self.current = lesson;
             }
         }
         if typing {
@@ -448,6 +486,30 @@ impl RasterlabApp {
                     .clicked()
                 {
                     self.redo();
+                }
+                ui.separator();
+                if ui
+                    .button("Copy link to this setup")
+                    .on_hover_text("A link that opens this lesson as it is now")
+                    .clicked()
+                {
+                    let text = self.link_text();
+                    ui.ctx().copy_text(text.clone());
+                    self.link_message = Some(format!("Copied: {text}"));
+                    ui.close();
+                }
+                if !self.page.has_address() {
+                    ui.horizontal(|ui| {
+                        ui.label("Link address");
+                        ui.add(
+                            egui::TextEdit::singleline(&mut self.settings.link_base)
+                                .desired_width(220.0),
+                        )
+                        .on_hover_text(
+                            "Put before the # of a copied link: the web version's address, or \
+                         rasterlab: for rasterlab open",
+                        );
+                    });
                 }
             });
             ui.menu_button("View", |ui| {
@@ -494,24 +556,37 @@ impl RasterlabApp {
     /// The lesson list; `compact` (the presentation top bar, where width is short) names only
     /// the current lesson in full and the others by their section, with the title on hover.
     fn navigator_ui(&mut self, ui: &mut egui::Ui, compact: bool) {
-        let current = self.current;
-        let titles: Vec<(&'static str, &'static str)> = self
-            .lessons()
-            .iter()
-            .map(|l| (l.title(), l.section()))
-            .collect();
-        for (index, (title, section)) in titles.into_iter().enumerate() {
-            let text = if compact && current != index {
+        for (index, lesson) in LessonId::ALL.into_iter().enumerate() {
+            let (title, section) = (lesson.title(), lesson.section());
+            let current = self.current == lesson;
+            let text = if compact && !current {
                 section.to_owned()
             } else {
                 format!("{section}  {title}")
             };
             let response = ui
-                .selectable_label(current == index, text)
+                .selectable_label(current, text)
                 .on_hover_text(format!("{title} (Ctrl+{})", index + 1));
             if response.clicked() {
-                self.current = index;
+                self.current = lesson;
             }
+        }
+    }
+
+    /// One line under the menu: what a link could not restore, or what was copied.
+    fn link_message_ui(&mut self, ui: &mut egui::Ui) {
+        let Some(message) = &self.link_message else {
+            return;
+        };
+        let mut dismiss = false;
+        egui::Panel::top("link-message").show(ui, |ui| {
+            ui.horizontal(|ui| {
+                dismiss = ui.small_button("✕").on_hover_text("Dismiss").clicked();
+                ui.label(message.as_str());
+            });
+        });
+        if dismiss {
+            self.link_message = None;
         }
     }
 

@@ -3,8 +3,9 @@
 use crate::common::harness_at;
 use egui::{Role, Vec2};
 use egui_kittest::kittest::Queryable;
+use rasterlab::lessons::registry::LessonId;
 
-const ACCURACY: usize = 8;
+const ACCURACY: LessonId = LessonId::Accuracy;
 
 #[test]
 fn a_quick_measurement_fills_the_table_while_frames_keep_coming() {

@@ -3,10 +3,11 @@
 use egui::Vec2;
 use egui_kittest::Harness;
 use rasterlab::app::RasterlabApp;
+use rasterlab::lessons::registry::LessonId;
 
-/// A fresh app in the light theme showing lesson `lesson` (its index in the navigator), without
+/// A fresh app in the light theme showing lesson `lesson`, without
 /// measured times (they change from run to run, and snapshots must not).
-pub fn harness_at(lesson: usize, size: Vec2) -> Harness<'static, RasterlabApp> {
+pub fn harness_at(lesson: LessonId, size: Vec2) -> Harness<'static, RasterlabApp> {
     let mut app = RasterlabApp::default();
     app.settings.dark = false;
     app.settings.show_timings = false;

@@ -5,6 +5,7 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use glam::{DVec2, IVec2};
 use rasterlab::app::RasterlabApp;
+use rasterlab::lessons::registry::LessonId;
 
 const SIZE: Vec2 = Vec2::new(1280.0, 820.0);
 
@@ -13,7 +14,7 @@ fn harness() -> Harness<'static, RasterlabApp> {
 }
 
 fn harness_of_size(size: Vec2) -> Harness<'static, RasterlabApp> {
-    crate::common::harness_at(0, size)
+    crate::common::harness_at(LessonId::Lines, size)
 }
 
 fn click(harness: &mut Harness<'static, RasterlabApp>, label: &str) {
@@ -169,7 +170,7 @@ fn the_circles_lesson_steps_with_its_mirrors() {
     // Tall enough that the side panel's last sections are on screen.
     let mut harness = harness_of_size(Vec2::new(1280.0, 1400.0));
     click(&mut harness, "§2  Circles");
-    assert_eq!(harness.state().current, 1);
+    assert_eq!(harness.state().current, LessonId::Circles);
     click(&mut harness, "Even R = 10");
     for _ in 0..3 {
         click(&mut harness, "Step");
@@ -198,7 +199,7 @@ fn the_circles_lesson_steps_with_its_mirrors() {
 /// whole circle of radius 10 fits, centred, after the view was panned away.
 #[test]
 fn fit_circle_shows_the_whole_circle_in_presentation_mode() {
-    let mut harness = crate::common::harness_at(1, SIZE);
+    let mut harness = crate::common::harness_at(LessonId::Circles, SIZE);
     click(&mut harness, "Presentation");
     harness.state_mut().circles.view.center = DVec2::new(40.0, -30.0);
     harness.run();

@@ -3,9 +3,10 @@
 use crate::common::harness_at;
 use egui::Vec2;
 use egui_kittest::kittest::Queryable;
+use rasterlab::lessons::registry::LessonId;
 
-const ACHROMATIC: usize = 4;
-const COLOUR: usize = 5;
+const ACHROMATIC: LessonId = LessonId::Achromatic;
+const COLOUR: LessonId = LessonId::Colour;
 
 #[test]
 fn changing_k_and_gamma_updates_r_and_the_lookup_table() {

@@ -6,5 +6,6 @@ mod accuracy;
 mod common;
 mod lessons;
 mod light;
+mod links;
 mod shade;
 mod space;

@@ -5,9 +5,10 @@ use egui::{Role, Vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use rasterlab::app::RasterlabApp;
+use rasterlab::lessons::registry::LessonId;
 
-const ILLUMINATION: usize = 6;
-const SHADING: usize = 7;
+const ILLUMINATION: LessonId = LessonId::Illumination;
+const SHADING: LessonId = LessonId::Shading;
 
 /// Runs frames until no preview of the lesson is rendering in the background.
 fn settle(harness: &mut Harness<'static, RasterlabApp>, busy: fn(&RasterlabApp) -> bool) {

@@ -4,10 +4,11 @@ use crate::common::harness_at;
 use egui::{Key, Modifiers, Vec2};
 use egui_kittest::kittest::{NodeT, Queryable};
 use glam::DVec3;
+use rasterlab::lessons::registry::LessonId;
 use rasterlab::space::transform::{rotation_z_deg, translation};
 
-const TRANSFORMS: usize = 2;
-const VIEWING: usize = 3;
+const TRANSFORMS: LessonId = LessonId::Transforms;
+const VIEWING: LessonId = LessonId::Viewing;
 
 fn close(a: glam::DMat4, b: glam::DMat4) -> bool {
     a.abs_diff_eq(b, 1e-12)

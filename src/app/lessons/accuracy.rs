@@ -15,6 +15,7 @@ use super::{Lesson, LessonEnv};
 use crate::accuracy::{Row, Topic, measure, pareto_front, to_csv};
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::export::write_atomic;
+use crate::link::Setup;
 
 /// What the lesson saves between runs: which topic and error metric are shown, and the export
 /// folder. Measurements are not saved: they belong to the machine and the moment.
@@ -296,12 +297,15 @@ fn number(x: f64) -> String {
 }
 
 impl Lesson for AccuracyUi {
-    fn title(&self) -> &'static str {
-        "Cost of accuracy"
+    fn link_setup(&self) -> Setup {
+        Setup::Accuracy(self.topic)
     }
 
-    fn section(&self) -> &'static str {
-        "§1–5"
+    /// Switching the topic is not an edit here (there is nothing to undo in this lesson).
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Accuracy(topic) = setup {
+            self.topic = topic;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

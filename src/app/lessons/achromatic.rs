@@ -26,6 +26,7 @@ use crate::light::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
 use crate::light::halftone::{Bitmap, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE, compare};
 use crate::light::levels::Levels;
 use crate::light::levels::MAX_LEVELS;
+use crate::link::Setup;
 
 /// What the Achromatic lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -624,12 +625,15 @@ fn trim(x: f64) -> String {
 }
 
 impl Lesson for AchromaticUi {
-    fn title(&self) -> &'static str {
-        "Achromatic light"
+    fn link_setup(&self) -> Setup {
+        Setup::Achromatic(self.lesson.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§5.1"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Achromatic(lesson) = setup {
+            self.history.replace(&mut self.lesson, lesson);
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {

@@ -23,6 +23,7 @@ use crate::canvas::palette::Palette;
 use crate::lessons::circles::{
     CircleLesson, CircleSetup, ERRATA, figure_3, figure_4, presets, table_csv,
 };
+use crate::link::{CirclesSetup, Setup};
 use crate::raster::circle::{CircleChoice, CircleTrace, CircleVariant, Octant, max_radius};
 
 /// What the Circles lesson saves between runs.
@@ -626,12 +627,24 @@ fn signed(v: i64) -> String {
 }
 
 impl Lesson for CirclesUi {
-    fn title(&self) -> &'static str {
-        "Circles"
+    fn link_setup(&self) -> Setup {
+        Setup::Circles(CirclesSetup {
+            setup: self.lesson.setup(),
+            step: self.lesson.stepper.position,
+        })
     }
 
-    fn section(&self) -> &'static str {
-        "§2"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Circles(s) = setup {
+            self.history.commit(&self.lesson.setup());
+            self.lesson.apply_setup(s.setup);
+            self.lesson.stepper.reset();
+            self.lesson.stepper.position = s.step;
+            self.lesson.clamp();
+            self.history.commit(&self.lesson.setup());
+            self.fit_pending = true;
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

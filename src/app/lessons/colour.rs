@@ -27,6 +27,7 @@ use crate::lessons::colour::{
     ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_SLIDER_RANGE, Source,
     WAVELENGTH_RANGE_NM, drawn_wavelength_nm, presets, test_card,
 };
+use crate::link::Setup;
 
 /// What the Colour lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -566,12 +567,15 @@ fn mat3_ui(ui: &mut egui::Ui, id: &str, m: &glam::DMat3) {
 }
 
 impl Lesson for ColourUi {
-    fn title(&self) -> &'static str {
-        "Colour"
+    fn link_setup(&self) -> Setup {
+        Setup::Colour(self.lesson.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§5.2"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Colour(lesson) = setup {
+            self.history.replace(&mut self.lesson, lesson);
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

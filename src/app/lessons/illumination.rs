@@ -18,6 +18,7 @@ use crate::app::widgets::scene_controls::{
     file_ui, light_ui, material_ui, orbit, output_ui, plan_ui, presets_ui, shading_ui, shape_ui,
 };
 use crate::lessons::illumination::{ERRATA, light_presets};
+use crate::link::Setup;
 use crate::scene::{Overflow, Scene, SpecularModel, Technique};
 use crate::shade::render::{Probe, ProbeVector, probe};
 
@@ -346,12 +347,15 @@ fn draw_vectors(ui: &egui::Ui, area: &CanvasArea, p: &Probe) {
 }
 
 impl Lesson for IlluminationUi {
-    fn title(&self) -> &'static str {
-        "Illumination"
+    fn link_setup(&self) -> Setup {
+        Setup::Illumination(self.scene.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§5.3"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Illumination(scene) = setup {
+            self.history.replace(&mut self.scene, scene);
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

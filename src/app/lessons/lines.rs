@@ -19,6 +19,7 @@ use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::grid::GridView;
 use crate::canvas::lines::{LineCanvas, render};
 use crate::lessons::lines::{ERRATA, LineLesson, LineSetup, figure_1, presets, table_csv};
+use crate::link::{LinesSetup, Setup};
 use crate::raster::line::{Choice, LineTrace, TieRule};
 
 /// What the Lines lesson saves between runs.
@@ -462,12 +463,24 @@ fn gcd(mut a: u128, mut b: u128) -> u128 {
 }
 
 impl Lesson for LinesUi {
-    fn title(&self) -> &'static str {
-        "Lines"
+    fn link_setup(&self) -> Setup {
+        Setup::Lines(LinesSetup {
+            setup: self.lesson.setup(),
+            step: self.lesson.stepper.position,
+        })
     }
 
-    fn section(&self) -> &'static str {
-        "§1"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Lines(s) = setup {
+            self.history.commit(&self.lesson.setup());
+            self.lesson.apply_setup(s.setup);
+            self.lesson.stepper.reset();
+            self.lesson.stepper.position = s.step;
+            self.lesson.clamp();
+            self.history.commit(&self.lesson.setup());
+            self.fit_pending = true;
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

@@ -1,4 +1,5 @@
-//! The lessons the navigator lists: each is one file implementing [`Lesson`].
+//! The lessons the navigator lists: each is one file implementing [`Lesson`]; their ids,
+//! titles, sections and order come from [`crate::lessons::registry`].
 
 pub mod accuracy;
 pub mod achromatic;
@@ -14,6 +15,7 @@ use egui::Key;
 use tiny_skia::Pixmap;
 
 use crate::canvas::palette::CanvasStyle;
+use crate::link::Setup;
 
 /// The four undo methods of [`Lesson`] for a lesson whose undoable state is one field (given as
 /// a path from `self`) snapshotted in `self.history`.
@@ -49,10 +51,6 @@ pub struct LessonEnv {
 
 /// One lesson of the app: its panels, its canvas, and what the shell's shortcuts ask of it.
 pub trait Lesson {
-    /// The navigator's label.
-    fn title(&self) -> &'static str;
-    /// The notes' section the lesson teaches, e.g. "§1".
-    fn section(&self) -> &'static str;
     /// Lays out the lesson in the space left by the app's panels.
     fn show(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         egui::Panel::right("controls")
@@ -81,4 +79,9 @@ pub trait Lesson {
     fn can_redo(&self) -> bool;
     /// The canvas as last shown, for PNG export.
     fn export_pixmap(&self) -> Option<Pixmap>;
+    /// The setup a link to this lesson carries.
+    fn link_setup(&self) -> Setup;
+    /// Shows an opened link's setup as one undoable edit. The shell passes only this lesson's
+    /// own kind of [`Setup`]; another is ignored.
+    fn open_setup(&mut self, setup: Setup);
 }

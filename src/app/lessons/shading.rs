@@ -21,6 +21,7 @@ use crate::app::widgets::scene_controls::{plan_ui, presets_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::triangle::{TriangleCanvas, render};
 use crate::lessons::shading::ERRATA;
+use crate::link::Setup;
 use crate::raster::stepper::Stepper;
 use crate::raster::triangle::{TriangleStepKind, TriangleTrace};
 use crate::scene::{Normals, Scene, Shading, Shape};
@@ -368,12 +369,15 @@ impl ShadingUi {
 }
 
 impl Lesson for ShadingUi {
-    fn title(&self) -> &'static str {
-        "Shading"
+    fn link_setup(&self) -> Setup {
+        Setup::Shading(self.saved.scene.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§5.5"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Shading(scene) = setup {
+            self.history.replace(&mut self.saved.scene, scene);
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

@@ -22,6 +22,7 @@ use crate::canvas::transforms::{TransformCanvas, render, screen_from_world};
 use crate::lessons::transforms::{
     ERRATA, Object, Reading, Step, StepKind, TransformLesson, presets, templates, validate_cell,
 };
+use crate::link::Setup;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{DriftReport, rotation_drift};
 
@@ -826,12 +827,16 @@ fn to_color32(c: tiny_skia::Color) -> Color32 {
 }
 
 impl Lesson for TransformsUi {
-    fn title(&self) -> &'static str {
-        "Transforms"
+    fn link_setup(&self) -> Setup {
+        Setup::Transforms(self.lesson.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§3"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Transforms(lesson) = setup {
+            self.history.replace(&mut self.lesson, lesson);
+            self.animation = None;
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {

@@ -19,6 +19,7 @@ use crate::lessons::viewing::{
     ERRATA, Projection, ViewingLesson, depth_curve, figure6, presets, project_vertex,
     scene_vertices,
 };
+use crate::link::Setup;
 use crate::space::projection::{depth, depth_step, perspective};
 
 /// What the Viewing lesson saves between runs.
@@ -437,12 +438,15 @@ fn sci(x: f64) -> String {
 }
 
 impl Lesson for ViewingUi {
-    fn title(&self) -> &'static str {
-        "Viewing"
+    fn link_setup(&self) -> Setup {
+        Setup::Viewing(self.lesson.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§4"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Viewing(lesson) = setup {
+            self.history.replace(&mut self.lesson, lesson);
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {

@@ -1,0 +1,139 @@
+//! Links to a setup, opened in the real app: one undoable edit, and a damaged link says what it
+//! could not restore while every lesson keeps its work.
+
+use egui::{Key, Modifiers, Vec2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use glam::IVec2;
+use rasterlab::app::RasterlabApp;
+use rasterlab::lessons::lines::LineLesson;
+use rasterlab::lessons::registry::LessonId;
+use rasterlab::link::{LinesSetup, Link, Options, Setup};
+use rasterlab::raster::line::TieRule;
+
+use crate::common::harness_at;
+
+const SIZE: Vec2 = Vec2::new(1280.0, 820.0);
+
+fn click(harness: &mut Harness<'static, RasterlabApp>, label: &str) {
+    harness.get_by_label(label).click();
+    harness.run();
+}
+
+/// The link to the notes' Figure 1 line (0,0)→(8,3), with the notes' tie rule, at step 3.
+fn figure_1_at_step_3() -> String {
+    let mut setup = LineLesson::default().setup();
+    setup.tie = TieRule::Diagonal;
+    let link = Link {
+        setup: Setup::Lines(LinesSetup { setup, step: 3 }),
+        options: Options::default(),
+    };
+    format!("https://example.org/rasterlab/{}", link.fragment())
+}
+
+#[test]
+fn a_link_opens_its_setup_and_one_undo_returns_to_the_work_before() {
+    let mut harness = harness_at(LessonId::Circles, SIZE);
+    click(&mut harness, "§1  Lines");
+    click(&mut harness, "Slope 1");
+    assert_eq!(harness.state().lines.lesson.to, IVec2::new(8, 8));
+    let tie_before = harness.state().lines.lesson.tie;
+
+    harness.state_mut().open_link(&figure_1_at_step_3());
+    harness.run();
+    let app = harness.state();
+    assert_eq!(app.current, LessonId::Lines);
+    assert_eq!(app.link_message, None, "the whole link was read");
+    let lesson = &app.lines.lesson;
+    assert_eq!((lesson.from, lesson.to), (IVec2::ZERO, IVec2::new(8, 3)));
+    assert_eq!(lesson.tie, TieRule::Diagonal);
+    assert_eq!(lesson.stepper.position, 3);
+    // After E, NE, E (d = −2, 4, −6) the pixel plotted last is (3, 1).
+    assert_eq!(lesson.current().pixel, IVec2::new(3, 1));
+    harness
+        .get_by_label_contains("line from (0,0) to (8,3), step 3 of 8")
+        .hover();
+
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    let lesson = &harness.state().lines.lesson;
+    assert_eq!(lesson.to, IVec2::new(8, 8), "one undo step back");
+    assert_eq!(lesson.tie, tie_before);
+}
+
+#[test]
+fn a_damaged_link_says_what_it_could_not_read_and_every_lesson_keeps_its_work() {
+    let mut harness = harness_at(LessonId::Lines, SIZE);
+    harness
+        .state_mut()
+        .circles
+        .lesson
+        .set_circle(IVec2::new(4, -2), 17, Default::default())
+        .expect("a valid circle");
+    let circles_before = harness.state().circles.lesson.clone();
+    let accuracy_before = harness
+        .state_mut()
+        .lesson_mut(LessonId::Accuracy)
+        .link_setup();
+
+    harness
+        .state_mut()
+        .open_link("#v1/lines/from=2,2/to=9,x/tie=diagonal/step=1");
+    harness.run();
+    let message = harness.state().link_message.clone().expect("a message");
+    assert!(
+        message.contains("to: 'x' is not a 32-bit integer"),
+        "{message}"
+    );
+    assert!(!message.contains('\n'), "{message}");
+    harness.get_by_label_contains("could not be read in full");
+    let app = harness.state();
+    assert_eq!(
+        app.lines.lesson.from,
+        IVec2::new(2, 2),
+        "what could be read"
+    );
+    assert_eq!(
+        app.lines.lesson.to,
+        IVec2::new(8, 3),
+        "the refused field is kept"
+    );
+    assert_eq!(app.circles.lesson, circles_before);
+
+    harness.state_mut().open_link("#v1/painting/brush=wide");
+    harness.run();
+    let app = harness.state_mut();
+    assert_eq!(app.current, LessonId::Lines, "nothing is opened");
+    let message = app.link_message.clone().expect("a message");
+    assert!(message.starts_with("Cannot open the link"), "{message}");
+    assert_eq!(app.lines.lesson.from, IVec2::new(2, 2));
+    assert_eq!(
+        app.lesson_mut(LessonId::Accuracy).link_setup(),
+        accuracy_before
+    );
+    click(&mut harness, "✕");
+    assert_eq!(harness.state().link_message, None);
+}
+
+#[test]
+fn copy_link_copies_the_setup_as_it_is() {
+    let mut harness = harness_at(LessonId::Lines, SIZE);
+    for _ in 0..3 {
+        click(&mut harness, "Step");
+    }
+    click(&mut harness, "Edit");
+    click(&mut harness, "Copy link to this setup");
+    let message = harness.state().link_message.clone().expect("a message");
+    let copied = message.strip_prefix("Copied: ").expect("the link");
+    assert!(
+        copied.starts_with("rasterlab:#v1/lines/from=0,0/to=8,3/"),
+        "{copied}"
+    );
+    assert!(copied.contains("/step=3/"), "{copied}");
+    // The copied link opens the same setup in a fresh app.
+    let mut other = harness_at(LessonId::Shading, SIZE);
+    other.state_mut().open_link(copied);
+    other.run();
+    assert_eq!(other.state().link_message, None);
+    assert_eq!(other.state().lines.lesson.stepper.position, 3);
+}
