@@ -720,3 +720,31 @@ impl eframe::App for RasterlabApp {
         eframe::set_value(storage, STORAGE_KEY, &self.saved());
     }
 }
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// eframe saves with RON; versions before the registry saved the lesson as an index.
+    #[test]
+    fn an_old_numeric_lesson_index_opens_lines_and_keeps_every_lesson_saved() {
+        let mut saved = Saved {
+            current: LessonId::Viewing,
+            ..Saved::default()
+        };
+        saved.lines.lesson.to = glam::IVec2::new(5, 5);
+        saved.viewing.lesson.d = 9.0;
+        let text = ron::to_string(&saved).unwrap();
+        assert!(text.contains(r#"current:"viewing""#), "{text}");
+        for current in ["current:3", r#"current:"painting""#] {
+            let old = text.replace(r#"current:"viewing""#, current);
+            let app = RasterlabApp::from_saved(ron::from_str(&old).unwrap());
+            assert_eq!(app.current, LessonId::Lines, "{current}");
+            assert_eq!(app.lines.lesson.to, glam::IVec2::new(5, 5));
+            assert_eq!(app.viewing.lesson.d, 9.0);
+        }
+        let app = RasterlabApp::from_saved(ron::from_str(&text).unwrap());
+        assert_eq!(app.current, LessonId::Viewing);
+    }
+}

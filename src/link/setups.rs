@@ -359,9 +359,10 @@ pub fn read_colour(f: &mut Fields, l: &mut ColourLesson) {
         }
     });
     f.read("step", &mut l.step_nm, |t| {
-        let names: Vec<(String, u32)> = STEPS_NM.iter().map(|s| (s.to_string(), *s)).collect();
-        let names: Vec<(&str, u32)> = names.iter().map(|(n, s)| (n.as_str(), *s)).collect();
-        parse_name(t, &names)
+        t.parse::<u32>()
+            .ok()
+            .filter(|step| STEPS_NM.contains(step))
+            .ok_or_else(|| format!("'{t}' is not one of {STEPS_NM:?} nm"))
     });
     f.read("rule", &mut l.rule, |t| parse_name(t, &rule_names()));
     f.read_or("drawn", &mut l.drawn, ColourLesson::default().drawn, |t| {
