@@ -32,6 +32,7 @@ pub mod export;
 pub mod input;
 pub mod lessons;
 pub mod light;
+pub mod link;
 pub mod raster;
 pub mod scene;
 pub mod shade;

@@ -12,6 +12,7 @@ mod colour;
 mod explain;
 mod light;
 mod lines;
+mod link;
 mod run;
 mod shade;
 mod space;

@@ -32,6 +32,7 @@ use crate::lessons::colour::{
     WAVELENGTH_RANGE_NM, drawn_wavelength_nm, presets, test_card,
 };
 use crate::light::halftone::{open_picture, picture_from_bytes};
+use crate::link::Setup;
 use crate::work::{Step, Task};
 
 /// What the Colour lesson saves between runs.
@@ -616,12 +617,15 @@ fn mat3_ui(ui: &mut egui::Ui, id: &str, m: &glam::DMat3) {
 }
 
 impl Lesson for ColourUi {
-    fn title(&self) -> &'static str {
-        "Colour"
+    fn link_setup(&self) -> Setup {
+        Setup::Colour(self.lesson.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§5.2"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Colour(lesson) = setup {
+            self.history.replace(&mut self.lesson, lesson);
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

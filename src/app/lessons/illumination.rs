@@ -23,6 +23,7 @@ use crate::lessons::explain::lighting::{PointLighting, lighting_at_point};
 use crate::lessons::illumination::{
     ATTENUATION, ERRATA, HIGHLIGHT_COLOUR, IlluminationLesson, LAMBERT, SHININESS, light_presets,
 };
+use crate::link::Setup;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
 use crate::shade::render::{Probe, ProbeVector, probe};
@@ -378,12 +379,15 @@ fn point_explanation(scene: &Scene, p: &Probe) -> Explanation {
 }
 
 impl Lesson for IlluminationUi {
-    fn title(&self) -> &'static str {
-        "Illumination"
+    fn link_setup(&self) -> Setup {
+        Setup::Illumination(self.lesson.scene.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§5.3"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Illumination(scene) = setup {
+            self.history.replace(&mut self.lesson.scene, scene);
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

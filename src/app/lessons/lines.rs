@@ -23,6 +23,7 @@ use crate::lessons::explain::line::{distance_from_line, line_step};
 use crate::lessons::lines::{
     ERRATA, LineLesson, LineSetup, figure_1, figure_1_title, presets, table_csv,
 };
+use crate::link::{LinesSetup, Setup};
 use crate::raster::line::{Choice, TieRule};
 
 /// What the Lines lesson saves between runs.
@@ -333,12 +334,24 @@ impl LinesUi {
 }
 
 impl Lesson for LinesUi {
-    fn title(&self) -> &'static str {
-        "Lines"
+    fn link_setup(&self) -> Setup {
+        Setup::Lines(LinesSetup {
+            setup: self.lesson.setup(),
+            step: self.lesson.stepper.position,
+        })
     }
 
-    fn section(&self) -> &'static str {
-        "§1"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Lines(s) = setup {
+            self.history.commit(&self.lesson.setup());
+            self.lesson.apply_setup(s.setup);
+            self.lesson.stepper.reset();
+            self.lesson.stepper.position = s.step;
+            self.lesson.clamp();
+            self.history.commit(&self.lesson.setup());
+            self.fit_pending = true;
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

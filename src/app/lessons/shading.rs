@@ -22,6 +22,7 @@ use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::triangle::{TriangleCanvas, render};
 use crate::lessons::explain::triangle::triangle_step;
 use crate::lessons::shading::{APP_NOTES, ERRATA, FLAT_ASSUMPTIONS, ShadingLesson, TRACE_GRID};
+use crate::link::Setup;
 use crate::raster::triangle::TriangleTrace;
 use crate::scene::{Normals, Scene, Shading, Shape};
 use crate::shade::render::{normal_segments, profile};
@@ -323,12 +324,15 @@ impl ShadingUi {
 }
 
 impl Lesson for ShadingUi {
-    fn title(&self) -> &'static str {
-        "Shading"
+    fn link_setup(&self) -> Setup {
+        Setup::Shading(self.lesson.scene.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§5.5"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Shading(scene) = setup {
+            self.history.replace(&mut self.lesson.scene, scene);
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {

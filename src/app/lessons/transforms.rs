@@ -26,6 +26,7 @@ use crate::lessons::transforms::{
     AFFINE_RATIOS, ERRATA, FRAME_CHANGES, NO_TRANSLATION_3X3, Object, Reading, SPAN_AND_DIMENSION,
     Step, StepKind, TransformLesson, presets, templates, validate_cell,
 };
+use crate::link::Setup;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{self, DriftReport};
 use crate::work::pair;
@@ -816,12 +817,16 @@ fn to_color32(c: tiny_skia::Color) -> Color32 {
 }
 
 impl Lesson for TransformsUi {
-    fn title(&self) -> &'static str {
-        "Transforms"
+    fn link_setup(&self) -> Setup {
+        Setup::Transforms(self.lesson.clone())
     }
 
-    fn section(&self) -> &'static str {
-        "§3"
+    fn open_setup(&mut self, setup: Setup) {
+        if let Setup::Transforms(lesson) = setup {
+            self.history.replace(&mut self.lesson, lesson);
+            self.animation = None;
+            self.note = None;
+        }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
