@@ -792,6 +792,10 @@ mod tests {
             rows.into_iter()
                 .map(|r| Row {
                     ns_per_item: 0.0,
+                    ns_min: 0.0,
+                    ns_max: 0.0,
+                    runs_per_sample: 0,
+                    clock_ns: 0.0,
                     ..r
                 })
                 .collect()

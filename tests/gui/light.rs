@@ -89,19 +89,19 @@ fn an_unreadable_picture_is_reported_and_the_lesson_keeps_working() {
         .type_text(&bad.display().to_string());
     harness.run();
     harness.get_by_label("Open").click();
+    // The picture is read in a background job, which asks for repaints while it runs: step one
+    // frame at a time until the failure names the file.
     let mut frames = 0;
-    while harness.state().achromatic.measuring() || frames < 2 {
+    while harness
+        .query_by_label_contains("not-a-picture.png")
+        .is_none()
+    {
         std::thread::sleep(std::time::Duration::from_millis(5));
-        // A running job asks for repaints: one frame at a time, not run-until-settled.
         harness.step();
         frames += 1;
         assert!(frames < 2000, "the failure is reported in time");
     }
-    assert!(
-        harness
-            .query_by_label_contains("not-a-picture.png")
-            .is_some()
-    );
+    assert!(!harness.state().achromatic.measuring());
     assert!(harness.state().achromatic.comparison().is_none());
 }
 

@@ -24,3 +24,63 @@ test("the page draws the app with no error in the console", async () => {
   assert.deepEqual(errors, []);
   await page.close();
 });
+
+/** The dark theme's Lines canvas colours (src/canvas/palette.rs): a lit pixel, the current one. */
+const LIT = [0x5a, 0x8f, 0xd6];
+const CURRENT = [0xf5, 0xa6, 0x23];
+
+/** The bounding box of every region of `rgb` larger than `min` pixels (the ideal line and the
+ *  grid cut a pixel's square into pieces; their union is the square). */
+function union(shot, rgb, min = 150) {
+  const parts = regions(shot, rgb).filter((b) => b.n >= min);
+  assert.ok(parts.length > 0, `no region of colour ${rgb}`);
+  return parts.reduce((u, b) => ({
+    x0: Math.min(u.x0, b.x0),
+    y0: Math.min(u.y0, b.y0),
+    x1: Math.max(u.x1, b.x1),
+    y1: Math.max(u.y1, b.y1),
+  }));
+}
+
+test("a link to step 3 of (0,0)→(8,3) shows the current pixel at (3,1)", async () => {
+  const { page, errors } = await open(browser, server.base + LINES_STEP_3);
+  const shot = await pixels(browser, page);
+  // Steps 0–2 lit (0,0), (1,0), (2,1); step 3's pixel, (3,1), is the current one. The pixels are
+  // squares of side s on the screen, y up.
+  const current = union(shot, CURRENT);
+  const lit = union(shot, LIT);
+  const s = current.x1 - current.x0 + 1;
+  assert.ok(s >= 8, `the current pixel is only ${s} px wide`);
+  assert.ok(Math.abs(current.y1 - current.y0 + 1 - s) <= 2, "the current pixel is not square");
+  assert.ok(Math.abs(lit.x1 - lit.x0 + 1 - 3 * s) <= 3, "three lit pixels should span 3 columns");
+  const near = (a, b) => Math.abs(a - b) <= 3;
+  assert.ok(near(current.x0, lit.x0 + 3 * s), `current pixel at x ${current.x0}, expected ${lit.x0 + 3 * s}`);
+  assert.ok(near(current.y1, lit.y1 - s), `current pixel bottom at y ${current.y1}, expected ${lit.y1 - s}`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("Ctrl+2 switches to Circles", async () => {
+  const { page, errors } = await open(browser, server.base);
+  await page.locator("canvas").click({ position: { x: 640, y: 400 } });
+  await page.keyboard.press("Control+2");
+  await page.waitForFunction(() => document.title.includes("Circles"), null, { timeout: 10_000 });
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("a quick Cost of accuracy measurement finishes while frames keep coming", async () => {
+  const { page, errors } = await open(browser, server.base + ACCURACY_LINES);
+  const front = [0xd5, 0x5e, 0x00];
+  const countFront = (shot) => regions(shot, front, 8).reduce((n, b) => n + b.n, 0);
+  assert.equal(countFront(await pixels(browser, page)), 0, "a Pareto front before measuring");
+  const before = (await frames(page)).total;
+  await page.keyboard.press("Space");
+  await settle(page, 1000, 120_000);
+  const during = await frames(page, before);
+  assert.ok(during.count >= 20, `only ${during.count} frames while measuring`);
+  assert.ok(during.maxMs <= 50, `a frame took ${during.maxMs.toFixed(1)} ms (budget 50 ms)`);
+  assert.ok(countFront(await pixels(browser, page)) >= 40, "no Pareto front after measuring");
+  assert.deepEqual(errors, []);
+  await page.close();
+});
