@@ -361,6 +361,7 @@ impl RasterlabApp {
         }
         self.apply_settings(&ctx);
         self.shortcuts(&ctx);
+        self.page.show_title(&ctx, self.current.title());
         let env = LessonEnv {
             style: self.settings.canvas_style(),
             timings: self.settings.show_timings,

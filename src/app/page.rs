@@ -3,9 +3,11 @@
 //! desktop, [`super::Settings::link_base`] and `rasterlab open`. The only target-specific code
 //! of links is here.
 
-/// The page the app runs in, as far as links care.
+/// The page the app runs in, as far as links and its title care.
 #[derive(Debug, Default)]
 pub struct Page {
+    /// The title last given to the window or the browser tab.
+    title: String,
     /// The fragment last opened, compared once a frame (a cheap string compare).
     #[cfg(target_arch = "wasm32")]
     last_hash: String,
@@ -15,6 +17,26 @@ pub struct Page {
 }
 
 impl Page {
+    /// Names the lesson shown in the window's title, or the browser tab's (and its history), so
+    /// a student with several tabs open finds the lesson; only when it changed.
+    pub fn show_title(&mut self, ctx: &egui::Context, lesson: &str) {
+        let title = format!("rasterlab — {lesson}");
+        if title == self.title {
+            return;
+        }
+        #[cfg(target_arch = "wasm32")]
+        {
+            // The tab's title is the document's; the context has no say there.
+            let _ = ctx;
+            if let Some(document) = web_sys::window().and_then(|w| w.document()) {
+                document.set_title(&title);
+            }
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        ctx.send_viewport_cmd(egui::ViewportCommand::Title(title.clone()));
+        self.title = title;
+    }
+
     /// A link to open now: on the web the page's fragment, at start and when it changed; on the
     /// desktop never (`rasterlab open` hands its link to the app at start).
     pub fn link_to_open(&mut self, ctx: &egui::Context) -> Option<String> {

@@ -3,7 +3,20 @@
 // while frames keep coming. Run by scripts/test-web.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { serve, launch, open, settle, frames, pixels, distinctColours, regions } from "./harness.mjs";
+import {
+  serve,
+  launch,
+  open,
+  settle,
+  frames,
+  pixels,
+  distinctColours,
+  regions,
+  link,
+} from "./harness.mjs";
+
+const LINES_STEP_3 = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=3/theme=dark");
+const ACCURACY_LINES = link("v1/accuracy/topic=lines/theme=dark");
 
 let server, browser;
 

@@ -16,6 +16,16 @@ const TYPES = {
   ".svg": "image/svg+xml",
 };
 
+/**
+ * The fragment of a link to a setup (src/link): `v1/<lesson>/<fields…>` and its check, 24 bits
+ * of FNV-1a over the text before it.
+ */
+export function link(body) {
+  let h = 0x811c9dc5;
+  for (const b of new TextEncoder().encode(body)) h = Math.imul(h ^ b, 0x01000193) >>> 0;
+  return `#${body}/check=${(h & 0xffffff).toString(16).padStart(6, "0")}`;
+}
+
 /** Serves dist/ on an ephemeral localhost port; resolves to {base, close}. */
 export async function serve() {
   const server = createServer(async (req, res) => {
