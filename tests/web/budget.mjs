@@ -4,7 +4,7 @@
 import { readFileSync, readdirSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync, brotliCompressSync, constants } from "node:zlib";
-import { DIST, serve, launch, open, frames } from "./harness.mjs";
+import { DIST, serve, launch, open, frames, link } from "./harness.mjs";
 
 const runs = Number(process.env.RUNS ?? 5);
 const kib = (n) => (n / 1024).toFixed(0) + " KiB";
@@ -36,7 +36,7 @@ for (let i = 0; i < runs; i++) {
   await page.close();
   // The Illumination lesson opened from its link: time from navigation until its first picture is
   // on screen and the app idles, and the longest frame meanwhile.
-  const lit = await open(browser, server.base + "#illumination");
+  const lit = await open(browser, server.base + link("v1/illumination/scene=phong_sphere"));
   const f = await frames(lit.page);
   picture.push(
     await lit.page.evaluate(() => {

@@ -67,9 +67,9 @@ export function launch() {
 }
 
 /**
- * Opens the app at `url`, collecting console errors and timing every animation frame (each
- * frame the app draws runs in a requestAnimationFrame callback). Resolves once the app drew and
- * went idle; `loadedMs` is the time from navigation to the first frame the app drew.
+ * Opens the app at `url`, collecting console errors and timing every frame the app draws (in a
+ * requestAnimationFrame callback). Resolves once the app drew and went idle; `loadedMs` is the
+ * time from navigation to the first frame the app drew.
  */
 export async function open(browser, url, viewport = { width: 1280, height: 800 }) {
   const page = await browser.newPage({ viewport });
@@ -77,13 +77,25 @@ export async function open(browser, url, viewport = { width: 1280, height: 800 }
   page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
   page.on("pageerror", (e) => errors.push(String(e)));
   await page.addInitScript(() => {
+    // eframe asks for an animation frame every frame and paints only when egui needs it: a
+    // frame counts as drawn when it issued a WebGL draw call.
     window.__frames = [];
+    window.__drew = false;
+    for (const gl of [window.WebGL2RenderingContext, window.WebGLRenderingContext]) {
+      if (!gl) continue;
+      const draw = gl.prototype.drawElements;
+      gl.prototype.drawElements = function (...args) {
+        window.__drew = true;
+        return draw.apply(this, args);
+      };
+    }
     const raf = window.requestAnimationFrame.bind(window);
     window.requestAnimationFrame = (cb) =>
       raf((t) => {
+        window.__drew = false;
         const start = performance.now();
         cb(t);
-        window.__frames.push({ at: start, ms: performance.now() - start });
+        if (window.__drew) window.__frames.push({ at: start, ms: performance.now() - start });
       });
   });
   await page.goto(url);
@@ -95,7 +107,7 @@ export async function open(browser, url, viewport = { width: 1280, height: 800 }
   return { page, errors, loadedMs };
 }
 
-/** Waits until the app stopped asking for frames for `quietMs` (it idles when nothing moves). */
+/** Waits until the app drew nothing for `quietMs` (it idles when nothing moves). */
 export async function settle(page, quietMs = 500, timeout = 60_000) {
   await page.waitForFunction(
     (quiet) => {
