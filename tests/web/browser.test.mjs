@@ -77,7 +77,8 @@ test("a link to step 3 of (0,0)→(8,3) shows the current pixel at (3,1)", async
 
 test("Ctrl+2 switches to Circles", async () => {
   const { page, errors } = await open(browser, server.base);
-  await page.locator("canvas").click({ position: { x: 640, y: 400 } });
+  // Keys reach the app when its canvas has the focus, as after a student's first click.
+  await page.focus("#rasterlab_canvas");
   await page.keyboard.press("Control+2");
   await page.waitForFunction(() => document.title.includes("Circles"), null, { timeout: 10_000 });
   assert.deepEqual(errors, []);
@@ -86,11 +87,24 @@ test("Ctrl+2 switches to Circles", async () => {
 
 test("a quick Cost of accuracy measurement finishes while frames keep coming", async () => {
   const { page, errors } = await open(browser, server.base + ACCURACY_LINES);
-  const front = [0xd5, 0x5e, 0x00];
-  const countFront = (shot) => regions(shot, front, 8).reduce((n, b) => n + b.n, 0);
-  assert.equal(countFront(await pixels(browser, page)), 0, "a Pareto front before measuring");
+  // The plot's points, one colour per variant (src/app/lessons/accuracy.rs, Okabe–Ito), are drawn
+  // only once there are measurements.
+  const variantColours = [
+    [0x00, 0x72, 0xb2],
+    [0xe6, 0x9f, 0x00],
+    [0x00, 0x9e, 0x73],
+    [0xcc, 0x79, 0xa7],
+    [0x56, 0xb4, 0xe9],
+    [0xd5, 0x5e, 0x00],
+  ];
+  const plotted = (shot) =>
+    variantColours.filter((c) => regions(shot, c, 8).reduce((n, b) => n + b.n, 0) >= 20).length;
+  assert.equal(plotted(await pixels(browser, page)), 0, "variants plotted before measuring");
   const before = (await frames(page)).total;
+  await page.focus("#rasterlab_canvas");
   await page.keyboard.press("Space");
+  // The progress bar appears: the measurement started.
+  await page.waitForFunction((n) => window.__frames.length > n + 2, before, { timeout: 30_000 });
   await settle(page, 1000, 120_000);
   const during = await frames(page, before);
   // One variant is measured per step, between frames: six line variants, six frames at least.
@@ -98,7 +112,8 @@ test("a quick Cost of accuracy measurement finishes while frames keep coming", a
   // longest frame is printed, not yet held to the 50 ms budget.)
   assert.ok(during.count >= 6, `only ${during.count} frames while measuring`);
   console.log(`measuring: ${during.count} frames, the longest ${during.maxMs.toFixed(0)} ms`);
-  assert.ok(countFront(await pixels(browser, page)) >= 40, "no Pareto front after measuring");
+  const shown = plotted(await pixels(browser, page));
+  assert.ok(shown >= 4, `only ${shown} of the six line variants plotted after measuring`);
   assert.deepEqual(errors, []);
   await page.close();
 });
