@@ -54,12 +54,14 @@ fn dragging_k_s_to_zero_changes_the_picture_and_drops_specular_from_the_plan() {
 
     let slider = harness.get_by_role_and_label(Role::Slider, "k_s (specular)");
     let rect = slider.rect();
+    // Each move of the drag starts a render in the background, which asks for repaints while it
+    // runs: one frame per move, as a user's drag gives, rather than running until settled.
     harness.drag_at(rect.center());
-    harness.run();
+    harness.step();
     for i in 1..=6 {
         let t = i as f32 / 6.0;
         harness.hover_at(rect.center() + (rect.left_center() - rect.center()) * t * 1.2);
-        harness.run();
+        harness.step();
     }
     harness.drop_at(rect.left_center() - Vec2::new(20.0, 0.0));
     settle(&mut harness, illumination_busy);
