@@ -33,6 +33,7 @@ pub mod input;
 pub mod lessons;
 pub mod light;
 pub mod link;
+pub mod num;
 pub mod raster;
 pub mod scene;
 pub mod shade;

@@ -17,7 +17,8 @@
 //! # Invariant
 //!
 //! A scene that passed [`Scene::validate`] (every loaded scene has) renders without NaN or ∞:
-//! every number is finite, counts are in range, at most [`MAX_LIGHTS`] lights, the camera
+//! every number is in its documented range (the `*_RANGE` constants; docs/ranges.md), counts
+//! are in range, at most [`MAX_LIGHTS`] lights, the camera
 //! has a direction, and every OBJ file can be read and has faces. Relative OBJ paths in a
 //! scene file are relative to the file's folder ([`Scene::load`]).
 
@@ -39,6 +40,26 @@ pub const MAX_TESSELLATION: u32 = 1024;
 /// Largest shininess σ or spot exponent accepted (OpenGL stops at 128; the lessons go to 10⁴
 /// and beyond to show pow underflow).
 pub const MAX_EXPONENT: f64 = 1e6;
+
+/// Positions, directions and translations: each coordinate within ±10⁶, a million times the
+/// unit sphere the lessons light, and far inside where squared distances lose digits.
+pub const COORDINATE_RANGE: std::ops::RangeInclusive<f64> = -1e6..=1e6;
+
+/// Rotation angles, degrees.
+pub const ANGLE_RANGE_DEG: std::ops::RangeInclusive<f64> = -360.0..=360.0;
+
+/// Colour components of materials, lights and the background: 0 (none) to 10, since a light
+/// may be brighter than 1 to show the overflow rules.
+pub const COLOUR_RANGE: std::ops::RangeInclusive<f64> = 0.0..=10.0;
+
+/// The notes' coefficients k_i, k_a, k_d, k_s: 0 to 1.
+pub const COEFFICIENT_RANGE: std::ops::RangeInclusive<f64> = 0.0..=1.0;
+
+/// Attenuation constants k_c, k_l, k_q.
+pub const ATTENUATION_RANGE: std::ops::RangeInclusive<f64> = 0.0..=100.0;
+
+/// Display gamma γ.
+pub const GAMMA_RANGE: std::ops::RangeInclusive<f64> = 0.1..=10.0;
 
 /// An RGBA colour in linear light; components are usually 0–1 but may exceed 1 (bright lights).
 pub type Rgba = [f64; 4];
@@ -566,15 +587,9 @@ impl Scene {
                 self.lights.len()
             )));
         }
-        finite("global_ambient", &self.global_ambient)?;
-        finite("background", &self.background)?;
-        let gamma_ok = self.gamma.is_finite() && (0.1..=10.0).contains(&self.gamma);
-        if !gamma_ok {
-            return Err(Error::Input(format!(
-                "gamma is {}; it must be between 0.1 and 10",
-                self.gamma
-            )));
-        }
+        within("global_ambient", &self.global_ambient, COLOUR_RANGE)?;
+        within("background", &self.background, COLOUR_RANGE)?;
+        in_range("gamma", self.gamma, GAMMA_RANGE)?;
         if let Output::Bilevel { n } = self.output
             && !crate::light::halftone::N_RANGE.contains(&n)
         {
@@ -629,13 +644,12 @@ fn ron_error(e: ron::error::SpannedError) -> Error {
     ))
 }
 
-fn finite(field: &str, values: &[f64]) -> Result<(), Error> {
-    match values.iter().find(|v| !v.is_finite()) {
-        Some(v) => Err(Error::Input(format!(
-            "{field} contains {v}; every number must be finite"
-        ))),
-        None => Ok(()),
-    }
+/// Every value of `values` within `range`, or a message naming the field, the value and the
+/// range.
+fn within(field: &str, values: &[f64], range: std::ops::RangeInclusive<f64>) -> Result<(), Error> {
+    values
+        .iter()
+        .try_for_each(|&value| in_range(field, value, range.clone()))
 }
 
 fn in_range(field: &str, value: f64, range: std::ops::RangeInclusive<f64>) -> Result<(), Error> {
@@ -643,9 +657,10 @@ fn in_range(field: &str, value: f64, range: std::ops::RangeInclusive<f64>) -> Re
         Ok(())
     } else {
         Err(Error::Input(format!(
-            "{field} is {value}; it must be between {} and {}",
-            range.start(),
-            range.end()
+            "{field} is {}; it must be between {} and {}",
+            crate::num::general(value, 6),
+            crate::num::general(*range.start(), 6),
+            crate::num::general(*range.end(), 6)
         )))
     }
 }
@@ -677,26 +692,20 @@ impl Camera {
     }
 
     fn validate(&self) -> Result<(), Error> {
-        finite("camera eye", &self.eye)?;
-        finite("camera target", &self.target)?;
-        finite("camera up", &self.up)?;
+        within("camera eye", &self.eye, COORDINATE_RANGE)?;
+        within("camera target", &self.target, COORDINATE_RANGE)?;
+        within("camera up", &self.up, COORDINATE_RANGE)?;
         in_range("camera fov_y_deg", self.fov_y_deg, 1.0..=179.0)?;
         let near_ok = self.near.is_finite() && self.near > 0.0;
         let far_ok = self.far.is_finite() && self.far > self.near;
         if !near_ok || !far_ok {
             return Err(Error::Input(format!(
                 "camera near {} and far {} must satisfy 0 < near < far",
-                self.near, self.far
+                crate::num::general(self.near, 6),
+                crate::num::general(self.far, 6)
             )));
         }
         let sight = glam::DVec3::from(self.target) - glam::DVec3::from(self.eye);
-        if !sight.is_finite() {
-            return Err(Error::Input(format!(
-                "the camera's eye {:?} and target {:?} are too far apart: target − eye \
-                 overflows",
-                self.eye, self.target
-            )));
-        }
         if sight.length() < 1e-12 {
             return Err(Error::Input(
                 "the camera's eye and target are the same point".into(),
@@ -737,46 +746,48 @@ impl Object {
             Shape::Cube | Shape::Plane | Shape::Obj { .. } => {}
         }
         let t = &self.transform;
-        finite("translate", &t.translate)?;
-        finite("rotate_deg", &t.rotate_deg)?;
-        finite("scale", &t.scale)?;
-        if t.scale.iter().any(|s| s.abs() < 1e-9 || s.abs() > 1e9) {
-            return Err(Error::Input(format!(
-                "scale {:?} flattens or explodes the object; each factor must be 1e-9 to 1e9 in size",
-                t.scale
-            )));
+        within("translate", &t.translate, COORDINATE_RANGE)?;
+        within("rotate_deg", &t.rotate_deg, ANGLE_RANGE_DEG)?;
+        within("scale", &t.scale, -1e9..=1e9)?;
+        if t.scale.iter().any(|s| s.abs() < 1e-9) {
+            return Err(Error::Input(
+                "scale flattens the object; each factor must be at least 1e-9 in size".into(),
+            ));
         }
         let m = &self.material;
-        finite("emission", &m.emission)?;
-        finite("ambient", &m.ambient)?;
-        finite("diffuse", &m.diffuse)?;
-        finite("specular", &m.specular)?;
+        within("emission", &m.emission, COLOUR_RANGE)?;
+        within("ambient", &m.ambient, COLOUR_RANGE)?;
+        within("diffuse", &m.diffuse, COLOUR_RANGE)?;
+        within("specular", &m.specular, COLOUR_RANGE)?;
         in_range("shininess", m.shininess, 0.0..=MAX_EXPONENT)?;
-        finite("k_i, k_a, k_d, k_s", &[m.k_i, m.k_a, m.k_d, m.k_s])?;
+        for (name, k) in [("k_i", m.k_i), ("k_a", m.k_a), ("k_d", m.k_d), ("k_s", m.k_s)] {
+            in_range(name, k, COEFFICIENT_RANGE)?;
+        }
         Ok(())
     }
 }
 
 impl Light {
     fn validate(&self) -> Result<(), Error> {
-        finite("position", &self.position)?;
-        finite("ambient", &self.ambient)?;
-        finite("diffuse", &self.diffuse)?;
-        finite("specular", &self.specular)?;
-        finite("spot_direction", &self.spot_direction)?;
+        within("position", &self.position, COORDINATE_RANGE)?;
+        within("ambient", &self.ambient, COLOUR_RANGE)?;
+        within("diffuse", &self.diffuse, COLOUR_RANGE)?;
+        within("specular", &self.specular, COLOUR_RANGE)?;
+        within("spot_direction", &self.spot_direction, COORDINATE_RANGE)?;
         if self.kind == LightKind::Directional && self.position == [0.0; 3] {
             return Err(Error::Input(
                 "a directional light needs a non-zero direction".into(),
             ));
         }
         for (name, k) in [("k_c", self.k_c), ("k_l", self.k_l), ("k_q", self.k_q)] {
-            in_range(name, k, 0.0..=1e12)?;
+            in_range(name, k, ATTENUATION_RANGE)?;
         }
         in_range("spot_exponent", self.spot_exponent, 0.0..=MAX_EXPONENT)?;
         let cutoff = self.spot_cutoff_deg;
         if !(cutoff == 180.0 || (0.0..=90.0).contains(&cutoff)) {
             return Err(Error::Input(format!(
-                "spot_cutoff_deg is {cutoff}; it must be 0–90, or 180 for no spot (as in OpenGL)"
+                "spot_cutoff_deg is {}; it must be 0–90, or 180 for no spot (as in OpenGL)",
+                crate::num::general(cutoff, 6)
             )));
         }
         if cutoff != 180.0 && self.spot_direction == [0.0; 3] {
@@ -995,8 +1006,8 @@ mod tests {
     #[test]
     fn a_far_camera_is_not_said_to_look_along_its_up_vector() {
         let camera = Camera {
-            eye: [1e300, 0.0, 0.0],
-            target: [-1e300, 0.0, 0.0],
+            eye: [1e6, 0.0, 0.0],
+            target: [-1e6, 0.0, 0.0],
             ..Camera::default()
         };
         camera.validate().unwrap();
@@ -1005,13 +1016,13 @@ mod tests {
         assert_eq!(up, glam::DVec3::Y);
         let view = crate::shade::render::view_from_world(&camera);
         assert!(view.is_finite(), "{view}");
-        let huge_up = Camera {
-            up: [0.0, 1e300, 1e300],
+        let tiny_up = Camera {
+            up: [0.0, 1e-300, 1e-300],
             ..Camera::default()
         };
-        huge_up.validate().unwrap();
+        tiny_up.validate().unwrap();
         let along = Camera {
-            up: [0.0, 0.0, -1e300],
+            up: [0.0, 0.0, -1e-300],
             ..Camera::default()
         };
         let err = along.validate().unwrap_err().to_string();
@@ -1058,8 +1069,14 @@ mod tests {
             ("(version: 1, output: Bilevel(n: 16))", "2–8"),
             (
                 "(version: 1, camera: (eye: (0.0, 0.0, 1e308), target: (0.0, 0.0, -1e308)))",
-                "too far apart",
+                "camera eye is 1e308; it must be between -1000000 and 1000000",
             ),
+            (
+                "(version: 1, lights: [(diffuse: (1e300, 0, 0, 1), position: (0, 0, 1e308))])",
+                "light 0: position is 1e308",
+            ),
+            ("(version: 1, objects: [(material: (k_d: 2.0))])", "k_d is 2"),
+            ("(version: 1, objects: [(transform: (rotate_deg: (0, 1e9, 0)))])", "360"),
         ];
         for (text, field) in cases {
             let err = Scene::from_ron(text).unwrap_err().to_string();

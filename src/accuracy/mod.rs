@@ -86,29 +86,11 @@ impl Row {
     pub fn spread(&self) -> String {
         format!(
             "{}–{}, {} × {}",
-            ns(self.ns_min),
-            ns(self.ns_max),
+            crate::num::ns(self.ns_min),
+            crate::num::ns(self.ns_max),
             self.samples,
             self.runs_per_sample
         )
-    }
-}
-
-/// Nanoseconds with three or four significant digits (`12.3`, `4 170`, `1.23e6`), for the
-/// tables, the CLI and the readout alike.
-pub fn ns(v: f64) -> String {
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    let a = v.abs();
-    if a >= 1e6 {
-        format!("{v:.3e}")
-    } else if a >= 1000.0 {
-        format!("{v:.0}")
-    } else if a >= 100.0 {
-        format!("{v:.1}")
-    } else {
-        format!("{v:.2}")
     }
 }
 

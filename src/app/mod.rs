@@ -202,8 +202,9 @@ pub struct RasterlabApp {
     export: ExportDialog,
     show_shortcuts: bool,
     frame_log: Option<FrameLog>,
-    /// The last link's outcome: what could not be read, or that a link was copied.
-    pub link_message: Option<String>,
+    /// The one-line notice under the menu: what a link could not restore, that a link was
+    /// copied, or a typed number that was refused.
+    pub notice: Option<String>,
     page: page::Page,
 }
 
@@ -290,7 +291,7 @@ impl RasterlabApp {
             },
             show_shortcuts: false,
             frame_log,
-            link_message: None,
+            notice: None,
             page: page::Page::default(),
         }
     }
@@ -316,11 +317,11 @@ impl RasterlabApp {
 
     /// Opens a link (a full address or the bare fragment): switches to its lesson and shows its
     /// setup as one undoable edit, then applies its options. What could not be read is kept
-    /// from the lesson as it was and named in [`RasterlabApp::link_message`]; a link that names
+    /// from the lesson as it was and named in [`RasterlabApp::notice`]; a link that names
     /// no lesson changes nothing but the message.
     pub fn open_link(&mut self, text: &str) {
         match link::parse(text) {
-            Err(message) => self.link_message = Some(format!("Cannot open the link: {message}.")),
+            Err(message) => self.notice = Some(format!("Cannot open the link: {message}.")),
             Ok(parsed) => {
                 let lesson = parsed.lesson();
                 let base = self.lesson_mut(lesson).link_setup();
@@ -330,7 +331,7 @@ impl RasterlabApp {
                 let Options { presentation, dark } = opened.link.options;
                 self.settings.presentation = presentation.unwrap_or(self.settings.presentation);
                 self.settings.dark = dark.unwrap_or(self.settings.dark);
-                self.link_message = opened.problem;
+                self.notice = opened.problem;
             }
         }
     }
@@ -368,7 +369,7 @@ impl RasterlabApp {
         };
 
         egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui));
-        self.link_message_ui(ui);
+        self.notice_ui(ui);
         // On a projector every point of width counts: the navigator folds into the top bar.
         if !self.settings.presentation {
             egui::Panel::left("lessons")
@@ -380,6 +381,10 @@ impl RasterlabApp {
                 });
         }
         self.lesson().show(ui, &env);
+        if let Some(refusal) = widgets::field::take_refusal(&ctx) {
+            self.notice = Some(refusal);
+            ctx.request_repaint();
+        }
         self.export_ui(&ctx);
         self.shortcuts_ui(&ctx);
         self.lesson().end_frame(&ctx);
@@ -497,7 +502,7 @@ impl RasterlabApp {
                 {
                     let text = self.link_text();
                     ui.ctx().copy_text(text.clone());
-                    self.link_message = Some(format!("Copied: {text}"));
+                    self.notice = Some(format!("Copied: {text}"));
                     ui.close();
                 }
                 if !self.page.has_address() {
@@ -575,20 +580,21 @@ impl RasterlabApp {
         }
     }
 
-    /// One line under the menu: what a link could not restore, or what was copied.
-    fn link_message_ui(&mut self, ui: &mut egui::Ui) {
-        let Some(message) = &self.link_message else {
+    /// The notice, one line under the menu, with a button to dismiss it.
+    fn notice_ui(&mut self, ui: &mut egui::Ui) {
+        let Some(message) = &self.notice else {
             return;
         };
         let mut dismiss = false;
         egui::Panel::top("link-message").show(ui, |ui| {
             ui.horizontal(|ui| {
                 dismiss = ui.small_button("✕").on_hover_text("Dismiss").clicked();
-                ui.label(message.as_str());
+                // One line, whatever its length: the whole text on hover.
+                ui.add(egui::Label::new(message.as_str()).truncate());
             });
         });
         if dismiss {
-            self.link_message = None;
+            self.notice = None;
         }
     }
 

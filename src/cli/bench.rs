@@ -67,7 +67,7 @@ fn write_table(topic: Topic, rows: &[Row], out: &mut impl Write) -> Result<(), F
             out,
             "  ns: median of samples of at least {} ms each; clock resolution {} ns",
             accuracy::MIN_SAMPLE_NS / 1_000_000,
-            accuracy::ns(first.clock_ns)
+            crate::num::ns(first.clock_ns)
         )?;
     }
     let ranks = accuracy::speed_ranks(rows);
@@ -101,12 +101,12 @@ fn write_table(topic: Topic, rows: &[Row], out: &mut impl Write) -> Result<(), F
             let mut cells = vec![
                 row.variant.clone(),
                 row.items.to_string(),
-                accuracy::ns(row.ns_per_item),
+                crate::num::ns(row.ns_per_item),
                 row.spread(),
                 ranks[start + i].to_string(),
                 if front.contains(&i) { "*" } else { "" }.to_owned(),
             ];
-            cells.extend(row.error.iter().map(|&(_, v)| number(v)));
+            cells.extend(row.error.iter().map(|&(_, v)| crate::num::sig(v, 4)));
             lines.push(cells);
         }
         let widths: Vec<usize> = (0..lines[0].len())
@@ -138,30 +138,4 @@ fn write_table(topic: Topic, rows: &[Row], out: &mut impl Write) -> Result<(), F
     }
     writeln!(out)?;
     Ok(())
-}
-
-/// A compact number: whole numbers as integers, others with four significant digits.
-fn number(v: f64) -> String {
-    if v == v.trunc() && v.abs() < 1e15 {
-        format!("{v:.0}")
-    } else if (1e-3..1e6).contains(&v.abs()) {
-        let digits = (3 - v.abs().log10().floor() as i32).max(0) as usize;
-        format!("{v:.digits$}")
-    } else {
-        format!("{v:.3e}")
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn numbers_are_compact() {
-        assert_eq!(number(0.0), "0");
-        assert_eq!(number(42.0), "42");
-        assert_eq!(number(0.5), "0.5000");
-        assert_eq!(number(123.456), "123.5");
-        assert_eq!(number(1.5e-9), "1.500e-9");
-    }
 }

@@ -11,6 +11,7 @@ use crate::colour::cie::{CMF_FIRST_NM, CMF_LAST_NM, Rule, STEPS_NM, xyz_from_spe
 use crate::colour::spectrum::{Spectrum, parse_csv};
 use crate::error::Error;
 use crate::lessons::colour::ColourReport;
+use crate::num;
 
 /// The light to measure and how.
 #[derive(Debug, Args)]
@@ -187,11 +188,11 @@ pub fn run(command: ColorCommand, out: &mut impl Write) -> Result<(), Failure> {
                     }
                     let shown = report.gamut.displayed;
                     format!(
-                        "out of gamut ({}); shown as {:.4} {:.4} {:.4}",
+                        "out of gamut ({}); shown as {} {} {}",
                         why.join(", "),
-                        shown.x,
-                        shown.y,
-                        shown.z
+                        num::kept(shown.x, 4),
+                        num::kept(shown.y, 4),
+                        num::kept(shown.z, 4)
                     )
                 }
             };
@@ -201,19 +202,28 @@ pub fn run(command: ColorCommand, out: &mut impl Write) -> Result<(), Failure> {
                 (
                     "XYZ",
                     format!(
-                        "{:.6} {:.6} {:.6}  (Y = 1)",
-                        report.xyz.x, report.xyz.y, report.xyz.z
+                        "{} {} {}  (Y = 1)",
+                        num::kept(report.xyz.x, 6),
+                        num::kept(report.xyz.y, 6),
+                        num::kept(report.xyz.z, 6)
                     ),
                 ),
                 (
                     "xy",
-                    format!("{:.5} {:.5}  (z = {:.5})", xy.x, xy.y, 1.0 - xy.x - xy.y),
+                    format!(
+                        "{} {}  (z = {})",
+                        num::kept(xy.x, 5),
+                        num::kept(xy.y, 5),
+                        num::kept(1.0 - xy.x - xy.y, 5)
+                    ),
                 ),
                 (
                     "RGB linear",
                     format!(
-                        "{:.6} {:.6} {:.6}  (sRGB primaries, D65 white)",
-                        report.rgb_linear.x, report.rgb_linear.y, report.rgb_linear.z
+                        "{} {} {}  (sRGB primaries, D65 white)",
+                        num::kept(report.rgb_linear.x, 6),
+                        num::kept(report.rgb_linear.y, 6),
+                        num::kept(report.rgb_linear.z, 6)
                     ),
                 ),
                 ("gamut", gamut),
@@ -221,8 +231,10 @@ pub fn run(command: ColorCommand, out: &mut impl Write) -> Result<(), Failure> {
                 (
                     "YIQ",
                     format!(
-                        "{:.4} {:.4} {:.4}  (NTSC 1953 matrix on the encoded sRGB)",
-                        report.yiq.x, report.yiq.y, report.yiq.z
+                        "{} {} {}  (NTSC 1953 matrix on the encoded sRGB)",
+                        num::kept(report.yiq.x, 4),
+                        num::kept(report.yiq.y, 4),
+                        num::kept(report.yiq.z, 4)
                     ),
                 ),
             ];

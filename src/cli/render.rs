@@ -5,6 +5,7 @@ use std::io::Write;
 use std::path::PathBuf;
 
 use super::{Failure, TableOrJson};
+use crate::num;
 use crate::scene::Scene;
 use crate::shade::plan::Plan;
 use crate::shade::render::{MAX_SIZE, render};
@@ -51,9 +52,9 @@ pub fn run_render(args: RenderArgs, out: &mut impl Write) -> Result<(), Failure>
     crate::export::write_png_atomic(&picture.pixmap, &args.output)?;
     writeln!(
         out,
-        "{}: {w}×{h} in {:.1} ms",
+        "{}: {w}×{h} in {} ms",
         args.output.display(),
-        picture.elapsed.as_secs_f64() * 1e3
+        num::kept(picture.elapsed.as_secs_f64() * 1e3, 1)
     )?;
     Ok(())
 }

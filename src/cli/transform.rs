@@ -75,25 +75,15 @@ fn clean(x: f64) -> f64 {
     x + 0.0
 }
 
-/// A number for the table: up to 6 decimals, or 7 significant digits in scientific notation
-/// for `|x| < 10⁻⁴` (non-zero) and `|x| ≥ 10⁷`; trailing zeros dropped.
+/// A number for the table: up to 6 decimals, tiny values in scientific notation.
 fn cell(x: f64) -> String {
-    let x = clean(x);
-    let trim = |text: &str| text.trim_end_matches('0').trim_end_matches('.').to_owned();
-    if x != 0.0 && (x.abs() < 1e-4 || x.abs() >= 1e7) {
-        let text = format!("{x:.6e}");
-        let (mantissa, exponent) = text.split_once('e').unwrap_or((&text, "0"));
-        return format!("{}e{exponent}", trim(mantissa));
-    }
-    let text = trim(&format!("{x:.6}"));
-    if text == "-0" { "0".to_owned() } else { text }
+    crate::num::general(x, 6)
 }
 
 /// A number as the user could have typed it: the shortest digits that read back as `x`
 /// (`1e-9`, `0.1`, `33`).
 fn echo(x: f64) -> String {
-    let text = format!("{:?}", clean(x));
-    text.strip_suffix(".0").map(str::to_owned).unwrap_or(text)
+    crate::num::exact(clean(x))
 }
 
 fn factor_label(factor: &Factor) -> String {
@@ -248,14 +238,17 @@ mod tests {
     #[test]
     fn tiny_and_huge_cells_are_scientific_and_labels_echo_the_input() {
         assert_eq!(cell(1e-9), "1e-9");
-        assert_eq!(cell(-2.5e-5), "-2.5e-5");
-        assert_eq!(cell(1e9), "1e9");
-        assert_eq!(cell(12345678.9), "1.234568e7");
+        assert_eq!(cell(-2.5e-5), "-0.000025");
+        assert_eq!(cell(-2.5e-7), "-2.5e-7");
+        assert_eq!(cell(1e9), "1000000000");
+        assert_eq!(cell(12345678.9), "12345678.9");
+        assert_eq!(cell(1e300), "1e300");
         assert_eq!(cell(0.5), "0.5");
         assert_eq!(cell(-0.0), "0");
         assert_eq!(cell(1e-4), "0.0001");
         assert_eq!(echo(1.23456789), "1.23456789");
         assert_eq!(echo(1e-9), "1e-9");
+        assert_eq!(echo(1e-300), "1e-300");
         assert_eq!(echo(33.0), "33");
         assert_eq!(
             factor_label(&Factor::Translate(DVec3::new(1e9, 0.1234567, -0.0))),

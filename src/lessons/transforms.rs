@@ -16,6 +16,7 @@ use glam::{DMat4, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
 use super::Reasoning;
+use crate::num;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{
     from_rows, notes_rotation_y_deg, notes_scale, rotation_x_deg, rotation_y_deg, rotation_z_deg,
@@ -57,18 +58,6 @@ pub enum StepKind {
     },
 }
 
-/// A number for a label: integers without a decimal point, others to 3 decimals, trailing zeros
-/// dropped, and never "-0".
-pub fn format_number(x: f64) -> String {
-    let text = format!("{:.3}", x + 0.0);
-    let text = if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_owned()
-    } else {
-        text
-    };
-    if text == "-0" { "0".to_owned() } else { text }
-}
-
 impl StepKind {
     /// The step's 4×4 matrix (right-handed, counterclockwise).
     pub fn matrix(&self) -> DMat4 {
@@ -99,9 +88,9 @@ impl StepKind {
         let triple = |v: &[f64; 3]| {
             format!(
                 "({}, {}, {})",
-                format_number(v[0]),
-                format_number(v[1]),
-                format_number(v[2])
+                num::fixed(v[0], 3),
+                num::fixed(v[1], 3),
+                num::fixed(v[2], 3)
             )
         };
         match self {
@@ -110,7 +99,7 @@ impl StepKind {
             StepKind::RotateX { angle_deg }
             | StepKind::RotateY { angle_deg }
             | StepKind::RotateZ { angle_deg } => {
-                format!("{}({}°)", self.symbol(), format_number(*angle_deg))
+                format!("{}({}°)", self.symbol(), num::fixed(*angle_deg, 3))
             }
             StepKind::Matrix { .. } => "M".to_owned(),
         }
@@ -670,20 +659,6 @@ pub const ERRATA: &[&str] = &[
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn numbers_format_compactly() {
-        assert_eq!(format_number(2.0), "2");
-        assert_eq!(format_number(-0.0), "0");
-        assert_eq!(format_number(-0.0001), "0");
-        assert_eq!(format_number(1.25), "1.25");
-        assert_eq!(format_number(1.0 / 3.0), "0.333");
-        assert_eq!(
-            StepKind::Translate { t: [1.0, 2.0, 0.0] }.label(),
-            "T(1, 2, 0)"
-        );
-        assert_eq!(StepKind::RotateZ { angle_deg: 90.0 }.label(), "Rz(90°)");
-    }
 
     #[test]
     fn cells_refuse_what_is_not_a_finite_number() {

@@ -2,17 +2,9 @@
 //! takes fields one by one, keeping the base value and noting the reason for every field it
 //! could not take.
 
-/// A number written so that it reads back bit for bit: Rust's plain form (`0.25`, `6000`,
-/// `-0`) up to 12 characters, otherwise the shorter of it and the exponent form (`1e-300`);
-/// both are exact.
+/// A number written so that it reads back bit for bit ([`crate::num::exact`]).
 pub fn number(x: f64) -> String {
-    let plain = format!("{x}");
-    let exp = format!("{x:e}");
-    if plain.len() <= 12 || plain.len() <= exp.len() {
-        plain
-    } else {
-        exp
-    }
+    crate::num::exact(x)
 }
 
 /// Numbers joined by commas: `1,2.5,-3`.
@@ -20,19 +12,7 @@ pub fn numbers(xs: &[f64]) -> String {
     xs.iter().map(|&x| number(x)).collect::<Vec<_>>().join(",")
 }
 
-/// A finite `f64` in decimal; NaN, infinities and numbers too large for `f64` are refused, as
-/// the lessons' number fields refuse them.
-pub fn parse_number(text: &str) -> Result<f64, String> {
-    let is_decimal = !text.is_empty()
-        && text
-            .bytes()
-            .all(|b| b.is_ascii_digit() || matches!(b, b'-' | b'+' | b'.' | b'e' | b'E'));
-    match text.parse::<f64>() {
-        Ok(x) if is_decimal && x.is_finite() => Ok(x),
-        Ok(_) if is_decimal => Err(format!("'{text}' is too large")),
-        _ => Err(format!("'{text}' is not a number")),
-    }
-}
+pub use crate::num::parse as parse_number;
 
 /// Exactly `N` comma-separated finite numbers.
 pub fn parse_numbers<const N: usize>(text: &str) -> Result<[f64; N], String> {

@@ -147,7 +147,7 @@ fn tiny_and_huge_entries_stay_apart_and_visible() {
     );
     assert_eq!(
         lines[2].split_whitespace().collect::<Vec<_>>(),
-        ["0", "1", "0", "1.234568e8"]
+        ["0", "1", "0", "123456789"]
     );
 }
 

@@ -43,7 +43,7 @@ fn a_link_opens_its_setup_and_one_undo_returns_to_the_work_before() {
     harness.run();
     let app = harness.state();
     assert_eq!(app.current, LessonId::Lines);
-    assert_eq!(app.link_message, None, "the whole link was read");
+    assert_eq!(app.notice, None, "the whole link was read");
     let lesson = &app.lines.lesson;
     assert_eq!((lesson.from, lesson.to), (IVec2::ZERO, IVec2::new(8, 3)));
     assert_eq!(lesson.tie, TieRule::Diagonal);
@@ -80,7 +80,7 @@ fn a_damaged_link_says_what_it_could_not_read_and_every_lesson_keeps_its_work() 
         .state_mut()
         .open_link("#v1/lines/from=2,2/to=9,x/tie=diagonal/step=1");
     harness.run();
-    let message = harness.state().link_message.clone().expect("a message");
+    let message = harness.state().notice.clone().expect("a message");
     assert!(
         message.contains("to: 'x' is not a 32-bit integer"),
         "{message}"
@@ -104,7 +104,7 @@ fn a_damaged_link_says_what_it_could_not_read_and_every_lesson_keeps_its_work() 
     harness.run();
     let app = harness.state_mut();
     assert_eq!(app.current, LessonId::Lines, "nothing is opened");
-    let message = app.link_message.clone().expect("a message");
+    let message = app.notice.clone().expect("a message");
     assert!(message.starts_with("Cannot open the link"), "{message}");
     assert_eq!(app.lines.lesson.from, IVec2::new(2, 2));
     assert_eq!(
@@ -112,7 +112,7 @@ fn a_damaged_link_says_what_it_could_not_read_and_every_lesson_keeps_its_work() 
         accuracy_before
     );
     click(&mut harness, "✕");
-    assert_eq!(harness.state().link_message, None);
+    assert_eq!(harness.state().notice, None);
 }
 
 #[test]
@@ -123,7 +123,7 @@ fn copy_link_copies_the_setup_as_it_is() {
     }
     click(&mut harness, "Edit");
     click(&mut harness, "Copy link to this setup");
-    let message = harness.state().link_message.clone().expect("a message");
+    let message = harness.state().notice.clone().expect("a message");
     let copied = message.strip_prefix("Copied: ").expect("the link");
     assert!(
         copied.starts_with("rasterlab:#v1/lines/from=0,0/to=8,3/"),
@@ -134,6 +134,6 @@ fn copy_link_copies_the_setup_as_it_is() {
     let mut other = harness_at(LessonId::Shading, SIZE);
     other.state_mut().open_link(copied);
     other.run();
-    assert_eq!(other.state().link_message, None);
+    assert_eq!(other.state().notice, None);
     assert_eq!(other.state().lines.lesson.stepper.position, 3);
 }

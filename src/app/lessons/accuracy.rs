@@ -12,9 +12,7 @@ use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv};
-use crate::accuracy::{
-    MIN_SAMPLE_NS, Measurement, Row, Topic, ns, pareto_front, speed_ranks, to_csv,
-};
+use crate::accuracy::{MIN_SAMPLE_NS, Measurement, Row, Topic, pareto_front, speed_ranks, to_csv};
 use crate::app::files;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::link::Setup;
@@ -220,7 +218,7 @@ impl AccuracyUi {
                             };
                             ui.label(name);
                             if env.timings {
-                                ui.monospace(ns(row.ns_per_item));
+                                ui.monospace(crate::num::ns(row.ns_per_item));
                                 ui.monospace(row.spread());
                                 ui.monospace(ranks[i].to_string());
                             } else {
@@ -230,7 +228,7 @@ impl AccuracyUi {
                             }
                             ui.monospace(row.items.to_string());
                             for m in &metrics {
-                                ui.monospace(row.error(m).map_or("—".to_owned(), number));
+                                ui.monospace(row.error(m).map_or("—".to_owned(), |e| crate::num::sig(e, 4)));
                             }
                             ui.end_row();
                         }
@@ -249,7 +247,7 @@ impl AccuracyUi {
                     "Each sample times a batch of runs lasting at least {} ms, after one untimed \
                      warm-up run; the clock's measured resolution is {} ns.",
                     MIN_SAMPLE_NS / 1_000_000,
-                    ns(first.clock_ns)
+                    crate::num::ns(first.clock_ns)
                 ))
                 .small(),
             );
@@ -308,16 +306,6 @@ const VARIANT_COLOURS: [Color32; 7] = [
     Color32::from_rgb(0xd5, 0x5e, 0x00),
     Color32::from_rgb(0x00, 0x00, 0x00),
 ];
-
-fn number(x: f64) -> String {
-    if x.fract() == 0.0 && x.abs() < 1e12 {
-        format!("{x:.0}")
-    } else if (1e-3..1e6).contains(&x.abs()) {
-        format!("{x:.4}")
-    } else {
-        format!("{x:.3e}")
-    }
-}
 
 impl Lesson for AccuracyUi {
     fn link_setup(&self) -> Setup {

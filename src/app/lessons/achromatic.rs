@@ -32,6 +32,8 @@ use crate::light::halftone::{
 use crate::light::levels::Levels;
 use crate::light::levels::MAX_LEVELS;
 use crate::link::Setup;
+use crate::app::widgets::matrix::cell_text;
+use crate::num;
 use crate::work::{Step, Task};
 
 /// What the Achromatic lesson saves between runs.
@@ -225,15 +227,15 @@ impl AchromaticUi {
         match self.lesson.levels() {
             Ok(levels) => {
                 ui.monospace(format!(
-                    "r = (1/I0)^(1/(k−1)) = (1/{})^(1/{}) = {:.4}",
-                    trim(self.lesson.i0),
+                    "r = (1/I0)^(1/(k−1)) = (1/{})^(1/{}) = {}",
+                    cell_text(self.lesson.i0),
                     self.lesson.k - 1,
-                    levels.ratio()
+                    num::kept(levels.ratio(), 4)
                 ));
                 ui.label(format!(
-                    "Each level is {:.1} % brighter than the one below: the eye sees ratios, so \
+                    "Each level is {} % brighter than the one below: the eye sees ratios, so \
                      equal ratios look like equal steps.",
-                    (levels.ratio() - 1.0) * 100.0
+                    num::kept((levels.ratio() - 1.0) * 100.0, 1)
                 ));
             }
             Err(e) => {
@@ -261,8 +263,8 @@ impl AchromaticUi {
         });
         ui.monospace(format!(
             "CRT: I = K·V^γ = {}·V^{}; correction: V = (I0·r^j / K)^(1/γ)",
-            trim(self.lesson.k_crt),
-            trim(self.lesson.gamma)
+            cell_text(self.lesson.k_crt),
+            cell_text(self.lesson.gamma)
         ));
         let Ok(levels) = self.lesson.levels() else {
             return;
@@ -284,8 +286,8 @@ impl AchromaticUi {
                                         ui.end_row();
                                         for e in &lut {
                                             ui.monospace(e.j.to_string());
-                                            ui.monospace(format!("{:.5}", e.intensity));
-                                            ui.monospace(format!("{:.5}", e.voltage));
+                                            ui.monospace(num::kept(e.intensity, 5));
+                                            ui.monospace(num::kept(e.voltage, 5));
                                             ui.monospace(e.code8.to_string());
                                             ui.end_row();
                                         }
@@ -421,9 +423,9 @@ impl AchromaticUi {
                 ui.end_row();
                 for row in &results.rows {
                     ui.label(row.method.name());
-                    ui.monospace(format!("{:.1} ns", row.ns_per_pixel));
-                    ui.monospace(format!("{:.4}", row.mean_error));
-                    ui.monospace(format!("{:.4}", row.rmse));
+                    ui.monospace(format!("{} ns", num::kept(row.ns_per_pixel, 1)));
+                    ui.monospace(num::kept(row.mean_error, 4));
+                    ui.monospace(num::kept(row.rmse, 4));
                     ui.end_row();
                 }
             });
@@ -446,10 +448,10 @@ impl AchromaticUi {
             area.paint(ui, texture);
         }
         area.describe(&format!(
-            "{} intensity levels from {} to 1, ratio {:.4}",
+            "{} intensity levels from {} to 1, ratio {}",
             levels.k(),
-            trim(levels.i0()),
-            levels.ratio()
+            cell_text(levels.i0()),
+            num::kept(levels.ratio(), 4)
         ));
         let plot_height = (ui.available_height() - 150.0) / 2.0;
         ui.columns(2, |columns| {
@@ -521,7 +523,7 @@ impl AchromaticUi {
         }
         area.describe(&format!(
             "gradient ramps at gamma {}: uncorrected, corrected, sRGB",
-            trim(self.lesson.gamma)
+            cell_text(self.lesson.gamma)
         ));
         self.last_export = Some(Exported::Ramps(key));
     }
@@ -689,11 +691,6 @@ fn crop_bitmap(bitmap: &Bitmap, window: (u32, u32, u32, u32)) -> Bitmap {
         height: window.3,
         ink: crop_rows(&bitmap.ink, bitmap.width, window),
     }
-}
-
-/// A number without trailing zeros.
-fn trim(x: f64) -> String {
-    crate::app::widgets::matrix::cell_text(x)
 }
 
 impl Lesson for AchromaticUi {

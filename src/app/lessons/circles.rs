@@ -28,6 +28,7 @@ use crate::lessons::circles::{
 };
 use crate::lessons::explain::circle::circle_step;
 use crate::link::{CirclesSetup, Setup};
+use crate::num;
 use crate::raster::circle::{CircleChoice, CircleTrace, CircleVariant, Octant, max_radius};
 
 /// What the Circles lesson saves between runs.
@@ -471,8 +472,8 @@ impl CirclesUi {
             Octant::owning(offset).formula()
         ));
         ui.label(format!(
-            "radial error |√(x² + y²) − R| = {:.4}",
-            trace.radial_error(offset)
+            "radial error |√(x² + y²) − R| = {}",
+            num::kept(trace.radial_error(offset), 4)
         ));
         let plots = trace.plot_count(offset, self.lesson.stepper.position);
         if plots > 1 {

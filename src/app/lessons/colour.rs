@@ -33,6 +33,7 @@ use crate::lessons::colour::{
 };
 use crate::light::halftone::{open_picture, picture_from_bytes};
 use crate::link::Setup;
+use crate::num;
 use crate::work::{Step, Task};
 
 /// What the Colour lesson saves between runs.
@@ -145,8 +146,9 @@ impl ColourUi {
                 });
                 let peak = 2.897_771_955e6 / self.lesson.kelvin;
                 ui.label(format!(
-                    "Planck's law; its peak is at λ = b/T = {peak:.0} nm (Wien). The sun is \
+                    "Planck's law; its peak is at λ = b/T = {} nm (Wien). The sun is \
                      close to 6000 K.",
+                    num::kept(peak, 0)
                 ));
             }
             Source::Drawn => {
@@ -194,16 +196,18 @@ impl ColourUi {
             self.lesson.rule.name()
         ));
         ui.monospace(format!(
-            "scaled so Y = 1: X = {:.4}, Y = {:.4}, Z = {:.4}",
-            xyz.x, xyz.y, xyz.z
+            "scaled so Y = 1: X = {}, Y = {}, Z = {}",
+            num::kept(xyz.x, 4),
+            num::kept(xyz.y, 4),
+            num::kept(xyz.z, 4)
         ));
         match report.xy {
             Some(xy) => {
                 ui.monospace(format!(
-                    "x = X/(X+Y+Z) = {:.4}, y = {:.4}, z = 1 − x − y = {:.4}",
-                    xy.x,
-                    xy.y,
-                    1.0 - xy.x - xy.y
+                    "x = X/(X+Y+Z) = {}, y = {}, z = 1 − x − y = {}",
+                    num::kept(xy.x, 4),
+                    num::kept(xy.y, 4),
+                    num::kept(1.0 - xy.x - xy.y, 4)
                 ));
             }
             None => {
@@ -215,8 +219,10 @@ impl ColourUi {
         mat3_ui(ui, "srgb-matrix", &LINEAR_SRGB_FROM_XYZ);
         let rgb = report.rgb_linear;
         ui.monospace(format!(
-            "R = {:.4}, G = {:.4}, B = {:.4}",
-            rgb.x, rgb.y, rgb.z
+            "R = {}, G = {}, B = {}",
+            num::kept(rgb.x, 4),
+            num::kept(rgb.y, 4),
+            num::kept(rgb.z, 4)
         ));
         let g = report.gamut;
         if g.in_gamut {
@@ -242,8 +248,10 @@ impl ColourUi {
         }
         let [r8, g8, b8] = report.srgb8;
         ui.monospace(format!(
-            "shown as linear ({:.3}, {:.3}, {:.3}) → sRGB-encoded 8-bit ({r8}, {g8}, {b8})",
-            g.displayed.x, g.displayed.y, g.displayed.z
+            "shown as linear ({}, {}, {}) → sRGB-encoded 8-bit ({r8}, {g8}, {b8})",
+            num::kept(g.displayed.x, 3),
+            num::kept(g.displayed.y, 3),
+            num::kept(g.displayed.z, 3)
         ));
         ui.separator();
         ui.label(RichText::new("YIQ (the notes' matrix, NTSC 1953)").strong());
@@ -252,9 +260,11 @@ impl ColourUi {
         mat3_ui(ui, "rgb-from-yiq", &RGB_FROM_YIQ);
         let yiq = report.yiq;
         ui.monospace(format!(
-            "Y = {:.4}, I = {:.4}, Q = {:.4} (applied to the sRGB-encoded values, as NTSC applied \
+            "Y = {}, I = {}, Q = {} (applied to the sRGB-encoded values, as NTSC applied \
              it to gamma-corrected signals)",
-            yiq.x, yiq.y, yiq.z
+            num::kept(yiq.x, 4),
+            num::kept(yiq.y, 4),
+            num::kept(yiq.z, 4)
         ));
     }
 
@@ -342,7 +352,7 @@ impl ColourUi {
                 );
                 if let Some(nm) = marker {
                     plot.add(
-                        VLine::new(format!("λ = {nm:.0} nm"), nm)
+                        VLine::new(format!("λ = {} nm", num::kept(nm, 0)), nm)
                             .color(Color32::from_rgb(0xcc, 0x79, 0xa7))
                             .width(2.0),
                     );
@@ -387,7 +397,7 @@ impl ColourUi {
                 },
                 egui::Align::Center,
             ]);
-            area.label_aligned(ui, at, &format!("{nm:.0}"), text, align);
+            area.label_aligned(ui, at, &num::kept(nm, 0), text, align);
         }
         if let Some(xy) = report.xy {
             area.label(ui, view.screen_from_xy(xy), "current", text);
@@ -411,8 +421,9 @@ impl ColourUi {
             swatch_ui(ui, picked.srgb8, 40.0);
             ui.vertical(|ui| {
                 ui.monospace(format!(
-                    "picked x = {:.3}, y = {:.3}",
-                    picked.xy.x, picked.xy.y
+                    "picked x = {}, y = {}",
+                    num::kept(picked.xy.x, 3),
+                    num::kept(picked.xy.y, 3)
                 ));
                 if !picked.physical {
                     ui.label("Outside the spectral locus: no light has this chromaticity.");
@@ -438,8 +449,10 @@ impl ColourUi {
             ui.horizontal(|ui| {
                 swatch_ui(ui, report.srgb8, 28.0);
                 ui.monospace(format!(
-                    "{name}: X = {:.4}, Y = {:.4}, Z = {:.4}",
-                    report.xyz.x, report.xyz.y, report.xyz.z
+                    "{name}: X = {}, Y = {}, Z = {}",
+                    num::kept(report.xyz.x, 4),
+                    num::kept(report.xyz.y, 4),
+                    num::kept(report.xyz.z, 4)
                 ));
             });
         }

@@ -24,6 +24,7 @@ use crate::lessons::illumination::{
     ATTENUATION, ERRATA, HIGHLIGHT_COLOUR, IlluminationLesson, LAMBERT, SHININESS, light_presets,
 };
 use crate::link::Setup;
+use crate::num;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
 use crate::shade::render::{Probe, ProbeVector, probe};
@@ -214,7 +215,7 @@ impl IlluminationUi {
                 let row = |ui: &mut egui::Ui, name: &str, c: glam::DVec3| {
                     ui.label(name);
                     for v in c.to_array() {
-                        ui.monospace(format!("{v:.4}"));
+                        ui.monospace(num::kept(v, 4));
                     }
                     ui.end_row();
                 };
@@ -225,9 +226,9 @@ impl IlluminationUi {
                     row(ui, &format!("light {} diffuse", t.index), t.diffuse);
                     row(ui, &format!("light {} specular", t.index), t.specular);
                     ui.label(format!("light {} attenuation · spot", t.index));
-                    ui.monospace(format!("{:.4}", t.attenuation));
-                    ui.monospace(format!("{:.4}", t.spot));
-                    ui.monospace(format!("N·L = {:.3}", t.geometry.n_dot_l));
+                    ui.monospace(num::kept(t.attenuation, 4));
+                    ui.monospace(num::kept(t.spot, 4));
+                    ui.monospace(format!("N·L = {}", num::kept(t.geometry.n_dot_l, 3)));
                     ui.end_row();
                 }
                 row(ui, "sum before the overflow rule", b.sum_before_clamp);
@@ -266,8 +267,8 @@ impl IlluminationUi {
             };
             let caption = if env.timings {
                 format!(
-                    "{model} · {:.1} ms",
-                    shown.render.elapsed.as_secs_f64() * 1e3
+                    "{model} · {} ms",
+                    num::kept(shown.render.elapsed.as_secs_f64() * 1e3, 1)
                 )
             } else {
                 model.to_owned()

@@ -23,6 +23,7 @@ use crate::canvas::triangle::{TriangleCanvas, render};
 use crate::lessons::explain::triangle::triangle_step;
 use crate::lessons::shading::{APP_NOTES, ERRATA, FLAT_ASSUMPTIONS, ShadingLesson, TRACE_GRID};
 use crate::link::Setup;
+use crate::num;
 use crate::raster::triangle::TriangleTrace;
 use crate::scene::{Normals, Scene, Shading, Shape};
 use crate::shade::render::{normal_segments, profile};
@@ -249,7 +250,10 @@ impl ShadingUi {
                             area.label(
                                 ui,
                                 DVec2::new(8.0, 28.0),
-                                &format!("{:.1} ms", shown.render.elapsed.as_secs_f64() * 1e3),
+                                &format!(
+                                    "{} ms",
+                                    num::kept(shown.render.elapsed.as_secs_f64() * 1e3, 1)
+                                ),
                                 ui.visuals().strong_text_color(),
                             );
                         }

@@ -27,6 +27,7 @@ use crate::lessons::transforms::{
     Step, StepKind, TransformLesson, presets, templates, validate_cell,
 };
 use crate::link::Setup;
+use crate::num;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{self, DriftReport};
 use crate::work::pair;
@@ -379,7 +380,8 @@ impl TransformsUi {
                 if let Some(diff) = report.max_difference {
                     ui.label(format!(
                         "Inverting the product and multiplying the inverses in reverse order \
-                         agree to {diff:.1e} (largest cell difference)."
+                         agree to {} (largest cell difference).",
+                        num::sig(diff, 2)
                     ));
                 }
             }
@@ -433,14 +435,14 @@ impl TransformsUi {
                     }
                     ui.end_row();
                     ui.label("never re-orthonormalized");
-                    ui.monospace(format!("{:.1e}", plain.f32_error));
-                    ui.monospace(format!("{:.1e}", plain.f64_error));
+                    ui.monospace(num::sig(plain.f32_error, 2));
+                    ui.monospace(num::sig(plain.f64_error, 2));
                     ui.end_row();
                     ui.label(format!(
                         "every {DRIFT_RENORMALIZE_EVERY} steps (worst seen)"
                     ));
-                    ui.monospace(format!("{:.1e}", bounded.f32_max_error));
-                    ui.monospace(format!("{:.1e}", bounded.f64_max_error));
+                    ui.monospace(num::sig(bounded.f32_max_error, 2));
+                    ui.monospace(num::sig(bounded.f64_max_error, 2));
                     ui.end_row();
                 });
             ui.label(

@@ -190,8 +190,8 @@ impl ViewingUi {
             if let (Some(near), Some(far)) = (near, far) {
                 ui.monospace(format!(
                     "{bits}-bit depth: resolves {} at z = 0, {} at z = 9d",
-                    sci(near),
-                    sci(far)
+                    crate::num::sig(near, 4),
+                    crate::num::sig(far, 4)
                 ));
             }
         }
@@ -372,14 +372,6 @@ impl ViewingUi {
 
 fn round(x: f64) -> f64 {
     (x * 10.0).round() / 10.0
-}
-
-fn sci(x: f64) -> String {
-    if x >= 1e-3 {
-        format!("{x:.4}")
-    } else {
-        format!("{x:.2e}")
-    }
 }
 
 impl Lesson for ViewingUi {

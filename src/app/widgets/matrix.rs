@@ -4,22 +4,10 @@
 use egui::{RichText, TextEdit};
 use glam::DMat4;
 
-/// A number as a matrix cell shows it: integers without decimals, others to four places, −0 as 0.
+/// A number as a matrix cell shows it: up to four places, trailing zeros dropped, with the
+/// typographic minus the notes print.
 pub fn cell_text(x: f64) -> String {
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    let rounded = (x * 1e4).round() / 1e4;
-    let text = if rounded == rounded.trunc() && rounded.abs() < 1e15 {
-        format!("{rounded:.0}")
-    } else {
-        let t = format!("{rounded:.4}");
-        t.trim_end_matches('0').to_owned()
-    };
-    match text.as_str() {
-        "-0" => "0".to_owned(),
-        _ => text.replace('-', "−"),
-    }
+    crate::num::fixed(x, 4).replace('-', "−")
 }
 
 /// Shows `m` in four rows, in a monospaced grid under `id`.

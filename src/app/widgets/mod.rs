@@ -2,6 +2,7 @@
 
 pub mod canvas;
 pub mod explanation;
+pub mod field;
 pub mod layout;
 pub mod listing;
 pub mod matrix;

@@ -4,7 +4,7 @@
 
 use egui::RichText;
 
-use crate::accuracy::{Row, Topic, ns, readout};
+use crate::accuracy::{Row, Topic, readout};
 use crate::app::job::{Job, Poll};
 use crate::work::once;
 
@@ -54,14 +54,14 @@ impl Readout {
                 let errors: Vec<String> = row
                     .error
                     .iter()
-                    .map(|(n, v)| format!("{} {}", n.replace('_', " "), short(*v)))
+                    .map(|(n, v)| format!("{} {}", n.replace('_', " "), crate::num::sig(*v, 3)))
                     .collect();
                 format!(
                     "Measured here: {} ns per {} (median; {}; clock {} ns); {}",
-                    ns(row.ns_per_item),
+                    crate::num::ns(row.ns_per_item),
                     self.topic.item_unit(),
                     row.spread(),
-                    ns(row.clock_ns),
+                    crate::num::ns(row.clock_ns),
                     errors.join(", ")
                 )
             }
@@ -74,16 +74,5 @@ impl Readout {
             "The same measurement as the Cost of accuracy lesson, quick inputs: min–max of \
                  the samples, samples × runs in each",
         );
-    }
-}
-
-/// A compact number: integers without decimals, others to three significant places.
-fn short(x: f64) -> String {
-    if x.fract() == 0.0 && x.abs() < 1e12 {
-        format!("{x:.0}")
-    } else if (1e-3..1e4).contains(&x.abs()) {
-        format!("{x:.3}")
-    } else {
-        format!("{x:.2e}")
     }
 }

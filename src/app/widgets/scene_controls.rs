@@ -7,6 +7,7 @@ use egui::{RichText, Slider};
 
 use crate::app::files::{self, Inbox, OpenField};
 use crate::lessons::illumination::material_presets;
+use crate::num;
 use crate::scene::{
     Camera, Light, LightKind, MAX_EXPONENT, Material, Output, Rgba, Scene, Shading, Shape, presets,
 };
@@ -119,8 +120,10 @@ fn colour_ui(ui: &mut egui::Ui, name: &str, colour: &mut Rgba) {
             }
         }
         ui.monospace(format!(
-            "({:.2}, {:.2}, {:.2})",
-            colour[0], colour[1], colour[2]
+            "({}, {}, {})",
+            num::kept(colour[0], 2),
+            num::kept(colour[1], 2),
+            num::kept(colour[2], 2)
         ));
     });
 }
@@ -281,8 +284,8 @@ pub fn plan_ui(ui: &mut egui::Ui, render: &Render, timings: bool) {
     ));
     if timings {
         ui.label(format!(
-            "Rendered in {:.1} ms (in the background; the panel never waits for it).",
-            render.elapsed.as_secs_f64() * 1e3
+            "Rendered in {} ms (in the background; the panel never waits for it).",
+            num::kept(render.elapsed.as_secs_f64() * 1e3, 1)
         ));
     }
 }

@@ -240,9 +240,9 @@ fn light_term(
     }
 }
 
-/// An input of a substituted formula: six decimals, trailing zeros dropped, never `-0`.
+/// An input of a substituted formula: six decimals, trailing zeros dropped.
 pub fn num(x: f64) -> String {
-    fixed(x, 6)
+    crate::num::fixed(x, 6)
 }
 
 /// The base `x` of a power `x^n`, with `6 + ⌈log₁₀ n⌉` decimals (at most 15): `x^n` moves by
@@ -253,27 +253,12 @@ pub fn power_base(x: f64, n: f64) -> String {
     } else {
         0
     };
-    fixed(x, (6 + extra).min(15))
+    crate::num::fixed(x, 6 + extra)
 }
 
 /// A result: three decimals, kept (the last digit says the precision).
 pub fn result(x: f64) -> String {
-    let text = format!("{:.3}", x + 0.0);
-    if text == "-0.000" {
-        "0.000".to_owned()
-    } else {
-        text
-    }
-}
-
-fn fixed(x: f64, decimals: usize) -> String {
-    let text = format!("{:.*}", decimals, x + 0.0);
-    let text = if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_owned()
-    } else {
-        text
-    };
-    if text == "-0" { "0".to_owned() } else { text }
+    crate::num::kept(x, 3)
 }
 
 #[cfg(test)]

@@ -12,6 +12,7 @@
 use glam::IVec2;
 
 use super::{Explanation, LineKind, half, signed};
+use crate::num;
 use crate::raster::line::{Choice, LineStep, LineTrace};
 
 /// The explanation of `step` of `trace`: the candidates, `d = 2F(M)` with its numbers, the
@@ -177,7 +178,7 @@ pub fn distance_from_line(trace: &LineTrace, k: u64) -> String {
     }
     let g = gcd(num.unsigned_abs(), den.unsigned_abs()).max(1) as i128;
     let (num, den) = (num.abs() / g, den / g);
-    format!("{num}/{den} = {:.4}", num as f64 / den as f64)
+    format!("{num}/{den} = {}", num::kept(num as f64 / den as f64, 4))
 }
 
 fn gcd(mut a: u128, mut b: u128) -> u128 {

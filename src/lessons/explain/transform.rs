@@ -4,7 +4,8 @@
 //! carried through the factors from the right, with its coordinates after each.
 
 use super::{Explanation, LineKind};
-use crate::lessons::transforms::{TransformLesson, format_number};
+use crate::lessons::transforms::TransformLesson;
+use crate::num;
 
 /// The product's two readings, with the lesson's point after each factor.
 pub fn product_readings(lesson: &TransformLesson) -> Explanation {
@@ -42,10 +43,10 @@ pub fn product_readings(lesson: &TransformLesson) -> Explanation {
             LineKind::Substituted,
             format!(
                 "{name} = ({}, {}, {}, {})",
-                format_number(h.x),
-                format_number(h.y),
-                format_number(h.z),
-                format_number(h.w)
+                num::fixed(h.x, 3),
+                num::fixed(h.y, 3),
+                num::fixed(h.z, 3),
+                num::fixed(h.w, 3)
             ),
         );
     }
@@ -65,7 +66,7 @@ mod tests {
             .last()
             .map(|l| l.text.clone());
         let (name, h) = lesson.point_trace().last().cloned().unwrap_or_default();
-        let expected = format!("{name} = ({}", format_number(h.x));
+        let expected = format!("{name} = ({}", num::fixed(h.x, 3));
         assert!(last.unwrap_or_default().starts_with(&expected), "{e}");
     }
 }

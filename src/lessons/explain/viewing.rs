@@ -4,8 +4,8 @@
 //! or behind the eye plane (`w ≤ 0`), where the division is refused.
 
 use super::{Explanation, LineKind};
-use crate::lessons::transforms::format_number as n;
 use crate::lessons::viewing::ProjectionRow;
+use crate::num;
 
 /// The explanation of `row`, a vertex projected with the eye at distance `d`.
 pub fn vertex_pipeline(row: &ProjectionRow, d: f64) -> Explanation {
@@ -15,9 +15,9 @@ pub fn vertex_pipeline(row: &ProjectionRow, d: f64) -> Explanation {
         LineKind::Substituted,
         format!(
             "model p = [x, y, z, 1] = [{}, {}, {}, 1]",
-            n(m.x),
-            n(m.y),
-            n(m.z)
+            num::fixed(m.x, 3),
+            num::fixed(m.y, 3),
+            num::fixed(m.z, 3)
         ),
     );
     e.push(LineKind::Formula, "P(d)·p = [x, y, z, z/d + 1]");
@@ -25,15 +25,15 @@ pub fn vertex_pipeline(row: &ProjectionRow, d: f64) -> Explanation {
         LineKind::Substituted,
         format!(
             "  = [{}, {}, {}, {}/{} + 1] = [{}, {}, {}, {}]",
-            n(c.x),
-            n(c.y),
-            n(c.z),
-            n(m.z),
-            n(d),
-            n(c.x),
-            n(c.y),
-            n(c.z),
-            n(c.w)
+            num::fixed(c.x, 3),
+            num::fixed(c.y, 3),
+            num::fixed(c.z, 3),
+            num::fixed(m.z, 3),
+            num::fixed(d, 3),
+            num::fixed(c.x, 3),
+            num::fixed(c.y, 3),
+            num::fixed(c.z, 3),
+            num::fixed(c.w, 3)
         ),
     );
     e.push(
@@ -46,29 +46,29 @@ pub fn vertex_pipeline(row: &ProjectionRow, d: f64) -> Explanation {
                 LineKind::Substituted,
                 format!(
                     "  = [{}/{w}, {}/{w}, {}/{w}] = [{}, {}, {}]",
-                    n(c.x),
-                    n(c.y),
-                    n(c.z),
-                    n(h.x),
-                    n(h.y),
-                    n(h.z),
-                    w = n(c.w)
+                    num::fixed(c.x, 3),
+                    num::fixed(c.y, 3),
+                    num::fixed(c.z, 3),
+                    num::fixed(h.x, 3),
+                    num::fixed(h.y, 3),
+                    num::fixed(h.z, 3),
+                    w = num::fixed(c.w, 3)
                 ),
             );
             e.push(
                 LineKind::Verdict,
                 format!(
                     "screen (x′, y′) = ({}, {}), depth z′ = {}",
-                    n(h.x),
-                    n(h.y),
-                    n(h.z)
+                    num::fixed(h.x, 3),
+                    num::fixed(h.y, 3),
+                    num::fixed(h.z, 3)
                 ),
             );
         }
         Err(why) => {
             e.push(
                 LineKind::Verdict,
-                format!("w = {}: not divided ({why})", n(c.w)),
+                format!("w = {}: not divided ({why})", num::fixed(c.w, 3)),
             );
             e.push(
                 LineKind::Note,

@@ -1,0 +1,206 @@
+//! Number fields, the one way the app takes a typed number.
+//!
+//! - Typing is applied on Enter or when the field loses focus, never per keystroke, so `123`
+//!   is never applied as 1, then 12: a widget above the field that changes with the value
+//!   cannot steal the rest of the keys.
+//! - The value is shown by [`crate::num`] within its fixed width, and the field keeps its width
+//!   while typing, so no value widens a panel.
+//! - Text that is not a finite number in the field's range (`NaN`, `1e308`, letters, a pasted
+//!   page) is refused: the value stays as it was and [`take_refusal`] gives a one-line notice.
+//!   Dragging is clamped to the range.
+
+use std::cell::RefCell;
+use std::ops::RangeInclusive;
+
+use egui::emath::Numeric;
+use egui::{DragValue, Response, Slider, Ui, Widget};
+
+use crate::num;
+
+const REFUSAL: &str = "rasterlab-field-refusal";
+
+/// A typed number field over `value`, limited to `range`.
+pub fn drag<N: Numeric>(value: &mut N, range: RangeInclusive<N>) -> Field<'_, N> {
+    Field {
+        value,
+        range,
+        speed: 0.05,
+        decimals: 3,
+        prefix: String::new(),
+        suffix: String::new(),
+        name: String::new(),
+        slider: None,
+    }
+}
+
+/// A slider over `value` with a typed number box, limited to `range`.
+pub fn slider<N: Numeric>(value: &mut N, range: RangeInclusive<N>) -> Field<'_, N> {
+    Field {
+        slider: Some(SliderKind::Linear),
+        ..drag(value, range)
+    }
+}
+
+#[derive(Clone, Copy)]
+enum SliderKind {
+    Linear,
+    /// Logarithmic, with the smallest positive value shown.
+    Logarithmic(f64),
+}
+
+/// See [`drag`] and [`slider`].
+#[must_use = "add it with ui.add"]
+pub struct Field<'a, N: Numeric> {
+    value: &'a mut N,
+    range: RangeInclusive<N>,
+    speed: f64,
+    decimals: usize,
+    prefix: String,
+    suffix: String,
+    name: String,
+    slider: Option<SliderKind>,
+}
+
+impl<N: Numeric> Field<'_, N> {
+    /// Change per point dragged.
+    pub fn speed(mut self, speed: f64) -> Self {
+        self.speed = speed;
+        self
+    }
+
+    /// Most decimals shown (trailing zeros dropped).
+    pub fn decimals(mut self, decimals: usize) -> Self {
+        self.decimals = decimals;
+        self
+    }
+
+    /// Text before the value, which also names the field in a refusal.
+    pub fn prefix(mut self, prefix: impl Into<String>) -> Self {
+        self.prefix = prefix.into();
+        self
+    }
+
+    /// Text after the value (a unit).
+    pub fn suffix(mut self, suffix: impl Into<String>) -> Self {
+        self.suffix = suffix.into();
+        self
+    }
+
+    /// The field's name in a refusal, when the prefix does not say it (`tx`, `light 0 k_c`).
+    pub fn name(mut self, name: impl Into<String>) -> Self {
+        self.name = name.into();
+        self
+    }
+
+    /// A logarithmic slider whose lowest positive value is `smallest`.
+    pub fn logarithmic(mut self, smallest: f64) -> Self {
+        self.slider = Some(SliderKind::Logarithmic(smallest));
+        self
+    }
+}
+
+impl<N: Numeric> Widget for Field<'_, N> {
+    fn ui(self, ui: &mut Ui) -> Response {
+        let (low, high) = (self.range.start().to_f64(), self.range.end().to_f64());
+        let decimals = if N::INTEGRAL { 0 } else { self.decimals };
+        let before = self.value.to_f64();
+        let refused = RefCell::new(None);
+        let parser = |text: &str| match read(text, low, high, N::INTEGRAL) {
+            Ok(x) => Some(x),
+            Err(why) => {
+                *refused.borrow_mut() = Some(why);
+                None
+            }
+        };
+        let formatter = |x: f64, _: RangeInclusive<usize>| num::fixed(x, decimals);
+        let response = match self.slider {
+            None => DragValue::new(self.value)
+                .range(self.range)
+                .speed(self.speed)
+                .prefix(self.prefix.clone())
+                .suffix(self.suffix)
+                .update_while_editing(false)
+                .clip_text(true)
+                .custom_formatter(formatter)
+                .custom_parser(parser)
+                .ui(ui),
+            Some(kind) => {
+                let slider = Slider::new(self.value, self.range)
+                    .prefix(self.prefix.clone())
+                    .suffix(self.suffix)
+                    .update_while_editing(false)
+                    .custom_formatter(formatter)
+                    .custom_parser(parser);
+                match kind {
+                    SliderKind::Linear => slider,
+                    SliderKind::Logarithmic(smallest) => {
+                        slider.logarithmic(true).smallest_positive(smallest)
+                    }
+                }
+                .ui(ui)
+            }
+        };
+        if let Some(why) = refused.into_inner() {
+            let name = if self.name.is_empty() {
+                self.prefix.trim().trim_end_matches('=').trim().to_owned()
+            } else {
+                self.name
+            };
+            let name = if name.is_empty() { "the field".to_owned() } else { name };
+            let message = format!("{name}: {why}; kept {}", num::fixed(before, decimals));
+            ui.ctx()
+                .data_mut(|d| d.insert_temp(egui::Id::new(REFUSAL), message));
+        }
+        response
+    }
+}
+
+/// The last refusal of any field since the previous call, for the app's notice line.
+pub fn take_refusal(ctx: &egui::Context) -> Option<String> {
+    ctx.data_mut(|d| d.remove_temp::<String>(egui::Id::new(REFUSAL)))
+}
+
+/// `text` as a number from `low` to `high` (a whole one if `integral`), or why not.
+fn read(text: &str, low: f64, high: f64, integral: bool) -> Result<f64, String> {
+    let cleaned: String = text
+        .chars()
+        .filter(|c| !c.is_whitespace())
+        .map(|c| if c == '−' { '-' } else { c })
+        .collect();
+    let x = num::parse(&cleaned)?;
+    if integral && x.fract() != 0.0 {
+        return Err(format!("{} is not a whole number", num::quote(&cleaned)));
+    }
+    if !(low..=high).contains(&x) {
+        return Err(format!(
+            "{} is outside {} to {}",
+            num::quote(&cleaned),
+            num::general(low, 6),
+            num::general(high, 6)
+        ));
+    }
+    Ok(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn typed_text_is_read_within_the_range_or_refused_with_why() {
+        assert_eq!(read(" −2.5 ", -10.0, 10.0, false), Ok(-2.5));
+        assert_eq!(read("7", 0.0, 10.0, true), Ok(7.0));
+        assert_eq!(
+            read("2.5", 0.0, 10.0, true),
+            Err("'2.5' is not a whole number".to_owned())
+        );
+        assert_eq!(
+            read("1e308", -1e6, 1e6, false),
+            Err("'1e308' is outside -1000000 to 1000000".to_owned())
+        );
+        assert_eq!(
+            read("NaN", 0.0, 1.0, false),
+            Err("'NaN' is not a number".to_owned())
+        );
+    }
+}
