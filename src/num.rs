@@ -197,7 +197,7 @@ mod tests {
         assert_eq!(parse("NaN"), Err("'NaN' is not a number".to_owned()));
         assert_eq!(parse("1e999"), Err("'1e999' is too large".to_owned()));
         let pasted = "9".repeat(100_000);
-        let message = parse(&pasted).unwrap_err();
+        let message = parse(&pasted).expect_err("too large");
         assert!(message.chars().count() < 50, "{message}");
     }
 
@@ -223,12 +223,12 @@ mod tests {
         fn exact_reads_back(bits in any::<u64>()) {
             let x = f64::from_bits(bits);
             prop_assume!(x.is_finite());
-            prop_assert_eq!(exact(x).parse::<f64>().unwrap().to_bits(), x.to_bits());
+            prop_assert_eq!(exact(x).parse::<f64>().expect("a number").to_bits(), x.to_bits());
         }
 
         #[test]
         fn fixed_is_the_value_to_its_places(x in -1e5f64..1e5, d in 0usize..6) {
-            let back: f64 = fixed(x, d).parse().unwrap();
+            let back: f64 = fixed(x, d).parse().expect("a number");
             prop_assert!((back - x).abs() <= 0.5 * 10f64.powi(-(d as i32)) * (1.0 + 1e-9));
         }
     }

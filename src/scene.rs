@@ -27,6 +27,7 @@ use std::path::Path;
 use serde::{Deserialize, Serialize};
 
 use crate::error::Error;
+use crate::space::{ANGLE_RANGE_DEG, COORDINATE_RANGE};
 
 /// The scene file format written by this version of rasterlab.
 pub const SCENE_VERSION: u32 = 1;
@@ -41,13 +42,6 @@ pub const MAX_TESSELLATION: u32 = 1024;
 /// and beyond to show pow underflow).
 pub const MAX_EXPONENT: f64 = 1e6;
 
-/// Positions, directions and translations: each coordinate within ±10⁶, a million times the
-/// unit sphere the lessons light, and far inside where squared distances lose digits.
-pub const COORDINATE_RANGE: std::ops::RangeInclusive<f64> = -1e6..=1e6;
-
-/// Rotation angles, degrees.
-pub const ANGLE_RANGE_DEG: std::ops::RangeInclusive<f64> = -360.0..=360.0;
-
 /// Colour components of materials, lights and the background: 0 (none) to 10, since a light
 /// may be brighter than 1 to show the overflow rules.
 pub const COLOUR_RANGE: std::ops::RangeInclusive<f64> = 0.0..=10.0;
@@ -59,7 +53,7 @@ pub const COEFFICIENT_RANGE: std::ops::RangeInclusive<f64> = 0.0..=1.0;
 pub const ATTENUATION_RANGE: std::ops::RangeInclusive<f64> = 0.0..=100.0;
 
 /// Display gamma γ.
-pub const GAMMA_RANGE: std::ops::RangeInclusive<f64> = 0.1..=10.0;
+pub const DISPLAY_GAMMA_RANGE: std::ops::RangeInclusive<f64> = 0.1..=10.0;
 
 /// An RGBA colour in linear light; components are usually 0–1 but may exceed 1 (bright lights).
 pub type Rgba = [f64; 4];
@@ -589,7 +583,7 @@ impl Scene {
         }
         within("global_ambient", &self.global_ambient, COLOUR_RANGE)?;
         within("background", &self.background, COLOUR_RANGE)?;
-        in_range("gamma", self.gamma, GAMMA_RANGE)?;
+        in_range("gamma", self.gamma, DISPLAY_GAMMA_RANGE)?;
         if let Output::Bilevel { n } = self.output
             && !crate::light::halftone::N_RANGE.contains(&n)
         {
@@ -760,7 +754,12 @@ impl Object {
         within("diffuse", &m.diffuse, COLOUR_RANGE)?;
         within("specular", &m.specular, COLOUR_RANGE)?;
         in_range("shininess", m.shininess, 0.0..=MAX_EXPONENT)?;
-        for (name, k) in [("k_i", m.k_i), ("k_a", m.k_a), ("k_d", m.k_d), ("k_s", m.k_s)] {
+        for (name, k) in [
+            ("k_i", m.k_i),
+            ("k_a", m.k_a),
+            ("k_d", m.k_d),
+            ("k_s", m.k_s),
+        ] {
             in_range(name, k, COEFFICIENT_RANGE)?;
         }
         Ok(())
@@ -1075,8 +1074,14 @@ mod tests {
                 "(version: 1, lights: [(diffuse: (1e300, 0, 0, 1), position: (0, 0, 1e308))])",
                 "light 0: position is 1e308",
             ),
-            ("(version: 1, objects: [(material: (k_d: 2.0))])", "k_d is 2"),
-            ("(version: 1, objects: [(transform: (rotate_deg: (0, 1e9, 0)))])", "360"),
+            (
+                "(version: 1, objects: [(material: (k_d: 2.0))])",
+                "k_d is 2",
+            ),
+            (
+                "(version: 1, objects: [(transform: (rotate_deg: (0, 1e9, 0)))])",
+                "360",
+            ),
         ];
         for (text, field) in cases {
             let err = Scene::from_ron(text).unwrap_err().to_string();

@@ -28,6 +28,15 @@ pub enum Source {
     File(PathBuf),
 }
 
+/// The range of `I0` a student may set: a ladder needs `0 < I0 < 1`.
+pub const I0_RANGE: std::ops::RangeInclusive<f64> = crate::light::levels::MIN_I0..=0.99;
+
+/// The range of `k`, the number of levels.
+pub const K_RANGE: std::ops::RangeInclusive<u32> = 2..=256;
+
+/// The range of the CRT constant `K`.
+pub const K_CRT_RANGE: std::ops::RangeInclusive<f64> = 0.05..=4.0;
+
 /// The lesson as the student left it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]

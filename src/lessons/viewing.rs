@@ -14,6 +14,18 @@ use serde::{Deserialize, Serialize};
 use super::Reasoning;
 use crate::space::projection::{BehindEye, W_MIN, depth, homogenize, perspective};
 
+/// The range of `d`, the eye's distance from the screen.
+pub const D_RANGE: std::ops::RangeInclusive<f64> = 0.25..=40.0;
+
+/// The range of the scene's shift along z.
+pub const SCENE_Z_RANGE: std::ops::RangeInclusive<f64> = -20.0..=20.0;
+
+/// The range of the scene's turn (yaw), degrees.
+pub const YAW_RANGE_DEG: std::ops::RangeInclusive<f64> = -180.0..=180.0;
+
+/// The range of the scene's tilt (pitch), degrees: short of ±90°, where the orbit flips.
+pub const PITCH_RANGE_DEG: std::ops::RangeInclusive<f64> = -89.0..=89.0;
+
 /// The lesson as the student left it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default)]

@@ -4,6 +4,7 @@
 
 mod accuracy;
 mod common;
+mod input;
 mod lessons;
 mod light;
 mod links;

@@ -228,7 +228,10 @@ impl AccuracyUi {
                             }
                             ui.monospace(row.items.to_string());
                             for m in &metrics {
-                                ui.monospace(row.error(m).map_or("—".to_owned(), |e| crate::num::sig(e, 4)));
+                                ui.monospace(
+                                    row.error(m)
+                                        .map_or("—".to_owned(), |e| crate::num::sig(e, 4)),
+                                );
                             }
                             ui.end_row();
                         }

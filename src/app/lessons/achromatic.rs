@@ -18,13 +18,17 @@ use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_ui, preset_buttons_ui};
+use crate::app::widgets::matrix::cell_text;
 use crate::canvas::achromatic::{
     MAX_CELL_PX, ladder, pattern_cell_rect, pattern_table, pixmap_from_bitmap, pixmap_from_grey,
     ramps,
 };
 use crate::canvas::palette::CanvasStyle;
-use crate::lessons::achromatic::{AchromaticLesson, ERRATA, Source, presets};
+use crate::lessons::achromatic::{
+    AchromaticLesson, ERRATA, I0_RANGE, K_CRT_RANGE, K_RANGE, Source, presets,
+};
 use crate::light::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
 use crate::light::halftone::{
     Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE, load_grey_from_bytes,
@@ -32,7 +36,6 @@ use crate::light::halftone::{
 use crate::light::levels::Levels;
 use crate::light::levels::MAX_LEVELS;
 use crate::link::Setup;
-use crate::app::widgets::matrix::cell_text;
 use crate::num;
 use crate::work::{Step, Task};
 
@@ -212,16 +215,21 @@ impl AchromaticUi {
         egui::Grid::new("levels").num_columns(2).show(ui, |ui| {
             let label = ui.label("Lowest intensity I0");
             ui.add(
-                egui::DragValue::new(&mut self.lesson.i0)
+                field::drag(&mut self.lesson.i0, I0_RANGE)
                     .speed(0.001)
-                    .max_decimals(4),
+                    .decimals(4)
+                    .name("I0"),
             )
             .labelled_by(label.id)
             .on_hover_text("The darkest level the display can show, as a fraction of white");
             ui.end_row();
             let label = ui.label("Number of levels k");
-            ui.add(egui::Slider::new(&mut self.lesson.k, 1..=256).logarithmic(true))
-                .labelled_by(label.id);
+            ui.add(
+                field::slider(&mut self.lesson.k, K_RANGE)
+                    .logarithmic(1.0)
+                    .name("k"),
+            )
+            .labelled_by(label.id);
             ui.end_row();
         });
         match self.lesson.levels() {
@@ -248,14 +256,18 @@ impl AchromaticUi {
         ui.label(RichText::new("Gamma").strong());
         egui::Grid::new("gamma").num_columns(2).show(ui, |ui| {
             let label = ui.label("γ");
-            ui.add(egui::Slider::new(&mut self.lesson.gamma, GAMMA_RANGE).step_by(0.05))
-                .labelled_by(label.id);
+            ui.add(
+                field::slider(&mut self.lesson.gamma, GAMMA_RANGE)
+                    .decimals(2)
+                    .name("γ"),
+            )
+            .labelled_by(label.id);
             ui.end_row();
             let label = ui.label("CRT constant K");
             ui.add(
-                egui::DragValue::new(&mut self.lesson.k_crt)
+                field::drag(&mut self.lesson.k_crt, K_CRT_RANGE)
                     .speed(0.01)
-                    .range(0.05..=4.0),
+                    .name("K"),
             )
             .labelled_by(label.id)
             .on_hover_text("The intensity at full voltage V = 1");
@@ -306,7 +318,7 @@ impl AchromaticUi {
         ui.label(RichText::new("Halftoning").strong());
         ui.horizontal(|ui| {
             let label = ui.label("Pattern size n");
-            ui.add(egui::Slider::new(&mut self.lesson.n, N_RANGE))
+            ui.add(field::slider(&mut self.lesson.n, N_RANGE).name("n"))
                 .labelled_by(label.id);
         });
         let n = self.lesson.n;

@@ -13,6 +13,7 @@ use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::field;
 use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
@@ -229,28 +230,24 @@ impl CirclesUi {
                 ui.label("Centre");
                 for (axis, value) in [("x", &mut center.x), ("y", &mut center.y)] {
                     ui.add(
-                        egui::DragValue::new(value)
-                            .range(i32::MIN..=i32::MAX)
-                            .prefix(format!("{axis} = ")),
+                        field::drag(value, i32::MIN..=i32::MAX)
+                            .prefix(format!("{axis} = "))
+                            .name(format!("Centre {axis}")),
                     )
                     .on_hover_text("Drag, or click and type any 32-bit integer");
                 }
                 ui.end_row();
                 ui.label("Radius");
                 let limit = max_radius(center, self.lesson.variant);
-                ui.add(
-                    egui::DragValue::new(&mut radius)
-                        .range(0..=limit)
-                        .prefix("R = "),
-                )
-                .on_hover_text(format!(
-                    "0 to {limit}: the circle must stay inside the 32-bit grid{}",
-                    if self.lesson.variant == CircleVariant::F32 {
-                        " (and f32 stops at 2²⁴)"
-                    } else {
-                        ""
-                    }
-                ));
+                ui.add(field::drag(&mut radius, 0..=limit).prefix("R = "))
+                    .on_hover_text(format!(
+                        "0 to {limit}: the circle must stay inside the 32-bit grid{}",
+                        if self.lesson.variant == CircleVariant::F32 {
+                            " (and f32 stops at 2²⁴)"
+                        } else {
+                            ""
+                        }
+                    ));
                 ui.end_row();
             });
         if (center, radius) != (self.lesson.center, self.lesson.radius) {

@@ -19,6 +19,7 @@ use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_ui, preset_buttons_ui};
 use crate::app::widgets::matrix::cell_text;
 use crate::app::widgets::readout::Readout;
@@ -122,9 +123,10 @@ impl ColourUi {
                 ui.horizontal(|ui| {
                     let label = ui.label("Wavelength λ");
                     ui.add(
-                        egui::Slider::new(&mut self.lesson.wavelength_nm, WAVELENGTH_RANGE_NM)
+                        field::slider(&mut self.lesson.wavelength_nm, WAVELENGTH_RANGE_NM)
                             .suffix(" nm")
-                            .max_decimals(1),
+                            .decimals(1)
+                            .name("λ"),
                     )
                     .labelled_by(label.id);
                 });
@@ -137,10 +139,11 @@ impl ColourUi {
                 ui.horizontal(|ui| {
                     let label = ui.label("Temperature T");
                     ui.add(
-                        egui::Slider::new(&mut self.lesson.kelvin, KELVIN_SLIDER_RANGE)
-                            .logarithmic(true)
+                        field::slider(&mut self.lesson.kelvin, KELVIN_SLIDER_RANGE)
+                            .logarithmic(1000.0)
                             .suffix(" K")
-                            .max_decimals(0),
+                            .decimals(0)
+                            .name("T"),
                     )
                     .labelled_by(label.id);
                 });

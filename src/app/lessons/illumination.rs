@@ -14,6 +14,7 @@ use crate::app::history::History;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_ui, reasoning_ui};
 use crate::app::widgets::scene_controls::{
     file_ui, light_ui, material_ui, orbit, output_ui, plan_ui, presets_ui, shading_ui, shape_ui,
@@ -421,7 +422,7 @@ impl Lesson for IlluminationUi {
                 if count > 1 {
                     ui.horizontal(|ui| {
                         let label = ui.label("Object");
-                        ui.add(egui::Slider::new(&mut self.object, 0..=count - 1))
+                        ui.add(field::slider(&mut self.object, 0..=count - 1).name("object"))
                             .labelled_by(label.id);
                     });
                 }

@@ -11,6 +11,7 @@ use crate::accuracy::Topic;
 use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::field;
 use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
@@ -118,9 +119,9 @@ impl LinesUi {
                 ui.label(name);
                 for (axis, value) in [("x", &mut end.x), ("y", &mut end.y)] {
                     ui.add(
-                        egui::DragValue::new(value)
-                            .range(i32::MIN..=i32::MAX)
-                            .prefix(format!("{axis} = ")),
+                        field::drag(value, i32::MIN..=i32::MAX)
+                            .prefix(format!("{axis} = "))
+                            .name(format!("{name} {axis}")),
                     )
                     .on_hover_text("Drag, or click and type any 32-bit integer");
                 }

@@ -40,6 +40,12 @@ macro_rules! snapshot_undo {
 }
 pub(crate) use snapshot_undo;
 
+/// The narrowest the controls panel gets, in points.
+pub const CONTROLS_MIN: f32 = 260.0;
+
+/// The widest the controls panel gets, as a share of the width beside the navigator.
+pub const CONTROLS_SHARE: f32 = 0.38;
+
 /// What every lesson is given by the app.
 #[derive(Clone, Copy, Debug)]
 pub struct LessonEnv {
@@ -52,11 +58,19 @@ pub struct LessonEnv {
 /// One lesson of the app: its panels, its canvas, and what the shell's shortcuts ask of it.
 pub trait Lesson {
     /// Lays out the lesson in the space left by the app's panels.
+    ///
+    /// The controls panel is 260 points wide at least and at most [`CONTROLS_SHARE`] of the
+    /// width left by the navigator, whatever it holds: text wraps, and what cannot wrap scrolls
+    /// sideways inside it, so no value can push the canvas off screen.
     fn show(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+        let max = (ui.available_width() * CONTROLS_SHARE).max(CONTROLS_MIN);
         egui::Panel::right("controls")
-            .default_size(380.0)
+            .default_size(380.0_f32.min(max))
+            .size_range(CONTROLS_MIN..=max)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls_ui(ui, env));
+                egui::ScrollArea::both()
+                    .auto_shrink([false, false])
+                    .show(ui, |ui| self.controls_ui(ui, env));
             });
         egui::CentralPanel::default().show(ui, |ui| self.canvas_ui(ui, env));
     }

@@ -15,6 +15,7 @@ use crate::app::preview::Preview;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_ui, reasoning_ui};
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::scene_controls::{plan_ui, presets_ui};
@@ -117,7 +118,11 @@ impl ShadingUi {
                 let label = ui.label("Tessellation (bands of latitude)");
                 let mut n = *stacks;
                 if ui
-                    .add(egui::Slider::new(&mut n, 2..=96).logarithmic(true))
+                    .add(
+                        field::slider(&mut n, 2..=96)
+                            .logarithmic(2.0)
+                            .name("stacks"),
+                    )
                     .labelled_by(label.id)
                     .changed()
                 {

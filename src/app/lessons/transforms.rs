@@ -15,6 +15,7 @@ use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui, reasoning_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_edit_ui, matrix_ui};
 use crate::canvas::affine::AffineCanvas;
@@ -30,6 +31,7 @@ use crate::link::Setup;
 use crate::num;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{self, DriftReport};
+use crate::space::{ANGLE_RANGE_DEG, COORDINATE_RANGE as ENTRY_RANGE};
 use crate::work::pair;
 
 /// What the Transforms lesson saves between runs.
@@ -361,7 +363,7 @@ impl TransformsUi {
                 animation.playing = !animation.playing;
             }
             let label = ui.label("Factors applied");
-            ui.add(egui::Slider::new(&mut animation.k, 0..=n))
+            ui.add(field::slider(&mut animation.k, 0..=n).name("factors applied"))
                 .labelled_by(label.id);
         });
         let (_, partial) = self.lesson.animation(animation.reading, animation.k);
@@ -459,18 +461,18 @@ impl TransformsUi {
                 ui.label("Point p = (x, y, z, 1)");
                 for (axis, value) in ["x", "y", "z"].into_iter().zip(&mut self.lesson.point) {
                     ui.add(
-                        egui::DragValue::new(value)
-                            .speed(0.05)
-                            .prefix(format!("{axis} = ")),
+                        field::drag(value, ENTRY_RANGE)
+                            .prefix(format!("{axis} = "))
+                            .name(format!("p {axis}")),
                     );
                 }
                 ui.end_row();
                 ui.label("Vector v = (x, y, z, 0)");
                 for (axis, value) in ["x", "y", "z"].into_iter().zip(&mut self.lesson.vector) {
                     ui.add(
-                        egui::DragValue::new(value)
-                            .speed(0.05)
-                            .prefix(format!("{axis} = ")),
+                        field::drag(value, ENTRY_RANGE)
+                            .prefix(format!("{axis} = "))
+                            .name(format!("v {axis}")),
                     );
                 }
                 ui.end_row();
@@ -500,8 +502,12 @@ impl TransformsUi {
         let l = &mut self.lesson;
         ui.horizontal(|ui| {
             let label = ui.label("α");
-            ui.add(egui::Slider::new(&mut l.alpha, -1.0..=2.0).step_by(0.01))
-                .labelled_by(label.id);
+            ui.add(
+                field::slider(&mut l.alpha, -1.0..=2.0)
+                    .decimals(2)
+                    .name("α"),
+            )
+            .labelled_by(label.id);
         });
         let p = Point(DVec3::new(l.p[0], l.p[1], 0.0));
         let q = Point(DVec3::new(l.q[0], l.q[1], 0.0));
@@ -754,18 +760,14 @@ fn step_params_ui(ui: &mut egui::Ui, i: usize, kind: &mut StepKind) {
     match kind {
         StepKind::Translate { t } => {
             for (axis, value) in axes.iter().zip(t.iter_mut()) {
-                ui.add(
-                    egui::DragValue::new(value)
-                        .speed(0.05)
-                        .prefix(format!("t{axis} ")),
-                )
-                .on_hover_text(format!("Step {}: translation along {axis}", i + 1));
+                ui.add(field::drag(value, ENTRY_RANGE).prefix(format!("t{axis} ")))
+                    .on_hover_text(format!("Step {}: translation along {axis}", i + 1));
             }
         }
         StepKind::Scale { s } => {
             for (axis, value) in axes.iter().zip(s.iter_mut()) {
                 ui.add(
-                    egui::DragValue::new(value)
+                    field::drag(value, ENTRY_RANGE)
                         .speed(0.02)
                         .prefix(format!("s{axis} ")),
                 )
@@ -776,7 +778,7 @@ fn step_params_ui(ui: &mut egui::Ui, i: usize, kind: &mut StepKind) {
         | StepKind::RotateY { angle_deg }
         | StepKind::RotateZ { angle_deg } => {
             ui.add(
-                egui::DragValue::new(angle_deg)
+                field::drag(angle_deg, ANGLE_RANGE_DEG)
                     .speed(1.0)
                     .suffix("°")
                     .prefix("θ "),

@@ -13,13 +13,14 @@ use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui, reasoning_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_ui};
 use crate::canvas::viewing::{Figure6Canvas, SceneStats, ViewCanvas, render_figure6, render_scene};
 use crate::lessons::explain::viewing::vertex_pipeline;
 use crate::lessons::viewing::{
-    ERRATA, KEEPING_Z, Projection, ViewingLesson, depth_curve, figure6, presets, project_vertex,
-    scene_vertices,
+    D_RANGE, ERRATA, KEEPING_Z, PITCH_RANGE_DEG, Projection, SCENE_Z_RANGE, ViewingLesson,
+    YAW_RANGE_DEG, depth_curve, figure6, presets, project_vertex, scene_vertices,
 };
 use crate::link::Setup;
 use crate::space::projection::{depth, depth_step, perspective};
@@ -95,23 +96,38 @@ impl ViewingUi {
             .show(ui, |ui| {
                 let label = ui.label("Distance d from E to the screen");
                 ui.add(
-                    egui::Slider::new(&mut self.lesson.d, 0.25..=40.0)
-                        .logarithmic(true)
-                        .max_decimals(2),
+                    field::slider(&mut self.lesson.d, D_RANGE)
+                        .logarithmic(0.25)
+                        .decimals(2)
+                        .name("d"),
                 )
                 .labelled_by(label.id);
                 ui.end_row();
                 let label = ui.label("Move the scene along z");
-                ui.add(egui::Slider::new(&mut self.lesson.scene_z, -20.0..=20.0).max_decimals(2))
-                    .labelled_by(label.id);
+                ui.add(
+                    field::slider(&mut self.lesson.scene_z, SCENE_Z_RANGE)
+                        .decimals(2)
+                        .name("scene z"),
+                )
+                .labelled_by(label.id);
                 ui.end_row();
                 let label = ui.label("Turn the scene (yaw)");
-                ui.add(egui::Slider::new(&mut self.lesson.yaw_deg, -180.0..=180.0).suffix("°"))
-                    .labelled_by(label.id);
+                ui.add(
+                    field::slider(&mut self.lesson.yaw_deg, YAW_RANGE_DEG)
+                        .suffix("°")
+                        .decimals(1)
+                        .name("yaw"),
+                )
+                .labelled_by(label.id);
                 ui.end_row();
                 let label = ui.label("Tilt the scene (pitch)");
-                ui.add(egui::Slider::new(&mut self.lesson.pitch_deg, -89.0..=89.0).suffix("°"))
-                    .labelled_by(label.id);
+                ui.add(
+                    field::slider(&mut self.lesson.pitch_deg, PITCH_RANGE_DEG)
+                        .suffix("°")
+                        .decimals(1)
+                        .name("pitch"),
+                )
+                .labelled_by(label.id);
                 ui.end_row();
             });
         ui.label(RichText::new("The notes' perspective matrix P(d):").strong());
@@ -126,11 +142,8 @@ impl ViewingUi {
         self.lesson.picked = self.lesson.picked.min(vertices.len() - 1);
         ui.horizontal(|ui| {
             let label = ui.label("Picked vertex");
-            ui.add(egui::Slider::new(
-                &mut self.lesson.picked,
-                0..=vertices.len() - 1,
-            ))
-            .labelled_by(label.id);
+            ui.add(field::slider(&mut self.lesson.picked, 0..=vertices.len() - 1).name("vertex"))
+                .labelled_by(label.id);
         });
         let row = project_vertex(vertices[self.lesson.picked], self.lesson.d);
         explanation_ui(ui, &vertex_pipeline(&row, self.lesson.d), false);

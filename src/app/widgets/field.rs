@@ -146,10 +146,14 @@ impl<N: Numeric> Widget for Field<'_, N> {
             } else {
                 self.name
             };
-            let name = if name.is_empty() { "the field".to_owned() } else { name };
+            let name = if name.is_empty() {
+                "the field".to_owned()
+            } else {
+                name
+            };
             let message = format!("{name}: {why}; kept {}", num::fixed(before, decimals));
             ui.ctx()
-                .data_mut(|d| d.insert_temp(egui::Id::new(REFUSAL), message));
+                .data_mut(|d| d.insert_temp(egui::Id::unique(REFUSAL), message));
         }
         response
     }
@@ -157,7 +161,7 @@ impl<N: Numeric> Widget for Field<'_, N> {
 
 /// The last refusal of any field since the previous call, for the app's notice line.
 pub fn take_refusal(ctx: &egui::Context) -> Option<String> {
-    ctx.data_mut(|d| d.remove_temp::<String>(egui::Id::new(REFUSAL)))
+    ctx.data_mut(|d| d.remove_temp::<String>(egui::Id::unique(REFUSAL)))
 }
 
 /// `text` as a number from `low` to `high` (a whole one if `integral`), or why not.

@@ -23,31 +23,56 @@ pub fn listing_ui(ui: &mut egui::Ui, id: &str, title: &str, lines: &[CodeLine]) 
         previous.is_some_and(|p| p != running)
     });
     let last_running = running.iter().rposition(|a| *a);
+    // The values' column starts after the longest line that has values (lines without any, such
+    // as a long signature, may run past it). Where the column would not fit, each line's values
+    // go on the row below it instead, so they are never cut off.
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let char_width = ui.ctx().fonts_mut(|f| f.glyph_width(&font, '0'));
+    let chars = |text: &str| text.chars().count() as f32;
+    let code_width = lines
+        .iter()
+        .filter(|l| !l.values.is_empty())
+        .map(|l| chars(&l.code))
+        .fold(0.0, f32::max);
+    let values_width = lines
+        .iter()
+        .map(|l| chars(&l.values) + 3.0)
+        .fold(0.0, f32::max);
+    let gap = 2.0;
+    let beside = (code_width + gap + values_width) * char_width <= ui.available_width();
+    let column = (code_width + gap) * char_width;
     egui::ScrollArea::both()
         .id_salt(id)
         .auto_shrink([false, false])
         .show(ui, |ui| {
-            egui::Grid::new((id, "lines"))
-                .num_columns(2)
-                .spacing([16.0, 0.0])
-                .show(ui, |ui| {
-                    for (i, line) in lines.iter().enumerate() {
-                        let mut code = RichText::new(&line.code).monospace();
-                        if line.active {
-                            code = code.background_color(highlight).strong();
-                        }
-                        let response = ui.label(code);
-                        if changed && Some(i) == last_running {
-                            response.scroll_to_me(None);
-                        }
-                        if line.values.is_empty() {
-                            ui.label("");
-                        } else {
-                            let values = format!("// {}", line.values);
-                            ui.label(RichText::new(values).monospace().weak());
-                        }
-                        ui.end_row();
+            ui.spacing_mut().item_spacing.y = 0.0;
+            for (i, line) in lines.iter().enumerate() {
+                let mut code = RichText::new(&line.code).monospace();
+                if line.active {
+                    code = code.background_color(highlight).strong();
+                }
+                let values = (!line.values.is_empty()).then(|| {
+                    RichText::new(format!("// {}", line.values))
+                        .monospace()
+                        .weak()
+                });
+                ui.horizontal(|ui| {
+                    ui.spacing_mut().item_spacing.x = 0.0;
+                    let response = ui.add(egui::Label::new(code).extend());
+                    if changed && Some(i) == last_running {
+                        response.scroll_to_me(None);
+                    }
+                    if beside && let Some(values) = values.clone() {
+                        ui.add_space((column - response.rect.width()).max(gap * char_width));
+                        ui.add(egui::Label::new(values).extend());
                     }
                 });
+                if !beside && let Some(values) = values {
+                    ui.horizontal(|ui| {
+                        ui.add_space(4.0 * char_width);
+                        ui.add(egui::Label::new(values).wrap());
+                    });
+                }
+            }
         });
 }

@@ -3,16 +3,19 @@
 
 use std::path::Path;
 
-use egui::{RichText, Slider};
+use egui::RichText;
 
 use crate::app::files::{self, Inbox, OpenField};
+use crate::app::widgets::field;
 use crate::lessons::illumination::material_presets;
 use crate::num;
 use crate::scene::{
-    Camera, Light, LightKind, MAX_EXPONENT, Material, Output, Rgba, Scene, Shading, Shape, presets,
+    ATTENUATION_RANGE, Camera, Light, LightKind, MAX_EXPONENT, MAX_TESSELLATION, Material, Output,
+    Rgba, Scene, Shading, Shape, presets,
 };
 use crate::shade::mesh::BUILT_IN_ASSETS;
 use crate::shade::render::Render;
+use crate::space::COORDINATE_RANGE;
 
 /// The prepared scenes as buttons; returns the description of the one clicked.
 pub fn presets_ui(ui: &mut egui::Ui, id: &str, scene: &mut Scene) -> Option<String> {
@@ -137,7 +140,7 @@ fn coefficient_ui(
 ) {
     ui.horizontal(|ui| {
         let label = ui.label(name);
-        ui.add(Slider::new(value, range).max_decimals(3))
+        ui.add(field::slider(value, range).name(name))
             .labelled_by(label.id);
     });
 }
@@ -159,10 +162,10 @@ pub fn material_ui(ui: &mut egui::Ui, material: &mut Material) {
     ui.horizontal(|ui| {
         let label = ui.label("Shininess σ (n)");
         ui.add(
-            Slider::new(&mut material.shininess, 0.0..=MAX_EXPONENT.min(10_000.0))
-                .logarithmic(true)
-                .smallest_positive(0.1)
-                .max_decimals(1),
+            field::slider(&mut material.shininess, 0.0..=MAX_EXPONENT.min(10_000.0))
+                .logarithmic(0.1)
+                .decimals(1)
+                .name("σ"),
         )
         .labelled_by(label.id);
     });
@@ -188,9 +191,9 @@ pub fn light_ui(ui: &mut egui::Ui, index: usize, light: &mut Light) -> bool {
         });
         for (axis, v) in ["x", "y", "z"].into_iter().zip(&mut light.position) {
             ui.add(
-                egui::DragValue::new(v)
-                    .speed(0.05)
-                    .prefix(format!("{axis} ")),
+                field::drag(v, COORDINATE_RANGE)
+                    .prefix(format!("{axis} "))
+                    .name(format!("light {index} {axis}")),
             )
             .labelled_by(label.id);
         }
@@ -207,9 +210,8 @@ pub fn light_ui(ui: &mut egui::Ui, index: usize, light: &mut Light) -> bool {
                 ("k_q", &mut light.k_q),
             ] {
                 ui.add(
-                    egui::DragValue::new(v)
+                    field::drag(v, ATTENUATION_RANGE)
                         .speed(0.01)
-                        .range(0.0..=100.0)
                         .prefix(format!("{name} ")),
                 )
                 .labelled_by(label.id);
@@ -228,9 +230,10 @@ pub fn light_ui(ui: &mut egui::Ui, index: usize, light: &mut Light) -> bool {
                 let label = ui.label("Spot direction");
                 for (axis, v) in ["x", "y", "z"].into_iter().zip(&mut light.spot_direction) {
                     ui.add(
-                        egui::DragValue::new(v)
+                        field::drag(v, COORDINATE_RANGE)
                             .speed(0.02)
-                            .prefix(format!("{axis} ")),
+                            .prefix(format!("{axis} "))
+                            .name(format!("spot direction {axis}")),
                     )
                     .labelled_by(label.id);
                 }
@@ -254,7 +257,8 @@ pub fn output_ui(ui: &mut egui::Ui, scene: &mut Scene) {
     if let Output::Bilevel { n } = &mut scene.output {
         ui.horizontal(|ui| {
             let label = ui.label("Pattern size n");
-            ui.add(Slider::new(n, 2..=8)).labelled_by(label.id);
+            ui.add(field::slider(n, crate::light::halftone::N_RANGE).name("n"))
+                .labelled_by(label.id);
         });
     }
     coefficient_ui(ui, "Display gamma γ", &mut scene.gamma, 0.5..=3.0);
@@ -330,18 +334,18 @@ pub fn shape_ui(ui: &mut egui::Ui, shape: &mut Shape) {
         Shape::Sphere { stacks, slices } => {
             ui.horizontal(|ui| {
                 let label = ui.label("Tessellation (stacks, slices)");
-                ui.add(egui::DragValue::new(stacks).range(2..=1024))
+                ui.add(field::drag(stacks, 2..=MAX_TESSELLATION).name("stacks"))
                     .labelled_by(label.id);
-                ui.add(egui::DragValue::new(slices).range(3..=1024))
+                ui.add(field::drag(slices, 3..=MAX_TESSELLATION).name("slices"))
                     .labelled_by(label.id);
             });
         }
         Shape::Torus { rings, sides, .. } => {
             ui.horizontal(|ui| {
                 let label = ui.label("Tessellation (rings, sides)");
-                ui.add(egui::DragValue::new(rings).range(3..=1024))
+                ui.add(field::drag(rings, 3..=MAX_TESSELLATION).name("rings"))
                     .labelled_by(label.id);
-                ui.add(egui::DragValue::new(sides).range(3..=1024))
+                ui.add(field::drag(sides, 3..=MAX_TESSELLATION).name("sides"))
                     .labelled_by(label.id);
             });
         }

@@ -3,6 +3,7 @@
 
 use egui::Key;
 
+use crate::app::widgets::field;
 use crate::raster::stepper::Stepper;
 
 /// The step buttons and timeline for an algorithm with `len` decisions.
@@ -50,9 +51,11 @@ pub fn stepper_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
     ui.horizontal(|ui| {
         let label = ui.label("Speed");
         ui.add(
-            egui::Slider::new(&mut stepper.steps_per_second, Stepper::SPEED_RANGE)
-                .logarithmic(true)
-                .suffix(" steps/s"),
+            field::slider(&mut stepper.steps_per_second, Stepper::SPEED_RANGE)
+                .logarithmic(f64::from(*Stepper::SPEED_RANGE.start()))
+                .decimals(1)
+                .suffix(" steps/s")
+                .name("speed"),
         )
         .labelled_by(label.id);
     });

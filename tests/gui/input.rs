@@ -1,0 +1,108 @@
+//! Typed numbers: applied whole on Enter, refused with a one-line notice when they are not a
+//! number in the field's range, and never able to widen a panel.
+
+use crate::common::harness_at;
+use egui::{Key, Modifiers, Vec2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use rasterlab::app::RasterlabApp;
+use rasterlab::lessons::registry::LessonId;
+
+/// Clicks the `index`-th field labelled `label` (which starts editing it), selects its text
+/// and types `text` one key at a time, a frame after each; returns without pressing Enter.
+fn type_keys(harness: &mut Harness<'static, RasterlabApp>, label: &str, index: usize, text: &str) {
+    harness
+        .query_all_by_label(label)
+        .nth(index)
+        .unwrap_or_else(|| panic!("field {label} #{index}"))
+        .click();
+    harness.run();
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::A);
+    harness.run();
+    for c in text.chars() {
+        harness
+            .query_all_by_label(label)
+            .nth(index)
+            .unwrap_or_else(|| panic!("field {label} #{index} while typing"))
+            .type_text(&c.to_string());
+        harness.run();
+    }
+}
+
+fn enter(harness: &mut Harness<'static, RasterlabApp>) {
+    harness.key_press(Key::Enter);
+    harness.run();
+}
+
+/// The right edge of the canvas area: everything left of the controls panel.
+fn controls_left_edge(harness: &Harness<'static, RasterlabApp>, label: &str) -> f32 {
+    harness.get_by_label(label).rect().left()
+}
+
+#[test]
+fn digits_typed_one_by_one_are_applied_whole_on_enter() {
+    let mut harness = harness_at(LessonId::Lines, Vec2::new(1280.0, 800.0));
+    let before = harness.state().lines.lesson.to;
+    // "To x" is the second field labelled "x =" (the first is "From x").
+    type_keys(&mut harness, "x =", 1, "123");
+    assert_eq!(
+        harness.state().lines.lesson.to,
+        before,
+        "nothing is applied while typing"
+    );
+    enter(&mut harness);
+    assert_eq!(harness.state().lines.lesson.to.x, 123);
+
+    // Tall enough that the radius field is on screen without scrolling.
+    let mut harness = harness_at(LessonId::Circles, Vec2::new(1280.0, 1400.0));
+    type_keys(&mut harness, "R =", 0, "157");
+    enter(&mut harness);
+    assert_eq!(harness.state().circles.lesson.radius, 157);
+}
+
+#[test]
+fn a_huge_or_nan_translation_is_refused_and_the_panel_keeps_its_width() {
+    let mut harness = harness_at(LessonId::Transforms, Vec2::new(1280.0, 800.0));
+    harness.get_by_label("TR vs RT").click();
+    harness.run();
+    let product = harness.state().transforms.lesson.product();
+    let edge = controls_left_edge(&harness, "TR vs RT");
+    for (typed, why) in [
+        (
+            "1e308",
+            "tx: '1e308' is outside -1000000 to 1000000; kept 3",
+        ),
+        ("NaN", "tx: 'NaN' is not a number; kept 3"),
+        (
+            "9".repeat(400).as_str(),
+            "tx: '999999999999999999999999…' is too large; kept 3",
+        ),
+    ] {
+        type_keys(&mut harness, "tx", 0, typed);
+        enter(&mut harness);
+        assert_eq!(
+            harness.state().transforms.lesson.product(),
+            product,
+            "{typed} changes nothing"
+        );
+        assert_eq!(harness.state().notice.as_deref(), Some(why));
+        assert_eq!(controls_left_edge(&harness, "TR vs RT"), edge, "{typed}");
+    }
+    assert!(harness.state().transforms.lesson.product().is_finite());
+}
+
+#[test]
+fn the_largest_value_in_range_is_shown_compactly() {
+    let mut harness = harness_at(LessonId::Transforms, Vec2::new(1280.0, 800.0));
+    harness.get_by_label("TR vs RT").click();
+    harness.run();
+    let edge = controls_left_edge(&harness, "TR vs RT");
+    type_keys(&mut harness, "tx", 0, "-999999.123456");
+    enter(&mut harness);
+    let product = harness.state().transforms.lesson.product();
+    assert_eq!(product.w_axis.x, -999_999.123_456);
+    assert_eq!(controls_left_edge(&harness, "TR vs RT"), edge);
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    assert_eq!(harness.state().transforms.lesson.product().w_axis.x, 3.0);
+}
