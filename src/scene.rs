@@ -647,16 +647,7 @@ fn within(field: &str, values: &[f64], range: std::ops::RangeInclusive<f64>) -> 
 }
 
 fn in_range(field: &str, value: f64, range: std::ops::RangeInclusive<f64>) -> Result<(), Error> {
-    if value.is_finite() && range.contains(&value) {
-        Ok(())
-    } else {
-        Err(Error::Input(format!(
-            "{field} is {}; it must be between {} and {}",
-            crate::num::general(value, 6),
-            crate::num::general(*range.start(), 6),
-            crate::num::general(*range.end(), 6)
-        )))
-    }
+    crate::lessons::within(field, value, range).map_err(Error::Input)
 }
 
 fn count(field: &str, value: u32, min: u32) -> Result<(), Error> {

@@ -22,6 +22,7 @@ use egui::{Context, Key, KeyboardShortcut, Modifiers, ThemePreference};
 use serde::{Deserialize, Serialize};
 
 use crate::canvas::palette::CanvasStyle;
+use crate::lessons::Check;
 use crate::lessons::registry::LessonId;
 use crate::link::{self, Link, Options};
 use lessons::{
@@ -159,7 +160,91 @@ struct Saved {
     accuracy: lessons::accuracy::AccuracySaved,
 }
 
+/// Where the state was saved as one value, before each part had its own key.
 const STORAGE_KEY: &str = "rasterlab";
+
+/// The longest text field kept from saved state (a folder, the link address).
+pub const MAX_SAVED_TEXT: usize = 4096;
+
+impl Check for Settings {
+    fn check(&self) -> Result<(), String> {
+        if self.link_base.len() > MAX_SAVED_TEXT {
+            return Err("the link address is longer than any address".to_owned());
+        }
+        Ok(())
+    }
+}
+
+impl Saved {
+    /// The saved state from `get` (the storage's text under a key): each part under its own
+    /// key, read and checked alone, so that a part that cannot be read, or holds a value its
+    /// lesson could never have produced, is dropped (with a line saying which and why) and
+    /// the rest kept. State saved as one value under [`STORAGE_KEY`] is read as the base.
+    fn load(get: impl Fn(&str) -> Option<String>) -> (Saved, Vec<String>) {
+        let mut saved = get(STORAGE_KEY)
+            .and_then(|text| ron::from_str::<Saved>(&text).ok())
+            .unwrap_or_default();
+        let mut dropped = Vec::new();
+        macro_rules! part {
+            ($($field:ident: $name:expr),+ $(,)?) => {$(
+                if let Some(text) = get(&part_key(stringify!($field))) {
+                    match ron::from_str(&text) {
+                        Ok(part) => saved.$field = part,
+                        Err(_) => dropped.push(format!("{} (unreadable)", $name)),
+                    }
+                }
+                if let Err(why) = saved.$field.check() {
+                    dropped.push(format!("{} ({why})", $name));
+                    saved.$field = Default::default();
+                }
+            )+};
+        }
+        part!(
+            settings: "the settings",
+            lines: LessonId::Lines.title(),
+            circles: LessonId::Circles.title(),
+            transforms: LessonId::Transforms.title(),
+            viewing: LessonId::Viewing.title(),
+            achromatic: LessonId::Achromatic.title(),
+            colour: LessonId::Colour.title(),
+            illumination: LessonId::Illumination.title(),
+            shading: LessonId::Shading.title(),
+            accuracy: LessonId::Accuracy.title(),
+        );
+        if let Some(current) = get(&part_key("current")).and_then(|t| ron::from_str(&t).ok()) {
+            saved.current = current;
+        }
+        (saved, dropped)
+    }
+
+    /// Writes each part under its own key with `set`.
+    fn store(&self, mut set: impl FnMut(&str, String)) {
+        let mut part = |field: &str, text: Result<String, ron::Error>| {
+            // A part that cannot be written keeps what was saved before.
+            if let Ok(text) = text {
+                set(&part_key(field), text);
+            }
+        };
+        part("settings", ron::to_string(&self.settings));
+        part("current", ron::to_string(&self.current));
+        part("lines", ron::to_string(&self.lines));
+        part("circles", ron::to_string(&self.circles));
+        part("transforms", ron::to_string(&self.transforms));
+        part("viewing", ron::to_string(&self.viewing));
+        part("achromatic", ron::to_string(&self.achromatic));
+        part("colour", ron::to_string(&self.colour));
+        part("illumination", ron::to_string(&self.illumination));
+        part("shading", ron::to_string(&self.shading));
+        part("accuracy", ron::to_string(&self.accuracy));
+        // The parts replace the old single value.
+        set(STORAGE_KEY, String::new());
+    }
+}
+
+/// The storage key of one part of the saved state.
+fn part_key(field: &str) -> String {
+    format!("{STORAGE_KEY}.{field}")
+}
 
 /// The PNG export window's state.
 struct ExportDialog {
@@ -251,11 +336,18 @@ impl RasterlabApp {
     /// The app as saved last time, or fresh.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         setup_context(&cc.egui_ctx);
-        let saved = cc
+        let (saved, dropped) = cc
             .storage
-            .and_then(|s| eframe::get_value::<Saved>(s, STORAGE_KEY))
+            .map(|s| Saved::load(|key| s.get_string(key)))
             .unwrap_or_default();
-        Self::from_saved(saved)
+        let mut app = Self::from_saved(saved);
+        if !dropped.is_empty() {
+            app.notice = Some(format!(
+                "Saved state that could not be used was reset: {}. Everything else was kept.",
+                dropped.join("; ")
+            ));
+        }
+        app
     }
 
     fn from_saved(saved: Saved) -> Self {
@@ -334,6 +426,12 @@ impl RasterlabApp {
                 self.notice = opened.problem;
             }
         }
+    }
+
+    /// Shows lesson `id` as it first opens, as one undoable edit of that lesson.
+    pub fn reset(&mut self, id: LessonId) {
+        let fresh = RasterlabApp::default().lesson_mut(id).link_setup();
+        self.lesson_mut(id).open_setup(fresh);
     }
 
     /// The link to the current lesson's setup; presentation mode and the dark theme are
@@ -493,6 +591,28 @@ impl RasterlabApp {
                     .clicked()
                 {
                     self.redo();
+                }
+                ui.separator();
+                if ui
+                    .button("Reset this lesson")
+                    .on_hover_text("Back to the lesson as it first opens (Ctrl+Z undoes it)")
+                    .clicked()
+                {
+                    self.reset(self.current);
+                    ui.close();
+                }
+                if ui
+                    .button("Reset all lessons")
+                    .on_hover_text(
+                        "Every lesson back to how it first opens; Ctrl+Z in a lesson undoes it \
+                         there",
+                    )
+                    .clicked()
+                {
+                    for lesson in LessonId::ALL {
+                        self.reset(lesson);
+                    }
+                    ui.close();
                 }
                 ui.separator();
                 if ui
@@ -726,7 +846,8 @@ impl eframe::App for RasterlabApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        eframe::set_value(storage, STORAGE_KEY, &self.saved());
+        self.saved()
+            .store(|key, text| storage.set_string(key, text));
     }
 }
 
@@ -755,5 +876,40 @@ mod tests {
         }
         let app = RasterlabApp::from_saved(ron::from_str(&text).unwrap());
         assert_eq!(app.current, LessonId::Viewing);
+    }
+
+    /// A part that cannot be read or holds an impossible value is dropped alone, and says why.
+    #[test]
+    fn bad_saved_parts_are_dropped_one_by_one_and_the_rest_kept() {
+        let mut good = Saved::default();
+        good.lines.lesson.to = glam::IVec2::new(5, 5);
+        good.viewing.lesson.d = 9.0;
+        let mut store = std::collections::HashMap::new();
+        good.store(|key, text| {
+            store.insert(key.to_owned(), text);
+        });
+        let mut bad = good.transforms.clone();
+        bad.lesson.point = [1e308, 0.0, 0.0];
+        store.insert(part_key("transforms"), ron::to_string(&bad).unwrap());
+        store.insert(part_key("colour"), "(lesson: (kelvin: \"hot\"))".to_owned());
+        let (saved, dropped) = Saved::load(|key| store.get(key).cloned());
+        assert_eq!(saved.lines.lesson.to, glam::IVec2::new(5, 5));
+        assert_eq!(saved.viewing.lesson.d, 9.0);
+        assert_eq!(
+            saved.transforms.lesson,
+            lessons::transforms::TransformsSaved::default().lesson
+        );
+        assert_eq!(dropped.len(), 2, "{dropped:?}");
+        assert!(dropped[1].contains("Colour (unreadable)"), "{dropped:?}");
+        assert!(
+            dropped[0].contains("p is 1e308; it must be between"),
+            "{dropped:?}"
+        );
+
+        // State saved as one value before the parts had keys still opens.
+        let old = ron::to_string(&good).unwrap();
+        let (saved, dropped) = Saved::load(|key| (key == STORAGE_KEY).then(|| old.clone()));
+        assert!(dropped.is_empty());
+        assert_eq!(saved.viewing.lesson.d, 9.0);
     }
 }

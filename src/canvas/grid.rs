@@ -184,6 +184,17 @@ pub fn draw_grid(pixmap: &mut Pixmap, view: &GridView, background: Color, line: 
     }
 }
 
+impl crate::lessons::Check for GridView {
+    /// A view of any 32-bit pixel, at a cell size the zoom can reach.
+    fn check(&self) -> Result<(), String> {
+        use crate::lessons::within;
+        within("the view's cell size", self.cell, GridView::CELL_RANGE)?;
+        let extent = 2f64.powi(32);
+        within("the view's centre x", self.center.x, -extent..=extent)?;
+        within("the view's centre y", self.center.y, -extent..=extent)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -279,6 +279,24 @@ pub const ERRATA: &[(&str, &str)] = &[
     ),
 ];
 
+impl super::Check for AchromaticLesson {
+    fn check(&self) -> Result<(), String> {
+        use super::within;
+        within("I0", self.i0, I0_RANGE)?;
+        if !K_RANGE.contains(&self.k) {
+            return Err(format!(
+                "k is {}; it must be {} to {}",
+                self.k,
+                K_RANGE.start(),
+                K_RANGE.end()
+            ));
+        }
+        within("γ", self.gamma, crate::light::gamma::GAMMA_RANGE)?;
+        within("K", self.k_crt, K_CRT_RANGE)?;
+        check_n(self.n).map_err(|e| e.to_string())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -598,6 +598,19 @@ impl crate::work::Task for Comparing {
     }
 }
 
+impl super::Check for CircleLesson {
+    fn check(&self) -> Result<(), String> {
+        let limit = crate::raster::circle::max_radius(self.center, self.variant);
+        if !(0..=limit).contains(&self.radius) {
+            return Err(format!(
+                "R is {}; it must be 0 to {limit} for this centre and variant",
+                self.radius
+            ));
+        }
+        self.stepper.check()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

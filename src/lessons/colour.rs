@@ -425,6 +425,27 @@ pub fn test_card(width: u32, height: u32) -> image::RgbaImage {
     })
 }
 
+impl super::Check for ColourLesson {
+    fn check(&self) -> Result<(), String> {
+        use super::within;
+        within("λ", self.wavelength_nm, WAVELENGTH_RANGE_NM)?;
+        within("T", self.kelvin, KELVIN_SLIDER_RANGE)?;
+        if self.drawn.len() != DRAWN_SAMPLES {
+            return Err(format!(
+                "the drawn spectrum has {} samples; it must have {DRAWN_SAMPLES}",
+                self.drawn.len()
+            ));
+        }
+        for &power in &self.drawn {
+            within("a drawn power", power, 0.0..=100.0)?;
+        }
+        for v in self.picked_xy.iter().flatten() {
+            within("the picked chromaticity", *v, 0.0..=1.0)?;
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -316,6 +316,12 @@ pub fn light_presets() -> Vec<(&'static str, Light)> {
     ]
 }
 
+impl super::Check for IlluminationLesson {
+    fn check(&self) -> Result<(), String> {
+        self.scene.validate_values().map_err(|e| e.to_string())
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {

@@ -562,6 +562,13 @@ fn generalized_figure_1(trace: &LineTrace, step: &LineStep, reveal: bool) -> Vec
     ]
 }
 
+impl super::Check for LineLesson {
+    /// Any two 32-bit endpoints make a line; only the stepper's speed can be out of range.
+    fn check(&self) -> Result<(), String> {
+        self.stepper.check()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -12,6 +12,32 @@ pub mod shading;
 pub mod transforms;
 pub mod viewing;
 
+/// Whether a lesson's state is one the lesson can show: every number in its documented range
+/// (docs/ranges.md). Saved state and links are checked on the way in, so that a value the
+/// panels could never have produced is dropped with a message instead of breaking the lesson.
+pub trait Check {
+    /// `Ok`, or the first field out of range, named, with its value and the range.
+    fn check(&self) -> Result<(), String>;
+}
+
+/// `value` within `range`, or a message naming `field`.
+pub(crate) fn within(
+    field: &str,
+    value: f64,
+    range: std::ops::RangeInclusive<f64>,
+) -> Result<(), String> {
+    if value.is_finite() && range.contains(&value) {
+        Ok(())
+    } else {
+        Err(format!(
+            "{field} is {}; it must be between {} and {}",
+            crate::num::general(value, 6),
+            crate::num::general(*range.start(), 6),
+            crate::num::general(*range.end(), 6)
+        ))
+    }
+}
+
 /// One line of a code listing from the notes, with the current values and whether it runs now.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct CodeLine {

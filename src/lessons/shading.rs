@@ -143,6 +143,14 @@ pub const FLAT_ASSUMPTIONS: [(Reasoning, &str); 3] = [
     ),
 ];
 
+impl super::Check for ShadingLesson {
+    fn check(&self) -> Result<(), String> {
+        self.scene.validate_values().map_err(|e| e.to_string())?;
+        super::within("scanline", self.scanline, 0.0..=1.0)?;
+        self.stepper.check()
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

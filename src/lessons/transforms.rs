@@ -656,6 +656,40 @@ pub const ERRATA: &[&str] = &[
      scalar is α, as in the notes, and the angle is θ.",
 ];
 
+/// The range of α in the affine combination `P + α(Q − P)`.
+pub const ALPHA_RANGE: std::ops::RangeInclusive<f64> = -1.0..=2.0;
+
+impl super::Check for TransformLesson {
+    fn check(&self) -> Result<(), String> {
+        use crate::space::{ANGLE_RANGE_DEG, COORDINATE_RANGE};
+        let all = |field: &str, values: &[f64]| {
+            values
+                .iter()
+                .try_for_each(|&v| super::within(field, v, COORDINATE_RANGE))
+        };
+        for (i, step) in self.steps.iter().enumerate() {
+            let field = format!("step {} {}", i + 1, step.kind.symbol());
+            match &step.kind {
+                StepKind::Translate { t } => all(&field, t)?,
+                StepKind::Scale { s } => all(&field, s)?,
+                StepKind::RotateX { angle_deg }
+                | StepKind::RotateY { angle_deg }
+                | StepKind::RotateZ { angle_deg } => {
+                    super::within(&field, *angle_deg, ANGLE_RANGE_DEG)?
+                }
+                StepKind::Matrix { rows } => all(&field, rows.as_flattened())?,
+            }
+        }
+        all("p", &self.point)?;
+        all("v", &self.vector)?;
+        all("P", &self.p)?;
+        all("Q", &self.q)?;
+        all("u", &self.u)?;
+        all("v", &self.v)?;
+        super::within("α", self.alpha, ALPHA_RANGE)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -345,6 +345,20 @@ pub const ERRATA: &[&str] = &[
      shears. P(d)⁻¹ is what picking (\"selecting objects\") needs.",
 ];
 
+impl super::Check for ViewingLesson {
+    fn check(&self) -> Result<(), String> {
+        use super::within;
+        within("d", self.d, D_RANGE)?;
+        within("yaw", self.yaw_deg, YAW_RANGE_DEG)?;
+        within("pitch", self.pitch_deg, PITCH_RANGE_DEG)?;
+        within("scene z", self.scene_z, SCENE_Z_RANGE)?;
+        for v in self.figure_point {
+            within("Figure 6's P", v, crate::space::COORDINATE_RANGE)?;
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

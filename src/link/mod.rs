@@ -37,6 +37,7 @@ mod setups;
 pub mod text;
 
 use crate::accuracy::Topic;
+use crate::lessons::Check;
 use crate::lessons::achromatic::AchromaticLesson;
 use crate::lessons::circles::{CircleLesson, CircleSetup};
 use crate::lessons::colour::ColourLesson;
@@ -129,6 +130,27 @@ impl Setup {
             LessonId::Illumination => Setup::Illumination(Scene::default()),
             LessonId::Shading => Setup::Shading(Scene::default()),
             LessonId::Accuracy => Setup::Accuracy(Topic::Lines),
+        }
+    }
+
+    /// The setup as its lesson checks it ([`Check`]).
+    pub fn check(&self) -> Result<(), String> {
+        match self {
+            Setup::Lines(_) | Setup::Accuracy(_) => Ok(()),
+            Setup::Circles(s) => CircleLesson {
+                center: s.setup.center,
+                radius: s.setup.radius,
+                variant: s.setup.variant,
+                ..CircleLesson::default()
+            }
+            .check(),
+            Setup::Transforms(l) => l.check(),
+            Setup::Viewing(l) => l.check(),
+            Setup::Achromatic(l) => l.check(),
+            Setup::Colour(l) => l.check(),
+            Setup::Illumination(scene) | Setup::Shading(scene) => {
+                scene.validate_values().map_err(|e| e.to_string())
+            }
         }
     }
 
@@ -316,8 +338,16 @@ impl Parsed {
         } else {
             Setup::default_of(self.lesson)
         };
+        let before = setup.clone();
         setup.read(&mut self.fields);
         self.fields.finish();
+        // Fields that each read well may still make a setup the lesson cannot show.
+        if let Err(why) = setup.check() {
+            self.fields
+                .problems
+                .push(format!("{why}, so none of its fields were taken"));
+            setup = before;
+        }
         let problems = &self.fields.problems;
         let problem = (!problems.is_empty()).then(|| {
             format!(

@@ -109,6 +109,14 @@ impl Stepper {
     }
 }
 
+impl crate::lessons::Check for Stepper {
+    fn check(&self) -> Result<(), String> {
+        let speed = f64::from(self.steps_per_second);
+        let (low, high) = Stepper::SPEED_RANGE.into_inner();
+        crate::lessons::within("speed", speed, f64::from(low)..=f64::from(high))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

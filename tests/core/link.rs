@@ -29,13 +29,21 @@ fn round_trip(link: &Link) -> Link {
     opened.link
 }
 
+/// Any coordinate in the documented range, its ends included.
 fn finite() -> impl Strategy<Value = f64> {
     prop_oneof![
-        -1e6..1e6f64,
-        any::<f64>().prop_filter("finite", |x| x.is_finite()),
+        -1e6..=1e6f64,
+        Just(-1e6),
+        Just(1e6),
         Just(-0.0),
         Just(0.1),
+        Just(1e-300),
     ]
+}
+
+/// Any angle in the documented range, degrees.
+fn angle() -> impl Strategy<Value = f64> {
+    prop_oneof![-360.0..=360.0f64, Just(360.0), Just(-0.0)]
 }
 
 fn options() -> impl Strategy<Value = Options> {
@@ -83,9 +91,9 @@ fn step_kind() -> impl Strategy<Value = StepKind> {
     prop_oneof![
         triple().prop_map(|t| StepKind::Translate { t }),
         triple().prop_map(|s| StepKind::Scale { s }),
-        finite().prop_map(|angle_deg| StepKind::RotateX { angle_deg }),
-        finite().prop_map(|angle_deg| StepKind::RotateY { angle_deg }),
-        finite().prop_map(|angle_deg| StepKind::RotateZ { angle_deg }),
+        angle().prop_map(|angle_deg| StepKind::RotateX { angle_deg }),
+        angle().prop_map(|angle_deg| StepKind::RotateY { angle_deg }),
+        angle().prop_map(|angle_deg| StepKind::RotateZ { angle_deg }),
         proptest::array::uniform16(finite()).prop_map(|m| {
             let rows = std::array::from_fn(|r| std::array::from_fn(|c| m[4 * r + c]));
             StepKind::Matrix { rows }
@@ -104,7 +112,7 @@ fn transforms() -> impl Strategy<Value = Setup> {
         steps,
         any::<bool>(),
         (triple(), triple()),
-        (pair(), pair(), finite(), pair(), pair()),
+        (pair(), pair(), -1.0..=2.0f64, pair(), pair()),
         any::<bool>(),
     )
         .prop_map(
@@ -127,10 +135,10 @@ fn transforms() -> impl Strategy<Value = Setup> {
 
 fn viewing() -> impl Strategy<Value = Setup> {
     (
-        1e-6..1e6f64,
+        0.25..=40.0f64,
         0..32usize,
         [finite(), finite()],
-        (finite(), finite(), finite()),
+        (-180.0..=180.0f64, -89.0..=89.0f64, -20.0..=20.0f64),
     )
         .prop_map(|(d, picked, figure_point, (yaw_deg, pitch_deg, scene_z))| {
             Setup::Viewing(ViewingLesson {
@@ -151,8 +159,8 @@ fn achromatic() -> impl Strategy<Value = Setup> {
         (0.0..=1.0f32).prop_map(Picture::Flat),
     ];
     (
-        (1e-3..0.99f64, 2..=4096u32),
-        (1.0..=3.0f64, 1e-3..1e3f64),
+        (1e-3..0.99f64, 2..=256u32),
+        (1.0..=3.0f64, 0.05..=4.0f64),
         2..=8u32,
         0..4usize,
         picture,
@@ -178,7 +186,7 @@ fn colour() -> impl Strategy<Value = Setup> {
     (
         0..6usize,
         360.0..=830.0f64,
-        1e-3..1e6f64,
+        1000.0..=25_000.0f64,
         (0..4usize, any::<bool>()),
         drawn,
         proptest::option::of([0.0..1.0f64, 0.0..1.0f64]),
@@ -506,4 +514,29 @@ fn every_link_in_the_docs_opens_in_full_as_the_app_writes_it() {
         LessonId::ALL.len(),
         "every lesson's page shows its link"
     );
+}
+
+#[test]
+fn a_link_to_a_setup_out_of_its_lessons_range_changes_nothing() {
+    for (link, needle) in [
+        (
+            "#v1/viewing/d=1e308",
+            "d is 1e308; it must be between 0.25 and 40",
+        ),
+        (
+            "#v1/viewing/yaw=1e9",
+            "yaw is 1000000000; it must be between -180 and 180",
+        ),
+    ] {
+        let opened = decode(link).unwrap_or_else(|e| panic!("{link}: {e}"));
+        assert_eq!(
+            opened.link.setup,
+            Setup::default_of(LessonId::Viewing),
+            "{link}"
+        );
+        let p = opened
+            .problem
+            .unwrap_or_else(|| panic!("{link} read in full"));
+        assert!(p.contains(needle), "{p}");
+    }
 }

@@ -15,6 +15,7 @@ use super::{Lesson, LessonEnv};
 use crate::accuracy::{MIN_SAMPLE_NS, Measurement, Row, Topic, pareto_front, speed_ranks, to_csv};
 use crate::app::files;
 use crate::app::job::{Job, Poll, progress_ui};
+use crate::lessons::Check;
 use crate::link::Setup;
 
 /// What the lesson saves between runs: which topic and error metric are shown, and the export
@@ -28,6 +29,15 @@ pub struct AccuracySaved {
     pub quick: bool,
     /// Where CSV and PNG exports go.
     pub folder: String,
+}
+
+impl Check for AccuracySaved {
+    fn check(&self) -> Result<(), String> {
+        if self.folder.len() > crate::app::MAX_SAVED_TEXT {
+            return Err("the export folder is longer than any path".to_owned());
+        }
+        Ok(())
+    }
 }
 
 impl Default for AccuracySaved {

@@ -26,6 +26,7 @@ use crate::canvas::achromatic::{
     ramps,
 };
 use crate::canvas::palette::CanvasStyle;
+use crate::lessons::Check;
 use crate::lessons::achromatic::{
     AchromaticLesson, ERRATA, I0_RANGE, K_CRT_RANGE, K_RANGE, Source, presets,
 };
@@ -47,6 +48,12 @@ pub struct AchromaticSaved {
     pub lesson: AchromaticLesson,
     /// Which page is shown.
     pub page: Page,
+}
+
+impl Check for AchromaticSaved {
+    fn check(&self) -> Result<(), String> {
+        self.lesson.check()
+    }
 }
 
 /// The lesson's two pages.

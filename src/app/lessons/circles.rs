@@ -23,6 +23,7 @@ use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::circles::{CircleCanvas, render, render_trace};
 use crate::canvas::grid::GridView;
 use crate::canvas::palette::Palette;
+use crate::lessons::Check;
 use crate::lessons::circles::{
     CircleLesson, CircleSetup, Comparing, ERRATA, VariantRow, figure_3, figure_4, presets,
     table_csv,
@@ -40,6 +41,13 @@ pub struct CirclesSaved {
     pub lesson: CircleLesson,
     /// The canvas view; `None` until first shown, which then fits the circle.
     pub view: Option<GridView>,
+}
+
+impl Check for CirclesSaved {
+    fn check(&self) -> Result<(), String> {
+        self.lesson.check()?;
+        self.view.as_ref().map_or(Ok(()), Check::check)
+    }
 }
 
 /// The Circles lesson in the app.

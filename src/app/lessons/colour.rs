@@ -28,6 +28,7 @@ use crate::colour::cie::{Rule, STEPS_NM, cmf_1nm};
 use crate::colour::metamer::metamer_pair;
 use crate::colour::rgb::LINEAR_SRGB_FROM_XYZ;
 use crate::colour::yiq::{RGB_FROM_YIQ, YIQ_FROM_RGB, channel_images};
+use crate::lessons::Check;
 use crate::lessons::colour::{
     ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_SLIDER_RANGE, Source,
     WAVELENGTH_RANGE_NM, drawn_wavelength_nm, presets, test_card,
@@ -43,6 +44,12 @@ use crate::work::{Step, Task};
 pub struct ColourSaved {
     /// The lesson state.
     pub lesson: ColourLesson,
+}
+
+impl Check for ColourSaved {
+    fn check(&self) -> Result<(), String> {
+        self.lesson.check()
+    }
 }
 
 /// The Colour lesson in the app.

@@ -20,6 +20,7 @@ use crate::app::widgets::step_table::{Column, step_table_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::grid::GridView;
 use crate::canvas::lines::{LineCanvas, render};
+use crate::lessons::Check;
 use crate::lessons::explain::line::{distance_from_line, line_step};
 use crate::lessons::lines::{
     ERRATA, LineLesson, LineSetup, figure_1, figure_1_title, presets, table_csv,
@@ -36,6 +37,13 @@ pub struct LinesSaved {
     /// The canvas view; `None` until the student first sees the lesson, which then fits the
     /// line.
     pub view: Option<GridView>,
+}
+
+impl Check for LinesSaved {
+    fn check(&self) -> Result<(), String> {
+        self.lesson.check()?;
+        self.view.as_ref().map_or(Ok(()), Check::check)
+    }
 }
 
 /// The Lines lesson in the app.

@@ -21,6 +21,7 @@ use crate::app::widgets::matrix::{cell_text, matrix_edit_ui, matrix_ui};
 use crate::canvas::affine::AffineCanvas;
 use crate::canvas::palette::Palette;
 use crate::canvas::transforms::{TransformCanvas, render, screen_from_world};
+use crate::lessons::Check;
 use crate::lessons::explain::Explanation;
 use crate::lessons::explain::transform::product_readings;
 use crate::lessons::transforms::{
@@ -44,6 +45,16 @@ pub struct TransformsSaved {
     pub camera: Camera,
     /// Which page is shown.
     pub page: Page,
+}
+
+impl Check for TransformsSaved {
+    fn check(&self) -> Result<(), String> {
+        self.lesson.check()?;
+        let c = &self.camera;
+        crate::lessons::within("the cube view's yaw", c.yaw_deg, -1e6..=1e6)?;
+        crate::lessons::within("the cube view's pitch", c.pitch_deg, -90.0..=90.0)?;
+        crate::lessons::within("the cube view's zoom", c.zoom, 1e-3..=1e3)
+    }
 }
 
 /// How the 3D object is looked at.

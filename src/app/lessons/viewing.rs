@@ -17,6 +17,7 @@ use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui, reasoning_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_ui};
 use crate::canvas::viewing::{Figure6Canvas, SceneStats, ViewCanvas, render_figure6, render_scene};
+use crate::lessons::Check;
 use crate::lessons::explain::viewing::vertex_pipeline;
 use crate::lessons::viewing::{
     D_RANGE, ERRATA, KEEPING_Z, PITCH_RANGE_DEG, Projection, SCENE_Z_RANGE, ViewingLesson,
@@ -31,6 +32,12 @@ use crate::space::projection::{depth, depth_step, perspective};
 pub struct ViewingSaved {
     /// The lesson state.
     pub lesson: ViewingLesson,
+}
+
+impl Check for ViewingSaved {
+    fn check(&self) -> Result<(), String> {
+        self.lesson.check()
+    }
 }
 
 /// What is dragged on the Figure 6 diagram.
