@@ -392,7 +392,48 @@ pub enum Technique {
     OpenGl,
 }
 
+/// A material field that a technique may read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MaterialInput {
+    /// `k_i`.
+    Ki,
+    /// `k_a`.
+    Ka,
+    /// `k_d`.
+    Kd,
+    /// `k_s`.
+    Ks,
+    /// The shininess σ (n).
+    Shininess,
+    /// `O_e`.
+    Emission,
+    /// `O_a`.
+    Ambient,
+    /// `O_d`.
+    Diffuse,
+    /// `O_s`.
+    Specular,
+}
+
 impl Technique {
+    /// Whether this technique's formula reads `input` at all: the notes' techniques take the
+    /// scalar coefficients (and from #5 on the object's colours), OpenGL takes only the
+    /// colours. A control for an input the technique does not read cannot change the picture.
+    pub fn reads(self, input: MaterialInput) -> bool {
+        use MaterialInput as M;
+        use Technique as T;
+        match input {
+            M::Ki => self == T::T1,
+            M::Ka => !matches!(self, T::T1 | T::OpenGl),
+            M::Kd => matches!(self, T::T3 | T::T4 | T::T5 | T::T6 | T::T7),
+            M::Ks => matches!(self, T::T6 | T::T7),
+            M::Shininess => matches!(self, T::T6 | T::T7 | T::OpenGl),
+            M::Emission | M::Ambient => self == T::OpenGl,
+            M::Diffuse => matches!(self, T::T5 | T::T6 | T::T7 | T::OpenGl),
+            M::Specular => matches!(self, T::T7 | T::OpenGl),
+        }
+    }
+
     /// All techniques, in the notes' order.
     pub const ALL: [Technique; 8] = [
         Technique::T1,

@@ -409,3 +409,53 @@ fn rendering_on_one_thread_gives_the_same_pixels() {
         assert_eq!(parallel.overflow, serial.overflow, "{name}");
     }
 }
+
+/// A material control acts exactly when the technique reads its field: changing a field that
+/// `Technique::reads` says is read changes the picture, any other change leaves every pixel.
+#[test]
+fn each_technique_reads_exactly_the_material_fields_it_says() {
+    use rasterlab::scene::{MaterialInput as M, Technique};
+    let mut base = rasterlab::scene::preset("phong_sphere").expect("a preset");
+    let m = &mut base.objects[0].material;
+    (m.k_i, m.k_a, m.k_d, m.k_s) = (0.5, 0.5, 0.5, 0.5);
+    let change = |input: M, m: &mut rasterlab::scene::Material| match input {
+        M::Ki => m.k_i = 0.9,
+        M::Ka => m.k_a = 0.9,
+        M::Kd => m.k_d = 0.9,
+        M::Ks => m.k_s = 0.05,
+        M::Shininess => m.shininess = 4.0,
+        M::Emission => m.emission = [0.3, 0.1, 0.0, 1.0],
+        M::Ambient => m.ambient = [0.9, 0.0, 0.9, 1.0],
+        M::Diffuse => m.diffuse = [0.1, 0.9, 0.1, 1.0],
+        M::Specular => m.specular = [0.1, 0.1, 0.9, 1.0],
+    };
+    let inputs = [
+        M::Ki,
+        M::Ka,
+        M::Kd,
+        M::Ks,
+        M::Shininess,
+        M::Emission,
+        M::Ambient,
+        M::Diffuse,
+        M::Specular,
+    ];
+    for technique in Technique::ALL {
+        let scene = rasterlab::scene::Scene {
+            technique,
+            ..base.clone()
+        };
+        let before = rasterlab::shade::render::render(&scene, 40, 40).expect("renders");
+        for input in inputs {
+            let mut changed = scene.clone();
+            change(input, &mut changed.objects[0].material);
+            let after = rasterlab::shade::render::render(&changed, 40, 40).expect("renders");
+            assert_eq!(
+                after.pixmap.data() != before.pixmap.data(),
+                technique.reads(input),
+                "{} and {input:?}",
+                technique.label()
+            );
+        }
+    }
+}

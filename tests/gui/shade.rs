@@ -134,3 +134,27 @@ fn snapshot_of_the_shading_lesson() {
     settle(&mut harness, shading_busy);
     harness.snapshot("shading_mach_bands");
 }
+
+/// Under OpenGL the notes' k coefficients cannot change the picture, so their sliders are off;
+/// technique #3 reads k_a and k_d, and turns those two on (and not k_s).
+#[test]
+fn sliders_a_technique_does_not_read_are_disabled() {
+    use egui_kittest::kittest::NodeT;
+    let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 3000.0));
+    let disabled = |harness: &Harness<'static, RasterlabApp>, label: &str| {
+        let nodes: Vec<bool> = harness
+            .query_all_by_label(label)
+            .map(|n| n.accesskit_node().is_disabled())
+            .collect();
+        assert!(!nodes.is_empty(), "{label}");
+        nodes.iter().any(|d| *d)
+    };
+    assert!(disabled(&harness, "k_d (diffuse)"), "OpenGL does not read k_d");
+    assert!(!disabled(&harness, "Diffuse O_d"), "OpenGL reads O_d");
+    harness.get_by_label("Technique #3").click();
+    harness.run();
+    assert!(!disabled(&harness, "k_d (diffuse)"));
+    assert!(!disabled(&harness, "k_a (ambient)"));
+    assert!(disabled(&harness, "k_s (specular)"));
+    assert!(disabled(&harness, "Diffuse O_d"));
+}

@@ -429,7 +429,7 @@ impl Lesson for IlluminationUi {
                 self.object = self.object.min(count.saturating_sub(1));
                 if let Some(object) = self.lesson.scene.objects.get_mut(self.object) {
                     shape_ui(ui, &mut object.shape);
-                    material_ui(ui, &mut object.material);
+                    material_ui(ui, self.lesson.scene.technique, &mut object.material);
                 }
                 reasoning_ui(ui, &SHININESS, |_| {});
             });

@@ -10,8 +10,8 @@ use crate::app::widgets::field;
 use crate::lessons::illumination::material_presets;
 use crate::num;
 use crate::scene::{
-    ATTENUATION_RANGE, Camera, Light, LightKind, MAX_EXPONENT, MAX_TESSELLATION, Material, Output,
-    Rgba, Scene, Shading, Shape, presets,
+    ATTENUATION_RANGE, COEFFICIENT_RANGE, Camera, Light, LightKind, MAX_EXPONENT, MAX_TESSELLATION,
+    Material, MaterialInput, Output, Rgba, Scene, Shading, Shape, Technique, presets,
 };
 use crate::shade::mesh::BUILT_IN_ASSETS;
 use crate::shade::render::Render;
@@ -146,7 +146,7 @@ fn coefficient_ui(
 }
 
 /// A material: the notes' scalar coefficients, OpenGL's colours and the shininess.
-pub fn material_ui(ui: &mut egui::Ui, material: &mut Material) {
+pub fn material_ui(ui: &mut egui::Ui, technique: Technique, material: &mut Material) {
     ui.horizontal_wrapped(|ui| {
         ui.label("Presets");
         for (name, preset) in material_presets() {
@@ -155,24 +155,62 @@ pub fn material_ui(ui: &mut egui::Ui, material: &mut Material) {
             }
         }
     });
-    coefficient_ui(ui, "k_i (intrinsic, #1)", &mut material.k_i, 0.0..=1.0);
-    coefficient_ui(ui, "k_a (ambient)", &mut material.k_a, 0.0..=1.0);
-    coefficient_ui(ui, "k_d (diffuse)", &mut material.k_d, 0.0..=1.0);
-    coefficient_ui(ui, "k_s (specular)", &mut material.k_s, 0.0..=1.0);
-    ui.horizontal(|ui| {
-        let label = ui.label("Shininess σ (n)");
-        ui.add(
-            field::slider(&mut material.shininess, 0.0..=MAX_EXPONENT.min(10_000.0))
-                .logarithmic(0.1)
-                .decimals(1)
-                .name("σ"),
-        )
-        .labelled_by(label.id);
+    // Each control acts only where the technique reads its field; elsewhere it is shown
+    // disabled, saying so, instead of silently doing nothing.
+    let reads = |ui: &mut egui::Ui, input: MaterialInput, add: &mut dyn FnMut(&mut egui::Ui)| {
+        let read = technique.reads(input);
+        ui.add_enabled_ui(read, |ui| add(ui))
+            .response
+            .on_disabled_hover_text(format!(
+                "{} does not use this field: {}",
+                technique.label(),
+                if technique == Technique::OpenGl {
+                    "OpenGL takes the material colours O_e, O_a, O_d, O_s"
+                } else {
+                    "the notes' techniques add it one by one, #1 to #7"
+                }
+            ));
+    };
+    let coefficients: [(&str, MaterialInput, &mut f64); 4] = [
+        ("k_i (intrinsic, #1)", MaterialInput::Ki, &mut material.k_i),
+        ("k_a (ambient)", MaterialInput::Ka, &mut material.k_a),
+        ("k_d (diffuse)", MaterialInput::Kd, &mut material.k_d),
+        ("k_s (specular)", MaterialInput::Ks, &mut material.k_s),
+    ];
+    for (name, input, value) in coefficients {
+        reads(ui, input, &mut |ui| {
+            coefficient_ui(ui, name, value, COEFFICIENT_RANGE)
+        });
+    }
+    reads(ui, MaterialInput::Shininess, &mut |ui| {
+        ui.horizontal(|ui| {
+            let label = ui.label("Shininess σ (n)");
+            ui.add(
+                field::slider(&mut material.shininess, 0.0..=MAX_EXPONENT.min(10_000.0))
+                    .logarithmic(0.1)
+                    .decimals(1)
+                    .name("σ"),
+            )
+            .labelled_by(label.id);
+        });
     });
-    colour_ui(ui, "Emission O_e", &mut material.emission);
-    colour_ui(ui, "Ambient O_a", &mut material.ambient);
-    colour_ui(ui, "Diffuse O_d", &mut material.diffuse);
-    colour_ui(ui, "Specular O_s", &mut material.specular);
+    let colours: [(&str, MaterialInput, &mut Rgba); 4] = [
+        (
+            "Emission O_e",
+            MaterialInput::Emission,
+            &mut material.emission,
+        ),
+        ("Ambient O_a", MaterialInput::Ambient, &mut material.ambient),
+        ("Diffuse O_d", MaterialInput::Diffuse, &mut material.diffuse),
+        (
+            "Specular O_s",
+            MaterialInput::Specular,
+            &mut material.specular,
+        ),
+    ];
+    for (name, input, colour) in colours {
+        reads(ui, input, &mut |ui| colour_ui(ui, name, colour));
+    }
 }
 
 /// One light's fields; returns true when its Remove button was clicked.
