@@ -663,14 +663,9 @@ impl RasterlabApp {
             ui.separator();
             ui.toggle_value(&mut self.settings.presentation, "Presentation")
                 .on_hover_text("Larger text and thicker lines for a projector (F5)");
-            let theme_label = if self.settings.dark { "Dark" } else { "Light" };
-            if ui
-                .button(theme_label)
-                .on_hover_text("Switch between the light and dark themes")
-                .clicked()
-            {
-                self.settings.dark = !self.settings.dark;
-            }
+            // A toggle, like Presentation: lit when on, so it reads as a state, not an action.
+            ui.toggle_value(&mut self.settings.dark, "Dark theme")
+                .on_hover_text("Dark background for a dim room; off is the light theme");
             ui.label(format!("UI zoom {:.0}%", self.settings.ui_zoom * 100.0))
                 .on_hover_text("Ctrl + / Ctrl − / Ctrl 0");
             if self.settings.presentation {

@@ -105,3 +105,28 @@ fn snapshot_of_the_viewing_lesson() {
     let mut harness = harness_at(VIEWING, Vec2::new(1280.0, 820.0));
     harness.snapshot("viewing_default");
 }
+
+/// The product animation plays each factor once and stops on the whole product, so the app
+/// goes idle instead of repainting for ever.
+#[test]
+fn the_product_animation_plays_once_and_stops() {
+    let mut harness = harness_at(TRANSFORMS, Vec2::new(1280.0, 1400.0));
+    harness.get_by_label("TR vs RT").click();
+    harness.run();
+    harness.get_by_label("Animate the product").click();
+    for _ in 0..400 {
+        harness.step();
+    }
+    assert!(
+        harness.query_by_label_contains("(2 of 2 factors)").is_some(),
+        "the whole product is shown"
+    );
+    assert!(harness.query_by_label("Play").is_some(), "and playback stopped");
+    harness.run();
+    harness.get_by_label("Play").click();
+    harness.step();
+    assert!(
+        harness.query_by_label_contains("(0 of 2 factors)").is_some(),
+        "Play at the end starts again"
+    );
+}

@@ -372,6 +372,9 @@ impl TransformsUi {
             let play = if animation.playing { "Pause" } else { "Play" };
             if ui.button(play).clicked() {
                 animation.playing = !animation.playing;
+                if animation.playing && animation.k >= n {
+                    animation.k = 0;
+                }
             }
             let label = ui.label("Factors applied");
             ui.add(field::slider(&mut animation.k, 0..=n).name("factors applied"))
@@ -894,7 +897,12 @@ impl Lesson for TransformsUi {
             return;
         };
         match key {
-            Key::Space => a.playing = !a.playing,
+            Key::Space => {
+                a.playing = !a.playing;
+                if a.playing && a.k >= n {
+                    a.k = 0;
+                }
+            }
             Key::ArrowRight => a.k = (a.k + 1).min(n),
             Key::ArrowLeft => a.k = a.k.saturating_sub(1),
             Key::Home => a.k = 0,
@@ -912,9 +920,16 @@ impl Lesson for TransformsUi {
             a.elapsed += f64::from(ctx.input(|i| i.stable_dt));
             if a.elapsed >= ANIMATION_PERIOD {
                 a.elapsed = 0.0;
-                a.k = if a.k >= n { 0 } else { a.k + 1 };
+                a.k = (a.k + 1).min(n);
             }
-            ctx.request_repaint_after(Duration::from_millis(50));
+            // The product plays once, like the steppers: it stops on the whole product, and
+            // asks for a frame only when the next factor is due.
+            if a.k >= n {
+                a.playing = false;
+            } else {
+                let due = (ANIMATION_PERIOD - a.elapsed).max(0.0);
+                ctx.request_repaint_after(Duration::from_secs_f64(due));
+            }
         }
     }
 
