@@ -290,6 +290,8 @@ pub struct RasterlabApp {
     /// The one-line notice under the menu: what a link could not restore, that a link was
     /// copied, or a typed number that was refused.
     pub notice: Option<String>,
+    /// Where the last frame put the lesson's controls and canvas.
+    pub layout: Option<lessons::Layout>,
     page: page::Page,
 }
 
@@ -384,6 +386,7 @@ impl RasterlabApp {
             show_shortcuts: false,
             frame_log,
             notice: None,
+            layout: None,
             page: page::Page::default(),
         }
     }
@@ -478,7 +481,7 @@ impl RasterlabApp {
                     self.navigator_ui(ui, false);
                 });
         }
-        self.lesson().show(ui, &env);
+        self.layout = Some(self.lesson().show(ui, &env));
         if let Some(refusal) = widgets::field::take_refusal(&ctx) {
             self.notice = Some(refusal);
             ctx.request_repaint();

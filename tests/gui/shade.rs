@@ -149,7 +149,10 @@ fn sliders_a_technique_does_not_read_are_disabled() {
         assert!(!nodes.is_empty(), "{label}");
         nodes.iter().any(|d| *d)
     };
-    assert!(disabled(&harness, "k_d (diffuse)"), "OpenGL does not read k_d");
+    assert!(
+        disabled(&harness, "k_d (diffuse)"),
+        "OpenGL does not read k_d"
+    );
     assert!(!disabled(&harness, "Diffuse O_d"), "OpenGL reads O_d");
     harness.get_by_label("Technique #3").click();
     harness.run();

@@ -118,15 +118,22 @@ fn the_product_animation_plays_once_and_stops() {
         harness.step();
     }
     assert!(
-        harness.query_by_label_contains("(2 of 2 factors)").is_some(),
+        harness
+            .query_by_label_contains("(2 of 2 factors)")
+            .is_some(),
         "the whole product is shown"
     );
-    assert!(harness.query_by_label("Play").is_some(), "and playback stopped");
+    assert!(
+        harness.query_by_label("Play").is_some(),
+        "and playback stopped"
+    );
     harness.run();
     harness.get_by_label("Play").click();
     harness.step();
     assert!(
-        harness.query_by_label_contains("(0 of 2 factors)").is_some(),
+        harness
+            .query_by_label_contains("(0 of 2 factors)")
+            .is_some(),
         "Play at the end starts again"
     );
 }

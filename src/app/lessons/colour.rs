@@ -386,10 +386,9 @@ impl ColourUi {
             && let Some(pos) = area.response.interact_pointer_pos()
         {
             let xy = view.xy_from_screen(area.pixmap_from_screen(pos));
-            self.lesson.picked_xy = Some([
-                (xy.x * 1000.0).round() / 1000.0,
-                (xy.y * 1000.0).round() / 1000.0,
-            ]);
+            // A chromaticity is 0–1 in x and y; a click on the margin picks the nearest edge.
+            let pick = |v: f64| ((v * 1000.0).round() / 1000.0).clamp(0.0, 1.0);
+            self.lesson.picked_xy = Some([pick(xy.x), pick(xy.y)]);
         }
         if let Some(texture) = self.diagram.texture(ui.ctx(), &canvas, render) {
             area.paint(ui, texture);

@@ -10,6 +10,7 @@ use super::{Lesson, LessonEnv};
 use crate::accuracy::Topic;
 use crate::app::history::History;
 use crate::app::preview::Preview;
+use crate::app::widgets::canvas::texels_per_point;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
 use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
@@ -452,7 +453,7 @@ impl Lesson for LinesUi {
             self.lesson.clamp();
             self.follow_current(grid.size());
 
-            let ppp = ui.ctx().pixels_per_point();
+            let ppp = texels_per_point(ui.ctx(), grid.rect.size());
             let px = (grid.rect.size() * ppp).round();
             let canvas = LineCanvas {
                 setup: self.lesson.setup(),

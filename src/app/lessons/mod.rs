@@ -46,6 +46,15 @@ pub const CONTROLS_MIN: f32 = 260.0;
 /// The widest the controls panel gets, as a share of the width beside the navigator.
 pub const CONTROLS_SHARE: f32 = 0.38;
 
+/// Where the last frame put a lesson's two areas, in points.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Layout {
+    /// The controls panel.
+    pub controls: egui::Rect,
+    /// The canvas area beside it.
+    pub canvas: egui::Rect,
+}
+
 /// What every lesson is given by the app.
 #[derive(Clone, Copy, Debug)]
 pub struct LessonEnv {
@@ -62,17 +71,23 @@ pub trait Lesson {
     /// The controls panel is 260 points wide at least and at most [`CONTROLS_SHARE`] of the
     /// width left by the navigator, whatever it holds: text wraps, and what cannot wrap scrolls
     /// sideways inside it, so no value can push the canvas off screen.
-    fn show(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+    fn show(&mut self, ui: &mut egui::Ui, env: &LessonEnv) -> Layout {
         let max = (ui.available_width() * CONTROLS_SHARE).max(CONTROLS_MIN);
-        egui::Panel::right("controls")
+        let controls = egui::Panel::right("controls")
             .default_size(380.0_f32.min(max))
             .size_range(CONTROLS_MIN..=max)
             .show(ui, |ui| {
                 egui::ScrollArea::both()
                     .auto_shrink([false, false])
                     .show(ui, |ui| self.controls_ui(ui, env));
-            });
-        egui::CentralPanel::default().show(ui, |ui| self.canvas_ui(ui, env));
+            })
+            .response
+            .rect;
+        let canvas = egui::CentralPanel::default()
+            .show(ui, |ui| self.canvas_ui(ui, env))
+            .response
+            .rect;
+        Layout { controls, canvas }
     }
     /// The side panel: parameters, presets, step controls, explanations.
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv);

@@ -11,8 +11,19 @@ pub struct CanvasArea {
     pub rect: Rect,
     /// Clicks, drags and hover over the canvas.
     pub response: Response,
-    /// Physical pixels per point: pixmap pixels = points × this.
+    /// Pixmap pixels per point ([`texels_per_point`]): the display's, unless the texture
+    /// would be too large.
     pub pixels_per_point: f32,
+}
+
+/// Texels per point for a canvas of `size` points: the display's pixels per point, lowered
+/// where that would make a texture wider or taller than the GPU takes (2048 on some WebGL
+/// and laptop GPUs; a 1920-pixel canvas at 150 % zoom is 2880), so the canvas is then drawn
+/// slightly magnified instead of failing.
+pub fn texels_per_point(ctx: &egui::Context, size: Vec2) -> f32 {
+    let max_side = ctx.input(|i| i.max_texture_side) as f32;
+    let longest = size.max_elem().max(1.0);
+    ctx.pixels_per_point().min(max_side / longest)
 }
 
 impl CanvasArea {
@@ -23,7 +34,7 @@ impl CanvasArea {
         CanvasArea {
             rect,
             response,
-            pixels_per_point: ui.ctx().pixels_per_point(),
+            pixels_per_point: texels_per_point(ui.ctx(), rect.size()),
         }
     }
 
