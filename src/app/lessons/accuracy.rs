@@ -7,7 +7,10 @@ use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
 use egui::{Color32, Key, RichText};
-use egui_plot::{Legend, Line, Plot, PlotPoints, Points};
+use egui_plot::{
+    HoverPosition, Line, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text,
+    uniform_grid_spacer,
+};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
@@ -196,7 +199,8 @@ impl AccuracyUi {
             .first()
             .map(|r| r.error.iter().map(|(n, _)| *n).collect())
             .unwrap_or_default();
-        egui::ScrollArea::vertical()
+        // Both ways: a wide table scrolls inside the canvas area instead of widening it.
+        egui::ScrollArea::both()
             .id_salt("accuracy-table")
             .max_height(ui.available_height() * 0.45)
             .show(ui, |ui| {
@@ -282,13 +286,36 @@ impl AccuracyUi {
             .filter_map(|r| Some([r.ns_per_item.log10(), r.error(metric)?]))
             .collect();
         front_line.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let unit = self.topic.item_unit();
         // The scope's rectangle holds the axes and their labels too, for the PNG export.
         let scope = ui.scope(|ui| {
             Plot::new(("accuracy-plot", self.topic.name()))
                 .height(ui.available_height() - 40.0)
-                .x_axis_label(format!("log₁₀ ns per {}", self.topic.item_unit()))
+                .x_axis_label(format!("time per {unit} (log scale)"))
                 .y_axis_label(metric.replace('_', " "))
-                .legend(Legend::default())
+                // x is log₁₀ of the time: a mark per decade, written as the time itself.
+                .x_grid_spacer(uniform_grid_spacer(|_| [1.0, 2.0, 4.0]))
+                .x_axis_formatter(|mark, _| {
+                    format!("{} ns", crate::num::sig(10f64.powf(mark.value), 2))
+                })
+                .y_axis_formatter(|mark, _| {
+                    // As many decimals as the marks' spacing needs, the same for every mark.
+                    let decimals = (-mark.step_size.log10().floor()).max(0.0) as usize;
+                    crate::num::kept(mark.value, decimals)
+                })
+                .label_formatter(move |hover| match hover {
+                    HoverPosition::NearDataPoint {
+                        plot_name,
+                        position,
+                        ..
+                    } => Some(format!(
+                        "{plot_name}\n{} ns per {unit}\n{} {}",
+                        crate::num::ns(10f64.powf(position.x)),
+                        crate::num::sig(position.y, 3),
+                        metric.replace('_', " ")
+                    )),
+                    HoverPosition::Elsewhere { .. } => None,
+                })
                 .allow_scroll(false)
                 .show(ui, |plot| {
                     plot.line(
@@ -296,11 +323,25 @@ impl AccuracyUi {
                             .color(Color32::from_rgb(0xd5, 0x5e, 0x00))
                             .width(2.0),
                     );
+                    // Each variant by colour and shape together, and named beside its point,
+                    // so no legend covers a point and no two variants look alike.
                     for (i, (name, p)) in points.into_iter().enumerate() {
+                        let (colour, shape) = variant_marker(i);
                         plot.add(
-                            Points::new(name, vec![p])
+                            Points::new(name.clone(), vec![p])
                                 .radius(6.0)
-                                .color(VARIANT_COLOURS[i % VARIANT_COLOURS.len()]),
+                                .shape(shape)
+                                .filled(true)
+                                .color(colour),
+                        );
+                        plot.add(
+                            Text::new(
+                                name.clone(),
+                                PlotPoint::new(p[0], p[1]),
+                                format!("  {name}"),
+                            )
+                            .anchor(egui::Align2::LEFT_CENTER)
+                            .color(colour),
                         );
                     }
                 });
@@ -319,6 +360,24 @@ const VARIANT_COLOURS: [Color32; 7] = [
     Color32::from_rgb(0xd5, 0x5e, 0x00),
     Color32::from_rgb(0x00, 0x00, 0x00),
 ];
+
+/// Shapes paired with the colours: 7 × 5 distinct markers.
+const VARIANT_SHAPES: [MarkerShape; 5] = [
+    MarkerShape::Circle,
+    MarkerShape::Square,
+    MarkerShape::Diamond,
+    MarkerShape::Up,
+    MarkerShape::Down,
+];
+
+/// Variant `i`'s colour and shape: both change from one variant to the next, so neighbours
+/// in the table differ twice over and the first 35 variants are all distinct.
+fn variant_marker(i: usize) -> (Color32, MarkerShape) {
+    (
+        VARIANT_COLOURS[i % VARIANT_COLOURS.len()],
+        VARIANT_SHAPES[i % VARIANT_SHAPES.len()],
+    )
+}
 
 impl Lesson for AccuracyUi {
     fn link_setup(&self) -> Setup {
