@@ -28,7 +28,7 @@ use crate::link::Setup;
 use crate::num;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
-use crate::shade::render::{Probe, ProbeVector, probe};
+use crate::shade::render::{Probe, probe};
 
 /// What the Illumination lesson saves between runs: the lesson state (the same fields as
 /// before the state moved into the core, so saved state still loads).
@@ -329,34 +329,61 @@ impl IlluminationUi {
 }
 
 /// Figure 7 at the probed point: N, V, and each light's L, R and H, as arrows from the point.
+///
+/// Each name sits just past its arrow's tip, on the far side, on a backing, in a larger font;
+/// a name that would cover one already placed (N and H nearly agree near the highlight, R and
+/// V at the mirror direction) moves across its arrow until it is clear.
 fn draw_vectors(ui: &egui::Ui, area: &CanvasArea, p: &Probe) {
     let from = area.screen_from_pixmap(p.point_on_screen);
-    let arrow = |v: &ProbeVector, color: Color32, name: &str| {
-        let tip = area.screen_from_pixmap(v.tip_on_screen);
-        ui.painter()
-            .arrow(from, tip - from, Stroke::new(2.5, color));
-        area.label(ui, v.tip_on_screen, name, color);
-    };
-    arrow(&p.n, Color32::from_rgb(0x00, 0x9e, 0x73), "N");
-    arrow(&p.v, Color32::from_rgb(0x56, 0xb4, 0xe9), "V");
+    let mut arrows = vec![
+        (&p.n, Color32::from_rgb(0x00, 0x9e, 0x73), "N".to_owned()),
+        (&p.v, Color32::from_rgb(0x56, 0xb4, 0xe9), "V".to_owned()),
+    ];
     for l in &p.lights {
-        arrow(
+        arrows.push((
             &l.l,
             Color32::from_rgb(0xe6, 0x9f, 0x00),
-            &format!("L{}", l.index),
-        );
-        arrow(
+            format!("L{}", l.index),
+        ));
+        arrows.push((
             &l.r,
             Color32::from_rgb(0xd5, 0x5e, 0x00),
-            &format!("R{}", l.index),
-        );
-        arrow(
+            format!("R{}", l.index),
+        ));
+        arrows.push((
             &l.h,
             Color32::from_rgb(0xcc, 0x79, 0xa7),
-            &format!("H{}", l.index),
-        );
+            format!("H{}", l.index),
+        ));
     }
-    ui.painter().circle_filled(from, 4.0, Color32::WHITE);
+    let painter = ui.painter();
+    let mut placed: Vec<egui::Rect> = Vec::new();
+    let backing = ui.visuals().extreme_bg_color.gamma_multiply(0.8);
+    for (v, color, name) in arrows {
+        let tip = area.screen_from_pixmap(v.tip_on_screen);
+        painter.arrow(from, tip - from, Stroke::new(2.5, color));
+        let dir = (tip - from).normalized();
+        let dir = if dir.is_finite() { dir } else { egui::Vec2::Y };
+        let across = egui::Vec2::new(-dir.y, dir.x);
+        let font = egui::FontId::proportional(17.0);
+        let galley = painter.layout_no_wrap(name, font, color);
+        let size = galley.size() + egui::Vec2::splat(4.0);
+        // The label's centre, far enough past the tip that its box clears the arrowhead.
+        let reach = 0.5 * (size.x * dir.x.abs() + size.y * dir.y.abs()) + 4.0;
+        let mut rect = egui::Rect::from_center_size(tip + dir * reach, size);
+        for k in 1..=6u8 {
+            if !placed.iter().any(|r| r.intersects(rect)) {
+                break;
+            }
+            let side = if k % 2 == 1 { 1.0 } else { -1.0 };
+            let step = across * side * size.y * f32::from(k.div_ceil(2)) * 1.1;
+            rect = egui::Rect::from_center_size(tip + dir * reach + step, size);
+        }
+        placed.push(rect);
+        painter.rect_filled(rect, 3.0, backing);
+        painter.galley(rect.min + egui::Vec2::splat(2.0), galley, color);
+    }
+    painter.circle_filled(from, 4.0, Color32::WHITE);
 }
 
 /// The explanation of the lighting at probe `p` of `scene`.

@@ -185,9 +185,12 @@ pub fn material_ui(ui: &mut egui::Ui, technique: Technique, material: &mut Mater
     reads(ui, MaterialInput::Shininess, &mut |ui| {
         ui.horizontal(|ui| {
             let label = ui.label("Shininess σ (n)");
+            // Four decades (1 to 10⁴, and 0 at the far left) on a long track: about 55 points
+            // per decade, so a drag moves σ smoothly instead of jumping to 0.
+            ui.spacing_mut().slider_width = 220.0;
             ui.add(
                 field::slider(&mut material.shininess, 0.0..=MAX_EXPONENT.min(10_000.0))
-                    .logarithmic(0.1)
+                    .logarithmic(1.0)
                     .decimals(1)
                     .name("σ"),
             )
