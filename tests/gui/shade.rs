@@ -3,7 +3,7 @@
 use crate::common::harness_at;
 use egui::{Role, Vec2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use rasterlab::app::RasterlabApp;
 use rasterlab::lessons::registry::LessonId;
 
@@ -160,4 +160,42 @@ fn sliders_a_technique_does_not_read_are_disabled() {
     assert!(!disabled(&harness, "k_a (ambient)"));
     assert!(disabled(&harness, "k_s (specular)"));
     assert!(disabled(&harness, "Diffuse O_d"));
+}
+
+/// The clicked spot is kept as a direction from the camera, so presentation mode (a larger,
+/// wider picture) probes the same point of the sphere: N·L there stays what it was.
+#[test]
+fn the_probe_stays_on_its_spot_when_presentation_mode_resizes_the_picture() {
+    use egui::{Event, Modifiers, PointerButton};
+    // Tall, so that the probe's numbers are on screen in the controls.
+    let mut harness = harness_at(ILLUMINATION, Vec2::new(1600.0, 2400.0));
+    settle(&mut harness, illumination_busy);
+    let rect = harness.get_by_label_contains("rendered scene").rect();
+    let at = rect.center() + Vec2::new(rect.height() * 0.12, -rect.height() * 0.1);
+    harness.event(Event::PointerMoved(at));
+    for pressed in [true, false] {
+        harness.event(Event::PointerButton {
+            pos: at,
+            button: PointerButton::Primary,
+            pressed,
+            modifiers: Modifiers::NONE,
+        });
+    }
+    settle(&mut harness, illumination_busy);
+    let n_dot_l = |harness: &Harness<'static, RasterlabApp>| -> f64 {
+        let label = harness
+            .query_all_by_label_contains("N·L = ")
+            .next()
+            .and_then(|n| n.accesskit_node().value())
+            .expect("the probe's N·L");
+        label
+            .trim_start_matches("N·L = ")
+            .parse()
+            .expect("a number")
+    };
+    let before = n_dot_l(&harness);
+    harness.state_mut().settings.presentation = true;
+    settle(&mut harness, illumination_busy);
+    let after = n_dot_l(&harness);
+    assert!((after - before).abs() < 0.02, "N·L {before} then {after}");
 }

@@ -266,7 +266,7 @@ impl AccuracyUi {
                     MIN_SAMPLE_NS / 1_000_000,
                     crate::num::ns(first.clock_ns)
                 ))
-                .small(),
+                .weak(),
             );
         }
     }

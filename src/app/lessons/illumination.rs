@@ -47,7 +47,11 @@ pub struct IlluminationUi {
     views: [SceneView; 2],
     /// The clicked pixel and what the probe found there, for the scene and size it was taken at.
     probe: Option<Probed>,
-    clicked: Option<IVec2>,
+    /// Where the picture was clicked, from its centre in units of half its height: the camera
+    /// keeps its vertical field of view, so this names the same ray, and the probe stays on the
+    /// same spot of the object, when the canvas changes size or shape (presentation mode, a
+    /// resized window).
+    clicked: Option<DVec2>,
     path_text: String,
     file_message: Option<Result<String, String>>,
     /// Scene files picked in a browser or dropped on the window.
@@ -296,10 +300,12 @@ impl IlluminationUi {
             if area.response.clicked()
                 && let Some(pos) = area.response.interact_pointer_pos()
             {
-                let at = area.pixmap_from_screen(pos);
-                self.clicked = Some(IVec2::new(at.x as i32, at.y as i32));
+                self.clicked = Some(view_offset(area.pixmap_from_screen(pos), w, h));
             }
-            if let Some(pixel) = self.clicked {
+            if let Some(at) = self.clicked {
+                let half = 0.5 * f64::from(h);
+                let pixel = (DVec2::new(f64::from(w), f64::from(h)) * 0.5 + at * half).floor();
+                let pixel = IVec2::new(pixel.x as i32, pixel.y as i32);
                 let key = (self.lesson.scene.clone(), w, h);
                 if self
                     .probe
@@ -326,6 +332,13 @@ impl IlluminationUi {
             ));
         }
     }
+}
+
+/// Pixmap position `at` of a `w` × `h` picture as an offset from its centre in units of half
+/// its height.
+fn view_offset(at: DVec2, w: u32, h: u32) -> DVec2 {
+    let centre = DVec2::new(f64::from(w), f64::from(h)) * 0.5;
+    (at - centre) / (0.5 * f64::from(h).max(1.0))
 }
 
 /// Figure 7 at the probed point: N, V, and each light's L, R and H, as arrows from the point.
@@ -520,12 +533,17 @@ impl Lesson for IlluminationUi {
     }
 
     fn step_key(&mut self, key: Key) {
-        let Some(pixel) = &mut self.clicked else {
+        // The arrows move the probe one pixel of the picture last shown.
+        let Some(at) = &mut self.clicked else {
             return;
         };
+        let half = self
+            .probe
+            .as_ref()
+            .map_or(1.0, |(_, _, (_, _, h))| 0.5 * f64::from(*h).max(1.0));
         match key {
-            Key::ArrowRight => pixel.x += 1,
-            Key::ArrowLeft => pixel.x -= 1,
+            Key::ArrowRight => at.x += 1.0 / half,
+            Key::ArrowLeft => at.x -= 1.0 / half,
             _ => {}
         }
     }

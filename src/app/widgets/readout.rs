@@ -70,7 +70,8 @@ impl Readout {
             }
             _ => "Measuring this variant's time and error…".to_owned(),
         };
-        ui.label(RichText::new(text).small()).on_hover_text(
+        // Weak, not small: it must stay legible from the back row in presentation mode.
+        ui.label(RichText::new(text).weak()).on_hover_text(
             "The same measurement as the Cost of accuracy lesson, quick inputs: min–max of \
                  the samples, samples × runs in each",
         );
