@@ -13,6 +13,7 @@ pub mod preview;
 pub mod scene_view;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod welcome;
 pub mod widgets;
 
 use std::io::Write;
@@ -96,6 +97,8 @@ pub struct Settings {
     /// Whether measured times are shown beside pictures (off for a calm projector, or for
     /// pictures that must not change from run to run).
     pub show_timings: bool,
+    /// Whether the first page has been closed once; until then it opens at every start.
+    pub welcomed: bool,
     /// What Edit → Copy link puts before the `#`: on the desktop [`DESKTOP_LINK_BASE`] unless
     /// the teacher gives the address of the web version; on the web, the page's own address.
     pub link_base: String,
@@ -113,6 +116,7 @@ impl Default for Settings {
             dark: false,
             ui_zoom: 1.0,
             show_timings: true,
+            welcomed: false,
             link_base: DESKTOP_LINK_BASE.to_owned(),
         }
     }
@@ -286,6 +290,7 @@ pub struct RasterlabApp {
     pub accuracy: AccuracyUi,
     export: ExportDialog,
     show_shortcuts: bool,
+    show_welcome: bool,
     frame_log: Option<FrameLog>,
     /// The one-line notice under the menu: what a link could not restore, that a link was
     /// copied, or a typed number that was refused.
@@ -384,6 +389,7 @@ impl RasterlabApp {
                 outcome: None,
             },
             show_shortcuts: false,
+            show_welcome: false,
             frame_log,
             notice: None,
             layout: None,
@@ -418,6 +424,8 @@ impl RasterlabApp {
         match link::parse(text) {
             Err(message) => self.notice = Some(format!("Cannot open the link: {message}.")),
             Ok(parsed) => {
+                // A link is a prepared case: it opens on the case, not on the first page.
+                self.settings.welcomed = true;
                 let lesson = parsed.lesson();
                 let base = self.lesson_mut(lesson).link_setup();
                 let opened = parsed.open(base);
@@ -429,6 +437,11 @@ impl RasterlabApp {
                 self.notice = opened.problem;
             }
         }
+    }
+
+    fn close_welcome(&mut self) {
+        self.settings.welcomed = true;
+        self.show_welcome = false;
     }
 
     /// Shows lesson `id` as it first opens, as one undoable edit of that lesson.
@@ -488,6 +501,16 @@ impl RasterlabApp {
         }
         self.export_ui(&ctx);
         self.shortcuts_ui(&ctx);
+        if !self.settings.welcomed || self.show_welcome {
+            match welcome::welcome_ui(&ctx, self.current) {
+                Some(welcome::Choice::Open(lesson)) => {
+                    self.current = lesson;
+                    self.close_welcome();
+                }
+                Some(welcome::Choice::Close) => self.close_welcome(),
+                None => {}
+            }
+        }
         self.lesson().end_frame(&ctx);
         self.log_frame();
     }
@@ -658,6 +681,10 @@ impl RasterlabApp {
                 }
             });
             ui.menu_button("Help", |ui| {
+                if ui.button("Welcome and things to try").clicked() {
+                    self.show_welcome = true;
+                    ui.close();
+                }
                 if ui.button("Keyboard shortcuts  (F1)").clicked() {
                     self.show_shortcuts = true;
                     ui.close();

@@ -4,6 +4,7 @@ pub mod achromatic;
 pub mod circles;
 pub mod colour;
 pub mod explain;
+pub mod guide;
 pub mod illumination;
 pub mod lines;
 pub mod quiz;

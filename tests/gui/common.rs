@@ -5,12 +5,13 @@ use egui_kittest::Harness;
 use rasterlab::app::RasterlabApp;
 use rasterlab::lessons::registry::LessonId;
 
-/// A fresh app in the light theme showing lesson `lesson`, without
+/// A fresh app in the light theme showing lesson `lesson`, past the first page and without
 /// measured times (they change from run to run, and snapshots must not).
 pub fn harness_at(lesson: LessonId, size: Vec2) -> Harness<'static, RasterlabApp> {
     let mut app = RasterlabApp::default();
     app.settings.dark = false;
     app.settings.show_timings = false;
+    app.settings.welcomed = true;
     app.current = lesson;
     let mut harness = Harness::builder()
         .with_size(size)

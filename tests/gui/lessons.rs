@@ -213,3 +213,37 @@ fn fit_circle_shows_the_whole_circle_in_presentation_mode() {
         "a span of {span} pt in a canvas of {rect:?}"
     );
 }
+
+/// A first start opens the first page; a lesson chosen there opens and the page stays closed.
+#[test]
+fn the_first_page_lists_every_lesson_and_opens_the_one_chosen() {
+    let mut app = rasterlab::app::RasterlabApp::default();
+    app.settings.show_timings = false;
+    let mut harness = Harness::builder()
+        .with_size(Vec2::new(1280.0, 900.0))
+        .with_context_setup(rasterlab::app::setup_context)
+        .build_ui_state(|ui, app: &mut RasterlabApp| app.show(ui), app);
+    let _ = harness.try_run();
+    assert!(harness.query_by_label("Welcome to rasterlab").is_some());
+    assert!(
+        harness
+            .query_by_label_contains("Things to try in Lines")
+            .is_some()
+    );
+    for lesson in LessonId::ALL {
+        let name = format!("{}  {}", lesson.section(), lesson.title());
+        assert!(
+            harness.query_all_by_label(&name).count() >= 2,
+            "{name} on the page"
+        );
+    }
+    harness
+        .query_all_by_label("§4  Viewing")
+        .last()
+        .expect("the page's Viewing button")
+        .click();
+    let _ = harness.try_run();
+    assert_eq!(harness.state().current, LessonId::Viewing);
+    assert!(harness.state().settings.welcomed);
+    assert!(harness.query_by_label("Welcome to rasterlab").is_none());
+}

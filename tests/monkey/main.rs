@@ -95,6 +95,7 @@ const COMMAND_KEYS: [Key; 8] = [
 fn harness() -> Harness<'static, RasterlabApp> {
     let mut app = RasterlabApp::default();
     app.settings.show_timings = false;
+    app.settings.welcomed = true;
     Harness::builder()
         .with_size(Vec2::new(1280.0, 800.0))
         .with_max_steps(64)

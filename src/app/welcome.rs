@@ -1,0 +1,77 @@
+//! The first page: what rasterlab is, how to step, where the notes are, every lesson with what it
+//! teaches, and what to try in the current one. Shown at the first start and from Help.
+
+use egui::RichText;
+
+use crate::lessons::guide;
+use crate::lessons::registry::LessonId;
+
+/// What the first page asks of the app.
+pub enum Choice {
+    /// Open this lesson (and close the page).
+    Open(LessonId),
+    /// Close the page.
+    Close,
+}
+
+/// Shows the first page over the app; `current` is the lesson whose things to try are listed.
+pub fn welcome_ui(ctx: &egui::Context, current: LessonId) -> Option<Choice> {
+    let mut choice = None;
+    let mut open = true;
+    egui::Window::new("Welcome to rasterlab")
+        .open(&mut open)
+        .collapsible(false)
+        .resizable(true)
+        .default_width(640.0)
+        .max_height(ctx.content_rect().height() * 0.85)
+        .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
+        .show(ctx, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                ui.label(
+                    "An interactive companion to the COMP 471 notes: each lesson is one section, \
+                     with the notes' names, symbols and code, and the current values substituted \
+                     into every formula. Where the notes are wrong, the lesson shows the correct \
+                     math beside them and says so (its \"Where the notes are wrong\" section).",
+                );
+                ui.add_space(6.0);
+                ui.label(RichText::new("Stepping").strong());
+                ui.label(
+                    "→ steps, ← steps back, Space plays and pauses, Home and End go to the start \
+                     and the end. Ctrl+Z undoes any edit, Ctrl+1 … 9 opens a lesson, F5 is \
+                     presentation mode for a projector, F1 lists every shortcut. Edit → Copy link \
+                     gives a link that opens the lesson exactly as it is.",
+                );
+                ui.add_space(6.0);
+                ui.label(RichText::new("The lessons").strong());
+                egui::Grid::new("welcome-lessons")
+                    .num_columns(2)
+                    .spacing([12.0, 6.0])
+                    .show(ui, |ui| {
+                        for lesson in LessonId::ALL {
+                            let name = format!("{}  {}", lesson.section(), lesson.title());
+                            if ui.button(name).clicked() {
+                                choice = Some(Choice::Open(lesson));
+                            }
+                            ui.add(egui::Label::new(guide::summary(lesson)).wrap());
+                            ui.end_row();
+                        }
+                    });
+                ui.add_space(6.0);
+                ui.label(RichText::new(format!("Things to try in {}", current.title())).strong());
+                for item in guide::things_to_try(current) {
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label("•");
+                        ui.add(egui::Label::new(item).wrap());
+                    });
+                }
+                ui.add_space(6.0);
+                if ui.button("Start").clicked() {
+                    choice = Some(Choice::Close);
+                }
+            });
+        });
+    if !open {
+        choice = Some(Choice::Close);
+    }
+    choice
+}
