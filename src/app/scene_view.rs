@@ -3,11 +3,16 @@
 //! runs, requests are not queued; when it finishes, the frame it wakes asks for the scene as it
 //! is then. Dragging a slider never queues stale frames, and the UI always shows the last
 //! finished image.
+//!
+//! A lighting-only edit (see [`crate::shade::edit::redo`]) re-shades from the shown render's
+//! visibility buffer instead of rendering in full, and every render takes its meshes from the
+//! view's [`MeshCache`], so a mesh is built once per shape and tessellation, not per frame.
 
 use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
 
 use crate::app::job::{Job, Poll};
 use crate::scene::Scene;
+use crate::shade::mesh::MeshCache;
 use crate::shade::render::{Render, Rendering};
 use crate::work::map;
 
@@ -37,6 +42,8 @@ pub struct SceneView {
     pub shown: Option<Shown>,
     /// Why the last render failed (the scene is refused), if it did.
     pub error: Option<String>,
+    /// The meshes of this view's renders.
+    meshes: MeshCache,
 }
 
 impl SceneView {
@@ -48,6 +55,7 @@ impl SceneView {
             failed: None,
             shown: None,
             error: None,
+            meshes: MeshCache::default(),
         }
     }
 
@@ -79,9 +87,11 @@ impl SceneView {
         }
         let request = wanted;
         let (scene, w, h) = request.clone();
-        let rendering = map(Rendering::new(scene, w, h), |r| {
-            r.map_err(|e| e.to_string())
-        });
+        let mut rendering = Rendering::new(scene, w, h).with_meshes(&self.meshes);
+        if let Some(shown) = &self.shown {
+            rendering = rendering.reusing(&shown.render);
+        }
+        let rendering = map(rendering, |r| r.map_err(|e| e.to_string()));
         let job = Job::start(ctx, "Rendering…", rendering);
         self.job = Some((job, request));
     }

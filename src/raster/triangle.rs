@@ -286,20 +286,11 @@ impl<const N: usize> TriangleSetup<N> {
             i64::from(y0) * ONE + HALF,
         ];
         let mut row = [0usize, 1, 2].map(|k| edge(edges[k].0, edges[k].1, start) + self.bias[k]);
-        let inv_area = 1.0 / self.area2 as f64;
-        let z = self.vertices.map(|v| v.z);
         for y in y0..=y1 {
             let mut e = row;
             for x in self.min.x..=self.max.x {
                 if (e[0] | e[1] | e[2]) >= 0 {
-                    // Undo the bias for the weights: it only decides ties.
-                    let b = [0, 1, 2].map(|k| (e[k] - self.bias[k]) as f64 * inv_area);
-                    let depth = b[0] * z[0] + b[1] * z[1] + b[2] * z[2];
-                    f(Fragment {
-                        pixel: IVec2::new(x, y),
-                        z: depth,
-                        b,
-                    });
+                    f(self.fragment(IVec2::new(x, y), e));
                 }
                 for k in 0..3 {
                     e[k] += step_x[k];
@@ -309,6 +300,35 @@ impl<const N: usize> TriangleSetup<N> {
                 row[k] += step_y[k];
             }
         }
+    }
+
+    /// The fragment at `pixel` from its biased edge values `e`.
+    #[inline]
+    fn fragment(&self, pixel: IVec2, e: [i64; 3]) -> Fragment {
+        let inv_area = 1.0 / self.area2 as f64;
+        // Undo the bias for the weights: it only decides ties.
+        let b = [0, 1, 2].map(|k| (e[k] - self.bias[k]) as f64 * inv_area);
+        let z = self.vertices.map(|v| v.z);
+        Fragment {
+            pixel,
+            z: b[0] * z[0] + b[1] * z[1] + b[2] * z[2],
+            b,
+        }
+    }
+
+    /// The fragment [`TriangleSetup::scan`] yields at `pixel`, bit for bit (edge functions are
+    /// exact integers, so evaluating one directly equals stepping to it), whether or not the
+    /// pixel is covered: a visibility buffer stores only which triangle a pixel shows and
+    /// gets its barycentrics back from here.
+    pub fn fragment_at(&self, pixel: IVec2) -> Fragment {
+        let [v0, v1, v2] = self.fixed;
+        let p = [
+            i64::from(pixel.x) * ONE + HALF,
+            i64::from(pixel.y) * ONE + HALF,
+        ];
+        let edges = [(v1, v2), (v2, v0), (v0, v1)];
+        let e = [0usize, 1, 2].map(|k| edge(edges[k].0, edges[k].1, p) + self.bias[k]);
+        self.fragment(pixel, e)
     }
 
     /// The perspective-correct weights `(b_k / w_k) / Σ_j (b_j / w_j)` of a fragment's
@@ -746,6 +766,22 @@ mod tests {
                 // Edge-then-span interpolation equals the barycentric one up to rounding, and
                 // up to the 1/256-pixel snapping of the vertices for the span values.
                 prop_assert!((*v - *w).abs().max_element() < 1e-6, "{} vs {}", v, w);
+            }
+        }
+    }
+
+    proptest! {
+        #[test]
+        fn fragment_at_is_the_scanned_fragment_bit_for_bit(
+            a in prop::array::uniform2(-8.0f64..40.0),
+            b in prop::array::uniform2(-8.0f64..40.0),
+            c in prop::array::uniform2(-8.0f64..40.0),
+            z in prop::array::uniform3(-1.0f64..1.0),
+        ) {
+            let v = [DVec2::from(a), DVec2::from(b), DVec2::from(c)];
+            let screen_v = [0, 1, 2].map(|k| ScreenVertex { z: z[k], ..screen(v[k]) });
+            if let Some(setup) = TriangleSetup::new(screen_v, 32, 32, Cull::None) {
+                setup.scan(0, 32, |f| assert_eq!(setup.fragment_at(f.pixel), f));
             }
         }
     }

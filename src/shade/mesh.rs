@@ -12,6 +12,8 @@
 
 use std::collections::HashMap;
 use std::f64::consts::{PI, TAU};
+use std::sync::{Arc, Mutex};
+use std::time::SystemTime;
 
 use glam::DVec3;
 
@@ -254,6 +256,76 @@ impl Mesh {
     }
 }
 
+/// Meshes built once per shape, tessellation and normals, shared by every frame and preview
+/// that holds a clone of the cache: a slider drag re-uses the sphere it drew last frame, and an
+/// OBJ file is read again only when its size or modification time changed.
+#[derive(Clone, Debug, Default)]
+pub struct MeshCache {
+    entries: Arc<Mutex<Vec<CachedMesh>>>,
+}
+
+#[derive(Debug)]
+struct CachedMesh {
+    shape: Shape,
+    normals: Normals,
+    /// For an OBJ file: its length and modification time when it was read.
+    stamp: Option<(u64, SystemTime)>,
+    mesh: Arc<Mesh>,
+}
+
+/// Distinct meshes kept; the least recently used goes first.
+const CACHED_MESHES: usize = 32;
+
+/// The length and modification time of the file an OBJ shape names, `None` for a generated
+/// shape, a built-in asset or a file whose metadata cannot be read.
+fn file_stamp(shape: &Shape) -> Option<(u64, SystemTime)> {
+    let Shape::Obj { asset } = shape else {
+        return None;
+    };
+    if BUILT_IN_ASSETS.iter().any(|(n, _)| n == asset) {
+        return None;
+    }
+    let meta = std::fs::metadata(asset).ok()?;
+    Some((meta.len(), meta.modified().ok()?))
+}
+
+impl MeshCache {
+    /// The mesh of `shape` with `normals` ([`Mesh::for_shape`]), built on first use.
+    pub fn mesh(&self, shape: &Shape, normals: Normals) -> Result<Arc<Mesh>, Error> {
+        let is_file = matches!(shape, Shape::Obj { asset } if !BUILT_IN_ASSETS.iter().any(|(n, _)| n == asset));
+        let stamp = if is_file { file_stamp(shape) } else { None };
+        // A poisoned lock only means another thread panicked while holding it; the entries
+        // are whole meshes, never half-written, so they are still good.
+        let mut entries = self.entries.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(k) = entries
+            .iter()
+            .position(|e| e.normals == normals && e.shape == *shape && e.stamp == stamp)
+        {
+            let entry = entries.remove(k);
+            let mesh = Arc::clone(&entry.mesh);
+            entries.push(entry);
+            return Ok(mesh);
+        }
+        drop(entries);
+        let mesh = Arc::new(Mesh::for_shape(shape, normals)?);
+        if is_file && stamp.is_none() {
+            return Ok(mesh);
+        }
+        let mut entries = self.entries.lock().unwrap_or_else(|e| e.into_inner());
+        entries.retain(|e| !(e.normals == normals && e.shape == *shape));
+        if entries.len() >= CACHED_MESHES {
+            entries.remove(0);
+        }
+        entries.push(CachedMesh {
+            shape: shape.clone(),
+            normals,
+            stamp,
+            mesh: Arc::clone(&mesh),
+        });
+        Ok(mesh)
+    }
+}
+
 /// Appends the square centre ± u ± v (with normal u × v) as two counter-clockwise triangles.
 fn square(mesh: &mut Mesh, centre: DVec3, u: DVec3, v: DVec3) {
     let base = mesh.positions.len() as u32;
@@ -481,5 +553,64 @@ mod tests {
             })
             .sum();
         assert!(volume > 10.0, "volume {volume}");
+    }
+
+    #[test]
+    fn the_cache_builds_each_mesh_once_and_shares_it_between_clones() {
+        let cache = MeshCache::default();
+        let sphere = Shape::Sphere {
+            stacks: 8,
+            slices: 12,
+        };
+        let a = cache.mesh(&sphere, Normals::Mesh).unwrap();
+        let b = cache.clone().mesh(&sphere, Normals::Mesh).unwrap();
+        assert!(Arc::ptr_eq(&a, &b));
+        let finer = Shape::Sphere {
+            stacks: 9,
+            slices: 12,
+        };
+        assert!(!Arc::ptr_eq(
+            &a,
+            &cache.mesh(&finer, Normals::Mesh).unwrap()
+        ));
+        let averaged = cache.mesh(&sphere, Normals::Averaged).unwrap();
+        assert!(!Arc::ptr_eq(&a, &averaged));
+        assert_eq!(
+            *averaged,
+            Mesh::for_shape(&sphere, Normals::Averaged).unwrap()
+        );
+        let teapot = Shape::Obj {
+            asset: "teapot".into(),
+        };
+        let t = cache.mesh(&teapot, Normals::Mesh).unwrap();
+        assert!(Arc::ptr_eq(
+            &t,
+            &cache.mesh(&teapot, Normals::Mesh).unwrap()
+        ));
+    }
+
+    #[test]
+    fn the_cache_reads_an_obj_file_again_only_when_it_changed() {
+        let dir = std::env::temp_dir().join(format!("rasterlab-mesh-cache-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("tri.obj");
+        std::fs::write(&path, "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").unwrap();
+        let shape = Shape::Obj {
+            asset: path.display().to_string(),
+        };
+        let cache = MeshCache::default();
+        let first = cache.mesh(&shape, Normals::Mesh).unwrap();
+        assert!(Arc::ptr_eq(
+            &first,
+            &cache.mesh(&shape, Normals::Mesh).unwrap()
+        ));
+        std::fs::write(
+            &path,
+            "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n",
+        )
+        .unwrap();
+        let second = cache.mesh(&shape, Normals::Mesh).unwrap();
+        assert_eq!(second.triangles.len(), 2, "a longer file has a new stamp");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

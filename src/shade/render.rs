@@ -15,7 +15,7 @@
 //! The camera is `view_from_world = look_at(eye, target, up)` and the OpenGL perspective
 //! `clip_from_view` with the scene's vertical field of view and the pixmap's aspect ratio.
 
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 
 use glam::{DMat3, DMat4, DVec2, DVec3, DVec4, IVec2};
@@ -28,10 +28,11 @@ use crate::error::Error;
 use crate::light::halftone::{clustered_order, level_boundary};
 use crate::raster::triangle::{ClipVertex, Cull, ScreenVertex, TriangleSetup, clip_polygon};
 use crate::scene::{Camera, Output, Overflow, Scene, Shading};
+use crate::shade::edit::{Redo, redo};
 use crate::shade::lighting::{
     Breakdown, EyeLight, Shader, TermCounts, apply_overflow, luminance, rgb, view_vector,
 };
-use crate::shade::mesh::Mesh;
+use crate::shade::mesh::{Mesh, MeshCache};
 use crate::shade::plan::{Plan, Stage};
 use crate::work::{Step, Task};
 
@@ -73,6 +74,8 @@ pub struct Counters {
     pub halftone_pixels: u64,
     /// Pixels encoded into the pixmap.
     pub encoded_pixels: u64,
+    /// Covered pixels shaded from the visibility buffer (each once, whatever the overdraw).
+    pub pixels_shaded: u64,
     /// Every evaluation of the lighting model, per light and term.
     pub terms: TermCounts,
 }
@@ -116,6 +119,7 @@ impl Counters {
         self.gamma_pixels += o.gamma_pixels;
         self.halftone_pixels += o.halftone_pixels;
         self.encoded_pixels += o.encoded_pixels;
+        self.pixels_shaded += o.pixels_shaded;
         self.terms.add(&o.terms);
     }
 }
@@ -125,14 +129,69 @@ impl Counters {
 pub struct Render {
     /// The picture, sRGB-encoded, opaque.
     pub pixmap: Pixmap,
+    /// The scene drawn.
+    pub scene: Scene,
     /// The plan that was followed.
     pub plan: Plan,
     /// How often each stage and term ran.
     pub counters: Counters,
+    /// Whether the frame was re-shaded from an earlier frame's visibility buffer (no vertex
+    /// transformed, no triangle rasterized) rather than rendered in full.
+    pub reshaded: bool,
     /// Row-major, one per pixel: whether the colour's sum exceeded 1 before the overflow rule.
     pub overflow: Vec<bool>,
+    /// What every pixel shows, for the next lighting-only edit and the click probe.
+    pub visibility: Arc<Visibility>,
     /// Wall-clock time of the render.
     pub elapsed: Duration,
+}
+
+impl Render {
+    /// What the frame ran and what it reused, as the plan panel and `rasterlab plan` say it.
+    pub fn summary(&self) -> String {
+        let c = &self.counters;
+        if self.reshaded {
+            format!(
+                "re-shaded {} pixels from the cached visibility buffer; rasterized {} triangles",
+                thousands(c.pixels_shaded),
+                thousands(c.triangles_rasterized),
+            )
+        } else {
+            format!(
+                "rendered in full: transformed {} vertices, rasterized {} triangles into {} \
+                 fragments, shaded {} pixels",
+                thousands(c.vertices_transformed),
+                thousands(c.triangles_rasterized),
+                thousands(c.fragments),
+                thousands(c.pixels_shaded),
+            )
+        }
+    }
+
+    /// Probes pixel `pixel` of this render from its visibility buffer: what [`probe`] finds
+    /// there for the same scene and size, without rendering anything.
+    pub fn probe(&self, pixel: IVec2) -> Option<Probe> {
+        let geometry = &self.visibility.geometry;
+        let (w, h) = (geometry.width, geometry.height);
+        if pixel.x < 0 || pixel.y < 0 || pixel.x as u32 >= w || pixel.y as u32 >= h {
+            return None;
+        }
+        let seen = self.visibility.seen[pixel.y as usize * w as usize + pixel.x as usize];
+        probe_seen(&self.scene, geometry, &self.plan, seen, pixel)
+    }
+}
+
+/// `n` with a comma between each group of three digits: 61,438.
+fn thousands(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::new();
+    for (i, d) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(d);
+    }
+    out
 }
 
 /// The camera's `view_from_world` (a right-handed look-at).
@@ -171,21 +230,17 @@ pub fn screen_from_view(
     })
 }
 
-/// One object, ready to draw.
-struct ObjectData {
-    mesh: Mesh,
-    shader: Shader,
+/// One object in eye space: what a lighting-only edit leaves as it is.
+struct ObjectGeometry {
+    mesh: Arc<Mesh>,
     p_eye: Vec<DVec3>,
     n_eye: Vec<DVec3>,
     /// The transform mirrors (negative determinant): face normals from the winding flip, and
     /// so does the back-face test.
     mirrored: bool,
-    /// Gouraud shading's vertex colours (after the overflow rule) and the sum's largest
-    /// component, computed once per vertex on first use.
-    vertex_colour: Vec<Option<(DVec3, f64)>>,
 }
 
-impl ObjectData {
+impl ObjectGeometry {
     fn face(&self, t: [u32; 3]) -> (DVec3, DVec3) {
         let [a, b, c] = t.map(|i| self.p_eye[i as usize]);
         let n = (b - a).cross(c - a).normalize_or_zero();
@@ -199,26 +254,80 @@ struct Prepared {
     setup: TriangleSetup<3>,
     object: usize,
     triangle: usize,
-    /// Flat shading's face colour and whether its sum overflowed.
-    flat: (DVec3, bool),
 }
 
-/// One band of rows: its first row, its RGBA bytes and its overflow flags.
-#[cfg(not(target_arch = "wasm32"))]
-type Band<'a> = (usize, &'a mut [u8], &'a mut [bool]);
-
-/// Where a probe records the fragment last written at its pixel: (prepared triangle, β).
-type Hit = Option<(usize, [f64; 3])>;
-
-/// Everything the bands share.
-struct Frame {
-    objects: Vec<ObjectData>,
+/// The scene's geometry through the camera: the objects in eye space and the triangles set up
+/// for scanning, in draw order.
+struct Geometry {
+    objects: Vec<ObjectGeometry>,
     prepared: Vec<Prepared>,
     width: u32,
     height: u32,
+    depth_test: bool,
+    /// The vertices transformed and triangles clipped, culled and set up.
+    counters: Counters,
+}
+
+/// What a full render saw at every pixel: the triangle (hence object), and its depth. The
+/// barycentrics are not stored: [`TriangleSetup::fragment_at`] gives them back bit for bit
+/// from the pixel, so a lighting-only edit re-shades from here with no transform, clip,
+/// rasterization or depth test, and gets the pixels a full render would (8 bytes a pixel).
+pub struct Visibility {
+    geometry: Geometry,
+    /// Row-major: 1 + the index of the prepared triangle seen, 0 where the background shows.
+    seen: Vec<u32>,
+    /// Row-major: the NDC depth of the fragment seen, +∞ where the background shows.
+    depth: Vec<f32>,
+}
+
+impl std::fmt::Debug for Visibility {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "Visibility({}×{}, {} triangles, {} pixels covered)",
+            self.geometry.width,
+            self.geometry.height,
+            self.geometry.prepared.len(),
+            self.covered()
+        )
+    }
+}
+
+impl Visibility {
+    /// The picture's size in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        (self.geometry.width, self.geometry.height)
+    }
+
+    /// How many pixels show an object.
+    pub fn covered(&self) -> usize {
+        self.seen.iter().filter(|&&s| s != 0).count()
+    }
+
+    /// The object and NDC depth seen at `pixel`, `None` for the background or outside.
+    pub fn at(&self, pixel: IVec2) -> Option<(usize, f32)> {
+        let (w, h) = self.size();
+        if pixel.x < 0 || pixel.y < 0 || pixel.x as u32 >= w || pixel.y as u32 >= h {
+            return None;
+        }
+        let i = pixel.y as usize * w as usize + pixel.x as usize;
+        let seen = self.seen[i].checked_sub(1)?;
+        let prep = &self.geometry.prepared[seen as usize];
+        Some((prep.object, self.depth[i]))
+    }
+}
+
+/// The lighting of one frame: the compiled shaders, the colours computed once per face or
+/// vertex, and the last stages' settings. Everything a lighting-only edit changes.
+struct Lighting {
+    shaders: Vec<Shader>,
+    /// Flat shading's colour of each prepared triangle and whether its sum overflowed.
+    flat: Vec<(DVec3, bool)>,
+    /// Gouraud shading's vertex colours (after the overflow rule) and the sum's largest
+    /// component, per object, for the vertices of drawn triangles.
+    vertex_colour: Vec<Vec<Option<(DVec3, f64)>>>,
     shading: Shading,
     overflow: Overflow,
-    depth_test: bool,
     all_stages: bool,
     grey: bool,
     gamma: Option<f64>,
@@ -226,183 +335,44 @@ struct Frame {
     halftone: Option<Vec<f32>>,
     halftone_n: u32,
     background: DVec3,
+    /// The lighting done once per face or vertex.
     counters: Counters,
 }
 
-/// Renders `scene` into a `width × height` pixmap (each 1 to [`MAX_SIZE`]), following its
-/// compiled plan.
-pub fn render(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
-    render_with(scene, width, height, Plan::compile(scene), true)
+/// The shaders of every object of `scene` under the plan's terms.
+fn shaders(scene: &Scene, plan: &Plan) -> Vec<Shader> {
+    let view = view_from_world(&scene.camera);
+    let lights = EyeLight::all_from_scene(&scene.lights, &view);
+    let terms: Vec<_> = (0..lights.len()).map(|i| plan.light_terms(i)).collect();
+    let enabled: Vec<bool> = scene.lights.iter().map(|l| l.enabled).collect();
+    let m_a = rgb(scene.global_ambient);
+    scene
+        .objects
+        .iter()
+        .map(|object| {
+            Shader::new(
+                scene.technique,
+                &object.material,
+                m_a,
+                &lights,
+                &terms,
+                &enabled,
+                scene.specular_model,
+                scene.local_viewer,
+            )
+            .with_attenuation_clamp(scene.clamp_attenuation, scene.technique)
+        })
+        .collect()
 }
 
-/// [`render`] with every band on the calling thread: the same pixels, without handing bands to
-/// other threads. On a busy machine each hand-off waits for the scheduler (milliseconds, far
-/// more than a small frame), so the Cost of accuracy lesson times this to compare the shading
-/// methods themselves.
-pub fn render_on_this_thread(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
-    render_with(scene, width, height, Plan::compile(scene), false)
-}
-
-/// The same picture with nothing skipped that the picture does not rule out (see
-/// [`Plan::all_stages`]): bit-identical to [`render`], and slower.
-pub fn render_all_stages(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
-    render_with(scene, width, height, Plan::all_stages(scene), true)
-}
-
-fn render_with(
-    scene: &Scene,
-    width: u32,
-    height: u32,
-    plan: Plan,
-    parallel: bool,
-) -> Result<Render, Error> {
-    let start = Instant::now();
-    let mut bands = Bands::new(scene, width, height, plan, parallel)?;
-    let rows = bands.frame.height as usize;
-    bands.rows(rows);
-    Ok(bands.finish(start.elapsed()))
-}
-
-/// [`render`] as a [`Task`]: the first step compiles the plan and prepares the triangles, the
-/// next ones render bands of rows. Natively one step renders every row, in parallel bands as
-/// [`render`] does; in a browser tab (one thread) a step renders about 4 ms of rows, as many as
-/// the last step's time per row predicts. The pixels never depend on the bands (each row is
-/// rendered on its own), and [`Render::elapsed`] is the time spent in the steps.
-pub struct Rendering {
-    /// The scene and size, until the first step.
-    request: Option<(Scene, u32, u32)>,
-    bands: Option<Bands>,
-    /// Rows per step: `None` adapts to the target time.
-    fixed_rows: Option<usize>,
-    /// Rows for the next step when adapting.
-    rows: usize,
-    elapsed: Duration,
-}
-
-/// How long a step of [`Rendering`] aims to take when it adapts its rows.
-const STEP_TARGET: Duration = Duration::from_millis(4);
-
-impl Rendering {
-    /// The render of `scene` at `width × height`, nothing done yet.
-    pub fn new(scene: Scene, width: u32, height: u32) -> Rendering {
-        let fixed_rows = if cfg!(target_arch = "wasm32") {
-            None
-        } else {
-            Some(height as usize)
-        };
-        Rendering {
-            request: Some((scene, width, height)),
-            bands: None,
-            fixed_rows,
-            rows: 1,
-            elapsed: Duration::ZERO,
-        }
-    }
-
-    /// The same render, `rows` rows (at least 1) per step.
-    pub fn rows_per_step(mut self, rows: usize) -> Rendering {
-        self.fixed_rows = Some(rows.max(1));
-        self
-    }
-}
-
-impl Task for Rendering {
-    type Output = Result<Render, Error>;
-
-    fn step(&mut self) -> Step<Result<Render, Error>> {
-        let start = Instant::now();
-        if let Some((scene, width, height)) = self.request.take() {
-            match Bands::new(&scene, width, height, Plan::compile(&scene), true) {
-                Ok(bands) => self.bands = Some(bands),
-                Err(e) => return Step::Done(Err(e)),
-            }
-            self.elapsed += start.elapsed();
-            return Step::Pending(0.0);
-        }
-        let Some(bands) = &mut self.bands else {
-            // A finished task is not stepped again (see `Task`).
-            return Step::Pending(1.0);
-        };
-        let rows = self.fixed_rows.unwrap_or(self.rows);
-        let done = bands.rows(rows);
-        let spent = start.elapsed();
-        self.elapsed += spent;
-        if self.fixed_rows.is_none() {
-            let per_row = spent.as_secs_f64() / rows as f64;
-            let predicted = STEP_TARGET.as_secs_f64() / per_row.max(1e-9);
-            // At most doubling per step, so one slow band cannot be followed by a huge one.
-            self.rows = (predicted as usize).clamp(1, 2 * rows);
-        }
-        if done {
-            match self.bands.take() {
-                Some(bands) => Step::Done(Ok(bands.finish(self.elapsed))),
-                None => Step::Pending(1.0),
-            }
-        } else {
-            Step::Pending(bands.next_row as f32 / bands.frame.height as f32)
-        }
-    }
-}
-
-/// A render in progress: the prepared frame and the rows done so far.
-struct Bands {
-    frame: Frame,
-    plan: Plan,
-    pixmap: Pixmap,
-    overflow: Vec<bool>,
-    counters: Counters,
-    next_row: usize,
-    /// Whether bands go to other threads (natively; a browser tab has one thread).
-    parallel: bool,
-}
-
-impl Bands {
+impl Geometry {
     fn new(
         scene: &Scene,
         width: u32,
         height: u32,
-        plan: Plan,
-        parallel: bool,
-    ) -> Result<Bands, Error> {
-        let frame = Frame::new(scene, width, height, &plan)?;
-        let pixmap = Pixmap::new(width, height)
-            .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?;
-        Ok(Bands {
-            counters: frame.counters,
-            frame,
-            plan,
-            pixmap,
-            overflow: vec![false; (width as usize) * (height as usize)],
-            next_row: 0,
-            parallel,
-        })
-    }
-
-    /// Renders up to `rows` more rows; true when every row is done.
-    fn rows(&mut self, rows: usize) -> bool {
-        let (w, h) = (self.frame.width as usize, self.frame.height as usize);
-        let (y0, y1) = (self.next_row, (self.next_row + rows).min(h));
-        let rgba = &mut self.pixmap.data_mut()[y0 * w * 4..y1 * w * 4];
-        let overflow = &mut self.overflow[y0 * w..y1 * w];
-        let counters = self.frame.run_bands(y0, rgba, overflow, self.parallel);
-        self.counters.add(&counters);
-        self.next_row = y1;
-        y1 == h
-    }
-
-    fn finish(self, elapsed: Duration) -> Render {
-        Render {
-            pixmap: self.pixmap,
-            plan: self.plan,
-            counters: self.counters,
-            overflow: self.overflow,
-            elapsed,
-        }
-    }
-}
-
-impl Frame {
-    fn new(scene: &Scene, width: u32, height: u32, plan: &Plan) -> Result<Frame, Error> {
+        plan: &Plan,
+        meshes: &MeshCache,
+    ) -> Result<Geometry, Error> {
         scene.validate_values()?;
         if !(1..=MAX_SIZE).contains(&width) || !(1..=MAX_SIZE).contains(&height) {
             return Err(Error::Input(format!(
@@ -410,15 +380,11 @@ impl Frame {
             )));
         }
         let view = view_from_world(&scene.camera);
-        let clip_from_view = clip_from_view(&scene.camera, width, height);
-        let lights = EyeLight::all_from_scene(&scene.lights, &view);
-        let terms: Vec<_> = (0..lights.len()).map(|i| plan.light_terms(i)).collect();
-        let enabled: Vec<bool> = scene.lights.iter().map(|l| l.enabled).collect();
-        let m_a = rgb(scene.global_ambient);
         let mut counters = Counters::default();
         let mut objects = Vec::new();
         for (i, object) in scene.objects.iter().enumerate() {
-            let mesh = Mesh::for_shape(&object.shape, object.normals)
+            let mesh = meshes
+                .mesh(&object.shape, object.normals)
                 .map_err(|e| Error::Input(format!("object {i}: OBJ file {e}")))?;
             let view_from_object = view * object.transform.world_from_object();
             let linear = DMat3::from_mat4(view_from_object);
@@ -434,75 +400,46 @@ impl Frame {
                 .map(|&n| (normal_matrix * n).normalize_or_zero())
                 .collect();
             counters.vertices_transformed += mesh.positions.len() as u64;
-            let shader = Shader::new(
-                scene.technique,
-                &object.material,
-                m_a,
-                &lights,
-                &terms,
-                &enabled,
-                scene.specular_model,
-                scene.local_viewer,
-            )
-            .with_attenuation_clamp(scene.clamp_attenuation, scene.technique);
-            objects.push(ObjectData {
-                vertex_colour: vec![None; mesh.positions.len()],
+            objects.push(ObjectGeometry {
                 mesh,
-                shader,
                 p_eye,
                 n_eye,
                 mirrored: linear.determinant() < 0.0,
             });
         }
-        let halftone_n = match scene.output {
-            Output::Bilevel { n } => n,
-            _ => 0,
-        };
-        let mut frame = Frame {
+        let mut geometry = Geometry {
             objects,
             prepared: Vec::new(),
             width,
             height,
-            shading: scene.shading,
-            overflow: scene.overflow,
             depth_test: plan.runs(Stage::DepthTest),
-            all_stages: plan.all_stages,
-            grey: plan.runs(Stage::Grey),
-            gamma: plan.runs(Stage::Gamma).then_some(scene.gamma),
-            halftone: plan
-                .runs(Stage::Halftone)
-                .then(|| clustered_dot_thresholds(halftone_n))
-                .transpose()?,
-            halftone_n,
-            background: apply_overflow(DVec3::from(scene.background), Overflow::Clamp).0,
             counters,
         };
-        frame.prepare(&clip_from_view, scene.cull_back_faces);
-        Ok(frame)
+        geometry.prepare(
+            &clip_from_view(&scene.camera, width, height),
+            scene.cull_back_faces,
+        );
+        Ok(geometry)
     }
 
-    /// Clips, sets up and culls every triangle; lights faces (flat) and vertices (Gouraud)
-    /// that are drawn, once.
+    /// Clips, sets up and culls every triangle.
     fn prepare(&mut self, clip_from_view: &DMat4, cull: bool) {
         let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
-        let mut counts = TermCounts::default();
-        let mut counters = Counters::default();
-        let mut prepared = Vec::new();
-        for (o, object) in self.objects.iter_mut().enumerate() {
+        let c = &mut self.counters;
+        for (o, object) in self.objects.iter().enumerate() {
             let clip: Vec<DVec4> = object
                 .p_eye
                 .iter()
                 .map(|p| *clip_from_view * p.extend(1.0))
                 .collect();
             for (t, &tri) in object.mesh.triangles.iter().enumerate() {
-                counters.triangles_clipped += 1;
+                c.triangles_clipped += 1;
                 let vertices = [0, 1, 2].map(|k| ClipVertex {
                     clip: clip[tri[k] as usize],
                     varyings: identity[k],
                 });
                 let poly = clip_polygon(vertices);
                 let pieces = poly.vertices();
-                let mut flat = None;
                 for k in 1..pieces.len().saturating_sub(1) {
                     let screen = [pieces[0], pieces[k], pieces[k + 1]]
                         .map(|v| ScreenVertex::from_clip(&v, self.width, self.height));
@@ -512,202 +449,211 @@ impl Frame {
                         continue;
                     };
                     if cull {
-                        counters.cull_tests += 1;
+                        c.cull_tests += 1;
                         // A mirroring transform reverses every winding, so its outside faces
                         // arrive clockwise.
                         if setup.front_facing == object.mirrored {
                             continue;
                         }
                     }
-                    counters.triangles_rasterized += 1;
-                    if self.shading == Shading::Flat && !self.all_stages && flat.is_none() {
-                        let (p, n) = object.face(tri);
-                        counters.face_lightings += 1;
-                        let c = object.shader.shade(p, n, &mut counts);
-                        counters.overflow_rule += 1;
-                        flat = Some(apply_overflow(c, self.overflow));
-                    }
-                    if self.shading == Shading::Gouraud && !self.all_stages {
-                        for i in tri {
-                            let slot = &mut object.vertex_colour[i as usize];
-                            if slot.is_none() {
-                                let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
-                                counters.vertex_lightings += 1;
-                                let c = object.shader.shade(p, n, &mut counts);
-                                counters.overflow_rule += 1;
-                                let (after, _) = apply_overflow(c, self.overflow);
-                                *slot = Some((after, sane_max(c)));
-                            }
-                        }
-                    }
-                    prepared.push(Prepared {
+                    c.triangles_rasterized += 1;
+                    self.prepared.push(Prepared {
                         setup,
                         object: o,
                         triangle: t,
-                        flat: flat.unwrap_or_default(),
                     });
                 }
             }
         }
-        counters.terms = counts;
-        self.counters.add(&counters);
-        self.prepared = prepared;
     }
 
-    /// Threads and rows per band for `height` rows.
-    #[cfg(not(target_arch = "wasm32"))]
-    fn band_rows(height: usize) -> (usize, usize) {
-        // Asking the system reads cgroup files on Linux, which costs more than a small frame.
-        static THREADS: OnceLock<usize> = OnceLock::new();
-        let threads = *THREADS.get_or_init(|| {
-            std::thread::available_parallelism()
-                .map(|n| n.get())
-                .unwrap_or(1)
-                .clamp(1, 8)
-        });
-        let band = height.div_ceil(threads * 4).max(8);
-        (threads, band)
-    }
-
-    /// Rasterizes and post-processes rows `y0..` (as many as `overflow` holds) into `rgba` and
-    /// `overflow`, in parallel bands or all on this thread (the same bands either way, so the
-    /// same pixels).
-    #[cfg(not(target_arch = "wasm32"))]
-    fn run_bands(
-        &self,
-        y0: usize,
-        rgba: &mut [u8],
-        overflow: &mut [bool],
-        parallel: bool,
-    ) -> Counters {
+    /// Scans every triangle over rows `y0..` (as many as `seen` holds), depth-testing when
+    /// the plan says so, and records the triangle each pixel shows and its depth.
+    fn rasterize(&self, y0: usize, seen: &mut [u32], depth: &mut [f32], c: &mut Counters) {
         let w = self.width as usize;
-        let (threads, band) = Frame::band_rows(overflow.len() / w);
-        let threads = if parallel { threads } else { 1 };
-        let mut work: Vec<Vec<Band>> = (0..threads).map(|_| Vec::new()).collect();
-        for (i, (px, ov)) in rgba
-            .chunks_mut(band * w * 4)
-            .zip(overflow.chunks_mut(band * w))
-            .enumerate()
-        {
-            work[i % threads].push((y0 + i * band, px, ov));
-        }
-        let mut total = Counters::default();
-        std::thread::scope(|scope| {
-            let mut handles = Vec::new();
-            let mut work = work.into_iter();
-            let mine = work.next().unwrap_or_default();
-            for bands in work {
-                handles.push(scope.spawn(move || {
-                    let mut c = Counters::default();
-                    for (y0, px, ov) in bands {
-                        self.band(y0, px, ov, &mut c, None);
-                    }
-                    c
-                }));
-            }
-            for (y0, px, ov) in mine {
-                self.band(y0, px, ov, &mut total, None);
-            }
-            for h in handles {
-                // A band panicking would be a bug in this module; its counters are then lost
-                // but the picture's other bands are still returned.
-                if let Ok(c) = h.join() {
-                    total.add(&c);
-                }
-            }
-        });
-        total
-    }
-
-    /// In a browser tab there are no threads: the rows are one band.
-    #[cfg(target_arch = "wasm32")]
-    fn run_bands(
-        &self,
-        y0: usize,
-        rgba: &mut [u8],
-        overflow: &mut [bool],
-        _parallel: bool,
-    ) -> Counters {
-        let mut total = Counters::default();
-        if !overflow.is_empty() {
-            self.band(y0, rgba, overflow, &mut total, None);
-        }
-        total
-    }
-
-    /// Rows `y0..` of the picture (as many as `overflow` holds): scan every triangle, shade,
-    /// post-process and encode. `probe` records the last fragment written at one pixel.
-    fn band(
-        &self,
-        y0: usize,
-        rgba: &mut [u8],
-        overflow: &mut [bool],
-        c: &mut Counters,
-        mut probe: Option<(IVec2, &mut Hit)>,
-    ) {
-        let w = self.width as usize;
-        let rows = overflow.len() / w;
+        let rows = seen.len() / w;
         let (r0, r1) = (y0 as i32, (y0 + rows) as i32);
-        let mut colour = vec![self.background; overflow.len()];
-        let mut depth = vec![f32::INFINITY; if self.depth_test { overflow.len() } else { 0 }];
-        let mut counts = TermCounts::default();
-        // Flat shading's fast path needs no attribute, unless a probe wants the point.
-        let need_beta = self.shading != Shading::Flat || self.all_stages || probe.is_some();
+        seen.fill(0);
+        depth.fill(f32::INFINITY);
+        let mut fragments = 0u64;
         for (index, prep) in self.prepared.iter().enumerate() {
             let (top, bottom) = prep.setup.rows();
             if bottom < r0 || top >= r1 {
                 continue;
             }
-            let object = &self.objects[prep.object];
-            let tri = object.mesh.triangles[prep.triangle];
+            let id = index as u32 + 1;
             prep.setup.scan(r0, r1, |f| {
-                c.fragments += 1;
+                fragments += 1;
                 let i = (f.pixel.y - r0) as usize * w + f.pixel.x as usize;
-                if self.depth_test {
-                    c.depth_tests += 1;
-                    let z = f.z as f32;
-                    if z >= depth[i] {
-                        return;
-                    }
-                    depth[i] = z;
+                let z = f.z as f32;
+                if self.depth_test && z >= depth[i] {
+                    return;
                 }
-                let beta = if need_beta {
-                    prep.setup.interpolate(&prep.setup.weights(&f.b))
-                } else {
-                    [0.0; 3]
-                };
-                let (col, over) = self.shade_fragment(object, tri, prep, &beta, c, &mut counts);
-                colour[i] = col;
-                overflow[i] = over;
-                if let Some((pixel, hit)) = probe.as_mut()
-                    && *pixel == f.pixel
-                {
-                    **hit = Some((index, beta));
-                }
+                depth[i] = z;
+                seen[i] = id;
             });
         }
-        c.terms.add(&counts);
-        self.post_process(r0, &colour, rgba, c);
+        c.fragments += fragments;
+        if self.depth_test {
+            c.depth_tests += fragments;
+        }
+    }
+}
+
+impl Lighting {
+    /// Compiles the lighting of `scene` over `geometry` and lights each drawn face (flat) or
+    /// vertex (Gouraud) once.
+    fn new(scene: &Scene, geometry: &Geometry, plan: &Plan) -> Result<Lighting, Error> {
+        scene.validate_values()?;
+        let halftone_n = match scene.output {
+            Output::Bilevel { n } => n,
+            _ => 0,
+        };
+        let mut light = Lighting {
+            shaders: shaders(scene, plan),
+            flat: Vec::new(),
+            vertex_colour: Vec::new(),
+            shading: scene.shading,
+            overflow: scene.overflow,
+            all_stages: plan.all_stages,
+            grey: plan.runs(Stage::Grey),
+            gamma: plan.runs(Stage::Gamma).then_some(scene.gamma),
+            halftone: plan
+                .runs(Stage::Halftone)
+                .then(|| clustered_dot_thresholds(halftone_n))
+                .transpose()?,
+            halftone_n,
+            background: apply_overflow(DVec3::from(scene.background), Overflow::Clamp).0,
+            counters: Counters::default(),
+        };
+        if light.shaders.len() != geometry.objects.len() {
+            return Err(Error::Input(
+                "a re-shade needs the scene's objects of its last full render".into(),
+            ));
+        }
+        light.light_faces_and_vertices(geometry);
+        Ok(light)
     }
 
-    /// The colour of one fragment (after the overflow rule) and whether its sum overflowed.
+    fn light_faces_and_vertices(&mut self, geometry: &Geometry) {
+        if self.all_stages {
+            return;
+        }
+        let mut counts = TermCounts::default();
+        let c = &mut self.counters;
+        match self.shading {
+            Shading::Flat => {
+                // The pieces of one clipped triangle are consecutive and share its colour.
+                let mut last = None;
+                for prep in &geometry.prepared {
+                    let key = (prep.object, prep.triangle);
+                    if let Some((k, colour)) = last
+                        && k == key
+                    {
+                        self.flat.push(colour);
+                        continue;
+                    }
+                    let object = &geometry.objects[prep.object];
+                    let (p, n) = object.face(object.mesh.triangles[prep.triangle]);
+                    c.face_lightings += 1;
+                    let sum = self.shaders[prep.object].shade(p, n, &mut counts);
+                    c.overflow_rule += 1;
+                    let colour = apply_overflow(sum, self.overflow);
+                    self.flat.push(colour);
+                    last = Some((key, colour));
+                }
+            }
+            Shading::Gouraud => {
+                self.vertex_colour = geometry
+                    .objects
+                    .iter()
+                    .map(|o| vec![None; o.p_eye.len()])
+                    .collect();
+                for prep in &geometry.prepared {
+                    let object = &geometry.objects[prep.object];
+                    for i in object.mesh.triangles[prep.triangle] {
+                        let slot = &mut self.vertex_colour[prep.object][i as usize];
+                        if slot.is_none() {
+                            let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
+                            c.vertex_lightings += 1;
+                            let sum = self.shaders[prep.object].shade(p, n, &mut counts);
+                            c.overflow_rule += 1;
+                            let (after, _) = apply_overflow(sum, self.overflow);
+                            *slot = Some((after, sane_max(sum)));
+                        }
+                    }
+                }
+            }
+            Shading::Phong => {}
+        }
+        c.terms.add(&counts);
+    }
+
+    /// Shades rows `y0..` (as many as `seen` holds) from what each pixel shows, then
+    /// post-processes and encodes them into `rgba`.
+    fn shade(
+        &self,
+        geometry: &Geometry,
+        y0: usize,
+        seen: &[u32],
+        rgba: &mut [u8],
+        overflow: &mut [bool],
+        c: &mut Counters,
+    ) {
+        let w = geometry.width as usize;
+        let mut colour = vec![self.background; seen.len()];
+        let mut counts = TermCounts::default();
+        // Flat shading's fast path needs no attribute.
+        let need_beta = self.shading != Shading::Flat || self.all_stages;
+        let mut shaded = 0u64;
+        for (i, &s) in seen.iter().enumerate() {
+            let Some(index) = s.checked_sub(1) else {
+                overflow[i] = false;
+                continue;
+            };
+            shaded += 1;
+            let prep = &geometry.prepared[index as usize];
+            let object = &geometry.objects[prep.object];
+            let tri = object.mesh.triangles[prep.triangle];
+            let beta = if need_beta {
+                let pixel = IVec2::new((i % w) as i32, (y0 + i / w) as i32);
+                let f = prep.setup.fragment_at(pixel);
+                prep.setup.interpolate(&prep.setup.weights(&f.b))
+            } else {
+                [0.0; 3]
+            };
+            let (col, over) =
+                self.shade_fragment(object, tri, index as usize, prep, &beta, c, &mut counts);
+            colour[i] = col;
+            overflow[i] = over;
+        }
+        c.pixels_shaded += shaded;
+        c.terms.add(&counts);
+        self.post_process(y0 as i32, w, &colour, rgba, c);
+    }
+
+    /// The colour of one visible fragment (after the overflow rule) and whether its sum
+    /// overflowed.
     #[inline]
+    #[allow(clippy::too_many_arguments)]
     fn shade_fragment(
         &self,
-        object: &ObjectData,
+        object: &ObjectGeometry,
         tri: [u32; 3],
+        index: usize,
         prep: &Prepared,
         beta: &[f64; 3],
         c: &mut Counters,
         counts: &mut TermCounts,
     ) -> (DVec3, bool) {
+        let shader = &self.shaders[prep.object];
         let mix = |v: [DVec3; 3]| v[0] * beta[0] + v[1] * beta[1] + v[2] * beta[2];
         match (self.shading, self.all_stages) {
-            (Shading::Flat, false) => prep.flat,
+            (Shading::Flat, false) => self.flat[index],
             (Shading::Flat, true) => {
                 c.pixel_lightings += 1;
                 let (p, n) = object.face(tri);
-                let sum = object.shader.shade(p, n, counts);
+                let sum = shader.shade(p, n, counts);
                 c.overflow_rule += 1;
                 apply_overflow(sum, self.overflow)
             }
@@ -715,11 +661,11 @@ impl Frame {
                 let vertex = |i: u32, c: &mut Counters, counts: &mut TermCounts| {
                     if all {
                         let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
-                        let sum = object.shader.shade(p, n, counts);
+                        let sum = shader.shade(p, n, counts);
                         c.overflow_rule += 1;
                         (apply_overflow(sum, self.overflow).0, sane_max(sum))
                     } else {
-                        object.vertex_colour[i as usize].unwrap_or_default()
+                        self.vertex_colour[prep.object][i as usize].unwrap_or_default()
                     }
                 };
                 if all {
@@ -736,7 +682,7 @@ impl Frame {
                 let p = mix(tri.map(|i| object.p_eye[i as usize]));
                 let n = mix(tri.map(|i| object.n_eye[i as usize])).normalize_or_zero();
                 c.pixel_lightings += 1;
-                let sum = object.shader.shade(p, n, counts);
+                let sum = shader.shade(p, n, counts);
                 c.overflow_rule += 1;
                 apply_overflow(sum, self.overflow)
             }
@@ -744,8 +690,7 @@ impl Frame {
     }
 
     /// Grey, gamma, halftone and encoding of one band's colours into its RGBA rows.
-    fn post_process(&self, r0: i32, colour: &[DVec3], rgba: &mut [u8], c: &mut Counters) {
-        let w = self.width as usize;
+    fn post_process(&self, r0: i32, w: usize, colour: &[DVec3], rgba: &mut [u8], c: &mut Counters) {
         let encoder = encoder();
         if !self.grey && self.gamma.is_none() && self.halftone.is_none() {
             // Runs of one colour (the background, a flat face) are encoded once.
@@ -790,6 +735,468 @@ impl Frame {
             px.copy_from_slice(&[encoder.code(v.x), encoder.code(v.y), encoder.code(v.z), 255]);
         }
     }
+}
+
+/// One band of rows: its first row, its RGBA bytes, its overflow flags and what its pixels
+/// show (written by a full render, read by a re-shade).
+#[cfg(not(target_arch = "wasm32"))]
+type Band<'a> = (usize, &'a mut [u8], &'a mut [bool], Seen<'a>);
+
+/// A band's share of the visibility buffer.
+enum Seen<'a> {
+    /// A full render: rasterize into these (triangle seen, depth), then shade.
+    Fresh(&'a mut [u32], &'a mut [f32]),
+    /// A re-shade: shade from what an earlier render saw.
+    Cached(&'a [u32]),
+}
+
+/// Renders `scene` into a `width × height` pixmap (each 1 to [`MAX_SIZE`]), following its
+/// compiled plan.
+pub fn render(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
+    render_with(scene, width, height, Plan::compile(scene), true)
+}
+
+/// [`render`] with every band on the calling thread: the same pixels, without handing bands to
+/// other threads. On a busy machine each hand-off waits for the scheduler (milliseconds, far
+/// more than a small frame), so the Cost of accuracy lesson times this to compare the shading
+/// methods themselves.
+pub fn render_on_this_thread(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
+    render_with(scene, width, height, Plan::compile(scene), false)
+}
+
+/// The same picture with nothing skipped that the picture does not rule out (see
+/// [`Plan::all_stages`]): bit-identical to [`render`], and slower.
+pub fn render_all_stages(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
+    render_with(scene, width, height, Plan::all_stages(scene), true)
+}
+
+/// `scene` after `last`: re-shaded from `last`'s visibility buffer when [`redo`] says only
+/// the lighting changed and the size is the same, rendered in full otherwise. Either way the
+/// pixels are [`render`]'s.
+pub fn rerender(last: &Render, scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
+    let mut task = Rendering::new(scene.clone(), width, height).reusing(last);
+    loop {
+        if let Step::Done(result) = task.step() {
+            return result;
+        }
+    }
+}
+
+fn render_with(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    plan: Plan,
+    parallel: bool,
+) -> Result<Render, Error> {
+    let start = Instant::now();
+    let mut bands = Bands::full(scene, width, height, plan, &MeshCache::default(), parallel)?;
+    let rows = height as usize;
+    bands.rows(rows);
+    Ok(bands.finish(start.elapsed()))
+}
+
+/// [`render`] as a [`Task`]: the first step compiles the plan and prepares the triangles (or,
+/// re-using an earlier frame, only the lighting), the next ones render bands of rows. Natively
+/// one step renders every row, in parallel bands as [`render`] does; in a browser tab (one
+/// thread) a step renders about 4 ms of rows, as many as the last step's time per row
+/// predicts. The pixels never depend on the bands (each row is rendered on its own), and
+/// [`Render::elapsed`] is the time spent in the steps.
+pub struct Rendering {
+    /// What to render, until the first step.
+    request: Option<Request>,
+    bands: Option<Bands>,
+    /// Rows per step: `None` adapts to the target time.
+    fixed_rows: Option<usize>,
+    /// Rows for the next step when adapting.
+    rows: usize,
+    elapsed: Duration,
+}
+
+struct Request {
+    scene: Scene,
+    width: u32,
+    height: u32,
+    meshes: MeshCache,
+    /// An earlier frame's visibility to re-shade from.
+    reuse: Option<Arc<Visibility>>,
+}
+
+/// How long a step of [`Rendering`] aims to take when it adapts its rows.
+const STEP_TARGET: Duration = Duration::from_millis(4);
+
+impl Rendering {
+    /// The render of `scene` at `width × height`, nothing done yet.
+    pub fn new(scene: Scene, width: u32, height: u32) -> Rendering {
+        let fixed_rows = if cfg!(target_arch = "wasm32") {
+            None
+        } else {
+            Some(height as usize)
+        };
+        Rendering {
+            request: Some(Request {
+                scene,
+                width,
+                height,
+                meshes: MeshCache::default(),
+                reuse: None,
+            }),
+            bands: None,
+            fixed_rows,
+            rows: 1,
+            elapsed: Duration::ZERO,
+        }
+    }
+
+    /// The same render, `rows` rows (at least 1) per step.
+    pub fn rows_per_step(mut self, rows: usize) -> Rendering {
+        self.fixed_rows = Some(rows.max(1));
+        self
+    }
+
+    /// The same render taking its meshes from `meshes` (and leaving the ones it builds there).
+    pub fn with_meshes(mut self, meshes: &MeshCache) -> Rendering {
+        if let Some(r) = &mut self.request {
+            r.meshes = meshes.clone();
+        }
+        self
+    }
+
+    /// The same render re-shaded from `last`'s visibility buffer when only the lighting
+    /// changed since `last` ([`redo`]) and the size is the same.
+    pub fn reusing(mut self, last: &Render) -> Rendering {
+        if let Some(r) = &mut self.request
+            && last.visibility.size() == (r.width, r.height)
+            && redo(&last.scene, &r.scene) == Redo::Reshade
+        {
+            r.reuse = Some(Arc::clone(&last.visibility));
+        }
+        self
+    }
+}
+
+impl Task for Rendering {
+    type Output = Result<Render, Error>;
+
+    fn step(&mut self) -> Step<Result<Render, Error>> {
+        let start = Instant::now();
+        if let Some(request) = self.request.take() {
+            match Bands::new(request) {
+                Ok(bands) => self.bands = Some(bands),
+                Err(e) => return Step::Done(Err(e)),
+            }
+            self.elapsed += start.elapsed();
+            return Step::Pending(0.0);
+        }
+        let Some(bands) = &mut self.bands else {
+            // A finished task is not stepped again (see `Task`).
+            return Step::Pending(1.0);
+        };
+        let rows = self.fixed_rows.unwrap_or(self.rows);
+        let done = bands.rows(rows);
+        let spent = start.elapsed();
+        self.elapsed += spent;
+        if self.fixed_rows.is_none() {
+            let per_row = spent.as_secs_f64() / rows as f64;
+            let predicted = STEP_TARGET.as_secs_f64() / per_row.max(1e-9);
+            // At most doubling per step, so one slow band cannot be followed by a huge one.
+            self.rows = (predicted as usize).clamp(1, 2 * rows);
+        }
+        if done {
+            match self.bands.take() {
+                Some(bands) => Step::Done(Ok(bands.finish(self.elapsed))),
+                None => Step::Pending(1.0),
+            }
+        } else {
+            Step::Pending(bands.next_row as f32 / bands.height() as f32)
+        }
+    }
+}
+
+/// The visibility buffer of a render in progress.
+enum Source {
+    /// Being written by this render.
+    Fresh(Box<Visibility>),
+    /// An earlier render's, read only.
+    Cached(Arc<Visibility>),
+}
+
+/// A render in progress: the geometry, the lighting and the rows done so far.
+struct Bands {
+    source: Source,
+    lighting: Lighting,
+    scene: Scene,
+    plan: Plan,
+    pixmap: Pixmap,
+    overflow: Vec<bool>,
+    counters: Counters,
+    next_row: usize,
+    /// Whether bands go to other threads (natively; a browser tab has one thread).
+    parallel: bool,
+}
+
+impl Bands {
+    fn new(request: Request) -> Result<Bands, Error> {
+        let Request {
+            scene,
+            width,
+            height,
+            meshes,
+            reuse,
+        } = request;
+        let plan = Plan::compile(&scene);
+        match reuse {
+            Some(visibility) => Bands::reshade(scene, plan, visibility),
+            None => Bands::full(&scene, width, height, plan, &meshes, true),
+        }
+    }
+
+    fn full(
+        scene: &Scene,
+        width: u32,
+        height: u32,
+        plan: Plan,
+        meshes: &MeshCache,
+        parallel: bool,
+    ) -> Result<Bands, Error> {
+        let geometry = Geometry::new(scene, width, height, &plan, meshes)?;
+        let lighting = Lighting::new(scene, &geometry, &plan)?;
+        let pixels = (width as usize) * (height as usize);
+        let mut counters = geometry.counters;
+        counters.add(&lighting.counters);
+        let visibility = Visibility {
+            geometry,
+            seen: vec![0; pixels],
+            depth: vec![f32::INFINITY; pixels],
+        };
+        Bands::with(
+            Source::Fresh(Box::new(visibility)),
+            lighting,
+            scene.clone(),
+            plan,
+            counters,
+            parallel,
+        )
+    }
+
+    fn reshade(scene: Scene, plan: Plan, visibility: Arc<Visibility>) -> Result<Bands, Error> {
+        let lighting = Lighting::new(&scene, &visibility.geometry, &plan)?;
+        let counters = lighting.counters;
+        Bands::with(
+            Source::Cached(visibility),
+            lighting,
+            scene,
+            plan,
+            counters,
+            true,
+        )
+    }
+
+    fn with(
+        source: Source,
+        lighting: Lighting,
+        scene: Scene,
+        plan: Plan,
+        counters: Counters,
+        parallel: bool,
+    ) -> Result<Bands, Error> {
+        let geometry = match &source {
+            Source::Fresh(v) => &v.geometry,
+            Source::Cached(v) => &v.geometry,
+        };
+        let (width, height) = (geometry.width, geometry.height);
+        let pixmap = Pixmap::new(width, height)
+            .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?;
+        Ok(Bands {
+            source,
+            lighting,
+            scene,
+            plan,
+            pixmap,
+            overflow: vec![false; (width as usize) * (height as usize)],
+            counters,
+            next_row: 0,
+            parallel,
+        })
+    }
+
+    fn height(&self) -> usize {
+        self.pixmap.height() as usize
+    }
+
+    /// Renders up to `rows` more rows; true when every row is done.
+    fn rows(&mut self, rows: usize) -> bool {
+        let (w, h) = (self.pixmap.width() as usize, self.height());
+        let (y0, y1) = (self.next_row, (self.next_row + rows).min(h));
+        let rgba = &mut self.pixmap.data_mut()[y0 * w * 4..y1 * w * 4];
+        let overflow = &mut self.overflow[y0 * w..y1 * w];
+        let range = y0 * w..y1 * w;
+        let counters = match &mut self.source {
+            Source::Fresh(v) => {
+                let Visibility {
+                    geometry,
+                    seen,
+                    depth,
+                } = &mut **v;
+                let seen = Seen::Fresh(&mut seen[range.clone()], &mut depth[range]);
+                run_bands(
+                    geometry,
+                    &self.lighting,
+                    y0,
+                    rgba,
+                    overflow,
+                    seen,
+                    self.parallel,
+                )
+            }
+            Source::Cached(v) => {
+                let seen = Seen::Cached(&v.seen[range]);
+                run_bands(
+                    &v.geometry,
+                    &self.lighting,
+                    y0,
+                    rgba,
+                    overflow,
+                    seen,
+                    self.parallel,
+                )
+            }
+        };
+        self.counters.add(&counters);
+        self.next_row = y1;
+        y1 == h
+    }
+
+    fn finish(self, elapsed: Duration) -> Render {
+        let (visibility, reshaded) = match self.source {
+            Source::Fresh(v) => (Arc::new(*v), false),
+            Source::Cached(v) => (v, true),
+        };
+        Render {
+            pixmap: self.pixmap,
+            scene: self.scene,
+            plan: self.plan,
+            counters: self.counters,
+            reshaded,
+            overflow: self.overflow,
+            visibility,
+            elapsed,
+        }
+    }
+}
+
+/// Threads and rows per band for `height` rows.
+#[cfg(not(target_arch = "wasm32"))]
+fn band_rows(height: usize) -> (usize, usize) {
+    // Asking the system reads cgroup files on Linux, which costs more than a small frame.
+    static THREADS: OnceLock<usize> = OnceLock::new();
+    let threads = *THREADS.get_or_init(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+            .clamp(1, 8)
+    });
+    let band = height.div_ceil(threads * 4).max(8);
+    (threads, band)
+}
+
+/// One band: rasterized first in a full render, then shaded.
+fn band(
+    geometry: &Geometry,
+    lighting: &Lighting,
+    y0: usize,
+    rgba: &mut [u8],
+    overflow: &mut [bool],
+    seen: Seen,
+    c: &mut Counters,
+) {
+    let seen: &[u32] = match seen {
+        Seen::Fresh(seen, depth) => {
+            geometry.rasterize(y0, seen, depth, c);
+            seen
+        }
+        Seen::Cached(seen) => seen,
+    };
+    lighting.shade(geometry, y0, seen, rgba, overflow, c);
+}
+
+/// Renders rows `y0..` (as many as `overflow` holds) into `rgba` and `overflow`, in parallel
+/// bands or all on this thread (the same bands either way, so the same pixels).
+#[cfg(not(target_arch = "wasm32"))]
+fn run_bands(
+    geometry: &Geometry,
+    lighting: &Lighting,
+    y0: usize,
+    rgba: &mut [u8],
+    overflow: &mut [bool],
+    seen: Seen,
+    parallel: bool,
+) -> Counters {
+    let w = geometry.width as usize;
+    let (threads, band_height) = band_rows(overflow.len() / w);
+    let threads = if parallel { threads } else { 1 };
+    let mut work: Vec<Vec<Band>> = (0..threads).map(|_| Vec::new()).collect();
+    let n = band_height * w;
+    let seen_bands: Vec<Seen> = match seen {
+        Seen::Fresh(s, d) => s
+            .chunks_mut(n)
+            .zip(d.chunks_mut(n))
+            .map(|(s, d)| Seen::Fresh(s, d))
+            .collect(),
+        Seen::Cached(s) => s.chunks(n).map(Seen::Cached).collect(),
+    };
+    for (i, ((px, ov), seen)) in rgba
+        .chunks_mut(n * 4)
+        .zip(overflow.chunks_mut(n))
+        .zip(seen_bands)
+        .enumerate()
+    {
+        work[i % threads].push((y0 + i * band_height, px, ov, seen));
+    }
+    let mut total = Counters::default();
+    std::thread::scope(|scope| {
+        let mut handles = Vec::new();
+        let mut work = work.into_iter();
+        let mine = work.next().unwrap_or_default();
+        for bands in work {
+            handles.push(scope.spawn(move || {
+                let mut c = Counters::default();
+                for (y0, px, ov, seen) in bands {
+                    band(geometry, lighting, y0, px, ov, seen, &mut c);
+                }
+                c
+            }));
+        }
+        for (y0, px, ov, seen) in mine {
+            band(geometry, lighting, y0, px, ov, seen, &mut total);
+        }
+        for h in handles {
+            // A band panicking would be a bug in this module; its counters are then lost
+            // but the picture's other bands are still returned.
+            if let Ok(c) = h.join() {
+                total.add(&c);
+            }
+        }
+    });
+    total
+}
+
+/// In a browser tab there are no threads: the rows are one band.
+#[cfg(target_arch = "wasm32")]
+fn run_bands(
+    geometry: &Geometry,
+    lighting: &Lighting,
+    y0: usize,
+    rgba: &mut [u8],
+    overflow: &mut [bool],
+    seen: Seen,
+    _parallel: bool,
+) -> Counters {
+    let mut total = Counters::default();
+    if !overflow.is_empty() {
+        band(geometry, lighting, y0, rgba, overflow, seen, &mut total);
+    }
+    total
 }
 
 fn sane_max(c: DVec3) -> f64 {
@@ -893,43 +1300,51 @@ pub struct Probe {
 }
 
 /// Probes pixel `pixel` of the `width × height` render of `scene`: `None` when no object
-/// covers it or the scene is invalid.
+/// covers it or the scene is invalid. Rasterizes only the pixel's row; [`Render::probe`]
+/// reads a finished render's visibility buffer instead.
 pub fn probe(scene: &Scene, width: u32, height: u32, pixel: IVec2) -> Option<Probe> {
     if pixel.x < 0 || pixel.y < 0 || pixel.x as u32 >= width || pixel.y as u32 >= height {
         return None;
     }
     let plan = Plan::compile(scene);
-    let frame = Frame::new(scene, width, height, &plan).ok()?;
-    let mut hit = None;
-    let mut rgba = vec![0u8; width as usize * 4];
-    let mut overflow = vec![false; width as usize];
+    let geometry = Geometry::new(scene, width, height, &plan, &MeshCache::default()).ok()?;
+    let w = width as usize;
+    let (mut seen, mut depth) = (vec![0; w], vec![f32::INFINITY; w]);
     let mut c = Counters::default();
-    frame.band(
-        pixel.y as usize,
-        &mut rgba,
-        &mut overflow,
-        &mut c,
-        Some((pixel, &mut hit)),
-    );
-    let (index, beta) = hit?;
-    let prep = &frame.prepared[index];
-    let object = &frame.objects[prep.object];
+    geometry.rasterize(pixel.y as usize, &mut seen, &mut depth, &mut c);
+    probe_seen(scene, &geometry, &plan, seen[pixel.x as usize], pixel)
+}
+
+/// The probe at `pixel`, which shows prepared triangle `seen − 1` (nothing when 0).
+fn probe_seen(
+    scene: &Scene,
+    geometry: &Geometry,
+    plan: &Plan,
+    seen: u32,
+    pixel: IVec2,
+) -> Option<Probe> {
+    let prep = geometry.prepared.get(seen.checked_sub(1)? as usize)?;
+    let object = &geometry.objects[prep.object];
+    let shader = shaders(scene, plan).into_iter().nth(prep.object)?;
     let tri = object.mesh.triangles[prep.triangle];
+    let f = prep.setup.fragment_at(pixel);
+    let beta = prep.setup.interpolate(&prep.setup.weights(&f.b));
+    let (width, height) = (geometry.width, geometry.height);
     let mix = |v: [DVec3; 3]| v[0] * beta[0] + v[1] * beta[1] + v[2] * beta[2];
     let point = mix(tri.map(|i| object.p_eye[i as usize]));
     let (eval_p, n, breakdown) = match scene.shading {
         Shading::Flat => {
             let (p, n) = object.face(tri);
-            (p, n, object.shader.breakdown(p, n, scene.overflow))
+            (p, n, shader.breakdown(p, n, scene.overflow))
         }
         Shading::Phong => {
             let n = mix(tri.map(|i| object.n_eye[i as usize])).normalize_or_zero();
-            (point, n, object.shader.breakdown(point, n, scene.overflow))
+            (point, n, shader.breakdown(point, n, scene.overflow))
         }
         Shading::Gouraud => {
             let parts = tri.map(|i| {
                 let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
-                object.shader.breakdown(p, n, scene.overflow)
+                shader.breakdown(p, n, scene.overflow)
             });
             let n = mix(tri.map(|i| object.n_eye[i as usize])).normalize_or_zero();
             (

@@ -13,6 +13,7 @@ mod explain;
 mod light;
 mod lines;
 mod link;
+mod reshade;
 mod run;
 mod shade;
 mod space;

@@ -91,6 +91,66 @@ fn dragging_k_s_to_zero_changes_the_picture_and_drops_specular_from_the_plan() {
 }
 
 #[test]
+fn dragging_k_d_re_shades_from_the_visibility_buffer_and_rasterizes_nothing() {
+    let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 1400.0));
+    harness.get_by_label("Techniques").click();
+    harness.run();
+    // Technique #7 is the notes' formula, where k_d scales the diffuse term.
+    harness.get_by_label("Technique #7").click();
+    settle(&mut harness, illumination_busy);
+    let before = harness
+        .state()
+        .illumination
+        .shown_render()
+        .expect("a render")
+        .clone();
+
+    let slider = harness.get_by_role_and_label(Role::Slider, "k_d (diffuse)");
+    let rect = slider.rect();
+    // One frame per move while the background re-shades run, as in a user's drag.
+    harness.drag_at(rect.center());
+    harness.step();
+    for i in 1..=6 {
+        let t = i as f32 / 6.0;
+        harness.hover_at(rect.center() + (rect.left_center() - rect.center()) * t * 0.8);
+        harness.step();
+    }
+    harness.drop_at(rect.center() + (rect.left_center() - rect.center()) * 0.8);
+    settle(&mut harness, illumination_busy);
+
+    let after = harness
+        .state()
+        .illumination
+        .shown_render()
+        .expect("a render");
+    assert_ne!(
+        after.scene.objects[0].material.k_d, before.scene.objects[0].material.k_d,
+        "the drag moved k_d"
+    );
+    assert!(after.reshaded, "a k_d edit re-shades");
+    let c = &after.counters;
+    assert_eq!(
+        (c.vertices_transformed, c.triangles_rasterized, c.fragments),
+        (0, 0, 0)
+    );
+    assert!(c.pixels_shaded > 0);
+    assert_ne!(
+        before.pixmap.data(),
+        after.pixmap.data(),
+        "the preview changed"
+    );
+    let summary = after.summary();
+    assert!(summary.ends_with("rasterized 0 triangles"), "{summary}");
+    harness.run();
+    assert!(
+        harness
+            .query_by_label(&format!("Last frame: {summary}."))
+            .is_some(),
+        "the plan panel says what the last frame reused"
+    );
+}
+
+#[test]
 fn clicking_the_picture_takes_its_colour_apart() {
     let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 1000.0));
     settle(&mut harness, illumination_busy);

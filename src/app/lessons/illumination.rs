@@ -26,7 +26,7 @@ use crate::lessons::illumination::{
 use crate::link::Setup;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
-use crate::shade::render::{Probe, ProbeVector, probe};
+use crate::shade::render::{Probe, ProbeVector};
 
 /// What the Illumination lesson saves between runs: the lesson state (the same fields as
 /// before the state moved into the core, so saved state still loads).
@@ -120,9 +120,9 @@ impl IlluminationUi {
             }
         });
         match &self.probe {
-            Some((_, Some(p), _)) => {
+            Some((_, Some(p), (scene, _, _))) => {
                 ui.label("At the clicked point:");
-                explanation_ui(ui, &point_explanation(&self.lesson.scene, p), false);
+                explanation_ui(ui, &point_explanation(scene, p), false);
             }
             _ => {
                 let t = self.lesson.scene.technique;
@@ -297,16 +297,17 @@ impl IlluminationUi {
                 let at = area.pixmap_from_screen(pos);
                 self.clicked = Some(IVec2::new(at.x as i32, at.y as i32));
             }
-            if let Some(pixel) = self.clicked {
-                let key = (self.lesson.scene.clone(), w, h);
-                if self
+            // The probe reads the shown picture's visibility buffer: it describes what is on
+            // screen, and costs no rendering on the UI thread.
+            if let Some(pixel) = self.clicked
+                && let Some(shown) = &self.views[0].shown
+                && self
                     .probe
                     .as_ref()
-                    .is_none_or(|(p, _, k)| *p != pixel || *k != key)
-                {
-                    let found = probe(&self.lesson.scene, w, h, pixel);
-                    self.probe = Some((pixel, found, key));
-                }
+                    .is_none_or(|(p, _, k)| *p != pixel || *k != shown.request)
+            {
+                let found = shown.render.probe(pixel);
+                self.probe = Some((pixel, found, shown.request.clone()));
             }
             if let Some((_, Some(p), _)) = &self.probe {
                 draw_vectors(ui, &area, p);

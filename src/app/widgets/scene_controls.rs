@@ -275,6 +275,7 @@ pub fn plan_ui(ui: &mut egui::Ui, render: &Render, timings: bool) {
         ));
     }
     let c = &render.counters;
+    ui.label(format!("Last frame: {}.", render.summary()));
     ui.label(format!(
         "Lighting evaluated {} times per face, {} per vertex, {} per pixel; {} depth tests.",
         c.face_lightings, c.vertex_lightings, c.pixel_lightings, c.depth_tests,
