@@ -1,13 +1,12 @@
-//! `rasterlab render SCENE.ron -o OUT.png [--size WxH]` and `rasterlab plan SCENE.ron`: the
-//! scene renderer headless, the same code as the app's preview.
+//! `rasterlab render SCENE.ron -o OUT.png [--size WxH]` and `rasterlab plan SCENE.ron
+//! [--then EDITED.ron]`: the scene renderer headless, the same code as the app's preview.
 
 use std::io::Write;
 use std::path::PathBuf;
 
 use super::{Failure, TableOrJson};
 use crate::scene::Scene;
-use crate::shade::plan::Plan;
-use crate::shade::render::{MAX_SIZE, render};
+use crate::shade::render::{MAX_SIZE, render, rerender};
 
 /// The arguments of `rasterlab render`.
 #[derive(Debug, clap::Args)]
@@ -27,6 +26,14 @@ pub struct RenderArgs {
 pub struct PlanArgs {
     /// The scene file (RON).
     pub scene: PathBuf,
+    /// A second scene rendered after the first, as an edit in the app is: re-shaded from the
+    /// first frame's visibility buffer when only lighting or output differ. The plan and the
+    /// last frame's counters are then this scene's.
+    #[arg(long)]
+    pub then: Option<PathBuf>,
+    /// The size the frames are rendered at, WIDTHxHEIGHT, each 1 to 8192.
+    #[arg(long, default_value = "512x512", value_parser = parse_size)]
+    pub size: (u32, u32),
     /// Output format.
     #[arg(long, value_enum, default_value_t = TableOrJson::Table)]
     pub format: TableOrJson,
@@ -58,13 +65,29 @@ pub fn run_render(args: RenderArgs, out: &mut impl Write) -> Result<(), Failure>
     Ok(())
 }
 
-/// Runs `rasterlab plan`.
+/// Runs `rasterlab plan`: the plan, then what the last frame ran and reused, with its counters.
 pub fn run_plan(args: PlanArgs, out: &mut impl Write) -> Result<(), Failure> {
     let scene = Scene::load(&args.scene)?;
-    let plan = Plan::compile(&scene);
+    let (w, h) = args.size;
+    let first = render(&scene, w, h)?;
+    let last = match &args.then {
+        Some(path) => rerender(&first, &Scene::load(path)?, w, h)?,
+        None => first,
+    };
     match args.format {
-        TableOrJson::Json => writeln!(out, "{}", plan.to_json())?,
-        TableOrJson::Table => write!(out, "{}", plan.to_table())?,
+        TableOrJson::Json => {
+            let mut json = last.plan.to_json();
+            json["last_frame"] = serde_json::json!({
+                "reshaded": last.reshaded,
+                "summary": last.summary(),
+                "counters": last.counters,
+            });
+            writeln!(out, "{json}")?;
+        }
+        TableOrJson::Table => {
+            write!(out, "{}", last.plan.to_table())?;
+            writeln!(out, "last frame ({w}×{h}): {}", last.summary())?;
+        }
     }
     Ok(())
 }

@@ -243,3 +243,63 @@ fn plan_refuses_a_scene_whose_obj_is_missing() {
     assert!(out.stdout.is_empty());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn plan_then_a_lighting_edit_says_it_re_shaded_and_rasterized_nothing() {
+    let dir = temp_dir("plan-then");
+    let mut scene = rasterlab::scene::preset("phong_sphere").unwrap();
+    let first = dir.join("first.ron");
+    scene.save(&first).unwrap();
+    scene.objects[0].material.diffuse = [0.2, 0.9, 0.3, 1.0];
+    let lit = dir.join("lit.ron");
+    scene.save(&lit).unwrap();
+    scene.camera.eye[0] += 0.5;
+    let moved = dir.join("moved.ron");
+    scene.save(&moved).unwrap();
+    let run = |then: &std::path::Path, format: &str| {
+        let args = [
+            "plan",
+            first.to_str().unwrap(),
+            "--then",
+            then.to_str().unwrap(),
+            "--size",
+            "64x48",
+            "--format",
+            format,
+        ];
+        let out = rasterlab(&args, None);
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        String::from_utf8(out.stdout).unwrap()
+    };
+    let table = run(&lit, "table");
+    assert!(
+        table.contains("last frame (64×48): re-shaded ")
+            && table.contains(" pixels from the cached visibility buffer; rasterized 0 triangles"),
+        "{table}"
+    );
+    let v: serde_json::Value = serde_json::from_str(&run(&lit, "json")).unwrap();
+    assert_eq!(v["last_frame"]["reshaded"], true);
+    assert_eq!(v["last_frame"]["counters"]["triangles_rasterized"], 0);
+    assert!(
+        v["last_frame"]["counters"]["pixels_shaded"]
+            .as_u64()
+            .unwrap()
+            > 100
+    );
+    let v: serde_json::Value = serde_json::from_str(&run(&moved, "json")).unwrap();
+    assert_eq!(
+        v["last_frame"]["reshaded"], false,
+        "a camera move renders in full"
+    );
+    assert!(
+        v["last_frame"]["counters"]["triangles_rasterized"]
+            .as_u64()
+            .unwrap()
+            > 0
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
