@@ -1,58 +1,114 @@
-//! The scene renderer: a Phong-shaded sphere of 6,048 triangles lit by three lights, at
-//! 512×512 and 1024×1024 (targets: 8 ms and 25 ms per frame on the 2-core machine), and the
-//! plan's saving side by side with the all-stages path on scenes where it skips work.
+//! The scene renderer on the anchor scene of `../shared/bench/llvmpipe` (copied into
+//! `benches/anchor/`, so nothing outside the repository is read): a lit UV sphere, flat,
+//! Gouraud and Phong shading, 512² and 1024², S = 72 and 100 segments. Prints, per row, the
+//! median and the minimum of back-to-back frames in milliseconds, the figures
+//! `render_anchor.py` prints for llvmpipe, so the two can be run one after the other and
+//! compared as ratios (docs/performance.md).
+//!
+//! Rows: `full` is a whole frame as the app renders one after a geometry edit (meshes from the
+//! view's cache); `fresh meshes` builds the sphere again, as every frame did before the cache;
+//! `re-shade` is a lighting edit (the first light's diffuse) re-shaded from the last frame's
+//! visibility buffer. Then the plan against the all-stages path on `phong_sphere`.
+//!
+//! `cargo bench --no-default-features --bench render [-- FILTER]`; `RASTERLAB_FRAMES` sets
+//! the frames per row (default 30).
 
-use criterion::{Criterion, criterion_group, criterion_main};
-use rasterlab::scene::{Scene, Shading, preset};
-use rasterlab::shade::render::{render, render_all_stages};
 use std::hint::black_box;
+use std::time::Instant;
 
-fn sphere() -> Scene {
-    // phong_sphere: Sphere(stacks: 64, slices: 48), three lights, Phong shading.
-    preset("phong_sphere").unwrap_or_default()
-}
+use rasterlab::scene::{LightKind, Scene, Shading, preset};
+use rasterlab::shade::mesh::MeshCache;
+use rasterlab::shade::render::{Render, Rendering, render, render_all_stages, rerender};
 
-fn bench_frames(c: &mut Criterion) {
-    let mut group = c.benchmark_group("phong sphere, 6048 triangles, 3 lights");
-    group.sample_size(30);
-    let scene = sphere();
-    for size in [512u32, 1024] {
-        group.bench_function(format!("{size}x{size}"), |b| {
-            b.iter(|| black_box(render(&scene, size, size)))
-        });
+const ANCHOR: [(&str, &str); 6] = [
+    ("flat S=72", include_str!("anchor/flat_S72.ron")),
+    ("flat S=100", include_str!("anchor/flat_S100.ron")),
+    ("gouraud S=72", include_str!("anchor/gouraud_S72.ron")),
+    ("gouraud S=100", include_str!("anchor/gouraud_S100.ron")),
+    ("phong S=72", include_str!("anchor/phong_S72.ron")),
+    ("phong S=100", include_str!("anchor/phong_S100.ron")),
+];
+
+/// Median and minimum milliseconds of `frames` calls of `f` after three warm-up calls.
+fn time(frames: usize, mut f: impl FnMut()) -> (f64, f64) {
+    for _ in 0..3 {
+        f();
     }
-    group.finish();
+    let mut ms: Vec<f64> = (0..frames)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64() * 1e3
+        })
+        .collect();
+    ms.sort_by(f64::total_cmp);
+    (ms[ms.len() / 2], ms[0])
 }
 
-fn bench_plan(c: &mut Criterion) {
-    let mut group = c.benchmark_group("plan versus all stages, 512x512");
-    group.sample_size(20);
-    // No specular anywhere, directional lights: the plan drops specular, attenuation, spot
-    // and the z-buffer.
-    let mut matte = sphere();
+fn full(scene: &Scene, size: u32, meshes: &MeshCache) -> Render {
+    let mut task = Rendering::new(scene.clone(), size, size).with_meshes(meshes);
+    match rasterlab::work::run(&mut task, |_| true) {
+        Some(Ok(r)) => r,
+        _ => panic!("the anchor scene renders"),
+    }
+}
+
+fn main() {
+    let filter = std::env::args()
+        .skip(1)
+        .find(|a| !a.starts_with('-'))
+        .unwrap_or_default();
+    let frames: usize = std::env::var("RASTERLAB_FRAMES")
+        .ok()
+        .and_then(|f| f.parse().ok())
+        .unwrap_or(30)
+        .max(1);
+    let row = |name: String, f: &mut dyn FnMut()| {
+        if name.contains(&filter) {
+            let (median, min) = time(frames, f);
+            println!("| {name} | {median:.2} | {min:.2} |");
+        }
+    };
+    println!("| row | median ms | min ms |\n| --- | --- | --- |");
+    for (name, text) in ANCHOR {
+        let scene = Scene::from_ron(text).expect("an anchor scene parses");
+        let mut lit = scene.clone();
+        lit.lights[0].diffuse = [0.5, 0.7, 0.9, 1.0];
+        for size in [512u32, 1024] {
+            let meshes = MeshCache::default();
+            row(format!("{name} {size}² full"), &mut || {
+                black_box(full(&scene, size, &meshes));
+            });
+            row(format!("{name} {size}² fresh meshes"), &mut || {
+                black_box(render(&scene, size, size).ok());
+            });
+            let last = full(&scene, size, &meshes);
+            row(format!("{name} {size}² re-shade"), &mut || {
+                black_box(rerender(&last, &lit, size, size).ok());
+            });
+        }
+    }
+    let sphere = preset("phong_sphere").unwrap_or_default();
+    let mut matte = sphere.clone();
     matte.objects[0].material.specular = [0.0, 0.0, 0.0, 1.0];
     for light in &mut matte.lights {
-        light.kind = rasterlab::scene::LightKind::Directional;
+        light.kind = LightKind::Directional;
     }
-    let mut gouraud = sphere();
+    let mut gouraud = sphere.clone();
     gouraud.shading = Shading::Gouraud;
-    let mut flat = sphere();
+    let mut flat = sphere.clone();
     flat.shading = Shading::Flat;
     for (name, scene) in [
-        ("phong sphere", sphere()),
+        ("phong sphere", sphere),
         ("matte, directional", matte),
         ("gouraud", gouraud),
         ("flat", flat),
     ] {
-        group.bench_function(format!("{name}: plan"), |b| {
-            b.iter(|| black_box(render(&scene, 512, 512)))
+        row(format!("{name} 512²: plan"), &mut || {
+            black_box(render(&scene, 512, 512).ok());
         });
-        group.bench_function(format!("{name}: all stages"), |b| {
-            b.iter(|| black_box(render_all_stages(&scene, 512, 512)))
+        row(format!("{name} 512²: all stages"), &mut || {
+            black_box(render_all_stages(&scene, 512, 512).ok());
         });
     }
-    group.finish();
 }
-
-criterion_group!(benches, bench_frames, bench_plan);
-criterion_main!(benches);
