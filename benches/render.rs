@@ -82,10 +82,13 @@ fn main() {
             row(format!("{name} {size}² fresh meshes"), &mut || {
                 black_box(render(&scene, size, size).ok());
             });
-            let last = full(&scene, size, &meshes);
-            row(format!("{name} {size}² re-shade"), &mut || {
-                black_box(rerender(&last, &lit, size, size).ok());
-            });
+            let reshade = format!("{name} {size}² re-shade");
+            if reshade.contains(&filter) {
+                let last = full(&scene, size, &meshes);
+                row(reshade, &mut || {
+                    black_box(rerender(&last, &lit, size, size).ok());
+                });
+            }
         }
     }
     let sphere = preset("phong_sphere").unwrap_or_default();

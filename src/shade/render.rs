@@ -601,35 +601,46 @@ impl Lighting {
         c: &mut Counters,
     ) {
         let w = geometry.width as usize;
-        let mut colour = vec![self.background; seen.len()];
+        // One row of colours at a time: a buffer that small is reused by the allocator, where
+        // a band's worth would be fresh pages (faults and clearing) every band of every frame.
+        let mut colour = vec![self.background; w];
         let mut counts = TermCounts::default();
-        // Flat shading's fast path needs no attribute.
-        let need_beta = self.shading != Shading::Flat || self.all_stages;
+        // Flat shading's fast path needs no attribute, only the face's colour.
+        let flat_fast = self.shading == Shading::Flat && !self.all_stages;
         let mut shaded = 0u64;
-        for (i, &s) in seen.iter().enumerate() {
-            let Some(index) = s.checked_sub(1) else {
-                overflow[i] = false;
-                continue;
-            };
-            shaded += 1;
-            let prep = &geometry.prepared[index as usize];
-            let object = &geometry.objects[prep.object];
-            let tri = object.mesh.triangles[prep.triangle];
-            let beta = if need_beta {
-                let pixel = IVec2::new((i % w) as i32, (y0 + i / w) as i32);
-                let f = prep.setup.fragment_at(pixel);
-                prep.setup.interpolate(&prep.setup.weights(&f.b))
-            } else {
-                [0.0; 3]
-            };
-            let (col, over) =
-                self.shade_fragment(object, tri, index as usize, prep, &beta, c, &mut counts);
-            colour[i] = col;
-            overflow[i] = over;
+        let rows = seen
+            .chunks(w)
+            .zip(overflow.chunks_mut(w))
+            .zip(rgba.chunks_mut(w * 4));
+        for (row, ((seen, overflow), rgba)) in rows.enumerate() {
+            let y = y0 + row;
+            for (x, (&s, (col, over))) in seen
+                .iter()
+                .zip(colour.iter_mut().zip(overflow.iter_mut()))
+                .enumerate()
+            {
+                let Some(index) = s.checked_sub(1) else {
+                    (*col, *over) = (self.background, false);
+                    continue;
+                };
+                shaded += 1;
+                let index = index as usize;
+                if flat_fast {
+                    (*col, *over) = self.flat[index];
+                    continue;
+                }
+                let prep = &geometry.prepared[index];
+                let object = &geometry.objects[prep.object];
+                let tri = object.mesh.triangles[prep.triangle];
+                let f = prep.setup.fragment_at(IVec2::new(x as i32, y as i32));
+                let beta = prep.setup.interpolate(&prep.setup.weights(&f.b));
+                (*col, *over) =
+                    self.shade_fragment(object, tri, index, prep, &beta, c, &mut counts);
+            }
+            self.post_process(y as i32, w, &colour[..seen.len()], rgba, c);
         }
         c.pixels_shaded += shaded;
         c.terms.add(&counts);
-        self.post_process(y0 as i32, w, &colour, rgba, c);
     }
 
     /// The colour of one visible fragment (after the overflow rule) and whether its sum
