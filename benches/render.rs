@@ -6,9 +6,10 @@
 //! compared as ratios (docs/performance.md).
 //!
 //! Rows: `full` is a whole frame as the app renders one after a geometry edit (meshes from the
-//! view's cache); `fresh meshes` builds the sphere again, as every frame did before the cache;
-//! `re-shade` is a lighting edit (the first light's diffuse) re-shaded from the last frame's
-//! visibility buffer. Then the plan against the all-stages path on `phong_sphere`.
+//! view's cache, the replaced frame's buffers filled again); `fresh meshes` is `render`, which
+//! builds the sphere and allocates every buffer again, as every frame did before; `re-shade`
+//! is a lighting edit (the first light's diffuse) re-shaded from the last frame's visibility
+//! buffer, as the app does it. Then the plan against the all-stages path on `phong_sphere`.
 //!
 //! `cargo bench --no-default-features --bench render [-- FILTER]`; `RASTERLAB_FRAMES` sets
 //! the frames per row (default 30).
@@ -18,7 +19,7 @@ use std::time::Instant;
 
 use rasterlab::scene::{LightKind, Scene, Shading, preset};
 use rasterlab::shade::mesh::MeshCache;
-use rasterlab::shade::render::{Render, Rendering, render, render_all_stages, rerender};
+use rasterlab::shade::render::{Render, Rendering, render, render_all_stages};
 
 const ANCHOR: [(&str, &str); 6] = [
     ("flat S=72", include_str!("anchor/flat_S72.ron")),
@@ -45,8 +46,13 @@ fn time(frames: usize, mut f: impl FnMut()) -> (f64, f64) {
     (ms[ms.len() / 2], ms[0])
 }
 
-fn full(scene: &Scene, size: u32, meshes: &MeshCache) -> Render {
+/// A full frame as the app renders one: meshes from the cache, the replaced frame's buffers
+/// filled again.
+fn full(scene: &Scene, size: u32, meshes: &MeshCache, spare: Option<Render>) -> Render {
     let mut task = Rendering::new(scene.clone(), size, size).with_meshes(meshes);
+    if let Some(spare) = spare {
+        task = task.recycling(spare);
+    }
     match rasterlab::work::run(&mut task, |_| true) {
         Some(Ok(r)) => r,
         _ => panic!("the anchor scene renders"),
@@ -76,17 +82,24 @@ fn main() {
         lit.lights[0].diffuse = [0.5, 0.7, 0.9, 1.0];
         for size in [512u32, 1024] {
             let meshes = MeshCache::default();
+            let mut spare = None;
             row(format!("{name} {size}² full"), &mut || {
-                black_box(full(&scene, size, &meshes));
+                spare = Some(black_box(full(&scene, size, &meshes, spare.take())));
             });
             row(format!("{name} {size}² fresh meshes"), &mut || {
                 black_box(render(&scene, size, size).ok());
             });
             let reshade = format!("{name} {size}² re-shade");
             if reshade.contains(&filter) {
-                let last = full(&scene, size, &meshes);
+                let last = full(&scene, size, &meshes, None);
+                let mut spare: Option<Render> = None;
                 row(reshade, &mut || {
-                    black_box(rerender(&last, &lit, size, size).ok());
+                    let mut task = Rendering::new(lit.clone(), size, size).reusing(&last);
+                    if let Some(spare) = spare.take() {
+                        task = task.recycling(spare);
+                    }
+                    spare = rasterlab::work::run(&mut task, |_| true).and_then(Result::ok);
+                    black_box(&spare);
                 });
             }
         }

@@ -44,6 +44,8 @@ pub struct SceneView {
     pub error: Option<String>,
     /// The meshes of this view's renders.
     meshes: MeshCache,
+    /// The render the shown one replaced, whose buffers the next render fills again.
+    spare: Option<Render>,
 }
 
 impl SceneView {
@@ -56,6 +58,7 @@ impl SceneView {
             shown: None,
             error: None,
             meshes: MeshCache::default(),
+            spare: None,
         }
     }
 
@@ -68,7 +71,8 @@ impl SceneView {
                 Poll::Running(_) => {}
                 Poll::Done(Ok(render)) => {
                     let request = request.clone();
-                    self.shown = Some(self.upload(ctx, request, render));
+                    let shown = self.upload(ctx, request, render);
+                    self.spare = self.shown.replace(shown).map(|old| old.render);
                     self.error = None;
                     self.job = None;
                 }
@@ -90,6 +94,9 @@ impl SceneView {
         let mut rendering = Rendering::new(scene, w, h).with_meshes(&self.meshes);
         if let Some(shown) = &self.shown {
             rendering = rendering.reusing(&shown.render);
+        }
+        if let Some(spare) = self.spare.take() {
+            rendering = rendering.recycling(spare);
         }
         let rendering = map(rendering, |r| r.map_err(|e| e.to_string()));
         let job = Job::start(ctx, "Rendering…", rendering);

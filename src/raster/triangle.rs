@@ -303,7 +303,7 @@ impl<const N: usize> TriangleSetup<N> {
     }
 
     /// The fragment at `pixel` from its biased edge values `e`.
-    #[inline]
+    #[inline(always)]
     fn fragment(&self, pixel: IVec2, e: [i64; 3]) -> Fragment {
         let inv_area = 1.0 / self.area2 as f64;
         // Undo the bias for the weights: it only decides ties.

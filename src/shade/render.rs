@@ -801,7 +801,8 @@ fn render_with(
     parallel: bool,
 ) -> Result<Render, Error> {
     let start = Instant::now();
-    let mut bands = Bands::full(scene, width, height, plan, &MeshCache::default(), parallel)?;
+    let meshes = MeshCache::default();
+    let mut bands = Bands::full(scene, width, height, plan, &meshes, None, parallel)?;
     let rows = height as usize;
     bands.rows(rows);
     Ok(bands.finish(start.elapsed()))
@@ -831,6 +832,54 @@ struct Request {
     meshes: MeshCache,
     /// An earlier frame's visibility to re-shade from.
     reuse: Option<Arc<Visibility>>,
+    /// A finished render whose buffers this one may fill again.
+    spare: Option<Render>,
+}
+
+/// The per-pixel buffers of a render: the pixmap, the overflow flags, and the visibility
+/// buffer's triangle and depth. A frame fills every element of each, so a finished render's
+/// buffers of the same size are reused as they are: fresh ones cost a page fault and a cleared
+/// page every 4 KiB, about a quarter of a flat frame.
+struct Buffers {
+    pixmap: Pixmap,
+    overflow: Vec<bool>,
+    seen: Vec<u32>,
+    depth: Vec<f32>,
+}
+
+impl Buffers {
+    /// `spare`'s buffers when it is `width × height`, new ones otherwise; the visibility
+    /// buffer only when no other render shares it (`fresh`: when this frame rasterizes).
+    fn new(width: u32, height: u32, spare: Option<Render>, fresh: bool) -> Result<Buffers, Error> {
+        let pixels = (width as usize) * (height as usize);
+        let spare = spare.filter(|r| r.pixmap.width() == width && r.pixmap.height() == height);
+        let (pixmap, overflow, visibility) = match spare {
+            Some(r) => (
+                Some(r.pixmap),
+                Some(r.overflow),
+                Arc::try_unwrap(r.visibility).ok(),
+            ),
+            None => (None, None, None),
+        };
+        let pixmap = match pixmap {
+            Some(p) => p,
+            None => Pixmap::new(width, height)
+                .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?,
+        };
+        let (seen, depth) = match visibility {
+            Some(v) if fresh && v.seen.len() == pixels => (v.seen, v.depth),
+            _ if fresh => (vec![0; pixels], vec![f32::INFINITY; pixels]),
+            _ => (Vec::new(), Vec::new()),
+        };
+        Ok(Buffers {
+            pixmap,
+            overflow: overflow
+                .filter(|o| o.len() == pixels)
+                .unwrap_or_else(|| vec![false; pixels]),
+            seen,
+            depth,
+        })
+    }
 }
 
 /// How long a step of [`Rendering`] aims to take when it adapts its rows.
@@ -851,6 +900,7 @@ impl Rendering {
                 height,
                 meshes: MeshCache::default(),
                 reuse: None,
+                spare: None,
             }),
             bands: None,
             fixed_rows,
@@ -869,6 +919,16 @@ impl Rendering {
     pub fn with_meshes(mut self, meshes: &MeshCache) -> Rendering {
         if let Some(r) = &mut self.request {
             r.meshes = meshes.clone();
+        }
+        self
+    }
+
+    /// The same render filling `spare`'s buffers again (when it has this size and no other
+    /// render shares its visibility buffer) instead of allocating new ones: pass the render
+    /// this one replaces.
+    pub fn recycling(mut self, spare: Render) -> Rendering {
+        if let Some(r) = &mut self.request {
+            r.spare = Some(spare);
         }
         self
     }
@@ -954,11 +1014,12 @@ impl Bands {
             height,
             meshes,
             reuse,
+            spare,
         } = request;
         let plan = Plan::compile(&scene);
         match reuse {
-            Some(visibility) => Bands::reshade(scene, plan, visibility),
-            None => Bands::full(&scene, width, height, plan, &meshes, true),
+            Some(visibility) => Bands::reshade(scene, plan, visibility, spare),
+            None => Bands::full(&scene, width, height, plan, &meshes, spare, true),
         }
     }
 
@@ -968,66 +1029,52 @@ impl Bands {
         height: u32,
         plan: Plan,
         meshes: &MeshCache,
+        spare: Option<Render>,
         parallel: bool,
     ) -> Result<Bands, Error> {
         let geometry = Geometry::new(scene, width, height, &plan, meshes)?;
         let lighting = Lighting::new(scene, &geometry, &plan)?;
-        let pixels = (width as usize) * (height as usize);
         let mut counters = geometry.counters;
         counters.add(&lighting.counters);
+        let buffers = Buffers::new(width, height, spare, true)?;
         let visibility = Visibility {
             geometry,
-            seen: vec![0; pixels],
-            depth: vec![f32::INFINITY; pixels],
+            seen: buffers.seen,
+            depth: buffers.depth,
         };
-        Bands::with(
-            Source::Fresh(Box::new(visibility)),
-            lighting,
-            scene.clone(),
-            plan,
-            counters,
-            parallel,
-        )
-    }
-
-    fn reshade(scene: Scene, plan: Plan, visibility: Arc<Visibility>) -> Result<Bands, Error> {
-        let lighting = Lighting::new(&scene, &visibility.geometry, &plan)?;
-        let counters = lighting.counters;
-        Bands::with(
-            Source::Cached(visibility),
-            lighting,
-            scene,
-            plan,
-            counters,
-            true,
-        )
-    }
-
-    fn with(
-        source: Source,
-        lighting: Lighting,
-        scene: Scene,
-        plan: Plan,
-        counters: Counters,
-        parallel: bool,
-    ) -> Result<Bands, Error> {
-        let geometry = match &source {
-            Source::Fresh(v) => &v.geometry,
-            Source::Cached(v) => &v.geometry,
-        };
-        let (width, height) = (geometry.width, geometry.height);
-        let pixmap = Pixmap::new(width, height)
-            .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?;
         Ok(Bands {
-            source,
+            source: Source::Fresh(Box::new(visibility)),
             lighting,
-            scene,
+            scene: scene.clone(),
             plan,
-            pixmap,
-            overflow: vec![false; (width as usize) * (height as usize)],
+            pixmap: buffers.pixmap,
+            overflow: buffers.overflow,
             counters,
             next_row: 0,
             parallel,
+        })
+    }
+
+    fn reshade(
+        scene: Scene,
+        plan: Plan,
+        visibility: Arc<Visibility>,
+        spare: Option<Render>,
+    ) -> Result<Bands, Error> {
+        let lighting = Lighting::new(&scene, &visibility.geometry, &plan)?;
+        let counters = lighting.counters;
+        let (width, height) = visibility.size();
+        let buffers = Buffers::new(width, height, spare, false)?;
+        Ok(Bands {
+            source: Source::Cached(visibility),
+            lighting,
+            scene,
+            plan,
+            pixmap: buffers.pixmap,
+            overflow: buffers.overflow,
+            counters,
+            next_row: 0,
+            parallel: true,
         })
     }
 

@@ -255,3 +255,36 @@ fn the_probe_reads_the_visibility_buffer_as_a_fresh_probe_finds_it() {
         }
     }
 }
+
+#[test]
+fn a_render_filling_a_replaced_frame_s_buffers_is_the_same_render() {
+    use rasterlab::shade::render::Rendering;
+    let run = |task: &mut Rendering| rasterlab::work::run(task, |_| true).unwrap().unwrap();
+    let scenes: Vec<Scene> = presets().into_iter().map(|(_, _, s)| s).collect();
+    let mut spare = None;
+    for (i, scene) in scenes.iter().enumerate() {
+        // The spare is the previous preset's frame: other triangles, other colours.
+        let mut task = Rendering::new(scene.clone(), W, H);
+        if let Some(s) = spare.take() {
+            task = task.recycling(s);
+        }
+        let recycled = run(&mut task);
+        assert_same_picture(
+            &recycled,
+            &render(scene, W, H).unwrap(),
+            &format!("preset {i}"),
+        );
+        let mut lit = scene.clone();
+        lit.background = [0.3, 0.2, 0.1];
+        let reshaded = run(&mut Rendering::new(lit.clone(), W, H)
+            .reusing(&recycled)
+            .recycling(recycled.clone()));
+        assert!(reshaded.reshaded);
+        assert_same_picture(
+            &reshaded,
+            &render(&lit, W, H).unwrap(),
+            &format!("preset {i} lit"),
+        );
+        spare = Some(recycled);
+    }
+}
