@@ -17,8 +17,8 @@
 use std::hint::black_box;
 use std::time::Instant;
 
-use rasterlab::scene::{LightKind, Scene, Shading, preset};
-use rasterlab::shade::mesh::MeshCache;
+use rasterlab::scene::{LightKind, Normals, Scene, Shading, preset};
+use rasterlab::shade::mesh::{Mesh, MeshCache};
 use rasterlab::shade::render::{Render, Rendering, render, render_all_stages};
 
 const ANCHOR: [(&str, &str); 6] = [
@@ -103,6 +103,24 @@ fn main() {
                 });
             }
         }
+    }
+    let shapes = [(36, 72), (50, 100)].map(|(stacks, slices)| {
+        (
+            format!("S={slices} sphere"),
+            rasterlab::scene::Shape::Sphere { stacks, slices },
+        )
+    });
+    let teapot = rasterlab::scene::Shape::Obj {
+        asset: "teapot".into(),
+    };
+    for (name, shape) in shapes.into_iter().chain([("teapot (OBJ)".into(), teapot)]) {
+        row(format!("building the {name}'s mesh"), &mut || {
+            black_box(Mesh::for_shape(&shape, Normals::Mesh).ok());
+        });
+        let cache = MeshCache::default();
+        row(format!("the {name}'s mesh from the cache"), &mut || {
+            black_box(cache.mesh(&shape, Normals::Mesh).ok());
+        });
     }
     let sphere = preset("phong_sphere").unwrap_or_default();
     let mut matte = sphere.clone();
