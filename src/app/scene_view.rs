@@ -44,7 +44,8 @@ pub struct SceneView {
     pub error: Option<String>,
     /// The meshes of this view's renders.
     meshes: MeshCache,
-    /// The render the shown one replaced, whose buffers the next render fills again.
+    /// The render the shown one replaced, whose buffers the next render fills again; dropped
+    /// as soon as a frame asks for nothing new.
     spare: Option<Render>,
 }
 
@@ -86,6 +87,11 @@ impl SceneView {
         }
         let current = self.shown.as_ref().is_some_and(|s| s.request == wanted)
             || self.failed.as_ref() == Some(&wanted);
+        if current {
+            // Nothing to render: the spare frame's buffers are only worth their memory while
+            // renders follow one another (a drag).
+            self.spare = None;
+        }
         if current || self.job.is_some() {
             return;
         }
