@@ -276,6 +276,8 @@ pub struct ShaderLight {
     pub terms: Terms,
     /// Disabled lights are evaluated only by the all-stages path, and then not added.
     pub enabled: bool,
+    /// `cos(cutoff)`, once per frame rather than at every point the spot lights.
+    pub cos_cutoff: f64,
 }
 
 /// How many times each term of each light ran, and how many evaluations there were.
@@ -466,6 +468,7 @@ impl Shader {
                     ..terms
                 },
                 enabled,
+                cos_cutoff: light.spot_cutoff_deg.to_radians().cos(),
             })
             .collect();
         Shader {
@@ -634,8 +637,7 @@ impl Shader {
             count[4] += 1;
             if light.is_spot() {
                 let cos_angle = -l.dot(light.spot_direction);
-                let cos_cutoff = light.spot_cutoff_deg.to_radians().cos();
-                parts.spot = if cos_angle >= cos_cutoff {
+                parts.spot = if cos_angle >= sl.cos_cutoff {
                     cos_angle.max(0.0).powf(light.spot_exponent)
                 } else {
                     0.0
