@@ -4,7 +4,10 @@
 //!
 //! Pipeline: object → eye space (lighting happens here, as in OpenGL) → clip space → clipping
 //! before the divide → screen → triangle setup (fill rule, culling) → rows in parallel bands:
-//! scan, depth test, shade, overflow rule → grey, gamma, halftone → sRGB encoding.
+//! scan and depth test into the [`Visibility`] buffer (which triangle each pixel shows), then
+//! shade each covered pixel once, overflow rule → grey, gamma, halftone → sRGB encoding. An
+//! edit of lighting alone ([`crate::shade::edit::redo`]) keeps the visibility buffer and runs
+//! only the second pass, with the same arithmetic, so it gets the same pixels.
 //!
 //! Every fragment carries `β`, its barycentric coordinates in the *original* mesh triangle
 //! (clipping interpolates them in clip space, the scan perspective-correctly), and every

@@ -251,6 +251,14 @@ fn the_probe_reads_the_visibility_buffer_as_a_fresh_probe_finds_it() {
         for (x, y) in [(W / 2, H / 2), (W / 3, H / 2), (W / 2, H / 3), (1, 1)] {
             let pixel = glam::IVec2::new(x as i32, y as i32);
             let fresh = rasterlab::shade::render::probe(&scene, W, H, pixel);
+            let seen = r.visibility.at(pixel);
+            assert_eq!(
+                seen.map(|(object, _)| object),
+                fresh.as_ref().map(|p| p.object)
+            );
+            if let Some((_, depth)) = seen {
+                assert!((-1.0..=1.0).contains(&depth), "{name}: NDC depth {depth}");
+            }
             assert_eq!(r.probe(pixel), fresh, "{name} at {pixel}");
         }
     }
