@@ -1543,6 +1543,14 @@ mod tests {
     }
 
     #[test]
+    fn counts_are_grouped_by_thousands() {
+        let cases = [(0, "0"), (999, "999"), (1000, "1,000"), (61_438, "61,438")];
+        for (n, text) in cases.into_iter().chain([(1_234_567, "1,234,567")]) {
+            assert_eq!(thousands(n), text);
+        }
+    }
+
+    #[test]
     fn a_refused_scene_ends_the_task_with_its_message() {
         let mut scene = preset("phong_sphere").unwrap();
         scene.gamma = -1.0;
