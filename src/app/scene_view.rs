@@ -3,11 +3,16 @@
 //! runs, requests are not queued; when it finishes, the frame it wakes asks for the scene as it
 //! is then. Dragging a slider never queues stale frames, and the UI always shows the last
 //! finished image.
+//!
+//! A lighting-only edit (see [`crate::shade::edit::redo`]) re-shades from the shown render's
+//! visibility buffer instead of rendering in full, and every render takes its meshes from the
+//! view's [`MeshCache`], so a mesh is built once per shape and tessellation, not per frame.
 
 use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
 
 use crate::app::job::{Job, Poll};
 use crate::scene::Scene;
+use crate::shade::mesh::MeshCache;
 use crate::shade::render::{Render, Rendering};
 use crate::work::map;
 
@@ -37,6 +42,11 @@ pub struct SceneView {
     pub shown: Option<Shown>,
     /// Why the last render failed (the scene is refused), if it did.
     pub error: Option<String>,
+    /// The meshes of this view's renders.
+    meshes: MeshCache,
+    /// The render the shown one replaced, whose buffers the next render fills again; dropped
+    /// as soon as a frame asks for nothing new.
+    spare: Option<Render>,
 }
 
 impl SceneView {
@@ -48,6 +58,8 @@ impl SceneView {
             failed: None,
             shown: None,
             error: None,
+            meshes: MeshCache::default(),
+            spare: None,
         }
     }
 
@@ -60,7 +72,8 @@ impl SceneView {
                 Poll::Running(_) => {}
                 Poll::Done(Ok(render)) => {
                     let request = request.clone();
-                    self.shown = Some(self.upload(ctx, request, render));
+                    let shown = self.upload(ctx, request, render);
+                    self.spare = self.shown.replace(shown).map(|old| old.render);
                     self.error = None;
                     self.job = None;
                 }
@@ -74,14 +87,24 @@ impl SceneView {
         }
         let current = self.shown.as_ref().is_some_and(|s| s.request == wanted)
             || self.failed.as_ref() == Some(&wanted);
+        if current {
+            // Nothing to render: the spare frame's buffers are only worth their memory while
+            // renders follow one another (a drag).
+            self.spare = None;
+        }
         if current || self.job.is_some() {
             return;
         }
         let request = wanted;
         let (scene, w, h) = request.clone();
-        let rendering = map(Rendering::new(scene, w, h), |r| {
-            r.map_err(|e| e.to_string())
-        });
+        let mut rendering = Rendering::new(scene, w, h).with_meshes(&self.meshes);
+        if let Some(shown) = &self.shown {
+            rendering = rendering.reusing(&shown.render);
+        }
+        if let Some(spare) = self.spare.take() {
+            rendering = rendering.recycling(spare);
+        }
+        let rendering = map(rendering, |r| r.map_err(|e| e.to_string()));
         let job = Job::start(ctx, "Rendering…", rendering);
         self.job = Some((job, request));
     }

@@ -28,7 +28,7 @@ use crate::link::Setup;
 use crate::num;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
-use crate::shade::render::{Probe, probe};
+use crate::shade::render::Probe;
 
 /// What the Illumination lesson saves between runs: the lesson state (the same fields as
 /// before the state moved into the core, so saved state still loads).
@@ -126,9 +126,9 @@ impl IlluminationUi {
             }
         });
         match &self.probe {
-            Some((_, Some(p), _)) => {
+            Some((_, Some(p), (scene, _, _))) => {
                 ui.label("At the clicked point:");
-                explanation_ui(ui, &point_explanation(&self.lesson.scene, p), false);
+                explanation_ui(ui, &point_explanation(scene, p), false);
             }
             _ => {
                 let t = self.lesson.scene.technique;
@@ -302,18 +302,19 @@ impl IlluminationUi {
             {
                 self.clicked = Some(view_offset(area.pixmap_from_screen(pos), w, h));
             }
-            if let Some(at) = self.clicked {
-                let half = 0.5 * f64::from(h);
-                let pixel = (DVec2::new(f64::from(w), f64::from(h)) * 0.5 + at * half).floor();
-                let pixel = IVec2::new(pixel.x as i32, pixel.y as i32);
-                let key = (self.lesson.scene.clone(), w, h);
+            // The probe reads the shown picture's visibility buffer: it describes what is on
+            // screen, and costs no rendering on the UI thread.
+            if let Some(at) = self.clicked
+                && let Some(shown) = &self.views[0].shown
+            {
+                let pixel = pixel_at(at, &shown.render.pixmap);
                 if self
                     .probe
                     .as_ref()
-                    .is_none_or(|(p, _, k)| *p != pixel || *k != key)
+                    .is_none_or(|(p, _, k)| *p != pixel || *k != shown.request)
                 {
-                    let found = probe(&self.lesson.scene, w, h, pixel);
-                    self.probe = Some((pixel, found, key));
+                    let found = shown.render.probe(pixel);
+                    self.probe = Some((pixel, found, shown.request.clone()));
                 }
             }
             if let Some((_, Some(p), _)) = &self.probe {
@@ -332,6 +333,13 @@ impl IlluminationUi {
             ));
         }
     }
+}
+
+/// The pixel of `picture` at offset `at` from its centre, in half-heights.
+fn pixel_at(at: DVec2, picture: &Pixmap) -> IVec2 {
+    let (w, h) = (f64::from(picture.width()), f64::from(picture.height()));
+    let p = (DVec2::new(w, h) * 0.5 + at * (0.5 * h)).floor();
+    IVec2::new(p.x as i32, p.y as i32)
 }
 
 /// Pixmap position `at` of a `w` × `h` picture as an offset from its centre in units of half
@@ -537,10 +545,9 @@ impl Lesson for IlluminationUi {
         let Some(at) = &mut self.clicked else {
             return;
         };
-        let half = self
-            .probe
-            .as_ref()
-            .map_or(1.0, |(_, _, (_, _, h))| 0.5 * f64::from(*h).max(1.0));
+        let half = self.views[0].shown.as_ref().map_or(1.0, |shown| {
+            0.5 * f64::from(shown.render.pixmap.height()).max(1.0)
+        });
         match key {
             Key::ArrowRight => at.x += 1.0 / half,
             Key::ArrowLeft => at.x -= 1.0 / half,
