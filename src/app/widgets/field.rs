@@ -140,6 +140,8 @@ impl<N: Numeric> Widget for Field<'_, N> {
                 .ui(ui)
             }
         };
+        // The shown text is rounded to fit; the hover gives the value itself.
+        let response = response.on_hover_text(format!("= {}", num::exact(before)));
         if let Some(why) = refused.into_inner() {
             let name = if self.name.is_empty() {
                 self.prefix.trim().trim_end_matches('=').trim().to_owned()
