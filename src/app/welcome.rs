@@ -1,5 +1,6 @@
 //! The first page: what rasterlab is, how to step, where the notes are, every lesson with what it
-//! teaches, and what to try in the current one. Shown at the first start and from Help.
+//! teaches, and what to try in the current one. Shown at the first start and from Help; Escape,
+//! Start or the close button dismiss it.
 
 use egui::RichText;
 
@@ -70,7 +71,7 @@ pub fn welcome_ui(ctx: &egui::Context, current: LessonId) -> Option<Choice> {
                 }
             });
         });
-    if !open {
+    if !open || ctx.input(|i| i.key_pressed(egui::Key::Escape)) {
         choice = Some(Choice::Close);
     }
     choice

@@ -271,7 +271,7 @@ impl CirclesUi {
     }
 
     fn variant_ui(&mut self, ui: &mut egui::Ui, timings: bool) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("Variant");
             let before = self.lesson.variant;
             egui::ComboBox::from_id_salt("circle-variant")
@@ -327,7 +327,7 @@ impl CirclesUi {
 
     fn quiz_ui(&mut self, ui: &mut egui::Ui) {
         let trace = self.trace();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let quiz = &self.lesson.quiz;
             ui.label(format!("Score: {} of {}", quiz.correct, quiz.asked));
             if ui.button("Reset score").clicked() {
@@ -358,7 +358,7 @@ impl CirclesUi {
         }
         if self.lesson.current_in(&trace).decision.is_some() {
             ui.label("Which pixel comes next?");
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for choice in [CircleChoice::E, CircleChoice::SE] {
                     let name = choice.name();
                     if ui
@@ -538,7 +538,7 @@ impl Lesson for CirclesUi {
              d = F(M) at the midpoint M; the other seven octants are mirrors.",
         );
         ui.separator();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.strong("Stepping");
             ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
                 .on_hover_text("Predict each choice before it is revealed");
@@ -546,7 +546,7 @@ impl Lesson for CirclesUi {
         let len = self.trace().decision_count();
         if self.lesson.quiz.enabled {
             self.quiz_ui(ui);
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if ui.button("Reset").clicked() {
                     self.lesson.stepper.reset();
                 }

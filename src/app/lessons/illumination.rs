@@ -171,7 +171,7 @@ impl IlluminationUi {
             &mut self.lesson.compare_specular,
             "Phong and Blinn–Phong side by side (n_Blinn = 4·n_Phong)",
         );
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label("Overflow");
             ui.selectable_value(
                 &mut self.lesson.scene.overflow,
@@ -468,7 +468,7 @@ impl Lesson for IlluminationUi {
             .show(ui, |ui| {
                 let count = self.lesson.scene.objects.len();
                 if count > 1 {
-                    ui.horizontal(|ui| {
+                    ui.horizontal_wrapped(|ui| {
                         let label = ui.label("Object");
                         ui.add(field::slider(&mut self.object, 0..=count - 1).name("object"))
                             .labelled_by(label.id);

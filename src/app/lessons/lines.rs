@@ -151,7 +151,7 @@ impl LinesUi {
 
     fn tie_ui(&mut self, ui: &mut egui::Ui, timings: bool) {
         self.readout.ui(ui, "midpoint", timings);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("Tie rule (d = 0)");
             egui::ComboBox::from_id_salt("tie")
                 .selected_text(self.lesson.tie.cli_name())
@@ -198,7 +198,7 @@ impl LinesUi {
 
     fn quiz_ui(&mut self, ui: &mut egui::Ui) {
         let trace = self.lesson.trace();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(format!(
                 "Score: {} of {}",
                 self.lesson.quiz.correct, self.lesson.quiz.asked
@@ -231,7 +231,7 @@ impl LinesUi {
         }
         if self.lesson.current().decision.is_some() {
             ui.label("Which pixel comes next?");
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 for choice in [Choice::Straight, Choice::Diagonal] {
                     let name = trace.choice_name(choice);
                     if ui
@@ -371,7 +371,7 @@ impl Lesson for LinesUi {
              midpoint M between the two candidates says which side of M the line passes.",
         );
         ui.separator();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.strong("Stepping");
             ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
                 .on_hover_text("Predict each choice before it is revealed");
@@ -379,7 +379,7 @@ impl Lesson for LinesUi {
         let len = self.lesson.trace().decision_count();
         if self.lesson.quiz.enabled {
             self.quiz_ui(ui);
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 if ui.button("Reset").clicked() {
                     self.lesson.stepper.reset();
                 }

@@ -77,9 +77,15 @@ pub trait Lesson {
             .default_size(380.0_f32.min(max))
             .size_range(CONTROLS_MIN..=max)
             .show(ui, |ui| {
+                let visible = ui.available_width() - ui.spacing().scroll.bar_width - 6.0;
                 egui::ScrollArea::both()
                     .auto_shrink([false, false])
-                    .show(ui, |ui| self.controls_ui(ui, env));
+                    .show(ui, |ui| {
+                        // Text wraps at the visible width even when one row is wider and
+                        // scrolls.
+                        ui.set_max_width(visible);
+                        self.controls_ui(ui, env)
+                    });
             })
             .response
             .rect;

@@ -114,7 +114,7 @@ impl ShadingUi {
             return;
         };
         if let Shape::Sphere { stacks, slices } = &mut object.shape {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label("Tessellation (bands of latitude)");
                 let mut n = *stacks;
                 if ui
@@ -136,7 +136,7 @@ impl ShadingUi {
                 2 * u64::from(*slices) * u64::from(stacks.saturating_sub(1))
             ));
         }
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label("Vertex normals");
             ui.selectable_value(&mut object.normals, Normals::Mesh, "analytic (the mesh's)");
             ui.selectable_value(
@@ -162,7 +162,7 @@ impl ShadingUi {
 
     fn trace_ui(&mut self, ui: &mut egui::Ui) {
         ui.label(RichText::new("Scan conversion of one triangle").strong());
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.selectable_value(
                 &mut self.lesson.trace_normals,
                 false,
@@ -300,7 +300,7 @@ impl ShadingUi {
 
     fn profile_ui(&mut self, ui: &mut egui::Ui, height: f32) {
         ui.label(RichText::new("Mach bands: the intensity along a scanline").strong());
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("Scanline");
             ui.add(egui::Slider::new(&mut self.lesson.scanline, 0.0..=1.0).show_value(false))
                 .labelled_by(label.id);

@@ -207,7 +207,7 @@ impl TransformsUi {
     }
 
     fn steps_ui(&mut self, ui: &mut egui::Ui) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label("Object");
             ui.selectable_value(&mut self.lesson.object, Object::LetterF, "2D letter F");
             ui.selectable_value(&mut self.lesson.object, Object::Cube, "3D cube");
@@ -221,7 +221,7 @@ impl TransformsUi {
         let mut rows = Vec::new();
         let count = self.lesson.steps.len();
         for (i, step) in self.lesson.steps.iter_mut().enumerate() {
-            let row = ui.horizontal(|ui| {
+            let row = ui.horizontal_wrapped(|ui| {
                 let handle_id = egui::Id::unique(("transform-step-drag", i));
                 ui.dnd_drag_source(handle_id, i, |ui| {
                     ui.label(RichText::new("≡").size(20.0))
@@ -360,7 +360,7 @@ impl TransformsUi {
         let Some(animation) = &mut self.animation else {
             return;
         };
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.selectable_value(&mut animation.reading, Reading::Points, "On points (R→L)");
             ui.selectable_value(
                 &mut animation.reading,
@@ -368,7 +368,7 @@ impl TransformsUi {
                 "On the frame (L→R)",
             );
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let play = if animation.playing { "Pause" } else { "Play" };
             if ui.button(play).clicked() {
                 animation.playing = !animation.playing;
@@ -514,7 +514,7 @@ impl TransformsUi {
         reasoning_ui(ui, &NO_TRANSLATION_3X3, |_| {});
         ui.separator();
         let l = &mut self.lesson;
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("α");
             ui.add(
                 field::slider(&mut l.alpha, -1.0..=2.0)
@@ -849,7 +849,7 @@ impl Lesson for TransformsUi {
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
         ui.heading("Spaces and transformations");
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.selectable_value(&mut self.page, Page::Matrices, "4×4 matrices");
             ui.selectable_value(&mut self.page, Page::AffineSpace, "Points and vectors");
         });

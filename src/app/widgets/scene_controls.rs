@@ -112,7 +112,7 @@ fn take_loaded(
 
 /// A colour of the scene (linear RGB, alpha kept) with a picker and its numbers.
 fn colour_ui(ui: &mut egui::Ui, name: &str, colour: &mut Rgba) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let label = ui.label(name);
         let mut rgb = [colour[0], colour[1], colour[2]].map(|c| c.clamp(0.0, 1.0) as f32);
         let response = egui::color_picker::color_edit_button_rgb(ui, &mut rgb);
@@ -138,7 +138,7 @@ fn coefficient_ui(
     value: &mut f64,
     range: std::ops::RangeInclusive<f64>,
 ) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let label = ui.label(name);
         ui.add(field::slider(value, range).name(name))
             .labelled_by(label.id);
@@ -183,7 +183,7 @@ pub fn material_ui(ui: &mut egui::Ui, technique: Technique, material: &mut Mater
         });
     }
     reads(ui, MaterialInput::Shininess, &mut |ui| {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("Shininess σ (n)");
             // Four decades (1 to 10⁴, and 0 at the far left) on a long track: about 55 points
             // per decade, so a drag moves σ smoothly instead of jumping to 0.
@@ -219,13 +219,13 @@ pub fn material_ui(ui: &mut egui::Ui, technique: Technique, material: &mut Mater
 /// One light's fields; returns true when its Remove button was clicked.
 pub fn light_ui(ui: &mut egui::Ui, index: usize, light: &mut Light) -> bool {
     let mut remove = false;
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut light.enabled, format!("Light {index}"));
         ui.selectable_value(&mut light.kind, LightKind::Directional, "directional");
         ui.selectable_value(&mut light.kind, LightKind::Positional, "positional");
         remove = ui.button("Remove").clicked();
     });
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let label = ui.label(match light.kind {
             LightKind::Directional => "Towards the light",
             LightKind::Positional => "Position",
@@ -243,7 +243,7 @@ pub fn light_ui(ui: &mut egui::Ui, index: usize, light: &mut Light) -> bool {
     colour_ui(ui, "Diffuse I_d", &mut light.diffuse);
     colour_ui(ui, "Specular I_s", &mut light.specular);
     if light.kind == LightKind::Positional {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("Attenuation 1/(k_c + k_l d + k_q d²)");
             for (name, v) in [
                 ("k_c", &mut light.k_c),
@@ -267,7 +267,7 @@ pub fn light_ui(ui: &mut egui::Ui, index: usize, light: &mut Light) -> bool {
         if light.spot_cutoff_deg < 180.0 {
             light.spot_cutoff_deg = light.spot_cutoff_deg.min(90.0);
             coefficient_ui(ui, "Spot exponent e", &mut light.spot_exponent, 0.0..=128.0);
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label("Spot direction");
                 for (axis, v) in ["x", "y", "z"].into_iter().zip(&mut light.spot_direction) {
                     ui.add(
@@ -286,7 +286,7 @@ pub fn light_ui(ui: &mut egui::Ui, index: usize, light: &mut Light) -> bool {
 
 /// Output (colour, grey, halftoned) and display gamma.
 pub fn output_ui(ui: &mut egui::Ui, scene: &mut Scene) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Output");
         ui.selectable_value(&mut scene.output, Output::Colour, "colour");
         ui.selectable_value(&mut scene.output, Output::Grey, "grey");
@@ -296,7 +296,7 @@ pub fn output_ui(ui: &mut egui::Ui, scene: &mut Scene) {
         }
     });
     if let Output::Bilevel { n } = &mut scene.output {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let label = ui.label("Pattern size n");
             ui.add(field::slider(n, crate::light::halftone::N_RANGE).name("n"))
                 .labelled_by(label.id);
@@ -338,7 +338,7 @@ pub fn plan_ui(ui: &mut egui::Ui, render: &Render, timings: bool) {
 
 /// Flat, Gouraud or Phong shading.
 pub fn shading_ui(ui: &mut egui::Ui, shading: &mut Shading) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("Shading");
         ui.selectable_value(shading, Shading::Flat, "flat");
         ui.selectable_value(shading, Shading::Gouraud, "Gouraud");
@@ -374,7 +374,7 @@ pub fn shape_ui(ui: &mut egui::Ui, shape: &mut Shape) {
     });
     match shape {
         Shape::Sphere { stacks, slices } => {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label("Tessellation (stacks, slices)");
                 ui.add(field::drag(stacks, 2..=MAX_TESSELLATION).name("stacks"))
                     .labelled_by(label.id);
@@ -383,7 +383,7 @@ pub fn shape_ui(ui: &mut egui::Ui, shape: &mut Shape) {
             });
         }
         Shape::Torus { rings, sides, .. } => {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label("Tessellation (rings, sides)");
                 ui.add(field::drag(rings, 3..=MAX_TESSELLATION).name("rings"))
                     .labelled_by(label.id);
@@ -392,7 +392,7 @@ pub fn shape_ui(ui: &mut egui::Ui, shape: &mut Shape) {
             });
         }
         Shape::Obj { asset } => {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
                 let label = ui.label("OBJ model (built-in name or file path)");
                 ui.add(egui::TextEdit::singleline(asset).desired_width(160.0))
                     .labelled_by(label.id);

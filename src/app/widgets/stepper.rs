@@ -48,7 +48,7 @@ pub fn stepper_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
             stepper.run_to_end(len);
         }
     });
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let label = ui.label("Speed");
         ui.add(
             field::slider(&mut stepper.steps_per_second, Stepper::SPEED_RANGE)
@@ -59,7 +59,7 @@ pub fn stepper_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
         )
         .labelled_by(label.id);
     });
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         let label = ui.label("Timeline");
         let mut position = stepper.position;
         let slider = egui::Slider::new(&mut position, 0..=len.max(1))
