@@ -119,7 +119,14 @@ fn draw_candidates(
         ..Stroke::default()
     };
     let outline = paint(palette.candidate);
-    for candidate in trace.candidates(pixel) {
+    // A candidate past the 32-bit grid (beside a line along its edge) has no cell to outline.
+    let cells = trace.candidates(pixel).into_iter().filter_map(|c| {
+        Some(IVec2::new(
+            i32::try_from(c.x).ok()?,
+            i32::try_from(c.y).ok()?,
+        ))
+    });
+    for candidate in cells {
         if let Some(rect) = view.cell_rect(size, candidate, 2.0 * f64::from(scale)) {
             let path = PathBuilder::from_rect(rect);
             pixmap.stroke_path(&path, &outline, &stroke, Transform::identity(), None);

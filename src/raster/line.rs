@@ -286,10 +286,11 @@ impl LineTrace {
         }
     }
 
-    /// The two candidates for the pixel after `pixel`: `[straight, diagonal]`.
-    pub fn candidates(&self, pixel: IVec2) -> [IVec2; 2] {
-        let straight = pixel + self.major_step;
-        [straight, straight + self.minor_step]
+    /// The two candidates for the pixel after `pixel`: `[straight, diagonal]`, in 64 bits: on
+    /// a line along the edge of the 32-bit grid the candidate never taken lies one past it.
+    pub fn candidates(&self, pixel: IVec2) -> [glam::I64Vec2; 2] {
+        let straight = pixel.as_i64vec2() + self.major_step.as_i64vec2();
+        [straight, straight + self.minor_step.as_i64vec2()]
     }
 
     /// The compass name of a move from this line's pixels (`E`, `NE`, `N`, …; y up).

@@ -184,3 +184,33 @@ fn the_naive_rule_is_not_reversible_on_slope_one_half() {
         .collect();
     assert_ne!(sorted(forward), sorted(backward));
 }
+
+/// A line along the top edge of the 32-bit grid: its diagonal candidate lies one past the grid,
+/// and stepping and explaining every decision must still work (the monkey test found an
+/// overflow there).
+#[test]
+fn a_line_along_the_grid_edge_explains_every_step() {
+    use rasterlab::lessons::explain::line::line_step;
+    for (from, to) in [
+        (
+            IVec2::new(i32::MAX - 5, i32::MAX),
+            IVec2::new(i32::MAX, i32::MAX),
+        ),
+        (
+            IVec2::new(i32::MIN, i32::MIN),
+            IVec2::new(i32::MIN + 5, i32::MIN),
+        ),
+        (
+            IVec2::new(i32::MAX, i32::MAX - 5),
+            IVec2::new(i32::MAX, i32::MAX),
+        ),
+    ] {
+        for tie in TieRule::ALL {
+            let trace = LineTrace::new(from, to, tie);
+            for step in trace.steps() {
+                let explanation = line_step(&trace, &step);
+                assert!(!explanation.lines.is_empty());
+            }
+        }
+    }
+}

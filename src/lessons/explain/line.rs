@@ -43,7 +43,7 @@ pub fn line_step(trace: &LineTrace, step: &LineStep) -> Explanation {
     let k = i128::from(step.k);
     let v = i128::from(offset.dot(trace.minor_step.as_i64vec2()));
     let (du, dv) = (i128::from(trace.du), i128::from(trace.dv));
-    let twice_m = straight.as_i64vec2() * 2 + trace.minor_step.as_i64vec2();
+    let twice_m = straight * 2 + trace.minor_step.as_i64vec2();
 
     e.push(
         LineKind::Note,
