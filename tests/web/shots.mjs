@@ -1,0 +1,21 @@
+// Screenshots of every lesson in headless Chromium, opened by link, for looking at:
+//   node shots.mjs OUTDIR [WIDTHxHEIGHT] [present]
+import { mkdir } from "node:fs/promises";
+import { launch, link, open, serve, settle } from "./harness.mjs";
+
+const [out = "/tmp/webshots", size = "1280x800", present] = process.argv.slice(2);
+const [width, height] = size.split("x").map(Number);
+const LESSONS = ["lines", "circles", "transforms", "viewing", "achromatic", "colour",
+  "illumination", "shading", "accuracy"];
+await mkdir(out, { recursive: true });
+const server = await serve();
+const browser = await launch();
+for (const lesson of LESSONS) {
+  const body = `v1/${lesson}${present ? "/present=on" : ""}`;
+  const { page } = await open(browser, server.base + link(body), { width, height });
+  await settle(page);
+  await page.screenshot({ path: `${out}/${lesson}.png` });
+  await page.close();
+}
+await browser.close();
+await server.close();
