@@ -72,6 +72,19 @@ impl ViewCanvas {
         let s = self.pixmap_from_screen(s);
         s.is_finite().then_some(s)
     }
+
+    /// The scene vertex whose image is nearest the pixmap position `at`, if one is within
+    /// `reach` pixels: what a click picks. Vertices behind the near plane have no image and
+    /// cannot be picked; of two images equally near, the lower index wins.
+    pub fn vertex_at(&self, at: DVec2, reach: f64) -> Option<usize> {
+        scene_vertices(&self.lesson)
+            .into_iter()
+            .enumerate()
+            .filter_map(|(i, p)| Some((i, self.screen_from_model(p)?.distance(at))))
+            .filter(|&(_, distance)| distance <= reach)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
+    }
 }
 
 /// Rasterizes the scene (`None` for an empty size) and says how many edges were clipped or
@@ -304,6 +317,31 @@ mod tests {
         let expected = c.pixmap_from_screen(DVec2::new(h.x / h.w, h.y / h.w));
         assert_eq!(c.screen_from_model(p), Some(expected));
         assert_eq!(c.screen_from_model(DVec3::new(0.0, 0.0, -4.0)), None);
+    }
+
+    #[test]
+    fn a_click_picks_the_nearest_vertex_image_within_reach() {
+        for projection in [Projection::Orthographic, Projection::Perspective] {
+            let c = view(ViewingLesson::default(), projection);
+            for (i, p) in scene_vertices(&c.lesson).into_iter().enumerate() {
+                let s = c
+                    .screen_from_model(p)
+                    .expect("the default scene is in front");
+                // A vertex hidden behind another in orthographic projection has the same image,
+                // so the check is on the image, not the index.
+                let exact = c.vertex_at(s, 0.0).expect("the vertex itself");
+                assert!(exact <= i);
+                assert_eq!(
+                    c.screen_from_model(scene_vertices(&c.lesson)[exact]),
+                    Some(s)
+                );
+                let at = s + DVec2::new(2.0, -1.0);
+                let picked = c.vertex_at(at, 6.0).expect("a vertex within reach");
+                let q = c.screen_from_model(scene_vertices(&c.lesson)[picked]);
+                assert!(q.is_some_and(|q| q.distance(at) <= s.distance(at)));
+            }
+            assert_eq!(c.vertex_at(DVec2::new(-100.0, -100.0), 6.0), None);
+        }
     }
 
     #[test]

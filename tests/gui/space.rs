@@ -137,3 +137,48 @@ fn the_product_animation_plays_once_and_stops() {
         "Play at the end starts again"
     );
 }
+
+/// Clicking a vertex's image in either view picks it, and the slider follows.
+#[test]
+fn clicking_a_vertex_in_either_view_picks_it() {
+    use egui::{Event, Modifiers, PointerButton};
+    use rasterlab::canvas::palette::CanvasStyle;
+    use rasterlab::canvas::viewing::ViewCanvas;
+    use rasterlab::lessons::viewing::{Projection, scene_vertices};
+
+    let mut harness = harness_at(VIEWING, Vec2::new(1280.0, 900.0));
+    for (projection, name, vertex) in [
+        (Projection::Orthographic, "orthographic view of", 13),
+        (Projection::Perspective, "perspective view of", 26),
+    ] {
+        let rect = harness.get_by_label_contains(name).rect();
+        let lesson = harness.state().viewing.lesson.clone();
+        assert_ne!(lesson.picked, vertex);
+        let canvas = ViewCanvas {
+            width: rect.width().round() as u32,
+            height: rect.height().round() as u32,
+            style: CanvasStyle::default(),
+            lesson: lesson.clone(),
+            projection,
+        };
+        let p = scene_vertices(&lesson)[vertex];
+        let s = canvas.screen_from_model(p).expect("in front of the eye");
+        // The harness draws one pixmap pixel per point; a click 3 points off still picks.
+        let at = rect.min + Vec2::new(s.x as f32 + 3.0, s.y as f32 - 2.0);
+        harness.event(Event::PointerMoved(at));
+        for pressed in [true, false] {
+            harness.event(Event::PointerButton {
+                pos: at,
+                button: PointerButton::Primary,
+                pressed,
+                modifiers: Modifiers::NONE,
+            });
+        }
+        harness.run();
+        assert_eq!(harness.state().viewing.lesson.picked, vertex, "{name}");
+        assert!(
+            harness.query_by_value(&vertex.to_string()).is_some(),
+            "the slider shows vertex {vertex}"
+        );
+    }
+}

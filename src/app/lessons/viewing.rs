@@ -40,6 +40,9 @@ impl Check for ViewingSaved {
     }
 }
 
+/// How far from a vertex's image a click still picks it, in points.
+const PICK_REACH_POINTS: f64 = 8.0;
+
 /// What is dragged on the Figure 6 diagram.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Handle {
@@ -236,13 +239,25 @@ impl ViewingUi {
                     );
                     let area = CanvasArea::allocate(ui, size - Vec2::new(0.0, 24.0));
                     let (w, h) = area.pixel_size();
-                    let canvas = ViewCanvas {
+                    let mut canvas = ViewCanvas {
                         width: w,
                         height: h,
                         style: env.style,
                         lesson: self.lesson.clone(),
                         projection,
                     };
+                    if area.response.clicked()
+                        && let Some(pos) = area.response.interact_pointer_pos()
+                        && let Some(vertex) = canvas.vertex_at(
+                            area.pixmap_from_screen(pos),
+                            PICK_REACH_POINTS * f64::from(area.pixels_per_point),
+                        )
+                    {
+                        self.lesson.picked = vertex;
+                        canvas.lesson.picked = vertex;
+                        // The other view may already be drawn with the old pick.
+                        ui.ctx().request_repaint();
+                    }
                     let mut stats = self.stats[i];
                     if let Some(texture) = self.previews[i].texture(ui.ctx(), &canvas, |c| {
                         let (pixmap, s) = render_scene(c);
