@@ -64,7 +64,7 @@ impl ChromaticityView {
     /// The chromaticity range shown: x from 0 to 0.8, y from 0 to 0.9.
     pub const XY_MAX: DVec2 = DVec2::new(0.8, 0.9);
     /// The margin around the range for labels, as a fraction of the canvas's smaller side.
-    pub const MARGIN: f64 = 0.07;
+    pub const MARGIN: f64 = 0.1;
 
     /// The largest view of the range that fits a `width` × `height` canvas with margins,
     /// centred. Proportional: the view of a canvas scaled by s is this one scaled by s, so the

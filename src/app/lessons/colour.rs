@@ -23,7 +23,9 @@ use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_ui, preset_buttons_ui};
 use crate::app::widgets::matrix::cell_text;
 use crate::app::widgets::readout::Readout;
-use crate::canvas::chromaticity::{ChromaticityCanvas, D65_XY, locus_labels, render};
+use crate::canvas::chromaticity::{
+    ChromaticityCanvas, ChromaticityView, D65_XY, locus_labels, render,
+};
 use crate::colour::cie::{Rule, STEPS_NM, cmf_1nm};
 use crate::colour::metamer::metamer_pair;
 use crate::colour::rgb::LINEAR_SRGB_FROM_XYZ;
@@ -394,10 +396,11 @@ impl ColourUi {
             area.paint(ui, texture);
         }
         let text = ui.visuals().text_color();
+        let mut placed = Vec::new();
         for (nm, xy) in locus_labels() {
             // Outward from the white point, so labels sit outside the locus.
             let out = (xy - D65_XY).normalize_or_zero();
-            let at = view.screen_from_xy(xy + 0.035 * out);
+            let at = area.screen_from_pixmap(view.screen_from_xy(xy + 0.035 * out));
             let align = egui::Align2([
                 if out.x < 0.0 {
                     egui::Align::Max
@@ -406,16 +409,22 @@ impl ColourUi {
                 },
                 egui::Align::Center,
             ]);
-            area.label_aligned(ui, at, &num::kept(nm, 0), text, align);
+            let at = at + Vec2::new(if out.x < 0.0 { -6.0 } else { 6.0 }, 0.0);
+            let galley = diagram_galley(ui, &num::kept(nm, 0), WAVELENGTH_FONT);
+            let rect = align.anchor_size(at, galley.size());
+            paint_diagram_text(ui, rect, galley);
+            placed.push(rect);
         }
+        axis_numbers_ui(ui, &area, &view, &mut placed);
         if let Some(xy) = report.xy {
             area.label(ui, view.screen_from_xy(xy), "current", text);
         }
         area.describe(&format!(
             "chromaticity diagram, current colour at {}",
             report.xy.map_or("none".to_owned(), |xy| format!(
-                "x {:.4} y {:.4}",
-                xy.x, xy.y
+                "x {} y {}",
+                num::kept(xy.x, 4),
+                num::kept(xy.y, 4)
             ))
         ));
         self.last_canvas = Some(canvas);
@@ -524,18 +533,27 @@ impl ColourUi {
             ui.colored_label(ui.visuals().error_fg_color, message);
         }
         if let Some(textures) = &r.textures {
-            let width = (ui.available_width() / 2.0 - 6.0).max(40.0);
+            // Two columns across the width, and two rows of picture and caption in the height
+            // left, where that leaves a legible picture; the panel scrolls to what is below.
+            let spacing = ui.spacing().item_spacing;
+            let caption = ui.text_style_height(&egui::TextStyle::Body) + spacing.y;
+            let row_height = ui.available_height() / 2.0 - caption - spacing.y;
+            let size = textures[0].size_vec2();
+            let width = (ui.available_width() / 2.0 - spacing.x)
+                .min((row_height * size.x / size.y.max(1.0)).max(RECEIVER_MIN_WIDTH))
+                .max(40.0);
             egui::Grid::new("receiver").num_columns(2).show(ui, |ui| {
                 let names = ["colour", "Y (luma)", "I (orange–cyan)", "Q (purple–green)"];
                 for (i, (texture, name)) in textures.iter().zip(names).enumerate() {
                     let size = texture.size_vec2();
                     let shown = size * (width / size.x);
                     ui.vertical(|ui| {
+                        ui.set_max_width(shown.x);
                         ui.add(egui::Image::new((texture.id(), shown)))
                             .widget_info(|| {
                                 egui::WidgetInfo::labeled(egui::Role::Image, true, name)
                             });
-                        ui.label(name);
+                        ui.add(egui::Label::new(name).wrap());
                     });
                     if i % 2 == 1 {
                         ui.end_row();
@@ -611,6 +629,83 @@ fn upload(ctx: &egui::Context, images: [image::RgbaImage; 4]) -> [TextureHandle;
     })
 }
 
+/// The narrowest a receiver picture is made to fit the height, in points.
+const RECEIVER_MIN_WIDTH: f32 = 120.0;
+
+/// The diagram's wavelength labels and axis numbers, in points.
+const WAVELENGTH_FONT: f32 = 15.0;
+const AXIS_FONT: f32 = 13.0;
+
+fn diagram_galley(ui: &egui::Ui, text: &str, size: f32) -> Arc<egui::Galley> {
+    let font = egui::FontId::proportional(size);
+    let color = ui.visuals().text_color();
+    ui.painter().layout_no_wrap(text.to_owned(), font, color)
+}
+
+/// Paints `galley` in `rect` on a translucent backing, so it reads over the diagram's lines.
+fn paint_diagram_text(ui: &egui::Ui, rect: egui::Rect, galley: Arc<egui::Galley>) {
+    let backing = ui.visuals().extreme_bg_color.gamma_multiply(0.7);
+    ui.painter().rect_filled(rect.expand(1.0), 2.0, backing);
+    let color = ui.visuals().text_color();
+    ui.painter().galley(rect.min, galley, color);
+}
+
+/// The numbers on the diagram's axes, in screen space: x every 0.1 below y = 0, each moved down
+/// past any text already `placed` it would cover (the wavelengths crowd the lower left), and y
+/// every 0.1 from 0.1 in one column right of x = 0.8, moved right as a whole past the
+/// wavelengths there (the left edge is where 480–520 nm sit). Each number is a label for screen
+/// readers and tests. On a canvas too small for every number, every other one.
+fn axis_numbers_ui(
+    ui: &egui::Ui,
+    area: &CanvasArea,
+    view: &ChromaticityView,
+    placed: &mut Vec<egui::Rect>,
+) {
+    let widest = diagram_galley(ui, "0.0", AXIS_FONT).size();
+    let spacing = 0.1 * view.scale as f32 / area.pixels_per_point;
+    let every = if spacing >= widest.x + 4.0 { 1 } else { 2 };
+    let number = |i: u32, xy: DVec2, align: egui::Align2, outward: Vec2| {
+        let text = num::kept(f64::from(i) / 10.0, 1);
+        let galley = diagram_galley(ui, &text, AXIS_FONT);
+        let at = area.screen_from_pixmap(view.screen_from_xy(xy)) + 4.0 * outward;
+        (text, align.anchor_size(at, galley.size()), galley)
+    };
+    let mut numbers = Vec::new();
+    for i in (0..=8).step_by(every) {
+        let down = Vec2::new(0.0, 1.0);
+        let xy = DVec2::new(f64::from(i) / 10.0, 0.0);
+        let (text, mut rect, galley) = number(i, xy, egui::Align2::CENTER_TOP, down);
+        while let Some(other) = placed.iter().find(|r| r.intersects(rect)) {
+            rect = rect.translate(down * (other.bottom() - rect.top() + 1.0));
+        }
+        placed.push(rect);
+        numbers.push((text, rect, galley));
+    }
+    let right = Vec2::new(1.0, 0.0);
+    let column: Vec<_> = (1..=9)
+        .step_by(every)
+        .map(|i| {
+            let xy = DVec2::new(ChromaticityView::XY_MAX.x, f64::from(i) / 10.0);
+            number(i, xy, egui::Align2::LEFT_CENTER, right)
+        })
+        .collect();
+    let shift = column
+        .iter()
+        .flat_map(|(_, rect, _)| placed.iter().filter(|r| r.intersects(*rect)))
+        .map(|other| other.right() + 1.0)
+        .fold(f32::NEG_INFINITY, f32::max)
+        - column.first().map_or(0.0, |(_, rect, _)| rect.left());
+    for (text, rect, galley) in column {
+        numbers.push((text, rect.translate(right * shift.max(0.0)), galley));
+    }
+    for (i, (text, rect, galley)) in numbers.into_iter().enumerate() {
+        paint_diagram_text(ui, rect, galley);
+        let id = area.response.id.with(("axis number", text.as_str(), i));
+        ui.interact(rect, id, egui::Sense::hover())
+            .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
+    }
+}
+
 fn swatch_ui(ui: &mut egui::Ui, srgb8: [u8; 3], size: f32) {
     let (rect, response) = ui.allocate_exact_size(Vec2::splat(size), egui::Sense::hover());
     let [r, g, b] = srgb8;
@@ -683,9 +778,13 @@ impl Lesson for ColourUi {
                 let side = ui.available_height().min(ui.available_width() * 0.6);
                 self.diagram_ui(ui, env, Vec2::splat(side));
                 ui.vertical(|ui| {
-                    self.picked_ui(ui);
-                    ui.separator();
-                    self.receiver_ui(ui);
+                    egui::ScrollArea::vertical()
+                        .id_salt("colour-picked-and-receiver")
+                        .show(ui, |ui| {
+                            self.picked_ui(ui);
+                            ui.separator();
+                            self.receiver_ui(ui);
+                        });
                 });
             });
         });
