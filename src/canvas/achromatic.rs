@@ -92,6 +92,31 @@ pub fn ramp_rect(ramp: Ramp, width: u32, height: u32) -> Option<Rect> {
     )
 }
 
+/// What `ramp`'s band shows, with the current `γ` and `K` substituted, for the caption beside
+/// it (docs/lessons/achromatic.md, "What the three ramps show"). The middle of each band, where
+/// it asks for half of white, is worked out as the example.
+pub fn ramp_caption(ramp: Ramp, gamma: f64, k_crt: f64) -> String {
+    let (g, k) = (crate::num::fixed(gamma, 2), crate::num::fixed(k_crt, 2));
+    let mid = crate::num::fixed(100.0 * ramp.displayed(0.5, k_crt, gamma), 0);
+    match ramp {
+        Ramp::Uncorrected => format!(
+            "Uncorrected: x goes to the CRT as the voltage, and it emits K·x^γ = {k}·x^{g}. \
+             Half way it emits {mid} % of white: most of the band is dark, as from a frame \
+             buffer without a lookup table."
+        ),
+        Ramp::Corrected => format!(
+            "Corrected: the voltage is (x/K)^(1/γ) = (x/{k})^(1/{g}), so the CRT emits x itself \
+             (at most K): half way, {mid} %. Even in light, it looks too bright in the middle, \
+             because the eye is not linear."
+        ),
+        Ramp::Srgb => format!(
+            "sRGB: x is an sRGB code and the display emits srgb_decode(x): half way, {mid} %, \
+             close to the uncorrected band at γ ≈ 2.2 (here γ = {g}), yet it looks even. The \
+             encoding is gamma correction done when the image is stored."
+        ),
+    }
+}
+
 /// Three gradient bands, top to bottom in [`Ramp::ALL`] order, each asking for intensities
 /// rising evenly from 0 (left) to 1 (right): the CRT of exponent `gamma` and constant `k_crt`
 /// driven with those values as voltages (uncorrected), the same CRT driven with the corrected
@@ -260,6 +285,19 @@ pub fn pixmap_from_bitmap(bitmap: &Bitmap) -> Option<Pixmap> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn ramp_captions_substitute_gamma_k_and_the_middle() {
+        let uncorrected = ramp_caption(Ramp::Uncorrected, 2.2, 1.0);
+        assert!(uncorrected.contains("K·x^γ = 1·x^2.2"), "{uncorrected}");
+        // 0.5^2.2 = 0.2176.
+        assert!(uncorrected.contains("emits 22 % of white"), "{uncorrected}");
+        let corrected = ramp_caption(Ramp::Corrected, 2.5, 0.8);
+        assert!(corrected.contains("(x/0.8)^(1/2.5)"), "{corrected}");
+        assert!(corrected.contains("half way, 50 %"), "{corrected}");
+        // srgb_decode(0.5) = 0.214.
+        assert!(ramp_caption(Ramp::Srgb, 2.2, 1.0).contains("half way, 21 %"));
+    }
 
     #[test]
     fn swatches_tile_the_strip() {

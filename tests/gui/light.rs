@@ -160,3 +160,26 @@ fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
         }
     }
 }
+
+/// Each gamma ramp has a caption beside it saying what it shows, with the current γ and K.
+#[test]
+fn each_gamma_ramp_is_explained_with_the_current_gamma() {
+    let mut harness = harness_at(ACHROMATIC, Vec2::new(1280.0, 1000.0));
+    for gamma in ["2.5", "1"] {
+        harness.get_by_label(&format!("γ = {gamma}")).click();
+        harness.run();
+        let k = rasterlab::num::fixed(harness.state().achromatic.lesson.k_crt, 2);
+        for caption in [
+            format!(
+                "Uncorrected: x goes to the CRT as the voltage, and it emits K·x^γ = {k}·x^{gamma}."
+            ),
+            format!("Corrected: the voltage is (x/K)^(1/γ) = (x/{k})^(1/{gamma})"),
+            format!("(here γ = {gamma})"),
+        ] {
+            assert!(
+                harness.query_by_label_contains(&caption).is_some(),
+                "a caption says {caption}"
+            );
+        }
+    }
+}

@@ -23,7 +23,7 @@ use crate::app::widgets::layout::{errata_ui, preset_buttons_ui};
 use crate::app::widgets::matrix::cell_text;
 use crate::canvas::achromatic::{
     MAX_CELL_PX, ladder, pattern_cell_rect, pattern_table, pixmap_from_bitmap, pixmap_from_grey,
-    ramps,
+    ramp_caption, ramp_rect, ramps,
 };
 use crate::canvas::palette::CanvasStyle;
 use crate::lessons::Check;
@@ -525,20 +525,41 @@ impl AchromaticUi {
                 });
         });
         ui.label(RichText::new("Ramps: the same request, three ways to the screen").strong());
-        let area = CanvasArea::allocate(ui, Vec2::new(width, ui.available_height()));
+        // The ramps on the left, each band's caption beside it on the right.
+        let captions_width = (0.38 * width).clamp(160.0, 420.0);
+        let area = CanvasArea::allocate(
+            ui,
+            Vec2::new(width - captions_width - 8.0, ui.available_height()),
+        );
         let (w, h) = area.pixel_size();
         let key = (self.lesson.gamma, self.lesson.k_crt, w, h, env.style);
         if let Some(texture) = self.ramps_preview.texture(ui.ctx(), &key, render_ramps) {
             area.paint(ui, texture);
         }
-        let band = f64::from(h) / Ramp::ALL.len() as f64;
-        for (i, ramp) in Ramp::ALL.into_iter().enumerate() {
+        for ramp in Ramp::ALL {
+            let Some(band) = ramp_rect(ramp, w, h) else {
+                continue;
+            };
+            let top = f64::from(band.top());
+            let bottom = f64::from(band.bottom());
             area.label(
                 ui,
-                glam::DVec2::new(8.0, band * (i as f64 + 0.5) + 8.0),
+                glam::DVec2::new(8.0, (top + bottom) / 2.0 + 8.0),
                 ramp.name(),
                 ui.visuals().text_color(),
             );
+            let beside = egui::Rect::from_min_max(
+                egui::pos2(
+                    area.rect.right() + 8.0,
+                    area.screen_from_pixmap(glam::DVec2::new(0.0, top)).y,
+                ),
+                egui::pos2(
+                    area.rect.right() + 8.0 + captions_width,
+                    area.screen_from_pixmap(glam::DVec2::new(0.0, bottom)).y,
+                ),
+            );
+            let caption = ramp_caption(ramp, self.lesson.gamma, self.lesson.k_crt);
+            ui.put(beside, egui::Label::new(caption).wrap());
         }
         area.describe(&format!(
             "gradient ramps at gamma {}: uncorrected, corrected, sRGB",
