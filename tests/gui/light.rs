@@ -183,3 +183,51 @@ fn each_gamma_ramp_is_explained_with_the_current_gamma() {
         }
     }
 }
+
+/// The halftoning results wrap into rows that fit the width and scroll, so every method's
+/// picture can be seen at 1024×700 (they sat in one row, and Floyd–Steinberg was cut off).
+#[test]
+fn every_halftoning_result_fits_the_width_and_can_be_scrolled_to() {
+    let mut harness = harness_at(ACHROMATIC, Vec2::new(1024.0, 700.0));
+    harness
+        .query_all_by_label("Halftoning")
+        .next()
+        .expect("the Halftoning page")
+        .click();
+    let _ = harness.try_run();
+    let mut frames = 0;
+    while harness.state().achromatic.comparison().is_none() && frames < 2000 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        harness.step();
+        frames += 1;
+    }
+    let _ = harness.try_run();
+    let image = |harness: &egui_kittest::Harness<'static, rasterlab::app::RasterlabApp>,
+                 name: &str| {
+        harness
+            .get_by_role_and_label(egui::Role::Image, name)
+            .rect()
+    };
+    let left = image(&harness, "Original").left();
+    for name in [
+        "Original",
+        "Threshold",
+        "Bayer (dispersed dot)",
+        "Clustered dot",
+        "Floyd–Steinberg",
+    ] {
+        harness
+            .get_by_role_and_label(egui::Role::Image, name)
+            .scroll_to_me();
+        let _ = harness.try_run();
+        let rect = image(&harness, name);
+        assert!(
+            rect.left() >= left - 0.5 && rect.right() <= 1024.0 && rect.top() >= 0.0,
+            "{name} at {rect:?} is within the results' width"
+        );
+        assert!(
+            rect.bottom() <= 700.0,
+            "{name} at {rect:?} scrolls into view"
+        );
+    }
+}

@@ -622,29 +622,32 @@ impl AchromaticUi {
             ));
         }
         let ppp = ui.ctx().pixels_per_point();
-        egui::ScrollArea::vertical()
-            .id_salt("halftone-results")
-            .show(ui, |ui| {
-                ui.horizontal_wrapped(|ui| {
-                    let width = ui.available_width();
-                    let show = |ui: &mut egui::Ui, texture: &TextureHandle, caption: &str| {
-                        ui.vertical(|ui| {
-                            // One dot per physical pixel, so the patterns are seen, not aliased.
-                            let natural = texture.size_vec2() / ppp;
-                            let scale = (width / natural.x).min(1.0);
-                            ui.add(egui::Image::new((texture.id(), natural * scale)))
-                                .widget_info(|| {
-                                    egui::WidgetInfo::labeled(egui::Role::Image, true, caption)
-                                });
-                            ui.label(caption);
+        // The results wrap into rows across the width; the page scrolls to the rows below.
+        ui.horizontal_wrapped(|ui| {
+            let width = ui.available_width();
+            let caption_height = ui.text_style_height(&egui::TextStyle::Body);
+            let show = |ui: &mut egui::Ui, texture: &TextureHandle, caption: &str| {
+                // One dot per physical pixel, so the patterns are seen, not aliased;
+                // scaled down only when one picture alone is wider than the area.
+                let natural = texture.size_vec2() / ppp;
+                let shown = natural * (width / natural.x).min(1.0);
+                // A wrapping layout moves a cell to the next row only if its size is
+                // known before it is laid out.
+                let cell = shown + Vec2::new(0.0, ui.spacing().item_spacing.y + caption_height);
+                ui.allocate_ui_with_layout(cell, egui::Layout::top_down(egui::Align::Min), |ui| {
+                    ui.set_max_width(shown.x);
+                    ui.add(egui::Image::new((texture.id(), shown)))
+                        .widget_info(|| {
+                            egui::WidgetInfo::labeled(egui::Role::Image, true, caption)
                         });
-                    };
-                    show(ui, &results.original, "Original");
-                    for (texture, row) in results.bitmaps.iter().zip(&results.rows) {
-                        show(ui, texture, row.method.name());
-                    }
+                    ui.add(egui::Label::new(caption).wrap());
                 });
-            });
+            };
+            show(ui, &results.original, "Original");
+            for (texture, row) in results.bitmaps.iter().zip(&results.rows) {
+                show(ui, texture, row.method.name());
+            }
+        });
     }
 }
 
@@ -768,7 +771,11 @@ impl Lesson for AchromaticUi {
         self.update_job(&ui.ctx().clone());
         egui::CentralPanel::default().show(ui, |ui| match self.page {
             Page::Levels => self.levels_page_ui(ui, env),
-            Page::Halftoning => self.halftone_page_ui(ui, env),
+            Page::Halftoning => {
+                egui::ScrollArea::vertical()
+                    .id_salt("halftone-page")
+                    .show(ui, |ui| self.halftone_page_ui(ui, env));
+            }
         });
     }
 
