@@ -100,19 +100,16 @@ pub fn ramp_caption(ramp: Ramp, gamma: f64, k_crt: f64) -> String {
     let mid = crate::num::fixed(100.0 * ramp.displayed(0.5, k_crt, gamma), 0);
     match ramp {
         Ramp::Uncorrected => format!(
-            "Uncorrected: x goes to the CRT as the voltage, and it emits K·x^γ = {k}·x^{g}. \
-             Half way it emits {mid} % of white: most of the band is dark, as from a frame \
-             buffer without a lookup table."
+            "Uncorrected: V = x, so the CRT emits K·x^γ = {k}·x^{g}; half way that is {mid} % \
+             of white: mostly dark."
         ),
         Ramp::Corrected => format!(
-            "Corrected: the voltage is (x/K)^(1/γ) = (x/{k})^(1/{g}), so the CRT emits x itself \
-             (at most K): half way, {mid} %. Even in light, it looks too bright in the middle, \
-             because the eye is not linear."
+            "Corrected: V = (x/K)^(1/γ) = (x/{k})^(1/{g}), so the CRT emits x (at most K); half \
+             way {mid} %. Even in light, yet it looks too bright: the eye is not linear."
         ),
         Ramp::Srgb => format!(
-            "sRGB: x is an sRGB code and the display emits srgb_decode(x): half way, {mid} %, \
-             close to the uncorrected band at γ ≈ 2.2 (here γ = {g}), yet it looks even. The \
-             encoding is gamma correction done when the image is stored."
+            "sRGB: the display emits srgb_decode(x); half way {mid} %, close to x^2.2 in light \
+             (here γ = {g}), yet it looks even: gamma correction done when the image is stored."
         ),
     }
 }
@@ -291,12 +288,15 @@ mod tests {
         let uncorrected = ramp_caption(Ramp::Uncorrected, 2.2, 1.0);
         assert!(uncorrected.contains("K·x^γ = 1·x^2.2"), "{uncorrected}");
         // 0.5^2.2 = 0.2176.
-        assert!(uncorrected.contains("emits 22 % of white"), "{uncorrected}");
+        assert!(
+            uncorrected.contains("that is 22 % of white"),
+            "{uncorrected}"
+        );
         let corrected = ramp_caption(Ramp::Corrected, 2.5, 0.8);
         assert!(corrected.contains("(x/0.8)^(1/2.5)"), "{corrected}");
-        assert!(corrected.contains("half way, 50 %"), "{corrected}");
+        assert!(corrected.contains("way 50 %"), "{corrected}");
         // srgb_decode(0.5) = 0.214.
-        assert!(ramp_caption(Ramp::Srgb, 2.2, 1.0).contains("half way, 21 %"));
+        assert!(ramp_caption(Ramp::Srgb, 2.2, 1.0).contains("half way 21 %"));
     }
 
     #[test]

@@ -170,10 +170,8 @@ fn each_gamma_ramp_is_explained_with_the_current_gamma() {
         harness.run();
         let k = rasterlab::num::fixed(harness.state().achromatic.lesson.k_crt, 2);
         for caption in [
-            format!(
-                "Uncorrected: x goes to the CRT as the voltage, and it emits K·x^γ = {k}·x^{gamma}."
-            ),
-            format!("Corrected: the voltage is (x/K)^(1/γ) = (x/{k})^(1/{gamma})"),
+            format!("so the CRT emits K·x^γ = {k}·x^{gamma};"),
+            format!("Corrected: V = (x/K)^(1/γ) = (x/{k})^(1/{gamma}),"),
             format!("(here γ = {gamma})"),
         ] {
             assert!(

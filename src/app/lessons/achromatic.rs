@@ -559,7 +559,13 @@ impl AchromaticUi {
                 ),
             );
             let caption = ramp_caption(ramp, self.lesson.gamma, self.lesson.k_crt);
-            ui.put(beside, egui::Label::new(caption).wrap());
+            let layout = egui::Layout::top_down(egui::Align::Min);
+            ui.scope_builder(
+                egui::UiBuilder::new().max_rect(beside).layout(layout),
+                |ui| {
+                    ui.add(egui::Label::new(caption).wrap());
+                },
+            );
         }
         area.describe(&format!(
             "gradient ramps at gamma {}: uncorrected, corrected, sRGB",
