@@ -128,3 +128,104 @@ fn snapshot_of_the_colour_lesson() {
     let mut harness = harness_at(COLOUR, Vec2::new(1280.0, 820.0));
     harness.snapshot("colour_580nm");
 }
+
+/// The chromaticity diagram is numbered on both axes, and the black-and-white receiver's four
+/// pictures and their captions fit the panel or scroll into it (the I and Q captions fell off
+/// its bottom).
+#[test]
+fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
+    for size in [Vec2::new(1024.0, 700.0), Vec2::new(1920.0, 1080.0)] {
+        let mut harness = harness_at(COLOUR, size);
+        let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
+        for tenths in 0..=8 {
+            let text = format!("0.{tenths}");
+            let number = harness
+                .query_all_by_label(&text)
+                .find(|n| diagram.expand(40.0).contains(n.rect().center()));
+            assert!(number.is_some(), "{text} on the diagram's axes at {size:?}");
+        }
+        let window = egui::Rect::from_min_size(egui::Pos2::ZERO, size);
+        for caption in ["colour", "Y (luma)", "I (orange–cyan)", "Q (purple–green)"] {
+            harness
+                .get_by_role_and_label(egui::Role::Label, caption)
+                .scroll_to_me();
+            harness.run();
+            let rect = harness
+                .get_by_role_and_label(egui::Role::Label, caption)
+                .rect();
+            assert!(
+                window.contains_rect(rect),
+                "{caption} at {rect:?} is inside the window at {size:?}"
+            );
+        }
+    }
+}
+
+/// Each gamma ramp has a caption beside it saying what it shows, with the current γ and K.
+#[test]
+fn each_gamma_ramp_is_explained_with_the_current_gamma() {
+    let mut harness = harness_at(ACHROMATIC, Vec2::new(1280.0, 1000.0));
+    for gamma in ["2.5", "1"] {
+        harness.get_by_label(&format!("γ = {gamma}")).click();
+        harness.run();
+        let k = rasterlab::num::fixed(harness.state().achromatic.lesson.k_crt, 2);
+        for caption in [
+            format!("so the CRT emits K·x^γ = {k}·x^{gamma};"),
+            format!("Corrected: V = (x/K)^(1/γ) = (x/{k})^(1/{gamma}),"),
+            format!("(here γ = {gamma})"),
+        ] {
+            assert!(
+                harness.query_by_label_contains(&caption).is_some(),
+                "a caption says {caption}"
+            );
+        }
+    }
+}
+
+/// The halftoning results wrap into rows that fit the width and scroll, so every method's
+/// picture can be seen at 1024×700 (they sat in one row, and Floyd–Steinberg was cut off).
+#[test]
+fn every_halftoning_result_fits_the_width_and_can_be_scrolled_to() {
+    let mut harness = harness_at(ACHROMATIC, Vec2::new(1024.0, 700.0));
+    harness
+        .query_all_by_label("Halftoning")
+        .next()
+        .expect("the Halftoning page")
+        .click();
+    let _ = harness.try_run();
+    let mut frames = 0;
+    while harness.state().achromatic.comparison().is_none() && frames < 2000 {
+        std::thread::sleep(std::time::Duration::from_millis(5));
+        harness.step();
+        frames += 1;
+    }
+    let _ = harness.try_run();
+    let image = |harness: &egui_kittest::Harness<'static, rasterlab::app::RasterlabApp>,
+                 name: &str| {
+        harness
+            .get_by_role_and_label(egui::Role::Image, name)
+            .rect()
+    };
+    let left = image(&harness, "Original").left();
+    for name in [
+        "Original",
+        "Threshold",
+        "Bayer (dispersed dot)",
+        "Clustered dot",
+        "Floyd–Steinberg",
+    ] {
+        harness
+            .get_by_role_and_label(egui::Role::Image, name)
+            .scroll_to_me();
+        let _ = harness.try_run();
+        let rect = image(&harness, name);
+        assert!(
+            rect.left() >= left - 0.5 && rect.right() <= 1024.0 && rect.top() >= 0.0,
+            "{name} at {rect:?} is within the results' width"
+        );
+        assert!(
+            rect.bottom() <= 700.0,
+            "{name} at {rect:?} scrolls into view"
+        );
+    }
+}

@@ -23,7 +23,7 @@ use crate::app::widgets::layout::{errata_ui, preset_buttons_ui};
 use crate::app::widgets::matrix::cell_text;
 use crate::canvas::achromatic::{
     MAX_CELL_PX, ladder, pattern_cell_rect, pattern_table, pixmap_from_bitmap, pixmap_from_grey,
-    ramps,
+    ramp_caption, ramp_rect, ramps,
 };
 use crate::canvas::palette::CanvasStyle;
 use crate::lessons::Check;
@@ -525,19 +525,46 @@ impl AchromaticUi {
                 });
         });
         ui.label(RichText::new("Ramps: the same request, three ways to the screen").strong());
-        let area = CanvasArea::allocate(ui, Vec2::new(width, ui.available_height()));
+        // The ramps on the left, each band's caption beside it on the right.
+        let captions_width = (0.38 * width).clamp(160.0, 420.0);
+        let area = CanvasArea::allocate(
+            ui,
+            Vec2::new(width - captions_width - 8.0, ui.available_height()),
+        );
         let (w, h) = area.pixel_size();
         let key = (self.lesson.gamma, self.lesson.k_crt, w, h, env.style);
         if let Some(texture) = self.ramps_preview.texture(ui.ctx(), &key, render_ramps) {
             area.paint(ui, texture);
         }
-        let band = f64::from(h) / Ramp::ALL.len() as f64;
-        for (i, ramp) in Ramp::ALL.into_iter().enumerate() {
+        for ramp in Ramp::ALL {
+            let Some(band) = ramp_rect(ramp, w, h) else {
+                continue;
+            };
+            let top = f64::from(band.top());
+            let bottom = f64::from(band.bottom());
             area.label(
                 ui,
-                glam::DVec2::new(8.0, band * (i as f64 + 0.5) + 8.0),
+                glam::DVec2::new(8.0, (top + bottom) / 2.0 + 8.0),
                 ramp.name(),
                 ui.visuals().text_color(),
+            );
+            let beside = egui::Rect::from_min_max(
+                egui::pos2(
+                    area.rect.right() + 8.0,
+                    area.screen_from_pixmap(glam::DVec2::new(0.0, top)).y,
+                ),
+                egui::pos2(
+                    area.rect.right() + 8.0 + captions_width,
+                    area.screen_from_pixmap(glam::DVec2::new(0.0, bottom)).y,
+                ),
+            );
+            let caption = ramp_caption(ramp, self.lesson.gamma, self.lesson.k_crt);
+            let layout = egui::Layout::top_down(egui::Align::Min);
+            ui.scope_builder(
+                egui::UiBuilder::new().max_rect(beside).layout(layout),
+                |ui| {
+                    ui.add(egui::Label::new(caption).wrap());
+                },
             );
         }
         area.describe(&format!(
@@ -601,29 +628,32 @@ impl AchromaticUi {
             ));
         }
         let ppp = ui.ctx().pixels_per_point();
-        egui::ScrollArea::vertical()
-            .id_salt("halftone-results")
-            .show(ui, |ui| {
-                ui.horizontal_wrapped(|ui| {
-                    let width = ui.available_width();
-                    let show = |ui: &mut egui::Ui, texture: &TextureHandle, caption: &str| {
-                        ui.vertical(|ui| {
-                            // One dot per physical pixel, so the patterns are seen, not aliased.
-                            let natural = texture.size_vec2() / ppp;
-                            let scale = (width / natural.x).min(1.0);
-                            ui.add(egui::Image::new((texture.id(), natural * scale)))
-                                .widget_info(|| {
-                                    egui::WidgetInfo::labeled(egui::Role::Image, true, caption)
-                                });
-                            ui.label(caption);
+        // The results wrap into rows across the width; the page scrolls to the rows below.
+        ui.horizontal_wrapped(|ui| {
+            let width = ui.available_width();
+            let caption_height = ui.text_style_height(&egui::TextStyle::Body);
+            let show = |ui: &mut egui::Ui, texture: &TextureHandle, caption: &str| {
+                // One dot per physical pixel, so the patterns are seen, not aliased;
+                // scaled down only when one picture alone is wider than the area.
+                let natural = texture.size_vec2() / ppp;
+                let shown = natural * (width / natural.x).min(1.0);
+                // A wrapping layout moves a cell to the next row only if its size is
+                // known before it is laid out.
+                let cell = shown + Vec2::new(0.0, ui.spacing().item_spacing.y + caption_height);
+                ui.allocate_ui_with_layout(cell, egui::Layout::top_down(egui::Align::Min), |ui| {
+                    ui.set_max_width(shown.x);
+                    ui.add(egui::Image::new((texture.id(), shown)))
+                        .widget_info(|| {
+                            egui::WidgetInfo::labeled(egui::Role::Image, true, caption)
                         });
-                    };
-                    show(ui, &results.original, "Original");
-                    for (texture, row) in results.bitmaps.iter().zip(&results.rows) {
-                        show(ui, texture, row.method.name());
-                    }
+                    ui.add(egui::Label::new(caption).wrap());
                 });
-            });
+            };
+            show(ui, &results.original, "Original");
+            for (texture, row) in results.bitmaps.iter().zip(&results.rows) {
+                show(ui, texture, row.method.name());
+            }
+        });
     }
 }
 
@@ -747,7 +777,11 @@ impl Lesson for AchromaticUi {
         self.update_job(&ui.ctx().clone());
         egui::CentralPanel::default().show(ui, |ui| match self.page {
             Page::Levels => self.levels_page_ui(ui, env),
-            Page::Halftoning => self.halftone_page_ui(ui, env),
+            Page::Halftoning => {
+                egui::ScrollArea::vertical()
+                    .id_salt("halftone-page")
+                    .show(ui, |ui| self.halftone_page_ui(ui, env));
+            }
         });
     }
 
