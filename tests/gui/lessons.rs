@@ -248,3 +248,43 @@ fn the_first_page_lists_every_lesson_and_opens_the_one_chosen() {
     assert!(harness.state().settings.welcomed);
     assert!(harness.query_by_label("Welcome to rasterlab").is_none());
 }
+
+/// The theme control says what it is: a "Dark theme" toggle that is on in the dark theme, not a
+/// button named after the current state.
+#[test]
+fn the_theme_control_is_a_dark_theme_toggle() {
+    use egui_kittest::kittest::NodeT;
+    let mut harness = harness();
+    assert!(harness.query_by_label("Light").is_none());
+    let toggled = |harness: &Harness<'static, RasterlabApp>| {
+        harness
+            .get_by_label("Dark theme")
+            .accesskit_node()
+            .toggled()
+            .is_some_and(|t| t == egui::accesskit::Toggled::True)
+    };
+    assert!(!toggled(&harness));
+    harness.get_by_label("Dark theme").click();
+    harness.run();
+    assert!(harness.state().settings.dark);
+    assert!(toggled(&harness));
+}
+
+/// At 1024×700 the listing's live values are shown whole, beside or under their line, never
+/// cut off at the listing's edge.
+#[test]
+fn the_listing_values_are_never_cut_off() {
+    let harness = harness_of_size(Vec2::new(1024.0, 700.0));
+    let table = harness.get_by_label_contains("Step table").rect().left();
+    let mut found = 0;
+    for values in harness.query_all_by_label_contains("// ") {
+        let rect = values.rect();
+        assert!(
+            rect.right() < table,
+            "values end at {} past {table}",
+            rect.right()
+        );
+        found += 1;
+    }
+    assert!(found >= 5, "the listing shows its values");
+}

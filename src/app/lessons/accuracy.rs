@@ -295,14 +295,8 @@ impl AccuracyUi {
                 .y_axis_label(metric.replace('_', " "))
                 // x is log₁₀ of the time: a mark per decade, written as the time itself.
                 .x_grid_spacer(uniform_grid_spacer(|_| [1.0, 2.0, 4.0]))
-                .x_axis_formatter(|mark, _| {
-                    format!("{} ns", crate::num::sig(10f64.powf(mark.value), 2))
-                })
-                .y_axis_formatter(|mark, _| {
-                    // As many decimals as the marks' spacing needs, the same for every mark.
-                    let decimals = (-mark.step_size.log10().floor()).max(0.0) as usize;
-                    crate::num::kept(mark.value, decimals)
-                })
+                .x_axis_formatter(|mark, _| time_tick(mark.value))
+                .y_axis_formatter(|mark, _| error_tick(mark.value, mark.step_size))
                 .label_formatter(move |hover| match hover {
                     HoverPosition::NearDataPoint {
                         plot_name,
@@ -348,6 +342,18 @@ impl AccuracyUi {
         });
         self.plot_rect = Some(scope.response.rect);
     }
+}
+
+/// A mark of the time axis, which is log₁₀ of the time: the time itself (`100 ns`, `1e4 ns`).
+fn time_tick(log_ns: f64) -> String {
+    format!("{} ns", crate::num::sig(10f64.powf(log_ns), 2))
+}
+
+/// A mark of the error axis with as many decimals as the marks' spacing needs, the same for
+/// every mark of that spacing.
+fn error_tick(value: f64, step: f64) -> String {
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    crate::num::kept(value, decimals)
 }
 
 /// Okabe–Ito colours, told apart also by readers with colour-vision deficiencies.
@@ -524,5 +530,29 @@ impl Lesson for AccuracyUi {
 
     fn export_pixmap(&self) -> Option<Pixmap> {
         None
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_variant_of_a_topic_has_a_marker_of_its_own() {
+        let markers: Vec<_> = (0..35).map(variant_marker).collect();
+        for (i, a) in markers.iter().enumerate() {
+            for b in &markers[i + 1..] {
+                assert_ne!(a, b);
+            }
+        }
+    }
+
+    #[test]
+    fn axis_marks_read_as_times_and_errors() {
+        assert_eq!(time_tick(2.0), "100 ns");
+        assert_eq!(time_tick(6.0), "1e6 ns");
+        assert_eq!(error_tick(0.9, 0.1), "0.9");
+        assert_eq!(error_tick(1.0, 0.1), "1.0");
+        assert_eq!(error_tick(0.25, 0.05), "0.25");
     }
 }

@@ -4,7 +4,7 @@
 //! (Figure 7) and takes the colour apart term by term, Phong (R·V) versus Blinn–Phong (N·H) side
 //! by side, and the clamp versus scale-to-max overflow view.
 
-use egui::{Color32, Key, RichText, Stroke, Vec2};
+use egui::{Color32, Key, Pos2, RichText, Stroke, Vec2};
 use glam::{DMat4, DVec2, IVec2};
 use tiny_skia::Pixmap;
 
@@ -342,6 +342,26 @@ fn pixel_at(at: DVec2, picture: &Pixmap) -> IVec2 {
     IVec2::new(p.x as i32, p.y as i32)
 }
 
+/// Where the name of the arrow from `from` to `tip` goes: a box of `size` just past the tip,
+/// moved across the arrow, alternately to each side, until it covers none of `placed`.
+fn label_rect(from: Pos2, tip: Pos2, size: egui::Vec2, placed: &[egui::Rect]) -> egui::Rect {
+    let dir = (tip - from).normalized();
+    let dir = if dir.is_finite() { dir } else { egui::Vec2::Y };
+    let across = egui::Vec2::new(-dir.y, dir.x);
+    // The centre, far enough past the tip that the box clears the arrowhead.
+    let reach = 0.5 * (size.x * dir.x.abs() + size.y * dir.y.abs()) + 4.0;
+    let mut rect = egui::Rect::from_center_size(tip + dir * reach, size);
+    for k in 1..=6u8 {
+        if !placed.iter().any(|r| r.intersects(rect)) {
+            break;
+        }
+        let side = if k % 2 == 1 { 1.0 } else { -1.0 };
+        let step = across * side * size.y * f32::from(k.div_ceil(2)) * 1.1;
+        rect = egui::Rect::from_center_size(tip + dir * reach + step, size);
+    }
+    rect
+}
+
 /// Pixmap position `at` of a `w` × `h` picture as an offset from its centre in units of half
 /// its height.
 fn view_offset(at: DVec2, w: u32, h: u32) -> DVec2 {
@@ -383,23 +403,9 @@ fn draw_vectors(ui: &egui::Ui, area: &CanvasArea, p: &Probe) {
     for (v, color, name) in arrows {
         let tip = area.screen_from_pixmap(v.tip_on_screen);
         painter.arrow(from, tip - from, Stroke::new(2.5, color));
-        let dir = (tip - from).normalized();
-        let dir = if dir.is_finite() { dir } else { egui::Vec2::Y };
-        let across = egui::Vec2::new(-dir.y, dir.x);
         let font = egui::FontId::proportional(17.0);
         let galley = painter.layout_no_wrap(name, font, color);
-        let size = galley.size() + egui::Vec2::splat(4.0);
-        // The label's centre, far enough past the tip that its box clears the arrowhead.
-        let reach = 0.5 * (size.x * dir.x.abs() + size.y * dir.y.abs()) + 4.0;
-        let mut rect = egui::Rect::from_center_size(tip + dir * reach, size);
-        for k in 1..=6u8 {
-            if !placed.iter().any(|r| r.intersects(rect)) {
-                break;
-            }
-            let side = if k % 2 == 1 { 1.0 } else { -1.0 };
-            let step = across * side * size.y * f32::from(k.div_ceil(2)) * 1.1;
-            rect = egui::Rect::from_center_size(tip + dir * reach + step, size);
-        }
+        let rect = label_rect(from, tip, galley.size() + egui::Vec2::splat(4.0), &placed);
         placed.push(rect);
         painter.rect_filled(rect, 3.0, backing);
         painter.galley(rect.min + egui::Vec2::splat(2.0), galley, color);
@@ -566,5 +572,34 @@ impl Lesson for IlluminationUi {
             .shown
             .as_ref()
             .map(|s| s.render.pixmap.clone())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Near the highlight N and H almost agree, and at the mirror direction R lies on V: their
+    /// names must not cover each other.
+    #[test]
+    fn names_of_nearly_equal_vectors_do_not_overlap() {
+        let from = Pos2::new(100.0, 100.0);
+        let size = egui::Vec2::new(24.0, 22.0);
+        let tips = [
+            Pos2::new(100.0, 40.0),
+            Pos2::new(101.0, 40.5),
+            Pos2::new(102.0, 41.0),
+            Pos2::new(160.0, 100.0),
+            Pos2::new(160.0, 101.0),
+        ];
+        let mut placed = Vec::new();
+        for tip in tips {
+            let rect = label_rect(from, tip, size, &placed);
+            assert!(
+                placed.iter().all(|r: &egui::Rect| !r.intersects(rect)),
+                "{rect:?}"
+            );
+            placed.push(rect);
+        }
     }
 }
