@@ -34,19 +34,29 @@ fn shading_busy(app: &RasterlabApp) -> bool {
     app.shading.rendering() || app.shading.shown() < 3
 }
 
-#[test]
-fn dragging_k_s_to_zero_changes_the_picture_and_drops_specular_from_the_plan() {
+/// The Illumination lesson on the `techniques` scene under technique #7, the notes' formula,
+/// where the k's act, settled; with the picture it shows.
+fn technique_7() -> (
+    Harness<'static, RasterlabApp>,
+    rasterlab::shade::render::Render,
+) {
     let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 1400.0));
     harness.get_by_label("Techniques").click();
     harness.run();
     harness.get_by_label("Technique #7").click();
     settle(&mut harness, illumination_busy);
-    let before = harness
+    let shown = harness
         .state()
         .illumination
         .shown_render()
         .expect("a render")
         .clone();
+    (harness, shown)
+}
+
+#[test]
+fn dragging_k_s_to_zero_changes_the_picture_and_drops_specular_from_the_plan() {
+    let (mut harness, before) = technique_7();
     assert!(
         before.plan.lights.iter().any(|l| l.terms.specular),
         "technique #7 with k_s > 0 evaluates specular"
@@ -92,18 +102,7 @@ fn dragging_k_s_to_zero_changes_the_picture_and_drops_specular_from_the_plan() {
 
 #[test]
 fn dragging_k_d_re_shades_from_the_visibility_buffer_and_rasterizes_nothing() {
-    let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 1400.0));
-    harness.get_by_label("Techniques").click();
-    harness.run();
-    // Technique #7 is the notes' formula, where k_d scales the diffuse term.
-    harness.get_by_label("Technique #7").click();
-    settle(&mut harness, illumination_busy);
-    let before = harness
-        .state()
-        .illumination
-        .shown_render()
-        .expect("a render")
-        .clone();
+    let (mut harness, before) = technique_7();
 
     let slider = harness.get_by_role_and_label(Role::Slider, "k_d (diffuse)");
     let rect = slider.rect();
