@@ -21,3 +21,10 @@ pub fn harness_at(lesson: LessonId, size: Vec2) -> Harness<'static, RasterlabApp
     let _ = harness.try_run();
     harness
 }
+
+/// A primary click at screen point `pos` (egui_kittest clicks nodes; canvases need points).
+pub fn click_at(harness: &Harness<'static, RasterlabApp>, pos: egui::Pos2) {
+    harness.hover_at(pos);
+    harness.drag_at(pos);
+    harness.drop_at(pos);
+}

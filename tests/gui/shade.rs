@@ -1,6 +1,6 @@
 //! The Illumination and Shading lessons driven through egui_kittest.
 
-use crate::common::harness_at;
+use crate::common::{click_at, harness_at};
 use egui::{Role, Vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
@@ -225,21 +225,12 @@ fn sliders_a_technique_does_not_read_are_disabled() {
 /// wider picture) probes the same point of the sphere: N·L there stays what it was.
 #[test]
 fn the_probe_stays_on_its_spot_when_presentation_mode_resizes_the_picture() {
-    use egui::{Event, Modifiers, PointerButton};
     // Tall, so that the probe's numbers are on screen in the controls.
     let mut harness = harness_at(ILLUMINATION, Vec2::new(1600.0, 2400.0));
     settle(&mut harness, illumination_busy);
     let rect = harness.get_by_label_contains("rendered scene").rect();
     let at = rect.center() + Vec2::new(rect.height() * 0.12, -rect.height() * 0.1);
-    harness.event(Event::PointerMoved(at));
-    for pressed in [true, false] {
-        harness.event(Event::PointerButton {
-            pos: at,
-            button: PointerButton::Primary,
-            pressed,
-            modifiers: Modifiers::NONE,
-        });
-    }
+    click_at(&harness, at);
     settle(&mut harness, illumination_busy);
     let n_dot_l = |harness: &Harness<'static, RasterlabApp>| -> f64 {
         let label = harness

@@ -1,6 +1,6 @@
 //! The Transforms and Viewing lessons driven through egui_kittest.
 
-use crate::common::harness_at;
+use crate::common::{click_at, harness_at};
 use egui::{Key, Modifiers, Vec2};
 use egui_kittest::kittest::{NodeT, Queryable};
 use glam::DVec3;
@@ -141,7 +141,6 @@ fn the_product_animation_plays_once_and_stops() {
 /// Clicking a vertex's image in either view picks it, and the slider follows.
 #[test]
 fn clicking_a_vertex_in_either_view_picks_it() {
-    use egui::{Event, Modifiers, PointerButton};
     use rasterlab::canvas::palette::CanvasStyle;
     use rasterlab::canvas::viewing::ViewCanvas;
     use rasterlab::lessons::viewing::{Projection, scene_vertices};
@@ -165,15 +164,7 @@ fn clicking_a_vertex_in_either_view_picks_it() {
         let s = canvas.screen_from_model(p).expect("in front of the eye");
         // The harness draws one pixmap pixel per point; a click 3 points off still picks.
         let at = rect.min + Vec2::new(s.x as f32 + 3.0, s.y as f32 - 2.0);
-        harness.event(Event::PointerMoved(at));
-        for pressed in [true, false] {
-            harness.event(Event::PointerButton {
-                pos: at,
-                button: PointerButton::Primary,
-                pressed,
-                modifiers: Modifiers::NONE,
-            });
-        }
+        click_at(&harness, at);
         harness.run();
         assert_eq!(harness.state().viewing.lesson.picked, vertex, "{name}");
         assert!(

@@ -14,7 +14,7 @@
 //! bar, whose Export would write into the home folder.
 #![cfg(feature = "gui")]
 
-use egui::{Event, Key, Modifiers, PointerButton, Pos2, Vec2};
+use egui::{Event, Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
 use rasterlab::app::RasterlabApp;
 use rasterlab::app::lessons::{CONTROLS_MIN, CONTROLS_SHARE};
@@ -172,35 +172,19 @@ fn act(harness: &mut Harness<'static, RasterlabApp>, s: &mut Stream, size: &mut 
     match s.below(20) {
         0..=6 => {
             let pos = at(s, points);
-            harness.event(Event::PointerMoved(pos));
-            for pressed in [true, false] {
-                harness.event(Event::PointerButton {
-                    pos,
-                    button: PointerButton::Primary,
-                    pressed,
-                    modifiers: Modifiers::NONE,
-                });
-            }
+            harness.hover_at(pos);
+            harness.drag_at(pos);
+            harness.drop_at(pos);
         }
         7..=8 => {
             let (from, to) = (at(s, points), at(s, points));
-            harness.event(Event::PointerMoved(from));
-            harness.event(Event::PointerButton {
-                pos: from,
-                button: PointerButton::Primary,
-                pressed: true,
-                modifiers: Modifiers::NONE,
-            });
+            harness.hover_at(from);
+            harness.drag_at(from);
             harness.step();
-            harness.event(Event::PointerMoved(from.lerp(to, 0.5)));
+            harness.hover_at(from.lerp(to, 0.5));
             harness.step();
-            harness.event(Event::PointerMoved(to));
-            harness.event(Event::PointerButton {
-                pos: to,
-                button: PointerButton::Primary,
-                pressed: false,
-                modifiers: Modifiers::NONE,
-            });
+            harness.hover_at(to);
+            harness.drop_at(to);
         }
         9 => {
             let pos = at(s, points);
