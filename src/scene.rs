@@ -415,6 +415,21 @@ pub enum MaterialInput {
     Specular,
 }
 
+impl MaterialInput {
+    /// Every material field a technique may read.
+    pub const ALL: [MaterialInput; 9] = [
+        MaterialInput::Ki,
+        MaterialInput::Ka,
+        MaterialInput::Kd,
+        MaterialInput::Ks,
+        MaterialInput::Shininess,
+        MaterialInput::Emission,
+        MaterialInput::Ambient,
+        MaterialInput::Diffuse,
+        MaterialInput::Specular,
+    ];
+}
+
 impl Technique {
     /// Whether this technique's formula reads `input` at all: the notes' techniques take the
     /// scalar coefficients (and from #5 on the object's colours), OpenGL takes only the

@@ -50,16 +50,7 @@ fn lighting_edits(scene: &Scene) -> Vec<Edit> {
     for shading in [Shading::Flat, Shading::Gouraud, Shading::Phong] {
         edits.push(edit(format!("{shading:?}"), move |s| s.shading = shading));
     }
-    for t in [
-        Technique::T1,
-        Technique::T2,
-        Technique::T3,
-        Technique::T4,
-        Technique::T5,
-        Technique::T6,
-        Technique::T7,
-        Technique::OpenGl,
-    ] {
+    for t in Technique::ALL {
         edits.push(edit(format!("{t:?}"), move |s| s.technique = t));
     }
     for m in [

@@ -429,24 +429,13 @@ fn each_technique_reads_exactly_the_material_fields_it_says() {
         M::Diffuse => m.diffuse = [0.1, 0.9, 0.1, 1.0],
         M::Specular => m.specular = [0.1, 0.1, 0.9, 1.0],
     };
-    let inputs = [
-        M::Ki,
-        M::Ka,
-        M::Kd,
-        M::Ks,
-        M::Shininess,
-        M::Emission,
-        M::Ambient,
-        M::Diffuse,
-        M::Specular,
-    ];
     for technique in Technique::ALL {
         let scene = rasterlab::scene::Scene {
             technique,
             ..base.clone()
         };
         let before = rasterlab::shade::render::render(&scene, 40, 40).expect("renders");
-        for input in inputs {
+        for input in M::ALL {
             let mut changed = scene.clone();
             change(input, &mut changed.objects[0].material);
             let after = rasterlab::shade::render::render(&changed, 40, 40).expect("renders");
