@@ -25,7 +25,7 @@ use serde::{Deserialize, Serialize};
 use crate::canvas::palette::CanvasStyle;
 use crate::lessons::Check;
 use crate::lessons::registry::LessonId;
-use crate::link::{self, Link, Options};
+use crate::link::{self, Link, Options, Setup};
 use lessons::{
     Lesson, LessonEnv, accuracy::AccuracyUi, achromatic::AchromaticUi, circles::CirclesUi,
     colour::ColourUi, illumination::IlluminationUi, lines::LinesUi, shading::ShadingUi,
@@ -446,8 +446,7 @@ impl RasterlabApp {
 
     /// Shows lesson `id` as it first opens, as one undoable edit of that lesson.
     pub fn reset(&mut self, id: LessonId) {
-        let fresh = RasterlabApp::default().lesson_mut(id).link_setup();
-        self.lesson_mut(id).open_setup(fresh);
+        self.lesson_mut(id).open_setup(Setup::default_of(id));
     }
 
     /// The link to the current lesson's setup; presentation mode and the dark theme are

@@ -41,8 +41,10 @@ use crate::lessons::Check;
 use crate::lessons::achromatic::AchromaticLesson;
 use crate::lessons::circles::{CircleLesson, CircleSetup};
 use crate::lessons::colour::ColourLesson;
+use crate::lessons::illumination::IlluminationLesson;
 use crate::lessons::lines::{LineLesson, LineSetup};
 use crate::lessons::registry::LessonId;
+use crate::lessons::shading::ShadingLesson;
 use crate::lessons::transforms::TransformLesson;
 use crate::lessons::viewing::ViewingLesson;
 use crate::scene::Scene;
@@ -111,8 +113,8 @@ impl Setup {
         }
     }
 
-    /// A fresh lesson's setup. The scene lessons start from their first scene in the app; here
-    /// they start from [`Scene::default`], which a link's scene always replaces or patches.
+    /// A fresh lesson's setup: the lesson as it first opens (what Reset shows, and the base a
+    /// link to another lesson is read over).
     pub fn default_of(lesson: LessonId) -> Setup {
         match lesson {
             LessonId::Lines => Setup::Lines(LinesSetup {
@@ -127,8 +129,8 @@ impl Setup {
             LessonId::Viewing => Setup::Viewing(ViewingLesson::default()),
             LessonId::Achromatic => Setup::Achromatic(AchromaticLesson::default()),
             LessonId::Colour => Setup::Colour(ColourLesson::default()),
-            LessonId::Illumination => Setup::Illumination(Scene::default()),
-            LessonId::Shading => Setup::Shading(Scene::default()),
+            LessonId::Illumination => Setup::Illumination(IlluminationLesson::default().scene),
+            LessonId::Shading => Setup::Shading(ShadingLesson::default().scene),
             LessonId::Accuracy => Setup::Accuracy(Topic::Lines),
         }
     }

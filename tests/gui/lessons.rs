@@ -189,6 +189,13 @@ fn the_circles_lesson_steps_with_its_mirrors() {
         .get_by_label_contains("circle of radius 10 around (0,0), step 3 of 7")
         .hover();
     click(&mut harness, "Variants side by side");
+    // The comparison runs in the background: give it frames until it has finished.
+    for _ in 0..2000 {
+        if harness.query_all_by_label("same pixels").count() == 4 {
+            break;
+        }
+        harness.step();
+    }
     assert_eq!(harness.query_all_by_label("same pixels").count(), 4);
     harness.key_press(Key::ArrowLeft);
     harness.run();
@@ -287,4 +294,31 @@ fn the_listing_values_are_never_cut_off() {
         found += 1;
     }
     assert!(found >= 5, "the listing shows its values");
+}
+
+/// Edit → Reset this lesson shows the lesson as it first opens, and Ctrl+Z brings the work
+/// back; Reset all lessons does the same for every lesson.
+#[test]
+fn reset_is_an_undoable_edit() {
+    let mut harness = harness();
+    let fresh = harness.state().lines.lesson.to;
+    harness.state_mut().lines.lesson.to = IVec2::new(40, 7);
+    harness.state_mut().illumination.lesson.scene.global_ambient = [0.5, 0.5, 0.5, 1.0];
+    harness.run();
+    harness.get_by_label("Edit").click();
+    harness.run();
+    harness.get_by_label("Reset this lesson").click();
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.to, fresh);
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.to, IVec2::new(40, 7));
+
+    harness.get_by_label("Edit").click();
+    harness.run();
+    harness.get_by_label("Reset all lessons").click();
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.to, fresh);
+    let first = rasterlab::lessons::illumination::IlluminationLesson::default().scene;
+    assert_eq!(harness.state().illumination.lesson.scene, first);
 }
