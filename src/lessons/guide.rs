@@ -1,7 +1,31 @@
 //! The first page's text: what each lesson teaches and what to try in it, read from the
 //! lesson's page in docs/lessons (compiled in), so that the app and the docs say the same.
 
+use std::sync::OnceLock;
+
 use crate::lessons::registry::LessonId;
+
+/// Each lesson's summary and things to try, read from its page once.
+fn read() -> &'static [(String, Vec<String>)] {
+    static GUIDE: OnceLock<Vec<(String, Vec<String>)>> = OnceLock::new();
+    GUIDE.get_or_init(|| {
+        LessonId::ALL
+            .into_iter()
+            .map(|lesson| (read_summary(lesson), read_things_to_try(lesson)))
+            .collect()
+    })
+}
+
+/// The opening of the page's "What it teaches", as plain text: its first sentences, at
+/// least 80 characters of them.
+pub fn summary(lesson: LessonId) -> &'static str {
+    &read()[lesson.position()].0
+}
+
+/// The page's "Things to try", one plain-text item per bullet.
+pub fn things_to_try(lesson: LessonId) -> &'static [String] {
+    &read()[lesson.position()].1
+}
 
 /// The lesson's page in docs/lessons.
 pub fn page(lesson: LessonId) -> &'static str {
@@ -18,9 +42,7 @@ pub fn page(lesson: LessonId) -> &'static str {
     }
 }
 
-/// The opening of the page's "What it teaches", as plain text: its first sentences, at
-/// least 80 characters of them.
-pub fn summary(lesson: LessonId) -> String {
+fn read_summary(lesson: LessonId) -> String {
     let text = section(page(lesson), "What it teaches").unwrap_or_default();
     let paragraph = text.trim().split("\n\n").next().unwrap_or_default();
     let flat = plain(&paragraph.split_whitespace().collect::<Vec<_>>().join(" "));
@@ -40,8 +62,7 @@ pub fn summary(lesson: LessonId) -> String {
     flat[..end].to_owned()
 }
 
-/// The page's "Things to try", one plain-text item per bullet.
-pub fn things_to_try(lesson: LessonId) -> Vec<String> {
+fn read_things_to_try(lesson: LessonId) -> Vec<String> {
     let text = section(page(lesson), "Things to try").unwrap_or_default();
     let mut items: Vec<String> = Vec::new();
     for line in text.lines() {
