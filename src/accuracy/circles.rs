@@ -25,8 +25,9 @@ use std::f64::consts::TAU;
 
 use glam::IVec2;
 
-use super::{Row, Run, Topic, row};
+use super::{Offer, Variant};
 use crate::raster::circle::{CircleTrace, CircleVariant, draw_circle};
+use crate::work::once;
 
 /// A way to draw a circle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -125,10 +126,13 @@ impl CircleError {
             .iter()
             .map(|p| (p.as_dvec2().length() - r as f64).abs())
             .fold(0.0, f64::max);
-        distinct.sort_by(|a, b| {
-            let angle = |p: &IVec2| f64::from(p.y).atan2(f64::from(p.x));
-            angle(a).total_cmp(&angle(b))
-        });
+        // Each angle once, not once per comparison: the sort is most of a prepare step.
+        let mut by_angle: Vec<(f64, IVec2)> = distinct
+            .iter()
+            .map(|p| (f64::from(p.y).atan2(f64::from(p.x)), *p))
+            .collect();
+        by_angle.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let distinct: Vec<IVec2> = by_angle.into_iter().map(|(_, p)| p).collect();
         let n = distinct.len();
         let gaps = if n < 2 {
             0
@@ -163,47 +167,37 @@ pub fn plotted(method: CircleMethod, r: i64) -> Option<Vec<IVec2>> {
     Some(out)
 }
 
-pub(super) fn measure(run: &mut Run) -> Option<Vec<Row>> {
-    let max_r = if run.quick { 128 } else { 512 };
-    run.expect(CircleMethod::ALL.len());
-    let mut rows = Vec::new();
-    for method in CircleMethod::ALL {
-        let name = method.name();
-        if !run.wants(&name) {
-            continue;
-        }
-        let traces: Vec<CircleTrace> = (1..=max_r)
-            .filter_map(|r| CircleTrace::new(IVec2::ZERO, r, method.trace_variant()).ok())
-            .collect();
-        let items: u64 = traces.iter().map(CircleTrace::pixel_count).sum();
-        let mut total = CircleError::default();
-        let mut buffer = Vec::new();
-        for trace in &traces {
-            buffer.clear();
-            method.plot(trace, &mut |p| buffer.push(p));
-            total.add(&CircleError::of(trace.radius, &buffer));
-        }
-        if !run.keep_going() {
-            return None;
-        }
-        let ns = run.time(items, || {
-            let mut sum = 0u32;
-            for trace in &traces {
-                method.plot(trace, &mut |p| sum = sum.wrapping_add((p.x ^ p.y) as u32));
-            }
-            sum
-        })?;
-        rows.push(row(
-            Topic::Circles,
-            name,
-            items,
-            ns,
-            vec![
-                ("max_radial_error", total.max_radial_error),
-                ("gaps", total.gaps as f64),
-                ("duplicates", total.duplicates as f64),
-            ],
-        ));
+pub(super) fn offers(quick: bool) -> Vec<Offer> {
+    CircleMethod::ALL
+        .into_iter()
+        .map(|method| Offer::new(method.name(), once(move || Some(prepare(method, quick)))))
+        .collect()
+}
+
+/// `method` on every radius up to 128 (quick) or 512, with its error measured.
+fn prepare(method: CircleMethod, quick: bool) -> Variant {
+    let max_r = if quick { 128 } else { 512 };
+    let traces: Vec<CircleTrace> = (1..=max_r)
+        .filter_map(|r| CircleTrace::new(IVec2::ZERO, r, method.trace_variant()).ok())
+        .collect();
+    let items: u64 = traces.iter().map(CircleTrace::pixel_count).sum();
+    let mut total = CircleError::default();
+    let mut buffer = Vec::new();
+    for trace in &traces {
+        buffer.clear();
+        method.plot(trace, &mut |p| buffer.push(p));
+        total.add(&CircleError::of(trace.radius, &buffer));
     }
-    Some(rows)
+    let error = vec![
+        ("max_radial_error", total.max_radial_error),
+        ("gaps", total.gaps as f64),
+        ("duplicates", total.duplicates as f64),
+    ];
+    Variant::new(method.name(), items, error, move || {
+        let mut sum = 0u32;
+        for trace in &traces {
+            method.plot(trace, &mut |p| sum = sum.wrapping_add((p.x ^ p.y) as u32));
+        }
+        sum
+    })
 }

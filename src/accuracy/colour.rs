@@ -21,13 +21,14 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Row, Run, SplitMix64, Topic, row};
+use super::{Offer, SplitMix64, Variant};
 use crate::colour::cie::{
     CMF_FIRST_NM, CMF_LAST_NM, LUMINOUS_EFFICACY, Rule, STEPS_NM, chromaticity, cmf_1nm,
     xyz_from_spectrum,
 };
 use crate::colour::rgb::{srgb_decode, srgb8_from_linear};
 use crate::colour::spectrum::Spectrum;
+use crate::work::once;
 
 /// The reference grid's step, nm.
 pub const REFERENCE_STEP_NM: f64 = 0.1;
@@ -83,86 +84,82 @@ pub fn gamma_lut(size: usize) -> Vec<u8> {
         .collect()
 }
 
-pub(super) fn measure(run: &mut Run) -> Option<Vec<Row>> {
+pub(super) fn offers(quick: bool) -> Vec<Offer> {
+    let values = if quick { 65_536 } else { 1_000_000 };
+    let mut offers: Vec<Offer> = STEPS_NM
+        .into_iter()
+        .flat_map(|step| Rule::ALL.map(|rule| (step, rule)))
+        .map(|(step, rule)| {
+            Offer::new(
+                cmf_variant_name(step, rule),
+                once(move || Some(prepare_cmf(step, rule))),
+            )
+        })
+        .collect();
+    offers.push(Offer::new(
+        "gamma powf",
+        once(move || Some(prepare_gamma(None, values))),
+    ));
+    offers.extend(LUT_SIZES.map(|n| {
+        Offer::new(
+            format!("gamma lut {n}"),
+            once(move || Some(prepare_gamma(Some(n), values))),
+        )
+    }));
+    offers
+}
+
+/// CIE integration at `step` nm by `rule` over [`spectra`], with its chromaticity error against
+/// the [`REFERENCE_STEP_NM`] integration.
+fn prepare_cmf(step: u32, rule: Rule) -> Variant {
     let spectra = spectra();
-    let values = if run.quick { 65_536 } else { 1_000_000 };
-    run.expect(STEPS_NM.len() * Rule::ALL.len() + 1 + LUT_SIZES.len());
-    let mut rows = Vec::new();
-    let mut exact: Option<Vec<DVec2>> = None;
-    for step in STEPS_NM {
-        for rule in Rule::ALL {
-            let name = cmf_variant_name(step, rule);
-            if !run.wants(&name) {
-                continue;
-            }
-            let exact = exact.get_or_insert_with(|| {
-                spectra
-                    .iter()
-                    .filter_map(|s| reference_xy(s, REFERENCE_STEP_NM))
-                    .collect::<Vec<_>>()
-            });
-            let errors: Vec<f64> = spectra
-                .iter()
-                .zip(exact.iter())
-                .filter_map(|(s, want)| {
-                    let xy = chromaticity(xyz_from_spectrum(s, step, rule))?.truncate();
-                    Some(xy.distance(*want))
-                })
-                .collect();
-            if !run.keep_going() {
-                return None;
-            }
-            let ns = run.time(spectra.len() as u64, || {
-                spectra
-                    .iter()
-                    .map(|s| xyz_from_spectrum(s, step, rule))
-                    .fold(DVec3::ZERO, |a, b| a + b)
-            })?;
-            let max = errors.iter().copied().fold(0.0, f64::max);
-            let mean = errors.iter().sum::<f64>() / errors.len().max(1) as f64;
-            rows.push(row(
-                Topic::Colour,
-                name,
-                spectra.len() as u64,
-                ns,
-                vec![("max_xy_error", max), ("mean_xy_error", mean)],
-            ));
-        }
-    }
+    let errors: Vec<f64> = spectra
+        .iter()
+        .filter_map(|s| {
+            let want = reference_xy(s, REFERENCE_STEP_NM)?;
+            let xy = chromaticity(xyz_from_spectrum(s, step, rule))?.truncate();
+            Some(xy.distance(want))
+        })
+        .collect();
+    let max = errors.iter().copied().fold(0.0, f64::max);
+    let mean = errors.iter().sum::<f64>() / errors.len().max(1) as f64;
+    let error = vec![("max_xy_error", max), ("mean_xy_error", mean)];
+    let items = spectra.len() as u64;
+    Variant::new(cmf_variant_name(step, rule), items, error, move || {
+        spectra
+            .iter()
+            .map(|s| xyz_from_spectrum(s, step, rule))
+            .fold(DVec3::ZERO, |a, b| a + b)
+    })
+}
+
+/// Gamma encoding of `values` random linear intensities by `powf` (`lut: None`) or a table of
+/// `lut` codes, with its code errors against `powf`.
+fn prepare_gamma(lut: Option<usize>, values: usize) -> Variant {
     let mut g = SplitMix64::new(0xc0_10e5);
     let inputs: Vec<f64> = (0..values).map(|_| srgb_decode(g.next_f64())).collect();
-    let exact_codes: Vec<u8> = inputs.iter().map(|&x| srgb8_from_linear(x)).collect();
-    let mut variants: Vec<(String, Option<Vec<u8>>)> = vec![("gamma powf".to_owned(), None)];
-    variants.extend(LUT_SIZES.map(|n| (format!("gamma lut {n}"), Some(gamma_lut(n)))));
-    for (name, lut) in variants {
-        if !run.wants(&name) {
-            continue;
-        }
-        let encode = |x: f64| match &lut {
-            Some(lut) => lut_code(lut, x),
-            None => srgb8_from_linear(x),
-        };
-        let (mut max, mut wrong) = (0u8, 0u64);
-        for (&x, &want) in inputs.iter().zip(&exact_codes) {
-            let got = encode(x);
-            max = max.max(got.abs_diff(want));
-            wrong += u64::from(got != want);
-        }
-        let ns = run.time(inputs.len() as u64, || {
-            inputs
-                .iter()
-                .fold(0u32, |sum, &x| sum.wrapping_add(u32::from(encode(x))))
-        })?;
-        rows.push(row(
-            Topic::Colour,
-            name,
-            inputs.len() as u64,
-            ns,
-            vec![
-                ("max_code_error", f64::from(max)),
-                ("wrong_codes", wrong as f64 / inputs.len().max(1) as f64),
-            ],
-        ));
+    let name = match lut {
+        Some(n) => format!("gamma lut {n}"),
+        None => "gamma powf".to_owned(),
+    };
+    let lut = lut.map(gamma_lut);
+    let encode = move |x: f64| match &lut {
+        Some(lut) => lut_code(lut, x),
+        None => srgb8_from_linear(x),
+    };
+    let (mut max, mut wrong) = (0u8, 0u64);
+    for &x in &inputs {
+        let (got, want) = (encode(x), srgb8_from_linear(x));
+        max = max.max(got.abs_diff(want));
+        wrong += u64::from(got != want);
     }
-    Some(rows)
+    let error = vec![
+        ("max_code_error", f64::from(max)),
+        ("wrong_codes", wrong as f64 / inputs.len().max(1) as f64),
+    ];
+    Variant::new(name, inputs.len() as u64, error, move || {
+        inputs
+            .iter()
+            .fold(0u32, |sum, &x| sum.wrapping_add(u32::from(encode(x))))
+    })
 }

@@ -9,42 +9,34 @@
 //! pixels, ordered dithers with [`PATTERN_N`] × [`PATTERN_N`] patterns (the lesson's default).
 //! One item is one pixel. Variant names are [`Method::name`].
 
-use super::{Row, Run, Topic, row};
+use super::{Offer, Variant};
 use crate::light::halftone::{
     EYE_SIGMA_PX, GreyImage, Method, halftone, mean_intensity_error, rmse_blurred,
 };
+use crate::work::once;
 
 /// The ordered dithers' pattern size.
 pub const PATTERN_N: u32 = 4;
 
-pub(super) fn measure(run: &mut Run) -> Option<Vec<Row>> {
-    let size = if run.quick { 128 } else { 384 };
+pub(super) fn offers(quick: bool) -> Vec<Offer> {
+    Method::ALL
+        .into_iter()
+        .map(|method| Offer::new(method.name(), once(move || prepare(method, quick))))
+        .collect()
+}
+
+/// `method` on the test chart, with its error measured.
+fn prepare(method: Method, quick: bool) -> Option<Variant> {
+    let size = if quick { 128 } else { 384 };
     // The size is fixed and in range, so the chart is always made; `None` would end the topic.
     let image = GreyImage::test_chart(size, size).ok()?;
     let items = u64::from(size) * u64::from(size);
-    run.expect(Method::ALL.len());
-    let mut rows = Vec::new();
     let mut always = |_| true;
-    for method in Method::ALL {
-        if !run.wants(method.name()) {
-            continue;
-        }
-        let bitmap = halftone(&image, method, PATTERN_N, &mut always).ok()??;
-        let rmse = rmse_blurred(&image, &bitmap, EYE_SIGMA_PX)?;
-        let mean = mean_intensity_error(&image, &bitmap)?;
-        if !run.keep_going() {
-            return None;
-        }
-        let ns = run.time(items, || {
-            halftone(&image, method, PATTERN_N, &mut always).map(|b| b.map(|b| b.ink.len()))
-        })?;
-        rows.push(row(
-            Topic::Halftone,
-            method.name(),
-            items,
-            ns,
-            vec![("rmse_blurred", rmse), ("mean_error", mean)],
-        ));
-    }
-    Some(rows)
+    let bitmap = halftone(&image, method, PATTERN_N, &mut always).ok()??;
+    let rmse = rmse_blurred(&image, &bitmap, EYE_SIGMA_PX)?;
+    let mean = mean_intensity_error(&image, &bitmap)?;
+    let error = vec![("rmse_blurred", rmse), ("mean_error", mean)];
+    Some(Variant::new(method.name(), items, error, move || {
+        halftone(&image, method, PATTERN_N, &mut |_| true).map(|b| b.map(|b| b.ink.len()))
+    }))
 }

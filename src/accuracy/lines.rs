@@ -29,8 +29,9 @@
 use glam::{DVec2, IVec2};
 use tiny_skia::{Paint, PathBuilder, Pixmap, Stroke, Transform};
 
-use super::{Row, Run, SplitMix64, Topic, row};
+use super::{Offer, SplitMix64, Variant};
 use crate::raster::line::{LineTrace, TieRule, draw_line};
+use crate::work::{Step, Task};
 
 /// The side of the frame the segments are drawn in, pixels.
 pub const FRAME: u32 = 1024;
@@ -288,36 +289,66 @@ pub fn segments(count: usize, seed: u64) -> Vec<(IVec2, IVec2)> {
     (0..count).map(|_| (point(), point())).collect()
 }
 
-pub(super) fn measure(run: &mut Run) -> Option<Vec<Row>> {
-    let segments = segments(if run.quick { 100 } else { 1000 }, 0x11_2e5);
-    let items: u64 = segments
-        .iter()
-        .map(|&(a, b)| LineTrace::new(a, b, TieRule::Symmetric).pixel_count())
-        .sum();
-    run.expect(LineVariant::ALL.len());
-    let mut rows = Vec::new();
-    for variant in LineVariant::ALL {
-        if !run.wants(variant.name()) {
-            continue;
+pub(super) fn offers(quick: bool) -> Vec<Offer> {
+    LineVariant::ALL
+        .into_iter()
+        .map(|variant| Offer::new(variant.name(), Preparing::new(variant, quick)))
+        .collect()
+}
+
+/// Segments whose error one preparation step measures: tiny-skia's are read from a pixmap of
+/// the segment's bounding box, up to a million pixels each, and all of them in one step would
+/// outlast a browser's frame.
+const SEGMENTS_PER_STEP: usize = 10;
+
+/// A variant on its segments, its error measured [`SEGMENTS_PER_STEP`] segments a step.
+struct Preparing {
+    variant: LineVariant,
+    segments: Vec<(IVec2, IVec2)>,
+    measured: usize,
+    total: LineError,
+}
+
+impl Preparing {
+    fn new(variant: LineVariant, quick: bool) -> Preparing {
+        Preparing {
+            variant,
+            segments: segments(if quick { 100 } else { 1000 }, 0x11_2e5),
+            measured: 0,
+            total: LineError::default(),
         }
-        let mut total = LineError::default();
-        for &(a, b) in &segments {
-            total.add(&LineError::of(a, b, &variant.pixels(a, b)));
-        }
-        if !run.keep_going() {
-            return None;
-        }
-        let ns = if variant == LineVariant::TinySkia {
+    }
+
+    /// The variant, timed on the segments, once every error is in.
+    fn variant(&mut self) -> Option<Variant> {
+        let (variant, segments) = (self.variant, std::mem::take(&mut self.segments));
+        let items: u64 = segments
+            .iter()
+            .map(|&(a, b)| LineTrace::new(a, b, TieRule::Symmetric).pixel_count())
+            .sum();
+        let total = &self.total;
+        let mean = if total.coverage > 0.0 {
+            total.weighted_distance / total.coverage
+        } else {
+            0.0
+        };
+        let error = vec![
+            ("max_distance", total.max_distance),
+            ("mean_distance", mean),
+            ("differing_pixels", total.differing_pixels as f64),
+        ];
+        let name = variant.name();
+        Some(if variant == LineVariant::TinySkia {
             let mut pixmap = Pixmap::new(FRAME, FRAME)?;
             let centre = |p: IVec2| p.as_dvec2() + DVec2::splat(0.5);
-            run.time(items, || {
+            Variant::new(name, items, error, move || {
                 for &(a, b) in &segments {
                     stroke_hairline(&mut pixmap, centre(a), centre(b));
                 }
                 pixmap.pixels()[0].alpha()
-            })?
+            })
         } else {
-            run.time(items, || {
+            Variant::new(name, items, error, move || {
                 let mut sum = 0u32;
                 for &(a, b) in &segments {
                     variant.plot(a, b, &mut |p, c| {
@@ -325,26 +356,27 @@ pub(super) fn measure(run: &mut Run) -> Option<Vec<Row>> {
                     });
                 }
                 sum
-            })?
-        };
-        let mean = if total.coverage > 0.0 {
-            total.weighted_distance / total.coverage
-        } else {
-            0.0
-        };
-        rows.push(row(
-            Topic::Lines,
-            variant.name(),
-            items,
-            ns,
-            vec![
-                ("max_distance", total.max_distance),
-                ("mean_distance", mean),
-                ("differing_pixels", total.differing_pixels as f64),
-            ],
-        ));
+            })
+        })
     }
-    Some(rows)
+}
+
+impl Task for Preparing {
+    type Output = Option<Variant>;
+
+    fn step(&mut self) -> Step<Option<Variant>> {
+        let end = (self.measured + SEGMENTS_PER_STEP).min(self.segments.len());
+        for &(a, b) in &self.segments[self.measured..end] {
+            self.total
+                .add(&LineError::of(a, b, &self.variant.pixels(a, b)));
+        }
+        self.measured = end;
+        if end < self.segments.len() {
+            Step::Pending(end as f32 / self.segments.len() as f32)
+        } else {
+            Step::Done(self.variant())
+        }
+    }
 }
 
 #[cfg(test)]

@@ -8,7 +8,7 @@
 //!
 //! **Method.** Each topic builds its input from a fixed seed ([`SplitMix64`]), so every variant
 //! and every run sees the same data. A variant is run once to compute its error; then
-//! [`Run::time`] runs it once more untimed (warm-up: first-call initialisation, thread start-up,
+//! its [`Timer`] runs it once more untimed (warm-up: first-call initialisation, thread start-up,
 //! caches), finds how many runs make a batch of at least [`MIN_SAMPLE_NS`] (10 ms, so that even a
 //! browser's coarse clock resolves a sample to 1 % or better), and times several such batches
 //! (`quick`: 5; otherwise 15; the lesson's readout: 3). A row reports the median, fastest and
@@ -20,10 +20,12 @@
 //! **Invariant.** Every error value is finite and non-negative (counts are whole numbers stored
 //! as `f64`), and rows come out in a fixed order per topic.
 //!
-//! **Steps.** A measurement is a [`Measurement`] task, one variant per step (see
-//! [`crate::work`]), so it runs on a background thread or a variant per frame in a browser;
-//! [`measure`] runs it to the end, reporting the fraction done after each variant and stopping,
-//! with `None`, as soon as the callback returns `false`.
+//! **Steps.** A measurement is a [`Measurement`] task (see [`crate::work`]) whose steps are
+//! short: preparing a variant, its warm-up, or one timed batch. Each topic offers its variants
+//! as [`Offer`]s that build their own input, so a variant's timing can stop between two samples
+//! and go on at the next step: on a background thread natively, between the frames of a browser
+//! tab, where a step must fit in a frame. [`measure`] runs it to the end, stopping, with `None`,
+//! as soon as its callback returns `false`.
 
 pub mod circles;
 pub mod colour;
@@ -188,7 +190,7 @@ impl Topic {
 
 /// Measures every variant of `topic`; `quick` uses smaller inputs and shorter timing (about a
 /// fifth of a second per topic in a release build, the full run a few seconds). `progress`
-/// receives the fraction done (0–1) after each variant and stops the work by returning `false`,
+/// receives the fraction done (0–1) after each step and stops the work by returning `false`,
 /// in which case the answer is `None`. Nothing here touches shared state.
 pub fn measure(
     topic: Topic,
@@ -199,26 +201,74 @@ pub fn measure(
     progress(1.0).then_some(rows)
 }
 
-/// [`measure`] as a [`Task`]: each step measures the next variant, alone, as [`readout`] does
-/// (the topic's input is built again for it, which costs little beside the timing). Yields
-/// `None` if the topic could not be measured.
+/// The quick measurement of one variant of `topic`, for the readout beside a lesson's variant
+/// switch, run to the end (see [`Measurement::readout`]); `None` for an unknown name.
+pub fn readout(topic: Topic, variant: &str) -> Option<Row> {
+    work::run(&mut Measurement::readout(topic, variant), |_| true)??
+        .into_iter()
+        .next()
+}
+
+/// [`measure`] as a [`Task`] that can stop between any two timed samples: a step prepares the
+/// next variant (builds its input and runs it once for its error), or runs its warm-up, or times
+/// one batch (see [`Timer`]), so no step lasts much longer than [`MIN_SAMPLE_NS`] or one run of
+/// the workload, whichever is longer. Yields `None` if a variant could not be prepared.
 pub struct Measurement {
     topic: Topic,
-    quick: bool,
-    /// The index of the next variant in the topic's order.
-    next: usize,
+    /// The variants not yet prepared, in the topic's order.
+    offers: std::vec::IntoIter<Offer>,
+    /// Variants in all, and finished, for the fraction done.
+    total: usize,
+    finished: usize,
+    /// Timed samples per variant.
+    samples: u32,
+    clock: Box<dyn Clock>,
+    /// Measured before the first warm-up.
+    clock_resolution_ns: Option<u64>,
+    /// The variant being prepared or timed.
+    current: Option<Current>,
     rows: Vec<Row>,
 }
 
 impl Measurement {
     /// The measurement of every variant of `topic`, nothing measured yet.
     pub fn new(topic: Topic, quick: bool) -> Measurement {
+        let samples = if quick { QUICK_SAMPLES } else { FULL_SAMPLES };
+        Measurement::of(topic, offers(topic, quick), samples)
+    }
+
+    /// The quick measurement of the one variant of `topic` named `variant` (a [`Row::variant`]
+    /// name as [`measure`] reports it; see each topic module): its error run, a warm-up run and
+    /// [`READOUT_SAMPLES`] samples of at least 10 ms each. Yields no row for an unknown name.
+    pub fn readout(topic: Topic, variant: &str) -> Measurement {
+        let mut offers = offers(topic, true);
+        offers.retain(|o| o.name == variant);
+        Measurement::of(topic, offers, READOUT_SAMPLES)
+    }
+
+    fn of(topic: Topic, offers: Vec<Offer>, samples: u32) -> Measurement {
         Measurement {
             topic,
-            quick,
-            next: 0,
+            total: offers.len().max(1),
+            offers: offers.into_iter(),
+            finished: 0,
+            samples,
+            clock: Box::new(WallClock::new()),
+            clock_resolution_ns: None,
+            current: None,
             rows: Vec::new(),
         }
+    }
+
+    /// The same measurement timed by `clock` instead of the wall clock.
+    #[cfg(test)]
+    fn with_clock(mut self, clock: Box<dyn Clock>) -> Measurement {
+        self.clock = clock;
+        self
+    }
+
+    fn fraction(&self, within: f32) -> f32 {
+        ((self.finished as f32 + within) / self.total as f32).clamp(0.0, 1.0)
     }
 }
 
@@ -226,41 +276,127 @@ impl Task for Measurement {
     type Output = Option<Vec<Row>>;
 
     fn step(&mut self) -> Step<Option<Vec<Row>>> {
-        let mut always = |_| true;
-        let mut run = Run::new(self.quick, Some(Only::Index(self.next)), &mut always);
-        let Some(rows) = measure_with(self.topic, &mut run) else {
-            return Step::Done(None);
-        };
-        self.rows.extend(rows);
-        self.next += 1;
-        // `seen` counts every variant the topic offered, wanted or not.
-        if self.next >= run.seen {
-            Step::Done(Some(std::mem::take(&mut self.rows)))
-        } else {
-            Step::Pending(self.next as f32 / run.seen as f32)
+        match self.current.take() {
+            None => match self.offers.next() {
+                None => Step::Done(Some(std::mem::take(&mut self.rows))),
+                Some(offer) => {
+                    self.current = Some(Current::Preparing(offer.prepare));
+                    Step::Pending(self.fraction(0.0))
+                }
+            },
+            Some(Current::Preparing(mut prepare)) => match prepare.step() {
+                Step::Pending(_) => {
+                    self.current = Some(Current::Preparing(prepare));
+                    Step::Pending(self.fraction(0.0))
+                }
+                Step::Done(None) => Step::Done(None),
+                Step::Done(Some(variant)) => {
+                    let timer = Timer::new(variant.items, self.samples);
+                    self.current = Some(Current::Timing(variant, timer));
+                    Step::Pending(self.fraction(0.0))
+                }
+            },
+            Some(Current::Timing(mut variant, mut timer)) => {
+                let resolution = match self.clock_resolution_ns {
+                    Some(r) => r,
+                    None => *self
+                        .clock_resolution_ns
+                        .insert(clock_resolution_ns(self.clock.as_mut())),
+                };
+                match timer.step(self.clock.as_mut(), &mut variant.work, resolution) {
+                    None => {
+                        let within = timer.samples.len() as f32 / self.samples as f32;
+                        self.current = Some(Current::Timing(variant, timer));
+                        Step::Pending(self.fraction(within))
+                    }
+                    Some(timing) => {
+                        let topic = self.topic;
+                        self.rows.push(row(
+                            topic,
+                            variant.name,
+                            variant.items,
+                            timing,
+                            variant.error,
+                        ));
+                        self.finished += 1;
+                        Step::Pending(self.fraction(0.0))
+                    }
+                }
+            }
         }
     }
 }
 
-/// The quick measurement of one variant of `topic`, for the readout beside a lesson's variant
-/// switch: `variant` is a [`Row::variant`] name as [`measure`] reports it (see each topic
-/// module for the names). Spends the error run, a warm-up run and three samples of at least
-/// 10 ms each (so 30 ms and more); `None` for an unknown name.
-pub fn readout(topic: Topic, variant: &str) -> Option<Row> {
-    let mut always = |_| true;
-    let mut run = Run::new(true, Some(Only::Name(variant)), &mut always);
-    run.samples = READOUT_SAMPLES;
-    measure_with(topic, &mut run)?.into_iter().next()
+/// The variant a [`Measurement`] is on.
+enum Current {
+    /// Building its input and computing its error.
+    Preparing(Box<dyn Task<Output = Option<Variant>> + Send>),
+    /// Timing it.
+    Timing(Variant, Timer),
 }
 
-fn measure_with(topic: Topic, run: &mut Run) -> Option<Vec<Row>> {
+/// The variants of `topic`, unprepared.
+fn offers(topic: Topic, quick: bool) -> Vec<Offer> {
     match topic {
-        Topic::Lines => lines::measure(run),
-        Topic::Circles => circles::measure(run),
-        Topic::Transforms => transforms::measure(run),
-        Topic::Shading => shading::measure(run),
-        Topic::Colour => colour::measure(run),
-        Topic::Halftone => halftone::measure(run),
+        Topic::Lines => lines::offers(quick),
+        Topic::Circles => circles::offers(quick),
+        Topic::Transforms => transforms::offers(quick),
+        Topic::Shading => shading::offers(quick),
+        Topic::Colour => colour::offers(quick),
+        Topic::Halftone => halftone::offers(quick),
+    }
+}
+
+/// A variant a topic offers, not yet prepared: its name, and the task that builds its input and
+/// computes its error, in steps of their own (in several where that takes longer than a frame).
+pub(crate) struct Offer {
+    name: String,
+    prepare: Box<dyn Task<Output = Option<Variant>> + Send>,
+}
+
+impl Offer {
+    /// The variant `name`, prepared by `prepare` (yielding `None` if it cannot be: the
+    /// measurement then ends without rows rather than panicking).
+    pub fn new(
+        name: impl Into<String>,
+        prepare: impl Task<Output = Option<Variant>> + Send + 'static,
+    ) -> Offer {
+        Offer {
+            name: name.into(),
+            prepare: Box::new(prepare),
+        }
+    }
+}
+
+/// A variant ready to time. Its workload owns its input, so its timing can stop after any
+/// sample and go on at the next step.
+pub(crate) struct Variant {
+    name: String,
+    /// Items in one run of the workload.
+    items: u64,
+    /// The error metrics, computed while preparing.
+    error: Vec<(&'static str, f64)>,
+    /// One run of the workload.
+    work: Box<dyn FnMut() + Send>,
+}
+
+impl Variant {
+    /// `work` is one run of `items` items; it returns anything derived from its output, which is
+    /// passed through [`black_box`] so that the optimizer cannot drop the work.
+    pub fn new<T>(
+        name: impl Into<String>,
+        items: u64,
+        error: Vec<(&'static str, f64)>,
+        mut work: impl FnMut() -> T + Send + 'static,
+    ) -> Variant {
+        Variant {
+            name: name.into(),
+            items,
+            error,
+            work: Box::new(move || {
+                black_box(work());
+            }),
+        }
     }
 }
 
@@ -444,7 +580,7 @@ fn clock_resolution_ns(clock: &mut dyn Clock) -> u64 {
     if best == u64::MAX { 0 } else { best }
 }
 
-/// What [`Run::time`] measured for one variant, per item.
+/// What a [`Timer`] measured for one variant, per item.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Timing {
     median_ns: f64,
@@ -455,159 +591,78 @@ pub(crate) struct Timing {
     clock_ns: f64,
 }
 
-/// Which one variant a [`Run`] measures.
-enum Only<'a> {
-    /// The variant of this name (the readout).
-    Name(&'a str),
-    /// The variant at this index in the topic's order (a [`Measurement`] step).
-    Index(usize),
+/// The timing of one variant, a batch per step: one untimed warm-up run (first-call
+/// initialisation, caches); batches grown until one takes [`MIN_SAMPLE_NS`], which is the first
+/// sample; then more batches of that size, `wanted` in all. The result is the median, fastest and
+/// slowest sample per item: the median, because another program's burst on a shared machine
+/// lengthens a few samples, not all.
+struct Timer {
+    items: u64,
+    wanted: u32,
+    warmed: bool,
+    /// Runs per batch.
+    runs: u64,
+    /// Nanoseconds per item of each sample so far.
+    samples: Vec<f64>,
 }
 
-/// A measurement in progress: which variants to run, how to time them, and where to report.
-pub(crate) struct Run<'a> {
-    /// Smaller inputs.
-    pub quick: bool,
-    /// Run only this variant; every variant when `None`.
-    only: Option<Only<'a>>,
-    /// Variants offered so far through [`Run::wants`].
-    seen: usize,
-    /// Timed samples per variant.
-    samples: u32,
-    clock: Box<dyn Clock>,
-    /// Measured on first use.
-    clock_resolution_ns: Option<u64>,
-    progress: &'a mut dyn FnMut(f32) -> bool,
-    /// Variants finished and expected, for the fraction reported.
-    done: usize,
-    total: usize,
-}
-
-impl<'a> Run<'a> {
-    fn new(
-        quick: bool,
-        only: Option<Only<'a>>,
-        progress: &'a mut dyn FnMut(f32) -> bool,
-    ) -> Run<'a> {
-        Run::with_clock(quick, only, progress, Box::new(WallClock::new()))
-    }
-
-    /// A run timed by `clock` instead of the wall clock.
-    fn with_clock(
-        quick: bool,
-        only: Option<Only<'a>>,
-        progress: &'a mut dyn FnMut(f32) -> bool,
-        clock: Box<dyn Clock>,
-    ) -> Run<'a> {
-        Run {
-            quick,
-            only,
-            samples: if quick { QUICK_SAMPLES } else { FULL_SAMPLES },
-            clock,
-            clock_resolution_ns: None,
-            seen: 0,
-            progress,
-            done: 0,
-            total: 1,
+impl Timer {
+    fn new(items: u64, wanted: u32) -> Timer {
+        Timer {
+            items,
+            wanted: wanted.max(1),
+            warmed: false,
+            runs: 1,
+            samples: Vec::with_capacity(wanted as usize),
         }
     }
 
-    /// Declares how many variants the topic will run, for the progress fraction.
-    pub fn expect(&mut self, variants: usize) {
-        self.total = variants.max(1);
-    }
-
-    /// Whether `variant` is to be measured; a skipped variant still counts as done.
-    pub fn wants(&mut self, variant: &str) -> bool {
-        let index = self.seen;
-        self.seen += 1;
-        let wanted = match self.only {
-            None => true,
-            Some(Only::Name(name)) => name == variant,
-            Some(Only::Index(i)) => i == index,
-        };
-        if !wanted {
-            self.done += 1;
+    /// Runs the warm-up or one batch of `work` timed by `clock`; the timing once the last sample
+    /// is in (`resolution` is the clock's, reported with it).
+    fn step(
+        &mut self,
+        clock: &mut dyn Clock,
+        work: &mut dyn FnMut(),
+        resolution: u64,
+    ) -> Option<Timing> {
+        if !self.warmed {
+            work();
+            self.warmed = true;
+            return None;
         }
-        wanted
-    }
-
-    fn report(&mut self, fraction: f32) -> bool {
-        (self.progress)(fraction.clamp(0.0, 1.0))
-    }
-
-    /// Nanoseconds taken by `runs` runs of `work`, back to back.
-    fn batch_ns<T>(&mut self, runs: u64, work: &mut impl FnMut() -> T) -> u64 {
-        let start = self.clock.now_ns();
-        for _ in 0..runs {
-            black_box(work());
+        let start = clock.now_ns();
+        for _ in 0..self.runs {
+            work();
         }
-        self.clock.now_ns().saturating_sub(start)
-    }
-
-    /// Times `work` (one run of the workload, `items` items, returning anything to keep the
-    /// optimizer honest): one untimed warm-up run; batches grown until one takes
-    /// [`MIN_SAMPLE_NS`], which is the first sample; then more batches of that size, `samples`
-    /// in all. The median, fastest and slowest
-    /// sample per item (the median, because another program's burst on a shared machine
-    /// lengthens a few samples, not all), or `None` if cancelled. Counts one variant done.
-    pub fn time<T>(&mut self, items: u64, mut work: impl FnMut() -> T) -> Option<Timing> {
-        let resolution = match self.clock_resolution_ns {
-            Some(r) => r,
-            None => *self
-                .clock_resolution_ns
-                .insert(clock_resolution_ns(self.clock.as_mut())),
-        };
-        black_box(work());
-        let per_item =
-            |elapsed: u64, runs: u64| elapsed as f64 / (runs as f64 * items.max(1) as f64);
-        let mut samples: Vec<f64> = Vec::with_capacity(self.samples as usize);
-        let mut runs: u64 = 1;
-        loop {
-            let elapsed = self.batch_ns(runs, &mut work);
-            if !self.keep_going() {
-                return None;
-            }
-            if elapsed >= MIN_SAMPLE_NS {
-                // A batch of the final size: the first sample.
-                samples.push(per_item(elapsed, runs));
-                break;
-            }
+        let elapsed = clock.now_ns().saturating_sub(start);
+        if self.samples.is_empty() && elapsed < MIN_SAMPLE_NS {
             // Aim a fifth past the target; grow at most 100-fold a round, so that a batch the
             // clock saw as 0 ns cannot jump to an absurd size.
-            let per_run = elapsed.max(1) as f64 / runs as f64;
+            let per_run = elapsed.max(1) as f64 / self.runs as f64;
             let wanted = (1.2 * MIN_SAMPLE_NS as f64 / per_run).ceil() as u64;
-            runs = wanted.clamp(runs + 1, runs.saturating_mul(100));
+            self.runs = wanted.clamp(self.runs + 1, self.runs.saturating_mul(100));
+            return None;
         }
-        for i in 1..self.samples {
-            let elapsed = self.batch_ns(runs, &mut work);
-            samples.push(per_item(elapsed, runs));
-            let within = (i + 1) as f32 / self.samples as f32;
-            let fraction = (self.done as f32 + within) / self.total as f32;
-            if !self.report(fraction) {
-                return None;
-            }
+        self.samples
+            .push(elapsed as f64 / (self.runs as f64 * self.items.max(1) as f64));
+        if self.samples.len() < self.wanted as usize {
+            return None;
         }
-        self.done += 1;
+        let mut samples = std::mem::take(&mut self.samples);
         samples.sort_by(f64::total_cmp);
         Some(Timing {
             median_ns: samples[samples.len() / 2],
             min_ns: samples[0],
             max_ns: samples[samples.len() - 1],
-            samples: self.samples,
-            runs_per_sample: runs,
+            samples: self.wanted,
+            runs_per_sample: self.runs,
             clock_ns: resolution as f64,
         })
-    }
-
-    /// Checks for a cancel between stages that are not timed.
-    pub fn keep_going(&mut self) -> bool {
-        let fraction = self.done as f32 / self.total as f32;
-        self.report(fraction)
     }
 }
 
 /// A row of `topic`.
-pub(crate) fn row(
+fn row(
     topic: Topic,
     variant: impl Into<String>,
     items: u64,
@@ -627,7 +682,6 @@ pub(crate) fn row(
         error,
     }
 }
-
 #[cfg(test)]
 mod tests {
     use std::sync::Arc;
@@ -669,27 +723,65 @@ mod tests {
         }
     }
 
-    /// Times work whose first call costs `first` ns and every later call `steady` ns.
-    fn time_fake(tick: u64, first: u64, steady: u64, items: u64) -> Timing {
+    /// Times work whose first call costs `first` ns and every later call `steady` ns, through a
+    /// whole [`Measurement`] of one variant; the row, and the most fake time one step took.
+    fn time_fake(tick: u64, first: u64, steady: u64, items: u64) -> (Timing, u64) {
         let now = Arc::new(AtomicU64::new(0));
         let clock = FakeClock {
             now: Arc::clone(&now),
             tick,
         };
-        let mut calls = 0;
-        let work = || {
-            calls += 1;
-            now.fetch_add(if calls == 1 { first } else { steady }, Ordering::Relaxed);
+        let (spend, calls) = (Arc::clone(&now), AtomicU64::new(0));
+        let work = move || {
+            let cost = if calls.fetch_add(1, Ordering::Relaxed) == 0 {
+                first
+            } else {
+                steady
+            };
+            spend.fetch_add(cost, Ordering::Relaxed);
         };
-        let mut always = |_| true;
-        let mut run = Run::with_clock(true, None, &mut always, Box::new(clock));
-        run.time(items, work).expect("not cancelled")
+        let offer = Offer::new(
+            "fake",
+            work::once(move || Some(Variant::new("fake", items, vec![], work))),
+        );
+        let mut task =
+            Measurement::of(Topic::Lines, vec![offer], QUICK_SAMPLES).with_clock(Box::new(clock));
+        let mut longest = 0;
+        let row = loop {
+            let before = now.load(Ordering::Relaxed);
+            let step = task.step();
+            longest = longest.max(now.load(Ordering::Relaxed) - before);
+            if let Step::Done(rows) = step {
+                break rows.expect("prepared").remove(0);
+            }
+        };
+        let timing = Timing {
+            median_ns: row.ns_per_item,
+            min_ns: row.ns_min,
+            max_ns: row.ns_max,
+            samples: row.samples,
+            runs_per_sample: row.runs_per_sample,
+            clock_ns: row.clock_ns,
+        };
+        (timing, longest)
+    }
+
+    #[test]
+    fn no_step_times_more_than_one_batch() {
+        // 3 µs a run: a batch of about 12 ms is the longest step, well inside a 50 ms frame,
+        // however many samples the variant needs.
+        let (t, longest) = time_fake(1, 3_000, 3_000, 1);
+        assert!(longest < 2 * MIN_SAMPLE_NS, "{longest} ns in one step");
+        assert!(t.runs_per_sample * 3_000 >= MIN_SAMPLE_NS, "{t:?}");
+        // A run longer than a sample is one run a step.
+        let (_, longest) = time_fake(1, 30_000_000, 30_000_000, 1);
+        assert!(longest < 31_000_000, "{longest} ns in one step");
     }
 
     #[test]
     fn a_slow_first_call_does_not_reach_the_reported_cost() {
         // First call 50 ms (initialisation), then 2 µs a run of 10 items: 200 ns per item.
-        let t = time_fake(1, 50_000_000, 2_000, 10);
+        let (t, _) = time_fake(1, 50_000_000, 2_000, 10);
         for v in [t.median_ns, t.min_ns, t.max_ns] {
             assert!((v - 200.0).abs() < 0.01, "{t:?}");
         }
@@ -701,7 +793,7 @@ mod tests {
     #[test]
     fn a_coarse_clock_still_measures_a_short_run() {
         // A 100 µs clock (a browser's, coarsened) and a run of 3 µs, 30 times shorter.
-        let t = time_fake(100_000, 3_000, 3_000, 1);
+        let (t, _) = time_fake(100_000, 3_000, 3_000, 1);
         assert_eq!(t.clock_ns, 100_000.0);
         assert!(
             t.min_ns >= 3_000.0 * 0.98 && t.max_ns <= 3_000.0 * 1.02,
@@ -768,34 +860,37 @@ mod tests {
     }
 
     #[test]
-    fn a_measurement_in_steps_has_the_rows_of_one_whole_run() {
-        // Times differ from run to run; everything else is deterministic.
-        let strip = |rows: Vec<Row>| -> Vec<Row> {
-            rows.into_iter()
-                .map(|r| Row {
-                    ns_per_item: 0.0,
-                    ns_min: 0.0,
-                    ns_max: 0.0,
-                    runs_per_sample: 0,
-                    clock_ns: 0.0,
-                    ..r
-                })
-                .collect()
-        };
+    fn a_measurement_stops_between_samples_and_keeps_the_topic_order() {
         for topic in [Topic::Lines, Topic::Transforms] {
-            let mut always = |_| true;
-            let mut run = Run::new(true, None, &mut always);
-            let whole = measure_with(topic, &mut run).expect("not cancelled");
+            let names: Vec<String> = offers(topic, true).into_iter().map(|o| o.name).collect();
             let mut task = Measurement::new(topic, true);
-            let mut steps = 0;
-            let stepped = work::run(&mut task, |_| {
-                steps += 1;
+            let (mut steps, mut last) = (0, 0.0);
+            let rows = work::run(&mut task, |fraction| {
+                assert!(fraction >= last, "{topic:?}: the fraction went back");
+                (steps, last) = (steps + 1, fraction);
                 true
             });
-            let stepped = stepped.expect("not cancelled").expect("measured");
-            assert_eq!(steps + 1, whole.len(), "{topic:?}: one variant per step");
-            assert_eq!(strip(stepped), strip(whole), "{topic:?}");
+            let rows = rows.expect("not cancelled").expect("measured");
+            // Each variant: its preparation, its warm-up and at least one step per sample.
+            let least = names.len() * (QUICK_SAMPLES as usize + 2);
+            assert!(
+                steps >= least,
+                "{topic:?}: {steps} steps, fewer than {least}"
+            );
+            let measured: Vec<&str> = rows.iter().map(|r| r.variant.as_str()).collect();
+            assert_eq!(measured, names, "{topic:?}");
         }
+    }
+
+    #[test]
+    fn a_readout_measures_only_the_named_variant() {
+        let row = readout(Topic::Lines, "midpoint").expect("a line variant");
+        assert_eq!(
+            (row.variant.as_str(), row.samples),
+            ("midpoint", READOUT_SAMPLES)
+        );
+        assert_eq!(row.error("differing_pixels"), Some(0.0));
+        assert!(readout(Topic::Lines, "no such line").is_none());
     }
 
     #[test]

@@ -22,12 +22,13 @@
 
 use glam::{DVec3, DVec4};
 
-use super::{Row, Run, Topic, row};
+use super::{Offer, Variant};
 use crate::colour::rgb::srgb_encode;
 use crate::scene::{Light, Material, Object, Scene, Shading, Shape};
 use crate::shade::lighting::{EyeLight, Shader, TermCounts, apply_overflow, rgb};
 use crate::shade::plan::Plan;
 use crate::shade::render::{clip_from_view, render, render_on_this_thread, view_from_world};
+use crate::work::once;
 
 /// The background, a blue that the grey sphere can never produce, so coverage can be read back
 /// from the picture.
@@ -163,47 +164,44 @@ impl ShadingError {
     }
 }
 
-pub(super) fn measure(run: &mut Run) -> Option<Vec<Row>> {
-    let (size, stacks): (u32, Vec<u32>) = if run.quick {
-        (96, QUICK_LEVELS.to_vec())
+pub(super) fn offers(quick: bool) -> Vec<Offer> {
+    let (size, stacks): (u32, &[u32]) = if quick {
+        (96, &QUICK_LEVELS)
     } else {
-        (256, LEVELS.to_vec())
+        (256, &LEVELS)
     };
     let modes = [Shading::Flat, Shading::Gouraud, Shading::Phong];
-    run.expect(stacks.len() * modes.len());
-    let mut exact = None;
-    let mut rows = Vec::new();
-    for &level in &stacks {
-        for shading in modes {
-            let name = variant_name(shading, level);
-            if !run.wants(&name) {
-                continue;
-            }
-            let scene = scene(shading, level);
-            let exact = exact.get_or_insert_with(|| reference(&scene, size, size));
-            // The scene is fixed and valid (the tests render every level), so `render` does not
-            // fail here; if it ever did, the topic would end without rows rather than panic.
-            let error = ShadingError::of(render(&scene, size, size).ok()?.pixmap.data(), exact);
-            if !run.keep_going() {
-                return None;
-            }
-            // On this thread: a frame handed to another thread waits for the scheduler on a
-            // busy machine, which would time the machine's load, not the shading.
-            let ns = run.time(1, || {
-                render_on_this_thread(&scene, size, size).map(|r| r.counters.fragments)
-            })?;
-            rows.push(row(
-                Topic::Shading,
-                name,
-                1,
-                ns,
-                vec![
-                    ("rmse", error.rmse),
-                    ("max_error", error.max_error),
-                    ("silhouette_pixels", error.silhouette_pixels as f64),
-                ],
-            ));
-        }
-    }
-    Some(rows)
+    stacks
+        .iter()
+        .flat_map(|&level| modes.map(|shading| (shading, level)))
+        .map(|(shading, level)| {
+            Offer::new(
+                variant_name(shading, level),
+                once(move || prepare(shading, level, size)),
+            )
+        })
+        .collect()
+}
+
+/// The sphere at `stacks`, shaded by `shading` at `size`², with its error against
+/// [`reference`].
+fn prepare(shading: Shading, stacks: u32, size: u32) -> Option<Variant> {
+    let scene = scene(shading, stacks);
+    let exact = reference(&scene, size, size);
+    // The scene is fixed and valid (the tests render every level), so `render` does not fail
+    // here; if it ever did, the topic would end without rows rather than panic.
+    let error = ShadingError::of(render(&scene, size, size).ok()?.pixmap.data(), &exact);
+    let error = vec![
+        ("rmse", error.rmse),
+        ("max_error", error.max_error),
+        ("silhouette_pixels", error.silhouette_pixels as f64),
+    ];
+    // On this thread: a frame handed to another thread waits for the scheduler on a busy
+    // machine, which would time the machine's load, not the shading.
+    Some(Variant::new(
+        variant_name(shading, stacks),
+        1,
+        error,
+        move || render_on_this_thread(&scene, size, size).map(|r| r.counters.fragments),
+    ))
 }

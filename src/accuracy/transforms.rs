@@ -20,11 +20,12 @@
 
 use glam::{DMat3, DMat4, DQuat, DVec3, Mat3, Mat4, Vec3};
 
-use super::{Row, Run, SplitMix64, Topic, row};
+use super::{Offer, SplitMix64, Variant};
 use crate::space::transform::{
     DRIFT_AXIS, orthonormality_error, orthonormality_error_f32, reorthonormalize,
     reorthonormalize_f32,
 };
+use crate::work::once;
 
 /// Steps between re-orthonormalizations in the drift variants that use it.
 pub const RENORMALIZE_EVERY: u32 = 100;
@@ -152,79 +153,87 @@ pub const DRIFT_VARIANTS: [(&str, bool, bool); 4] = [
     ("f64 rotation, Gram–Schmidt every 100", false, true),
 ];
 
-pub(super) fn measure(run: &mut Run) -> Option<Vec<Row>> {
-    let (count, steps) = if run.quick {
+pub(super) fn offers(quick: bool) -> Vec<Offer> {
+    let (count, steps) = if quick {
         (20_000, 10_000)
     } else {
         (200_000, 100_000)
     };
-    run.expect(2 + DRIFT_VARIANTS.len());
-    let mut rows = Vec::new();
+    let mut offers: Vec<Offer> = [true, false]
+        .into_iter()
+        .map(|f32_arithmetic| {
+            Offer::new(
+                product_name(f32_arithmetic),
+                once(move || Some(prepare_product(f32_arithmetic, count))),
+            )
+        })
+        .collect();
+    offers.extend(DRIFT_VARIANTS.map(|(name, f32_arithmetic, renormalize)| {
+        Offer::new(
+            name,
+            once(move || Some(prepare_drift(name, f32_arithmetic, renormalize, steps))),
+        )
+    }));
+    offers
+}
+
+fn product_name(f32_arithmetic: bool) -> &'static str {
+    if f32_arithmetic {
+        "f32 product"
+    } else {
+        "f64 product"
+    }
+}
+
+/// The product of [`product_workload`]'s matrix with its `count` points, in `f32` or `f64`,
+/// with its error against the double-double reference.
+fn prepare_product(f32_arithmetic: bool, count: usize) -> Variant {
     let (m, points) = product_workload(count, 0x7_2a45);
     let m32: Mat4 = m.as_mat4();
+    let apply = move |points: &[Vec3], out: &mut [DVec3]| {
+        for (o, p) in out.iter_mut().zip(points) {
+            *o = if f32_arithmetic {
+                m32.transform_point3(*p).as_dvec3()
+            } else {
+                m.transform_point3(p.as_dvec3())
+            };
+        }
+    };
     let mut out = vec![DVec3::ZERO; points.len()];
-    for f32_arithmetic in [true, false] {
-        let name = if f32_arithmetic {
-            "f32 product"
-        } else {
-            "f64 product"
-        };
-        if !run.wants(name) {
-            continue;
-        }
-        let apply = |out: &mut [DVec3]| {
-            for (o, p) in out.iter_mut().zip(&points) {
-                *o = if f32_arithmetic {
-                    m32.transform_point3(*p).as_dvec3()
-                } else {
-                    m.transform_point3(p.as_dvec3())
-                };
-            }
-        };
-        apply(&mut out);
-        let (max, rms) = product_error(&m, &points, &out);
-        if !run.keep_going() {
-            return None;
-        }
-        let ns = run.time(points.len() as u64, || {
-            apply(&mut out);
-            out[0]
-        })?;
-        rows.push(row(
-            Topic::Transforms,
-            name,
-            points.len() as u64,
-            ns,
-            vec![("max_error", max), ("rms_error", rms)],
-        ));
-    }
+    apply(&points, &mut out);
+    let (max, rms) = product_error(&m, &points, &out);
+    let items = points.len() as u64;
+    let error = vec![("max_error", max), ("rms_error", rms)];
+    Variant::new(product_name(f32_arithmetic), items, error, move || {
+        apply(&points, &mut out);
+        out[0]
+    })
+}
+
+/// `steps` rotations by [`DRIFT_STEP_DEG`], with the drift they accumulate.
+fn prepare_drift(
+    name: &'static str,
+    f32_arithmetic: bool,
+    renormalize: bool,
+    steps: u32,
+) -> Variant {
+    let (orthonormality, entry) = drift(steps, f32_arithmetic, renormalize);
+    let error = vec![
+        ("orthonormality_error", orthonormality),
+        ("entry_error", entry),
+    ];
     let step = DMat3::from_axis_angle(DRIFT_AXIS, DRIFT_STEP_DEG.to_radians());
-    for (name, f32_arithmetic, renormalize) in DRIFT_VARIANTS {
-        if !run.wants(name) {
-            continue;
-        }
-        let (orthonormality, entry) = drift(steps, f32_arithmetic, renormalize);
-        if !run.keep_going() {
-            return None;
-        }
-        let ns = if f32_arithmetic {
-            let step = step.as_mat3();
-            run.time(u64::from(steps), || drift_f32(step, steps, renormalize))?
-        } else {
-            run.time(u64::from(steps), || drift_f64(step, steps, renormalize))?
-        };
-        rows.push(row(
-            Topic::Transforms,
-            name,
-            u64::from(steps),
-            ns,
-            vec![
-                ("orthonormality_error", orthonormality),
-                ("entry_error", entry),
-            ],
-        ));
+    let items = u64::from(steps);
+    if f32_arithmetic {
+        let step = step.as_mat3();
+        Variant::new(name, items, error, move || {
+            drift_f32(step, steps, renormalize)
+        })
+    } else {
+        Variant::new(name, items, error, move || {
+            drift_f64(step, steps, renormalize)
+        })
     }
-    Some(rows)
 }
 
 #[cfg(test)]

@@ -107,10 +107,10 @@ test("a quick Cost of accuracy measurement finishes while frames keep coming", a
   await page.waitForFunction((n) => window.__frames.length > n + 2, before, { timeout: 30_000 });
   await settle(page, 1000, 120_000);
   const during = await frames(page, before);
-  // One variant is measured per step, between frames: six line variants, six frames at least.
-  // (A step still lasts a whole variant's timing, up to a few hundred ms in a browser; the
-  // longest frame is printed, not yet held to the 50 ms budget.)
-  assert.ok(during.count >= 6, `only ${during.count} frames while measuring`);
+  // A step times at most one batch of >= 10 ms, and a frame runs steps for 8 ms at most, so
+  // each of the 6 variants x 5 samples lands in a frame of its own: 30 frames at least. (The
+  // longest frame is printed: a benchmark figure, not asserted.)
+  assert.ok(during.count >= 30, `only ${during.count} frames while measuring`);
   console.log(`measuring: ${during.count} frames, the longest ${during.maxMs.toFixed(0)} ms`);
   const shown = plotted(await pixels(browser, page));
   assert.ok(shown >= 4, `only ${shown} of the six line variants plotted after measuring`);

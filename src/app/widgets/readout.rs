@@ -4,9 +4,9 @@
 
 use egui::RichText;
 
-use crate::accuracy::{Row, Topic, readout};
+use crate::accuracy::{Measurement, Row, Topic};
 use crate::app::job::{Job, Poll};
-use crate::work::once;
+use crate::work;
 
 /// One lesson's readout, remeasured when the variant changes.
 pub struct Readout {
@@ -44,9 +44,11 @@ impl Readout {
         let current = self.measured.as_ref().is_some_and(|(n, _)| n == variant);
         let running = self.job.as_ref().is_some_and(|(_, n)| n == variant);
         if !current && !running {
-            let (topic, name) = (self.topic, variant.to_owned());
-            // One quick variant: a step of a few milliseconds (see `accuracy::readout`).
-            let job = Job::start(ui.ctx(), "measuring", once(move || readout(topic, &name)));
+            // One quick variant, in steps of one timed batch (see `accuracy::Measurement`).
+            let task = work::map(Measurement::readout(self.topic, variant), |rows| {
+                rows.and_then(|rows| rows.into_iter().next())
+            });
+            let job = Job::start(ui.ctx(), "measuring", task);
             self.job = Some((job, variant.to_owned()));
         }
         let text = match &self.measured {
