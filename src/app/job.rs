@@ -6,14 +6,17 @@
 //! - **Native**: a thread runs the task's steps one after another, storing the fraction done
 //!   and checking for a cancel between steps.
 //! - **Browser** (wasm32, where a tab has no threads): [`Job::poll`], called by the lesson once
-//!   per frame, runs steps for up to [`SLICE_BUDGET`] and then asks for another frame. Since
-//!   every step is bounded, a frame stays within the budget plus one step per running job.
+//!   per frame, runs steps and then asks for another frame. All the jobs polled in one frame
+//!   share one [`SLICE_BUDGET`]: the first poll of a frame starts it, each poll runs steps while
+//!   it lasts, and a poll that finds it spent runs none (its job waits for a later frame). Since
+//!   every step is bounded, a frame's jobs take the budget plus one step at most, however many
+//!   run (the Shading lesson has three previews and three readouts).
 //!
 //! A job runs only while it is wanted: a replaced or dropped job stops at its next step.
 
 use crate::work::Task;
 
-/// How long one [`Job::poll`] may run steps in the browser before it yields the frame.
+/// How long the jobs polled in one frame may run steps in the browser before they yield it.
 pub const SLICE_BUDGET: std::time::Duration = std::time::Duration::from_millis(8);
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -141,10 +144,33 @@ mod threaded {
 /// Built natively for its tests: the engine is plain Rust.
 #[cfg(any(target_arch = "wasm32", test))]
 mod sliced {
+    use std::cell::Cell;
+
     use web_time::Instant;
 
     use super::{Poll, SLICE_BUDGET};
     use crate::work::{Step, Task, run_until};
+
+    thread_local! {
+        /// The frame (egui's pass number) whose budget is being spent, and when it ends.
+        static FRAME: Cell<Option<(u64, Instant)>> = const { Cell::new(None) };
+    }
+
+    /// When the current frame's budget for steps ends; `None` once it has. The first poll of a
+    /// frame starts the budget.
+    fn frame_deadline(ctx: &egui::Context) -> Option<Instant> {
+        let pass = ctx.cumulative_pass_nr();
+        let now = Instant::now();
+        let deadline = FRAME.with(|frame| match frame.get() {
+            Some((p, deadline)) if p == pass => deadline,
+            _ => {
+                let deadline = now + SLICE_BUDGET;
+                frame.set(Some((pass, deadline)));
+                deadline
+            }
+        });
+        (now < deadline).then_some(deadline)
+    }
 
     /// The task's steps, run from the UI's frames.
     pub struct Sliced<T> {
@@ -169,8 +195,12 @@ mod sliced {
             let Some(task) = &mut self.task else {
                 return Poll::Stopped;
             };
-            let start = Instant::now();
-            match run_until(task.as_mut(), || start.elapsed() >= SLICE_BUDGET) {
+            let Some(deadline) = frame_deadline(&self.ctx) else {
+                // The frame's budget went to jobs polled before this one.
+                self.ctx.request_repaint();
+                return Poll::Running(self.fraction);
+            };
+            match run_until(task.as_mut(), || Instant::now() >= deadline) {
                 Step::Pending(fraction) => {
                     self.fraction = fraction.clamp(0.0, 1.0);
                     self.ctx.request_repaint();
@@ -219,6 +249,13 @@ mod tests {
     use super::*;
     use crate::work::tests::Squares;
     use crate::work::{Step, once};
+
+    /// Ends the frame: the next poll starts a new frame's budget.
+    fn next_frame(ctx: &egui::Context) {
+        ctx.run_ui(egui::RawInput::default(), |_| {})
+            .textures_delta
+            .clear();
+    }
 
     fn wait<T: Send + 'static>(job: &mut Job<T>) -> Poll<T> {
         loop {
@@ -281,6 +318,7 @@ mod tests {
         let mut polls = 0;
         let mut last = 0.0;
         let result = loop {
+            next_frame(&ctx);
             let start = Instant::now();
             let poll = job.poll();
             // The budget plus one step, with room for a busy machine.
@@ -306,6 +344,7 @@ mod tests {
         let ctx = egui::Context::default();
         let mut sliced = Sliced::start(&ctx, Squares::new(100_000, 10));
         let from_slices = loop {
+            next_frame(&ctx);
             match sliced.poll() {
                 Poll::Running(_) => {}
                 Poll::Done(v) => break Some(v),
@@ -321,10 +360,31 @@ mod tests {
         assert!(from_slices.is_some());
 
         let mut cancelled = Sliced::start(&ctx, Slow(1000));
+        next_frame(&ctx);
         assert!(matches!(cancelled.poll(), Poll::Running(_)));
         cancelled.cancel();
         assert!(matches!(cancelled.poll(), Poll::Stopped));
         let mut one = Sliced::start(&ctx, once(|| "done"));
+        next_frame(&ctx);
         assert!(matches!(one.poll(), Poll::Done("done")));
+    }
+
+    #[test]
+    fn the_jobs_of_one_frame_share_its_budget() {
+        let ctx = egui::Context::default();
+        let mut first = Sliced::start(&ctx, Slow(1000));
+        let mut second = Sliced::start(&ctx, Slow(1000));
+        next_frame(&ctx);
+        let start = Instant::now();
+        assert!(matches!(first.poll(), Poll::Running(_)));
+        assert!(matches!(second.poll(), Poll::Running(_)));
+        // The first job spent the budget; the second ran no step and has done nothing.
+        assert!(first.fraction() > 0.0);
+        assert_eq!(second.fraction(), 0.0);
+        assert!(start.elapsed() < SLICE_BUDGET + Duration::from_millis(40));
+        // The next frame has a budget of its own.
+        next_frame(&ctx);
+        assert!(matches!(second.poll(), Poll::Running(_)));
+        assert!(second.fraction() > 0.0);
     }
 }

@@ -11,12 +11,12 @@ pub mod lessons;
 pub mod page;
 pub mod preview;
 pub mod scene_view;
+pub mod trace;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 pub mod welcome;
 pub mod widgets;
 
-use std::io::Write;
 use std::path::PathBuf;
 
 use egui::{Context, Key, KeyboardShortcut, Modifiers, ThemePreference};
@@ -257,13 +257,6 @@ struct ExportDialog {
     outcome: Option<Result<String, String>>,
 }
 
-/// Writes one line per frame, `frame N UNIX_MS`, to the file named by `RASTERLAB_FRAME_LOG`, for
-/// the app budget script (first-frame time after launch, repaints while idle).
-struct FrameLog {
-    file: std::fs::File,
-    frames: u64,
-}
-
 /// The whole app.
 pub struct RasterlabApp {
     /// Theme, zoom and presentation mode.
@@ -291,7 +284,8 @@ pub struct RasterlabApp {
     export: ExportDialog,
     show_shortcuts: bool,
     show_welcome: bool,
-    frame_log: Option<FrameLog>,
+    /// Frames drawn, for the frame log ([`trace::frame`]).
+    frames: u64,
     /// The one-line notice under the menu: what a link could not restore, that a link was
     /// copied, or a typed number that was refused.
     pub notice: Option<String>,
@@ -362,11 +356,6 @@ impl RasterlabApp {
             .map(PathBuf::from)
             .unwrap_or_else(|| PathBuf::from("."))
             .join("rasterlab.png");
-        let frame_log = std::env::var_os("RASTERLAB_FRAME_LOG").and_then(|path| {
-            std::fs::File::create(path)
-                .ok()
-                .map(|file| FrameLog { file, frames: 0 })
-        });
         let mut settings = saved.settings;
         settings.ui_zoom = settings
             .ui_zoom
@@ -390,7 +379,7 @@ impl RasterlabApp {
             },
             show_shortcuts: false,
             show_welcome: false,
-            frame_log,
+            frames: 0,
             notice: None,
             layout: None,
             page: page::Page::default(),
@@ -837,14 +826,8 @@ impl RasterlabApp {
     }
 
     fn log_frame(&mut self) {
-        if let Some(log) = &mut self.frame_log {
-            log.frames += 1;
-            let ms = std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map_or(0, |d| d.as_millis());
-            // A failed write only loses a diagnostic line.
-            let _ = writeln!(log.file, "frame {} {ms}", log.frames);
-        }
+        self.frames += 1;
+        trace::frame(self.frames);
     }
 
     fn saved(&self) -> Saved {

@@ -71,6 +71,7 @@ impl SceneView {
             match job.poll() {
                 Poll::Running(_) => {}
                 Poll::Done(Ok(render)) => {
+                    super::trace::rendered(self.name, &render);
                     let request = request.clone();
                     let shown = self.upload(ctx, request, render);
                     self.spare = self.shown.replace(shown).map(|old| old.render);

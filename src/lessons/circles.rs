@@ -533,11 +533,18 @@ pub fn compare_variants(
     crate::work::run(&mut Comparing::new(*setup), keep_going)
 }
 
-/// [`compare_variants`] in steps: one variant's trace, then one variant's comparison, per step.
+/// Octant steps one [`Comparing`] step compares, a few milliseconds' worth: whole octants of
+/// millions of steps would stall a browser's frame for a second.
+const COMPARE_STEPS_PER_STEP: u64 = 200_000;
+
+/// [`compare_variants`] in steps: one variant's trace per step, then each variant's comparison
+/// with the integer form, [`COMPARE_STEPS_PER_STEP`] steps of the octant at a time.
 pub struct Comparing {
     setup: CircleSetup,
     traces: Vec<(CircleVariant, Option<CircleTrace>)>,
     rows: Vec<VariantRow>,
+    /// The next step of the current variant's octant to compare with the reference's.
+    compared: u64,
 }
 
 impl Comparing {
@@ -547,6 +554,7 @@ impl Comparing {
             setup,
             traces: Vec::new(),
             rows: Vec::new(),
+            compared: 0,
         }
     }
 }
@@ -572,11 +580,26 @@ impl crate::work::Task for Comparing {
         let (variant, trace) = &self.traces[self.rows.len()];
         let verdict = match (trace, reference) {
             (None, _) => "not available for this radius",
+            (Some(t), Some(reference)) if t.decision_count() != reference.decision_count() => {
+                "DIFFERENT pixels"
+            }
             (Some(t), Some(reference)) => {
-                if t.steps()
+                let k = self.compared;
+                let same = t
+                    .steps_from(k)
+                    .take(COMPARE_STEPS_PER_STEP as usize)
                     .map(|s| s.offset)
-                    .eq(reference.steps().map(|s| s.offset))
-                {
+                    .eq(reference
+                        .steps_from(k)
+                        .take(COMPARE_STEPS_PER_STEP as usize)
+                        .map(|s| s.offset));
+                self.compared = k + COMPARE_STEPS_PER_STEP;
+                if same && self.compared <= t.decision_count() {
+                    let within = self.compared as f32 / (t.decision_count() + 1) as f32;
+                    let done = count as f32 + self.rows.len() as f32 + within;
+                    return Step::Pending(done / (2 * count) as f32);
+                }
+                if same {
                     "same pixels"
                 } else {
                     "DIFFERENT pixels"
@@ -590,6 +613,7 @@ impl crate::work::Task for Comparing {
             trace: trace.clone(),
             verdict,
         });
+        self.compared = 0;
         if self.rows.len() == count {
             Step::Done(std::mem::take(&mut self.rows))
         } else {

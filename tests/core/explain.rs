@@ -86,6 +86,28 @@ fn the_variant_comparison_finds_the_same_pixels_and_can_be_cancelled() {
     assert!(compare_variants(&setup, &mut |f| f < 0.5).is_none());
 }
 
+#[test]
+fn a_long_octant_is_compared_in_many_short_steps() {
+    // 707,107 octant steps per variant: several steps of the comparison each, in order.
+    let setup = CircleSetup {
+        center: IVec2::ZERO,
+        radius: 1_000_000,
+        variant: CircleVariant::Integer,
+        show_duplicates: false,
+    };
+    let (mut steps, mut last) = (0, 0.0);
+    let rows = compare_variants(&setup, &mut |f| {
+        assert!(f >= last, "the fraction went from {last} back to {f}");
+        (steps, last) = (steps + 1, f);
+        true
+    })
+    .unwrap();
+    assert!(rows.iter().all(|r| r.verdict == "same pixels"), "{rows:?}");
+    // A trace per variant, then 4 steps of comparison each; the last step is not reported.
+    let variants = CircleVariant::ALL.len();
+    assert!(steps + 1 >= variants + 4 * variants, "{steps} steps");
+}
+
 /// Evaluates an arithmetic expression as the explanations print it (`+ − · / ^ ²`, brackets,
 /// `max(a, b)`, `min(a, b)`); `None` for anything else, such as a symbol.
 fn evaluate(text: &str) -> Option<f64> {

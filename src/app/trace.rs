@@ -1,0 +1,61 @@
+//! Diagnostic lines for the budget scripts (`scripts/app-budget`, `scripts/web-budget`), which
+//! read what the app did without reading its pixels. Natively they go to the file named by
+//! `RASTERLAB_FRAME_LOG` (nothing is written without it); in a browser, finished renders go to
+//! the console at the debug level, which the console hides unless asked for verbose messages.
+
+#[cfg(not(target_arch = "wasm32"))]
+use std::io::Write as _;
+
+use crate::shade::render::Render;
+
+/// The frame log, opened on first use when `RASTERLAB_FRAME_LOG` names a file.
+#[cfg(not(target_arch = "wasm32"))]
+fn log() -> Option<&'static std::sync::Mutex<std::fs::File>> {
+    static LOG: std::sync::OnceLock<Option<std::sync::Mutex<std::fs::File>>> =
+        std::sync::OnceLock::new();
+    LOG.get_or_init(|| {
+        let path = std::env::var_os("RASTERLAB_FRAME_LOG")?;
+        std::fs::File::create(path).ok().map(std::sync::Mutex::new)
+    })
+    .as_ref()
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn write(line: std::fmt::Arguments) {
+    if let Some(file) = log()
+        && let Ok(mut file) = file.lock()
+    {
+        // A failed write only loses a diagnostic line.
+        let _ = writeln!(file, "{line}");
+    }
+}
+
+/// Records that frame `n` was drawn: `frame N UNIX_MS` (first-frame time after launch,
+/// repaints while idle).
+pub fn frame(n: u64) {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let ms = std::time::SystemTime::now()
+            .duration_since(std::time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_millis());
+        write(format_args!("frame {n} {ms}"));
+    }
+    #[cfg(target_arch = "wasm32")]
+    let _ = n;
+}
+
+/// Records a finished scene render of the preview `name`:
+/// `render NAME WxH full|reshade MS` with the render's own time in milliseconds.
+pub fn rendered(name: &str, render: &Render) {
+    let kind = if render.reshaded { "reshade" } else { "full" };
+    let line = format!(
+        "render {name} {}x{} {kind} {:.3}",
+        render.pixmap.width(),
+        render.pixmap.height(),
+        render.elapsed.as_secs_f64() * 1e3
+    );
+    #[cfg(not(target_arch = "wasm32"))]
+    write(format_args!("{line}"));
+    #[cfg(target_arch = "wasm32")]
+    web_sys::console::debug_1(&line.into());
+}
