@@ -659,6 +659,36 @@ pub const ERRATA: &[&str] = &[
 /// The range of α in the affine combination `P + α(Q − P)`.
 pub const ALPHA_RANGE: std::ops::RangeInclusive<f64> = -1.0..=2.0;
 
+/// How the 3D object is looked at.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Camera {
+    /// Turn about the world y axis, in degrees.
+    pub yaw_deg: f64,
+    /// Tilt above the xz plane, in degrees.
+    pub pitch_deg: f64,
+    /// Magnification, 1 = the default framing.
+    pub zoom: f64,
+}
+
+impl Default for Camera {
+    fn default() -> Camera {
+        Camera {
+            yaw_deg: 35.0,
+            pitch_deg: 25.0,
+            // Room for the notes' translation by 3 beside the original.
+            zoom: 0.75,
+        }
+    }
+}
+
+impl super::Check for Camera {
+    fn check(&self) -> Result<(), String> {
+        super::within("the cube view's yaw", self.yaw_deg, -1e6..=1e6)?;
+        super::within("the cube view's pitch", self.pitch_deg, -90.0..=90.0)?;
+        super::within("the cube view's zoom", self.zoom, 1e-3..=1e3)
+    }
+}
+
 impl super::Check for TransformLesson {
     fn check(&self) -> Result<(), String> {
         use crate::space::{ANGLE_RANGE_DEG, COORDINATE_RANGE};

@@ -6,8 +6,9 @@
 //! ```text
 //! #v1/lines/from=0,0/to=8,3/tie=diagonal/step=3/check=…
 //! #v1/circles/center=0,0/r=10/variant=float/step=2/duplicates=on/check=…
-//! #v1/transforms/steps=T(3,0,0)*Rz(30)*!S(2,1,1)/object=f/point=1,1,0/…/check=…
+//! #v1/transforms/steps=T(3,0,0)*Rz(30)*!S(2,1,1)/object=f/point=1,1,0/…/view=0,89,1/check=…
 //! #v1/illumination/scene=phong_sphere~<patch>/present=on/theme=dark/check=…
+//! #v1/shading/scene=mach_bands/scanline=0.3/trace=normals/step=12/check=…
 //! ```
 //!
 //! Segments are separated by `/`: the version `v1` ([`LINK_VERSION`]), the lesson's id from the
@@ -45,7 +46,7 @@ use crate::lessons::illumination::IlluminationLesson;
 use crate::lessons::lines::{LineLesson, LineSetup};
 use crate::lessons::registry::LessonId;
 use crate::lessons::shading::ShadingLesson;
-use crate::lessons::transforms::TransformLesson;
+use crate::lessons::transforms::{Camera, TransformLesson};
 use crate::lessons::viewing::ViewingLesson;
 use crate::scene::Scene;
 use text::{Fields, flag, parse_flag, parse_name};
@@ -74,6 +75,15 @@ pub struct CirclesSetup {
     pub step: u64,
 }
 
+/// The Transforms lesson's linked setup: the lesson state (what undo restores) and the view.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TransformsSetup {
+    /// The step stack and the affine-space inputs.
+    pub lesson: TransformLesson,
+    /// How the cube view looks at the object.
+    pub camera: Camera,
+}
+
 /// One lesson's setup, as a link carries it.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Setup {
@@ -81,8 +91,8 @@ pub enum Setup {
     Lines(LinesSetup),
     /// §2.
     Circles(CirclesSetup),
-    /// §3: the whole lesson state (the step stack and the affine-space inputs).
-    Transforms(TransformLesson),
+    /// §3: the whole lesson state (the step stack and the affine-space inputs) and the view.
+    Transforms(TransformsSetup),
     /// §4: the camera, `d`, the picked vertex and Figure 6's point.
     Viewing(ViewingLesson),
     /// §5.1: the whole lesson state; a picture file is not carried.
@@ -91,8 +101,8 @@ pub enum Setup {
     Colour(ColourLesson),
     /// §5.3–5.4: the scene.
     Illumination(Scene),
-    /// §5.5: the scene.
-    Shading(Scene),
+    /// §5.5: the scene, the profile's scanline, the display choices and the triangle stepper.
+    Shading(ShadingLesson),
     /// The topic shown.
     Accuracy(Topic),
 }
@@ -125,12 +135,12 @@ impl Setup {
                 setup: CircleLesson::default().setup(),
                 step: 0,
             }),
-            LessonId::Transforms => Setup::Transforms(TransformLesson::default()),
+            LessonId::Transforms => Setup::Transforms(TransformsSetup::default()),
             LessonId::Viewing => Setup::Viewing(ViewingLesson::default()),
             LessonId::Achromatic => Setup::Achromatic(AchromaticLesson::default()),
             LessonId::Colour => Setup::Colour(ColourLesson::default()),
             LessonId::Illumination => Setup::Illumination(IlluminationLesson::default().scene),
-            LessonId::Shading => Setup::Shading(ShadingLesson::default().scene),
+            LessonId::Shading => Setup::Shading(ShadingLesson::default()),
             LessonId::Accuracy => Setup::Accuracy(Topic::Lines),
         }
     }
@@ -146,13 +156,15 @@ impl Setup {
                 ..CircleLesson::default()
             }
             .check(),
-            Setup::Transforms(l) => l.check(),
+            Setup::Transforms(s) => {
+                s.lesson.check()?;
+                s.camera.check()
+            }
             Setup::Viewing(l) => l.check(),
             Setup::Achromatic(l) => l.check(),
             Setup::Colour(l) => l.check(),
-            Setup::Illumination(scene) | Setup::Shading(scene) => {
-                scene.validate_values().map_err(|e| e.to_string())
-            }
+            Setup::Illumination(scene) => scene.validate_values().map_err(|e| e.to_string()),
+            Setup::Shading(l) => l.check(),
         }
     }
 
@@ -160,11 +172,12 @@ impl Setup {
         match self {
             Setup::Lines(s) => setups::write_lines(s, out),
             Setup::Circles(s) => setups::write_circles(s, out),
-            Setup::Transforms(l) => setups::write_transforms(l, out),
+            Setup::Transforms(s) => setups::write_transforms(s, out),
             Setup::Viewing(l) => setups::write_viewing(l, out),
             Setup::Achromatic(l) => setups::write_achromatic(l, out),
             Setup::Colour(l) => setups::write_colour(l, out),
-            Setup::Illumination(s) | Setup::Shading(s) => setups::write_scene(s, out),
+            Setup::Illumination(s) => setups::write_scene(s, out),
+            Setup::Shading(l) => setups::write_shading(l, out),
             Setup::Accuracy(t) => setups::write_accuracy(*t, out),
         }
     }
@@ -173,11 +186,12 @@ impl Setup {
         match self {
             Setup::Lines(s) => setups::read_lines(fields, s),
             Setup::Circles(s) => setups::read_circles(fields, s),
-            Setup::Transforms(l) => setups::read_transforms(fields, l),
+            Setup::Transforms(s) => setups::read_transforms(fields, s),
             Setup::Viewing(l) => setups::read_viewing(fields, l),
             Setup::Achromatic(l) => setups::read_achromatic(fields, l),
             Setup::Colour(l) => setups::read_colour(fields, l),
-            Setup::Illumination(s) | Setup::Shading(s) => setups::read_scene(fields, s),
+            Setup::Illumination(s) => setups::read_scene(fields, s),
+            Setup::Shading(l) => setups::read_shading(fields, l),
             Setup::Accuracy(t) => setups::read_accuracy(fields, t),
         }
     }

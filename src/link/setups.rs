@@ -7,13 +7,15 @@ use super::text::{
     Fields, flag, name_of, number, numbers, parse_flag, parse_i32_pair, parse_list, parse_name,
     parse_number, parse_numbers, parse_u64,
 };
-use super::{CirclesSetup, LinesSetup};
+use super::{CirclesSetup, LinesSetup, TransformsSetup};
 use crate::accuracy::Topic;
 use crate::colour::cie::{Rule, STEPS_NM};
+use crate::lessons::Check;
 use crate::lessons::achromatic::{AchromaticLesson, Source as Picture};
 use crate::lessons::circles::CircleSetup;
 use crate::lessons::colour::{ColourLesson, DRAWN_SAMPLES, Source as Light, WAVELENGTH_RANGE_NM};
-use crate::lessons::transforms::{Object, Step, StepKind, TransformLesson};
+use crate::lessons::shading::ShadingLesson;
+use crate::lessons::transforms::{Camera, Object, Step, StepKind};
 use crate::lessons::viewing::{ViewingLesson, scene_vertices};
 use crate::light::gamma::check_crt;
 use crate::light::halftone::{Method, check_n};
@@ -170,7 +172,8 @@ fn object_names() -> [(&'static str, Object); 2] {
     [("f", Object::LetterF), ("cube", Object::Cube)]
 }
 
-pub fn write_transforms(l: &TransformLesson, out: &mut Out) {
+pub fn write_transforms(s: &TransformsSetup, out: &mut Out) {
+    let l = &s.lesson;
     let steps: Vec<String> = l.steps.iter().map(step_text).collect();
     out.push(("steps", steps.join("*")));
     out.push(("object", name_of(&l.object, &object_names()).to_owned()));
@@ -184,9 +187,14 @@ pub fn write_transforms(l: &TransformLesson, out: &mut Out) {
     if l.compare_reversed {
         out.push(("reversed", flag(true).to_owned()));
     }
+    if s.camera != Camera::default() {
+        let c = &s.camera;
+        out.push(("view", numbers(&[c.yaw_deg, c.pitch_deg, c.zoom])));
+    }
 }
 
-pub fn read_transforms(f: &mut Fields, l: &mut TransformLesson) {
+pub fn read_transforms(f: &mut Fields, s: &mut TransformsSetup) {
+    let l = &mut s.lesson;
     f.read("steps", &mut l.steps, parse_steps);
     f.read("object", &mut l.object, |t| parse_name(t, &object_names()));
     f.read("point", &mut l.point, parse_numbers);
@@ -197,6 +205,15 @@ pub fn read_transforms(f: &mut Fields, l: &mut TransformLesson) {
     f.read("u", &mut l.u, parse_numbers);
     f.read("v", &mut l.v, parse_numbers);
     f.read_or("reversed", &mut l.compare_reversed, false, parse_flag);
+    f.read_or("view", &mut s.camera, Camera::default(), |t| {
+        let [yaw_deg, pitch_deg, zoom] = parse_numbers(t)?;
+        let camera = Camera {
+            yaw_deg,
+            pitch_deg,
+            zoom,
+        };
+        camera.check().map(|()| camera)
+    });
 }
 
 pub fn write_viewing(l: &ViewingLesson, out: &mut Out) {
@@ -396,4 +413,38 @@ pub fn write_scene(scene: &crate::scene::Scene, out: &mut Out) {
 
 pub fn read_scene(f: &mut Fields, scene: &mut crate::scene::Scene) {
     f.read("scene", scene, super::scene::read);
+}
+
+/// The scene, then what differs from a fresh lesson: the profile's scanline, the normals
+/// overlay, what the traced triangle interpolates and its step.
+pub fn write_shading(l: &ShadingLesson, out: &mut Out) {
+    write_scene(&l.scene, out);
+    let fresh = ShadingLesson::default();
+    if l.scanline != fresh.scanline {
+        out.push(("scanline", number(l.scanline)));
+    }
+    if l.show_normals {
+        out.push(("normals", flag(true).to_owned()));
+    }
+    if l.trace_normals {
+        out.push(("trace", "normals".to_owned()));
+    }
+    if l.stepper.position > 0 {
+        out.push(("step", l.stepper.position.to_string()));
+    }
+}
+
+pub fn read_shading(f: &mut Fields, l: &mut ShadingLesson) {
+    let fresh = ShadingLesson::default();
+    read_scene(f, &mut l.scene);
+    f.read_or("scanline", &mut l.scanline, fresh.scanline, |t| {
+        let y = parse_number(t)?;
+        crate::lessons::within("the scanline", y, 0.0..=1.0).map(|()| y)
+    });
+    f.read_or("normals", &mut l.show_normals, false, parse_flag);
+    f.read_or("trace", &mut l.trace_normals, false, |t| {
+        parse_name(t, &[("intensities", false), ("normals", true)])
+    });
+    let len = l.trace().len();
+    f.read_or("step", &mut l.stepper.position, 0, |t| parse_step(t, len));
 }

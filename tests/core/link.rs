@@ -11,10 +11,13 @@ use rasterlab::lessons::circles::CircleLesson;
 use rasterlab::lessons::colour::{ColourLesson, DRAWN_SAMPLES, Source as Light};
 use rasterlab::lessons::lines::LineLesson;
 use rasterlab::lessons::registry::LessonId;
-use rasterlab::lessons::transforms::{Object, Step, StepKind, TransformLesson};
+use rasterlab::lessons::shading::ShadingLesson;
+use rasterlab::lessons::transforms::{Camera, Object, Step, StepKind, TransformLesson};
 use rasterlab::lessons::viewing::ViewingLesson;
 use rasterlab::light::halftone::Method;
-use rasterlab::link::{CirclesSetup, LinesSetup, Link, Options, Setup, decode, parse};
+use rasterlab::link::{
+    CirclesSetup, LinesSetup, Link, Options, Setup, TransformsSetup, decode, parse,
+};
 use rasterlab::raster::circle::{CircleTrace, CircleVariant};
 use rasterlab::raster::line::{LineTrace, TieRule};
 use rasterlab::scene::{Output, Overflow, Scene, Shading, SpecularModel, Technique, presets};
@@ -114,23 +117,53 @@ fn transforms() -> impl Strategy<Value = Setup> {
         (triple(), triple()),
         (pair(), pair(), -1.0..=2.0f64, pair(), pair()),
         any::<bool>(),
+        (-1e6..=1e6f64, -90.0..=90.0f64, 1e-3..=1e3f64),
     )
         .prop_map(
-            |(steps, cube, (point, vector), (p, q, alpha, u, v), reversed)| {
-                Setup::Transforms(TransformLesson {
-                    steps,
-                    object: if cube { Object::Cube } else { Object::LetterF },
-                    point,
-                    vector,
-                    p,
-                    q,
-                    alpha,
-                    u,
-                    v,
-                    compare_reversed: reversed,
+            |(steps, cube, (point, vector), (p, q, alpha, u, v), reversed, view)| {
+                let (yaw_deg, pitch_deg, zoom) = view;
+                Setup::Transforms(TransformsSetup {
+                    lesson: TransformLesson {
+                        steps,
+                        object: if cube { Object::Cube } else { Object::LetterF },
+                        point,
+                        vector,
+                        p,
+                        q,
+                        alpha,
+                        u,
+                        v,
+                        compare_reversed: reversed,
+                    },
+                    camera: Camera {
+                        yaw_deg,
+                        pitch_deg,
+                        zoom,
+                    },
                 })
             },
         )
+}
+
+fn shading() -> impl Strategy<Value = Setup> {
+    (
+        scene(),
+        0.0..=1.0f64,
+        any::<bool>(),
+        any::<bool>(),
+        any::<prop::sample::Index>(),
+    )
+        .prop_map(|(scene, scanline, show_normals, trace_normals, step)| {
+            let mut lesson = ShadingLesson {
+                scene,
+                scanline,
+                show_normals,
+                trace_normals,
+                ..ShadingLesson::default()
+            };
+            lesson.stepper.position = step.index(lesson.trace().len() as usize + 1) as u64;
+            Setup::Shading(lesson)
+        })
 }
 
 fn viewing() -> impl Strategy<Value = Setup> {
@@ -253,7 +286,7 @@ fn setup() -> impl Strategy<Value = Setup> {
         achromatic(),
         colour(),
         scene().prop_map(Setup::Illumination),
-        scene().prop_map(Setup::Shading),
+        shading(),
         (0..Topic::ALL.len()).prop_map(|i| Setup::Accuracy(Topic::ALL[i])),
     ]
 }
@@ -294,7 +327,11 @@ proptest! {
 #[test]
 fn every_shipped_scene_fits_in_a_chat_message() {
     for (name, _, scene) in presets() {
-        for link in [Setup::Illumination(scene.clone()), Setup::Shading(scene)] {
+        let shading = ShadingLesson {
+            scene: scene.clone(),
+            ..ShadingLesson::default()
+        };
+        for link in [Setup::Illumination(scene), Setup::Shading(shading)] {
             let text = Link {
                 setup: link,
                 options: Options::default(),
@@ -399,12 +436,44 @@ fn refused_values_are_named_and_the_rest_is_read() {
             "no prepared scene is called 'nowhere'",
         ),
         ("#v1/shading/scene=teapot~AAAA", "damaged"),
+        (
+            "#v1/shading/scene=mach_bands/step=100000",
+            "past the last decision",
+        ),
+        ("#v1/shading/scene=mach_bands/scanline=1.5", "scanline"),
+        (
+            "#v1/shading/scene=mach_bands/trace=colours",
+            "trace: 'colours'",
+        ),
+        ("#v1/transforms/view=30,95,1", "pitch"),
+        ("#v1/transforms/view=30,20", "view"),
         ("#v1/accuracy/topic=everything", "topic: 'everything'"),
         ("#v9/accuracy/topic=lines", "version 9, newer"),
     ] {
         let p = problem(link);
         assert!(p.contains(needle), "{link}: {p}");
     }
+}
+
+#[test]
+fn the_transforms_view_and_the_shading_stepper_are_in_their_links() {
+    let opened = decode("#v1/transforms/view=-40,10,2").expect("a lesson");
+    let Setup::Transforms(s) = opened.link.setup else {
+        panic!("not Transforms")
+    };
+    assert_eq!(
+        (s.camera.yaw_deg, s.camera.pitch_deg, s.camera.zoom),
+        (-40.0, 10.0, 2.0)
+    );
+    let opened = decode("#v1/shading/scene=mach_bands/scanline=0.25/trace=normals/step=7")
+        .expect("a lesson");
+    let Setup::Shading(l) = opened.link.setup else {
+        panic!("not Shading")
+    };
+    assert_eq!(
+        (l.scanline, l.trace_normals, l.stepper.position),
+        (0.25, true, 7)
+    );
 }
 
 #[test]
@@ -538,5 +607,19 @@ fn a_link_to_a_setup_out_of_its_lessons_range_changes_nothing() {
             .problem
             .unwrap_or_else(|| panic!("{link} read in full"));
         assert!(p.contains(needle), "{p}");
+    }
+}
+
+#[test]
+fn the_lesson_pages_example_links_open_in_full() {
+    // As docs/lessons/transforms.md and shading.md print them.
+    for link in [
+        "rasterlab:#v1/transforms/steps=T(3,0,0)*Rz(30)/object=f/point=1,1,0/vector=1,1,0/\
+         p=-2,-1/q=2,1.5/alpha=0.25/u=2,0.5/v=0.5,2/view=0,89,1/check=bdbf94",
+        "rasterlab:#v1/shading/scene=mach_bands/scanline=0.3/trace=normals/step=12/\
+         present=on/check=f390ab",
+    ] {
+        let opened = decode(link).unwrap_or_else(|e| panic!("{link}: {e}"));
+        assert_eq!(opened.problem, None, "{link}");
     }
 }

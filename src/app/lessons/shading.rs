@@ -334,11 +334,16 @@ impl ShadingUi {
 
 impl Lesson for ShadingUi {
     fn link_setup(&self) -> Setup {
-        Setup::Shading(self.lesson.scene.clone())
+        Setup::Shading(self.lesson.clone())
     }
 
     fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Shading(scene) = setup {
+        if let Setup::Shading(lesson) = setup {
+            let ShadingLesson { scene, .. } = lesson.clone();
+            self.lesson = ShadingLesson {
+                scene: self.lesson.scene.clone(),
+                ..lesson
+            };
             self.history.replace(&mut self.lesson.scene, scene);
             self.note = None;
         }

@@ -25,10 +25,10 @@ use crate::lessons::Check;
 use crate::lessons::explain::Explanation;
 use crate::lessons::explain::transform::product_readings;
 use crate::lessons::transforms::{
-    AFFINE_RATIOS, ERRATA, FRAME_CHANGES, NO_TRANSLATION_3X3, Object, Reading, SPAN_AND_DIMENSION,
-    Step, StepKind, TransformLesson, presets, templates, validate_cell,
+    AFFINE_RATIOS, Camera, ERRATA, FRAME_CHANGES, NO_TRANSLATION_3X3, Object, Reading,
+    SPAN_AND_DIMENSION, Step, StepKind, TransformLesson, presets, templates, validate_cell,
 };
-use crate::link::Setup;
+use crate::link::{Setup, TransformsSetup};
 use crate::num;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{self, DriftReport};
@@ -50,32 +50,7 @@ pub struct TransformsSaved {
 impl Check for TransformsSaved {
     fn check(&self) -> Result<(), String> {
         self.lesson.check()?;
-        let c = &self.camera;
-        crate::lessons::within("the cube view's yaw", c.yaw_deg, -1e6..=1e6)?;
-        crate::lessons::within("the cube view's pitch", c.pitch_deg, -90.0..=90.0)?;
-        crate::lessons::within("the cube view's zoom", c.zoom, 1e-3..=1e3)
-    }
-}
-
-/// How the 3D object is looked at.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct Camera {
-    /// Turn about the world y axis, in degrees.
-    pub yaw_deg: f64,
-    /// Tilt above the xz plane, in degrees.
-    pub pitch_deg: f64,
-    /// Magnification, 1 = the default framing.
-    pub zoom: f64,
-}
-
-impl Default for Camera {
-    fn default() -> Camera {
-        Camera {
-            yaw_deg: 35.0,
-            pitch_deg: 25.0,
-            // Room for the notes' translation by 3 beside the original.
-            zoom: 0.75,
-        }
+        self.camera.check()
     }
 }
 
@@ -836,12 +811,16 @@ fn to_color32(c: tiny_skia::Color) -> Color32 {
 
 impl Lesson for TransformsUi {
     fn link_setup(&self) -> Setup {
-        Setup::Transforms(self.lesson.clone())
+        Setup::Transforms(TransformsSetup {
+            lesson: self.lesson.clone(),
+            camera: self.camera,
+        })
     }
 
     fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Transforms(lesson) = setup {
+        if let Setup::Transforms(TransformsSetup { lesson, camera }) = setup {
             self.history.replace(&mut self.lesson, lesson);
+            self.camera = camera;
             self.animation = None;
             self.note = None;
         }
