@@ -3,10 +3,11 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use rasterlab::light::halftone::load_grey_from_bytes;
+use rasterlab::light::halftone::{GreyImage, picture_from_bytes};
 
 fuzz_target!(|bytes: &[u8]| {
-    if let Ok(image) = load_grey_from_bytes(bytes, std::path::Path::new("fuzzed.png")) {
+    let picture = picture_from_bytes(bytes, std::path::Path::new("fuzzed.png"));
+    if let Ok(image) = picture.and_then(|p| GreyImage::from_image(&p)) {
         assert_eq!(
             image.pixels.len() as u64,
             u64::from(image.width) * u64::from(image.height)

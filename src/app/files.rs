@@ -2,7 +2,7 @@
 //! typed (atomically) and reads files by path. A tab has no file system: there a save is a
 //! download and an open is the browser's file picker, whose bytes arrive on a later frame. Files
 //! dropped on the window arrive as bytes on both, through the same [`Inbox`], so the lessons
-//! hand bytes to the core's readers (`load_grey_from_bytes`, `Scene::from_ron_bytes`) and get
+//! hand bytes to the core's readers (`picture_from_bytes`, `Scene::from_ron_bytes`) and get
 //! the same messages everywhere.
 
 use std::path::{Path, PathBuf};

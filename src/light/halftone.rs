@@ -206,12 +206,6 @@ pub fn load_grey(path: &Path) -> Result<GreyImage, Error> {
     GreyImage::from_image(&open_picture(path)?).map_err(|e| Error::file(path, e))
 }
 
-/// [`load_grey`] of a file's bytes (a browser hands over bytes, not paths); `path` names the
-/// file in errors, which are the same as [`load_grey`]'s.
-pub fn load_grey_from_bytes(bytes: &[u8], path: &Path) -> Result<GreyImage, Error> {
-    GreyImage::from_image(&picture_from_bytes(bytes, path)?).map_err(|e| Error::file(path, e))
-}
-
 /// Decodes the PNG or JPEG file at `path`, with its EXIF orientation applied; a picture over
 /// [`MAX_DECODED_PIXELS`] is refused from its header.
 pub fn open_picture(path: &Path) -> Result<DynamicImage, Error> {

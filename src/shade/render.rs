@@ -814,17 +814,14 @@ fn render_with(
 /// [`render`] as a [`Task`]: the first step compiles the plan and prepares the triangles (or,
 /// re-using an earlier frame, only the lighting), the next ones render bands of rows. Natively
 /// one step renders every row, in parallel bands as [`render`] does; in a browser tab (one
-/// thread) a step renders about 4 ms of rows, as many as the last step's time per row
-/// predicts. The pixels never depend on the bands (each row is rendered on its own), and
+/// thread) a step renders rows, a few at a time, for about 4 ms. The pixels never depend on the bands (each row is rendered on its own), and
 /// [`Render::elapsed`] is the time spent in the steps.
 pub struct Rendering {
     /// What to render, until the first step.
     request: Option<Request>,
     bands: Option<Bands>,
-    /// Rows per step: `None` adapts to the target time.
+    /// Rows per step: `None` renders rows until the step has taken [`STEP_TARGET`].
     fixed_rows: Option<usize>,
-    /// Rows for the next step when adapting.
-    rows: usize,
     elapsed: Duration,
 }
 
@@ -885,8 +882,11 @@ impl Buffers {
     }
 }
 
-/// How long a step of [`Rendering`] aims to take when it adapts its rows.
+/// How long a step of [`Rendering`] renders rows for in a browser tab.
 const STEP_TARGET: Duration = Duration::from_millis(4);
+/// Rows rendered between two looks at the clock: at most a millisecond or two even on a
+/// 1024-pixel-wide Phong frame in a browser.
+const ROWS_PER_CHECK: usize = 8;
 
 impl Rendering {
     /// The render of `scene` at `width × height`, nothing done yet.
@@ -907,7 +907,6 @@ impl Rendering {
             }),
             bands: None,
             fixed_rows,
-            rows: 1,
             elapsed: Duration::ZERO,
         }
     }
@@ -966,16 +965,18 @@ impl Task for Rendering {
             // A finished task is not stepped again (see `Task`).
             return Step::Pending(1.0);
         };
-        let rows = self.fixed_rows.unwrap_or(self.rows);
-        let done = bands.rows(rows);
-        let spent = start.elapsed();
-        self.elapsed += spent;
-        if self.fixed_rows.is_none() {
-            let per_row = spent.as_secs_f64() / rows as f64;
-            let predicted = STEP_TARGET.as_secs_f64() / per_row.max(1e-9);
-            // At most doubling per step, so one slow band cannot be followed by a huge one.
-            self.rows = (predicted as usize).clamp(1, 2 * rows);
-        }
+        let done = match self.fixed_rows {
+            Some(rows) => bands.rows(rows),
+            // A few rows at a time until the step's time is up: a row's cost varies too much
+            // (background above a sphere, then the sphere) to predict a band's from the last.
+            None => loop {
+                let done = bands.rows(ROWS_PER_CHECK);
+                if done || start.elapsed() >= STEP_TARGET {
+                    break done;
+                }
+            },
+        };
+        self.elapsed += start.elapsed();
         if done {
             match self.bands.take() {
                 Some(bands) => Step::Done(Ok(bands.finish(self.elapsed))),

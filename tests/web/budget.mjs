@@ -1,10 +1,10 @@
 // The web build's budgets, measured (a benchmark, not a test; run by scripts/web-budget): the
 // compressed size of what a student downloads, the time to the first drawn frame, and the
 // Illumination lesson's first picture and frame times in headless Chromium.
-import { readFileSync, readdirSync } from "node:fs";
+import { readFileSync, readdirSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync, brotliCompressSync, constants } from "node:zlib";
-import { DIST, serve, launch, open, frames, link } from "./harness.mjs";
+import { DIST, serve, launch, open, link, settle } from "./harness.mjs";
 
 const runs = Number(process.env.RUNS ?? 5);
 const kib = (n) => (n / 1024).toFixed(0) + " KiB";
@@ -29,7 +29,8 @@ console.log(`  ${"all".padEnd(20)} ${kib(raw).padStart(9)}  gzip ${kib(gz).padSt
 
 const server = await serve();
 const browser = await launch();
-const first = [], picture = [], worst = [];
+const first = [], startup = [], picture = [], worst = [], renders = [];
+let renderSize = "";
 for (let i = 0; i < runs; i++) {
   const { page, loadedMs } = await open(browser, server.base);
   first.push(loadedMs);
@@ -37,18 +38,59 @@ for (let i = 0; i < runs; i++) {
   // The Illumination lesson opened from its link: time from navigation until its first picture is
   // on screen and the app idles, and the longest frame meanwhile.
   const lit = await open(browser, server.base + link("v1/illumination/scene=phong_sphere"));
-  const f = await frames(lit.page);
+  // The app writes each finished render to the console's debug level (src/app/trace.rs):
+  // "render illumination 689x718 full 103.200".
+  const lines = lit.messages.filter((m) => m.startsWith("render illumination "));
+  for (const line of lines) {
+    const [, , size, kind, ms] = line.split(" ");
+    if (kind === "full") {
+      renders.push(Number(ms));
+      renderSize = size;
+    }
+  }
+  // The first frame starts the app (fonts, the first layout); the ones after it are where
+  // background work shares the frame.
+  const [head, ...rest] = await lit.page.evaluate(() => window.__frames.map((f) => f.ms));
+  startup.push(head);
   picture.push(
     await lit.page.evaluate(() => {
       const last = window.__frames[window.__frames.length - 1];
       return last.at + last.ms;
     }),
   );
-  worst.push(f.maxMs);
+  worst.push(Math.max(0, ...rest));
   await lit.page.close();
+}
+// Every lesson opened from its bare link, and a quick Cost of accuracy measurement: the longest
+// frame after the first (the app starting) while each draws and its background work runs.
+const lessons = ["lines", "circles", "transforms", "viewing", "achromatic", "colour",
+  "illumination", "shading", "accuracy"];
+const longest = (ms) => Math.max(0, ...ms).toFixed(0);
+const perLesson = [];
+for (const lesson of lessons) {
+  const { page } = await open(browser, server.base + link(`v1/${lesson}`));
+  const [, ...rest] = await page.evaluate(() => window.__frames.map((f) => f.ms));
+  perLesson.push(`${lesson} ${longest(rest)}`);
+  if (lesson === "accuracy") {
+    const before = await page.evaluate(() => window.__frames.length);
+    await page.focus("#rasterlab_canvas");
+    await page.keyboard.press("Space");
+    await page.waitForFunction((n) => window.__frames.length > n + 2, before, { timeout: 30_000 });
+    await settle(page, 1000, 120_000);
+    const during = await page.evaluate((n) => window.__frames.slice(n).map((f) => f.ms), before);
+    perLesson.push(`accuracy measuring (quick, lines) ${longest(during)} in ${during.length} frames`);
+  }
+  await page.close();
 }
 await browser.close();
 await server.close();
 console.log(`first drawn frame after navigation (min / median / max of ${runs}): ${spread(first)}`);
 console.log(`Illumination, navigation to its first picture: ${spread(picture)}`);
-console.log(`Illumination, longest frame meanwhile: ${spread(worst)} (budget 50 ms)`);
+console.log(`Illumination, its first frame (the app starting): ${spread(startup)}`);
+console.log(`Illumination, longest frame after it while the picture renders: ${spread(worst)} (budget 50 ms)`);
+console.log(`Illumination, its first render (${renderSize}, one thread, in steps): ${spread(renders)}`);
+console.log(`longest frame after the first, per lesson (ms): ${perLesson.join(", ")}`);
+// For scripts/web-budget, which renders the same preview in the desktop app beside it.
+if (process.env.BUDGET_RENDERS) {
+  writeFileSync(process.env.BUDGET_RENDERS, `${renderSize} ${renders.join(" ")}\n`);
+}

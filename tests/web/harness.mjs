@@ -69,12 +69,16 @@ export function launch() {
 /**
  * Opens the app at `url`, collecting console errors and timing every frame the app draws (in a
  * requestAnimationFrame callback). Resolves once the app drew and went idle; `loadedMs` is the
- * time from navigation to the first frame the app drew.
+ * time from navigation to the first frame the app drew, `messages` every console message so far
+ * and after.
  */
 export async function open(browser, url, viewport = { width: 1280, height: 800 }) {
   const page = await browser.newPage({ viewport });
-  const errors = [];
-  page.on("console", (m) => m.type() === "error" && errors.push(m.text()));
+  const errors = [], messages = [];
+  page.on("console", (m) => {
+    messages.push(m.text());
+    if (m.type() === "error") errors.push(m.text());
+  });
   page.on("pageerror", (e) => errors.push(String(e)));
   await page.addInitScript(() => {
     // eframe asks for an animation frame every frame and paints only when egui needs it: a
@@ -104,7 +108,7 @@ export async function open(browser, url, viewport = { width: 1280, height: 800 }
   });
   await settle(page);
   const loadedMs = await page.evaluate(() => window.__frames[0].at);
-  return { page, errors, loadedMs };
+  return { page, errors, messages, loadedMs };
 }
 
 /** Waits until the app drew nothing for `quietMs` (it idles when nothing moves). */

@@ -13,6 +13,7 @@ use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, snapshot_undo};
+use crate::Error;
 use crate::app::files::{self, Inbox, OpenField, Opened};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
@@ -32,7 +33,7 @@ use crate::lessons::achromatic::{
 };
 use crate::light::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
 use crate::light::halftone::{
-    Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE, load_grey_from_bytes,
+    Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE, picture_from_bytes,
 };
 use crate::light::levels::Levels;
 use crate::light::levels::MAX_LEVELS;
@@ -83,12 +84,18 @@ type PatternKey = (u32, u32, CanvasStyle);
 /// A finished measurement: the picture and every method's result, or why it failed.
 type Measured = Result<(GreyImage, Vec<Comparison>), String>;
 
-/// The picture, read (or made) in the first step, then [`Comparing`] the methods on it.
+/// The picture, read (or made) in the first step and, for a file, made grey in the next, then
+/// [`Comparing`] the methods on it.
 enum Measuring {
     Picture {
         lesson: AchromaticLesson,
         /// The bytes of a picture picked in a browser or dropped, for a `Source::File`.
         picked: Option<Arc<[u8]>>,
+    },
+    Grey {
+        path: PathBuf,
+        picture: image::DynamicImage,
+        n: u32,
     },
     Comparing(Box<Comparing<'static>>),
     Spent,
@@ -101,16 +108,24 @@ impl Task for Measuring {
         match std::mem::replace(self, Measuring::Spent) {
             Measuring::Picture { lesson, picked } => {
                 let image = match (&lesson.source, picked) {
-                    (Source::File(path), Some(bytes)) => load_grey_from_bytes(&bytes, path),
+                    (Source::File(path), Some(bytes)) => match picture_from_bytes(&bytes, path) {
+                        Ok(picture) => {
+                            *self = Measuring::Grey {
+                                path: path.clone(),
+                                picture,
+                                n: lesson.n,
+                            };
+                            return Step::Pending(0.0);
+                        }
+                        Err(e) => Err(e),
+                    },
                     _ => lesson.source_image(BUILT_IN_SIZE.0, BUILT_IN_SIZE.1),
                 };
-                match image.and_then(|image| Comparing::new(Cow::Owned(image), lesson.n)) {
-                    Ok(comparing) => {
-                        *self = Measuring::Comparing(Box::new(comparing));
-                        Step::Pending(0.0)
-                    }
-                    Err(e) => Step::Done(Err(e.to_string())),
-                }
+                self.compare(image, lesson.n)
+            }
+            Measuring::Grey { path, picture, n } => {
+                let image = GreyImage::from_image(&picture).map_err(|e| Error::file(&path, e));
+                self.compare(image, n)
             }
             Measuring::Comparing(mut comparing) => match comparing.step() {
                 Step::Pending(f) => {
@@ -121,6 +136,19 @@ impl Task for Measuring {
             },
             // A finished task is not stepped again (see `Task`).
             Measuring::Spent => Step::Pending(1.0),
+        }
+    }
+}
+
+impl Measuring {
+    /// Goes on to compare the methods on `image`, or ends with why there is no image.
+    fn compare(&mut self, image: Result<GreyImage, Error>, n: u32) -> Step<Measured> {
+        match image.and_then(|image| Comparing::new(Cow::Owned(image), n)) {
+            Ok(comparing) => {
+                *self = Measuring::Comparing(Box::new(comparing));
+                Step::Pending(0.0)
+            }
+            Err(e) => Step::Done(Err(e.to_string())),
         }
     }
 }

@@ -570,11 +570,13 @@ fn split(image: image::RgbaImage) -> [image::RgbaImage; 4] {
     [image, y, i, q]
 }
 
-/// A picture decoded in one step (a browser bounds its size, see `MAX_DECODED_PIXELS`) and split
-/// into its channel views in the next.
+/// A picture decoded in one step (a browser bounds its size, see `MAX_DECODED_PIXELS`),
+/// brought to its shown size in the next and split into its channel views in the last: three
+/// steps of about equal cost, each short enough for a browser's frame.
 enum Receiving {
     /// The file, and its bytes when a browser picked it or it was dropped.
     Decode(PathBuf, Option<Arc<[u8]>>),
+    Shrink(image::DynamicImage),
     Split(image::RgbaImage),
     Spent,
 }
@@ -591,11 +593,15 @@ impl Task for Receiving {
                 };
                 match picture {
                     Ok(picture) => {
-                        *self = Receiving::Split(shown_size(picture));
-                        Step::Pending(0.5)
+                        *self = Receiving::Shrink(picture);
+                        Step::Pending(0.4)
                     }
                     Err(e) => Step::Done(Err(e.to_string())),
                 }
+            }
+            Receiving::Shrink(picture) => {
+                *self = Receiving::Split(shown_size(picture));
+                Step::Pending(0.7)
             }
             Receiving::Split(image) => Step::Done(Ok(split(image))),
             // A finished task is not stepped again (see `Task`).
