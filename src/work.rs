@@ -25,6 +25,13 @@ pub trait Task {
 
     /// Does the next piece of work: a few milliseconds at most, so that a frame can afford one.
     fn step(&mut self) -> Step<Self::Output>;
+
+    /// Whether the task is waiting for something outside it (a browser decoding a picture
+    /// off the page's thread), so that stepping it again now would only spin: [`run_until`]
+    /// then returns to let the frame go.
+    fn waiting(&self) -> bool {
+        false
+    }
 }
 
 /// Runs `task` to the end, calling `keep_going` with the fraction done after every pending step;
@@ -46,14 +53,15 @@ pub fn run<T>(
 }
 
 /// Runs at least one step of `task`, and more while `spent()` is false (a frame's time budget,
-/// or a count in tests); returns where the last step left it.
+/// or a count in tests) and the task is not [`Task::waiting`]; returns where the last step
+/// left it.
 pub fn run_until<T>(
     task: &mut (impl Task<Output = T> + ?Sized),
     mut spent: impl FnMut() -> bool,
 ) -> Step<T> {
     loop {
         match task.step() {
-            Step::Pending(_) if !spent() => {}
+            Step::Pending(_) if !task.waiting() && !spent() => {}
             other => return other,
         }
     }
@@ -100,6 +108,10 @@ impl<T: Task, U, F: FnMut(T::Output) -> U> Task for Map<T, F> {
             Step::Done(value) => Step::Done((self.f)(value)),
         }
     }
+
+    fn waiting(&self) -> bool {
+        self.task.waiting()
+    }
 }
 
 /// Runs `first` and then `second`, yielding both results; each is half of the fraction done.
@@ -138,6 +150,14 @@ impl<A: Task, B: Task> Task for Pair<A, B> {
                 // Not reached: the branch above filled it before the second task began.
                 None => Step::Pending(1.0),
             },
+        }
+    }
+
+    fn waiting(&self) -> bool {
+        if self.first_output.is_none() {
+            self.first.waiting()
+        } else {
+            self.second.waiting()
         }
     }
 }

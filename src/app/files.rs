@@ -8,6 +8,13 @@
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
+use image::DynamicImage;
+
+use crate::Error;
+#[cfg(not(target_arch = "wasm32"))]
+use crate::light::halftone::picture_from_bytes;
+use crate::work::{Step, Task};
+
 /// Whether files are named by a path the user types (the desktop); in a browser the panels
 /// show no path fields.
 pub const PATHS: bool = !cfg!(target_arch = "wasm32");
@@ -23,6 +30,61 @@ pub struct Opened {
     pub path: PathBuf,
     /// The file's bytes.
     pub bytes: Arc<[u8]>,
+}
+
+/// A picture file's bytes decoded, as a task: natively in one step by the core's decoder
+/// ([`picture_from_bytes`]); in a browser by the browser's own decoder, off the page's thread,
+/// after the core's header checks (format, size), so that a frame never waits for the pixels
+/// and a file that is not a picture gets the desktop's message.
+pub enum Decode {
+    /// The file, not yet looked at.
+    Start(Opened),
+    /// The browser decoding it.
+    #[cfg(target_arch = "wasm32")]
+    Browser(PathBuf, web::Decoding),
+    /// Finished.
+    Spent,
+}
+
+impl Task for Decode {
+    type Output = Result<DynamicImage, Error>;
+
+    fn step(&mut self) -> Step<Self::Output> {
+        match std::mem::replace(self, Decode::Spent) {
+            #[cfg(not(target_arch = "wasm32"))]
+            Decode::Start(file) => Step::Done(picture_from_bytes(&file.bytes, &file.path)),
+            #[cfg(target_arch = "wasm32")]
+            Decode::Start(file) => {
+                if let Err(e) = crate::light::halftone::check_picture_bytes(&file.bytes, &file.path)
+                {
+                    return Step::Done(Err(e));
+                }
+                *self = Decode::Browser(file.path, web::Decoding::start(file.bytes));
+                Step::Pending(0.0)
+            }
+            #[cfg(target_arch = "wasm32")]
+            Decode::Browser(path, decoding) => match decoding.take() {
+                None => {
+                    *self = Decode::Browser(path, decoding);
+                    Step::Pending(0.0)
+                }
+                Some(Ok(image)) => Step::Done(Ok(DynamicImage::ImageRgba8(image))),
+                Some(Err(why)) => {
+                    Step::Done(Err(Error::file(&path, format!("cannot decode: {why}"))))
+                }
+            },
+            // A finished task is not stepped again (see `Task`).
+            Decode::Spent => Step::Pending(1.0),
+        }
+    }
+
+    fn waiting(&self) -> bool {
+        #[cfg(target_arch = "wasm32")]
+        if let Decode::Browser(_, decoding) = self {
+            return !decoding.ready();
+        }
+        false
+    }
 }
 
 /// Saves `bytes` as `path`: on the desktop written atomically there, in a browser downloaded
@@ -201,6 +263,8 @@ mod tests {
 
 #[cfg(target_arch = "wasm32")]
 mod web {
+    use std::sync::{Arc, Mutex};
+
     use wasm_bindgen::JsCast;
     use wasm_bindgen::closure::Closure;
 
@@ -249,6 +313,70 @@ mod web {
             );
         }
         Ok(())
+    }
+
+    /// A picture being decoded by the browser (`createImageBitmap`, which decodes off the
+    /// page's thread), read back as RGBA through an offscreen canvas.
+    pub struct Decoding(Arc<Mutex<Option<Result<image::RgbaImage, String>>>>);
+
+    impl Decoding {
+        /// Starts decoding `bytes`.
+        pub fn start(bytes: Arc<[u8]>) -> Decoding {
+            let slot = Arc::new(Mutex::new(None));
+            let filled = Arc::clone(&slot);
+            wasm_bindgen_futures::spawn_local(async move {
+                let decoded = decode(&bytes).await.map_err(|e| {
+                    e.as_string()
+                        .or_else(|| {
+                            e.dyn_ref::<js_sys::Error>()
+                                .map(|e| String::from(e.message()))
+                        })
+                        .unwrap_or_else(|| format!("{e:?}"))
+                });
+                if let Ok(mut slot) = filled.lock() {
+                    *slot = Some(decoded);
+                }
+            });
+            Decoding(slot)
+        }
+
+        /// Whether the result is in.
+        pub fn ready(&self) -> bool {
+            self.0.lock().is_ok_and(|slot| slot.is_some())
+        }
+
+        /// The result, once it is in.
+        pub fn take(&self) -> Option<Result<image::RgbaImage, String>> {
+            self.0.lock().ok()?.take()
+        }
+    }
+
+    /// Decodes with the browser as it was stored: EXIF orientation applied (as the core's
+    /// decoder does), no colour-profile conversion and no premultiplied alpha (as the core's).
+    async fn decode(bytes: &[u8]) -> Result<image::RgbaImage, wasm_bindgen::JsValue> {
+        let parts = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+        let blob = web_sys::Blob::new_with_u8_array_sequence(&parts)?;
+        let options = web_sys::ImageBitmapOptions::new();
+        options.set_image_orientation(web_sys::ImageOrientation::FromImage);
+        options.set_color_space_conversion(web_sys::ColorSpaceConversion::None);
+        options.set_premultiply_alpha(web_sys::PremultiplyAlpha::None);
+        let window = web_sys::window().ok_or("the page has no window")?;
+        let promise =
+            window.create_image_bitmap_with_blob_and_image_bitmap_options(&blob, &options)?;
+        let bitmap: web_sys::ImageBitmap = wasm_bindgen_futures::JsFuture::from(promise)
+            .await?
+            .dyn_into()?;
+        let (width, height) = (bitmap.width(), bitmap.height());
+        let canvas = web_sys::OffscreenCanvas::new(width, height)?;
+        let context: web_sys::OffscreenCanvasRenderingContext2d = canvas
+            .get_context("2d")?
+            .ok_or("no 2D context for the picture")?
+            .dyn_into()?;
+        context.draw_image_with_image_bitmap(&bitmap, 0.0, 0.0)?;
+        let data = context.get_image_data(0.0, 0.0, f64::from(width), f64::from(height))?;
+        bitmap.close();
+        image::RgbaImage::from_raw(width, height, data.data().0)
+            .ok_or_else(|| "the browser gave a picture of the wrong size".into())
     }
 
     /// Shows the browser's file picker; the chosen file's bytes go to `inbox`.

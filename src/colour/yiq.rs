@@ -50,33 +50,59 @@ pub fn rgb_from_yiq(yiq: DVec3) -> DVec3 {
 /// views add only that channel to mid-grey (Y = 0.5, the other channel 0), so I shows as
 /// orange versus blue-cyan and Q as purple versus green, clipped where they leave the gamut.
 pub fn channel_images(image: &RgbaImage) -> [RgbaImage; 3] {
+    let mut views = channel_views(image);
+    channel_rows(image, &mut views, 0..image.height());
+    views
+}
+
+/// Three blank views the size of `image`, for [`channel_rows`] to fill.
+pub fn channel_views(image: &RgbaImage) -> [RgbaImage; 3] {
     let (width, height) = image.dimensions();
-    let mut views = [0; 3].map(|_| RgbaImage::new(width, height));
+    [0; 3].map(|_| RgbaImage::new(width, height))
+}
+
+/// Fills `rows` of the [`channel_images`] views of `image`: a picture can be split a few rows
+/// at a time, between a browser's frames.
+pub fn channel_rows(image: &RgbaImage, views: &mut [RgbaImage; 3], rows: std::ops::Range<u32>) {
     let code = |v: f64| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
     let pixel = |rgb: DVec3, alpha: u8| Rgba([code(rgb.x), code(rgb.y), code(rgb.z), alpha]);
-    for (x, y, source) in image.enumerate_pixels() {
-        let [r, g, b, alpha] = source.0;
-        let rgb = DVec3::new(f64::from(r), f64::from(g), f64::from(b)) / 255.0;
-        let yiq = yiq_from_rgb(rgb);
-        let [luma, i_view, q_view] = &mut views;
-        luma.put_pixel(x, y, pixel(DVec3::splat(yiq.x), alpha));
-        i_view.put_pixel(
-            x,
-            y,
-            pixel(rgb_from_yiq(DVec3::new(0.5, yiq.y, 0.0)), alpha),
-        );
-        q_view.put_pixel(
-            x,
-            y,
-            pixel(rgb_from_yiq(DVec3::new(0.5, 0.0, yiq.z)), alpha),
-        );
+    let rows = rows.start.min(image.height())..rows.end.min(image.height());
+    for y in rows {
+        for x in 0..image.width() {
+            let [r, g, b, alpha] = image.get_pixel(x, y).0;
+            let rgb = DVec3::new(f64::from(r), f64::from(g), f64::from(b)) / 255.0;
+            let yiq = yiq_from_rgb(rgb);
+            let [luma, i_view, q_view] = &mut *views;
+            luma.put_pixel(x, y, pixel(DVec3::splat(yiq.x), alpha));
+            i_view.put_pixel(
+                x,
+                y,
+                pixel(rgb_from_yiq(DVec3::new(0.5, yiq.y, 0.0)), alpha),
+            );
+            q_view.put_pixel(
+                x,
+                y,
+                pixel(rgb_from_yiq(DVec3::new(0.5, 0.0, yiq.z)), alpha),
+            );
+        }
     }
-    views
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn views_made_a_few_rows_at_a_time_are_the_views_made_at_once() {
+        let image = RgbaImage::from_fn(7, 11, |x, y| {
+            Rgba([(x * 37) as u8, (y * 23) as u8, 200, 255])
+        });
+        let mut views = channel_views(&image);
+        for y0 in (0..11).step_by(3) {
+            channel_rows(&image, &mut views, y0..y0 + 3);
+        }
+        assert_eq!(views, channel_images(&image));
+    }
 
     #[test]
     fn the_stored_inverse_is_the_inverse() {

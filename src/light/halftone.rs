@@ -220,20 +220,27 @@ pub fn picture_from_bytes(bytes: &[u8], path: &Path) -> Result<DynamicImage, Err
 }
 
 /// The largest picture decoded from a file, in pixels: [`MAX_PIXELS`] natively; in a browser
-/// tab, where decoding runs in one frame (it cannot be split into steps), one megapixel, which
-/// keeps that frame short.
+/// tab, where the picture is then made grey or split into channels on the page's one thread,
+/// one megapixel.
 pub const MAX_DECODED_PIXELS: u64 = if cfg!(target_arch = "wasm32") {
     1_000_000
 } else {
     MAX_PIXELS
 };
 
-/// Decodes a PNG or JPEG from `reader` (`path` names it in errors).
-fn decode_picture<R: BufRead + Seek>(
+/// What [`picture_from_bytes`] checks before it decodes: that the bytes are a PNG or JPEG
+/// whose header reads and whose size is at most [`MAX_DECODED_PIXELS`], with the same errors.
+/// A browser checks this, then decodes with its own decoder, off the page's thread.
+pub fn check_picture_bytes(bytes: &[u8], path: &Path) -> Result<(), Error> {
+    picture_decoder(ImageReader::new(Cursor::new(bytes)), path).map(|_| ())
+}
+
+/// The decoder of the PNG or JPEG in `reader`, its size checked (`path` names it in errors).
+fn picture_decoder<'a, R: BufRead + Seek + 'a>(
     reader: ImageReader<R>,
     path: &Path,
-) -> Result<DynamicImage, Error> {
-    let mut decoder = reader
+) -> Result<Box<dyn image::ImageDecoder + 'a>, Error> {
+    let decoder = reader
         .with_guessed_format()
         .map_err(|e| Error::file(path, format!("cannot open: {e}")))?
         .into_decoder()
@@ -250,6 +257,15 @@ fn decode_picture<R: BufRead + Seek>(
             too_large(width, height, MAX_DECODED_PIXELS),
         ));
     }
+    Ok(Box::new(decoder))
+}
+
+/// Decodes a PNG or JPEG from `reader` (`path` names it in errors).
+fn decode_picture<R: BufRead + Seek>(
+    reader: ImageReader<R>,
+    path: &Path,
+) -> Result<DynamicImage, Error> {
+    let mut decoder = picture_decoder(reader, path)?;
     let orientation = decoder
         .orientation()
         .map_err(|e| Error::file(path, format!("cannot decode: {e}")))?;

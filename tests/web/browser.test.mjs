@@ -13,6 +13,8 @@ import {
   distinctColours,
   regions,
   link,
+  solidPng,
+  dropFile,
 } from "./harness.mjs";
 
 const LINES_STEP_3 = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=3/theme=dark");
@@ -114,6 +116,41 @@ test("a quick Cost of accuracy measurement finishes while frames keep coming", a
   console.log(`measuring: ${during.count} frames, the longest ${during.maxMs.toFixed(0)} ms`);
   const shown = plotted(await pixels(browser, page));
   assert.ok(shown >= 4, `only ${shown} of the six line variants plotted after measuring`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("a picture dropped on the Colour lesson is decoded by the browser and shown", async () => {
+  const { page, errors } = await open(browser, server.base + link("v1/colour"));
+  // A 900 × 600 picture of one green the built-in test card does not have.
+  const green = [0x12, 0xa0, 0x3c];
+  const area = (shot) => regions(shot, green, 2).reduce((n, b) => Math.max(n, b.n), 0);
+  assert.ok(area(await pixels(browser, page)) < 100, "the green is on the page before the drop");
+  const before = (await frames(page)).total;
+  await dropFile(page, "green.png", solidPng(900, 600, green), "image/png");
+  await page.waitForFunction((n) => window.__frames.length > n + 2, before, { timeout: 30_000 });
+  await settle(page, 1000, 60_000);
+  // The colour view is at least 120 points wide, in the picture's 3:2.
+  const shown = area(await pixels(browser, page));
+  assert.ok(shown >= 120 * 80, `the dropped picture covers ${shown} pixels`);
+  const during = await frames(page, before);
+  console.log(`decoding and splitting: ${during.count} frames, the longest ${during.maxMs.toFixed(0)} ms`);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("a file that is not a picture gets the desktop's message and nothing breaks", async () => {
+  const { page, errors } = await open(browser, server.base + link("v1/colour"));
+  const before = await pixels(browser, page);
+  await dropFile(page, "notes.png", new TextEncoder().encode("not a picture at all"), "image/png");
+  await settle(page, 1000, 30_000);
+  // The message is drawn in the theme's error colour (egui's light theme: #ff0000 text, a
+  // little antialiased), which the page did not have as much of before; the test card is still
+  // shown.
+  const after = await pixels(browser, page);
+  const red = (shot) => regions(shot, [0xff, 0x00, 0x00], 40).reduce((n, b) => n + b.n, 0);
+  assert.ok(red(after) >= red(before) + 30, `no error text (${red(before)} → ${red(after)} red pixels)`);
+  assert.ok(distinctColours(after) >= distinctColours(before) * 0.5, "the page lost its pictures");
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -32,9 +32,7 @@ use crate::lessons::achromatic::{
     AchromaticLesson, ERRATA, I0_RANGE, K_CRT_RANGE, K_RANGE, Source, presets,
 };
 use crate::light::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
-use crate::light::halftone::{
-    Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE, picture_from_bytes,
-};
+use crate::light::halftone::{Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE};
 use crate::light::levels::Levels;
 use crate::light::levels::MAX_LEVELS;
 use crate::link::Setup;
@@ -92,6 +90,12 @@ enum Measuring {
         /// The bytes of a picture picked in a browser or dropped, for a `Source::File`.
         picked: Option<Arc<[u8]>>,
     },
+    /// The picked file being decoded (see [`files::Decode`]).
+    Decode {
+        path: PathBuf,
+        decode: files::Decode,
+        n: u32,
+    },
     Grey {
         path: PathBuf,
         picture: image::DynamicImage,
@@ -107,22 +111,36 @@ impl Task for Measuring {
     fn step(&mut self) -> Step<Measured> {
         match std::mem::replace(self, Measuring::Spent) {
             Measuring::Picture { lesson, picked } => {
-                let image = match (&lesson.source, picked) {
-                    (Source::File(path), Some(bytes)) => match picture_from_bytes(&bytes, path) {
-                        Ok(picture) => {
-                            *self = Measuring::Grey {
-                                path: path.clone(),
-                                picture,
-                                n: lesson.n,
-                            };
-                            return Step::Pending(0.0);
-                        }
-                        Err(e) => Err(e),
-                    },
-                    _ => lesson.source_image(BUILT_IN_SIZE.0, BUILT_IN_SIZE.1),
-                };
+                if let (Source::File(path), Some(bytes)) = (&lesson.source, picked) {
+                    let file = files::Opened {
+                        path: path.clone(),
+                        bytes,
+                    };
+                    *self = Measuring::Decode {
+                        path: path.clone(),
+                        decode: files::Decode::Start(file),
+                        n: lesson.n,
+                    };
+                    return Step::Pending(0.0);
+                }
+                let image = lesson.source_image(BUILT_IN_SIZE.0, BUILT_IN_SIZE.1);
                 self.compare(image, lesson.n)
             }
+            Measuring::Decode {
+                path,
+                mut decode,
+                n,
+            } => match decode.step() {
+                Step::Pending(_) => {
+                    *self = Measuring::Decode { path, decode, n };
+                    Step::Pending(0.0)
+                }
+                Step::Done(Ok(picture)) => {
+                    *self = Measuring::Grey { path, picture, n };
+                    Step::Pending(0.0)
+                }
+                Step::Done(Err(e)) => Step::Done(Err(e.to_string())),
+            },
             Measuring::Grey { path, picture, n } => {
                 let image = GreyImage::from_image(&picture).map_err(|e| Error::file(&path, e));
                 self.compare(image, n)
@@ -137,6 +155,10 @@ impl Task for Measuring {
             // A finished task is not stepped again (see `Task`).
             Measuring::Spent => Step::Pending(1.0),
         }
+    }
+
+    fn waiting(&self) -> bool {
+        matches!(self, Measuring::Decode { decode, .. } if decode.waiting())
     }
 }
 
@@ -157,8 +179,10 @@ impl Measuring {
 struct Results {
     key: (Source, u32),
     rows: Vec<Comparison>,
-    original: TextureHandle,
-    bitmaps: Vec<TextureHandle>,
+    /// The original, then one picture per row, as uploaded so far (see [`Results::upload_next`]).
+    textures: Vec<TextureHandle>,
+    /// The image, until every texture is made.
+    image: Option<GreyImage>,
     /// The image's full size, and whether only its centre is shown.
     size: (u32, u32),
     cropped: bool,
@@ -412,6 +436,11 @@ impl AchromaticUi {
 
     /// Starts a comparison when what it depends on changed, and collects a finished one.
     fn update_job(&mut self, ctx: &egui::Context) {
+        if let Some(results) = &mut self.results
+            && results.upload_next(ctx)
+        {
+            ctx.request_repaint();
+        }
         let key = (self.lesson.source.clone(), self.lesson.n);
         let shown = self.results.as_ref().is_some_and(|r| r.key == key);
         let running = self.job.as_ref().is_some_and(|(_, k)| *k == key);
@@ -435,7 +464,7 @@ impl AchromaticUi {
         match job.poll() {
             Poll::Running(_) => {}
             Poll::Done(Ok((image, rows))) => {
-                self.results = Some(Results::upload(ctx, key.clone(), &image, rows));
+                self.results = Some(Results::new(key.clone(), image, rows));
                 self.job = None;
             }
             Poll::Done(Err(message)) => {
@@ -677,55 +706,59 @@ impl AchromaticUi {
                     ui.add(egui::Label::new(caption).wrap());
                 });
             };
-            show(ui, &results.original, "Original");
-            for (texture, row) in results.bitmaps.iter().zip(&results.rows) {
-                show(ui, texture, row.method.name());
+            let captions =
+                std::iter::once("Original").chain(results.rows.iter().map(|r| r.method.name()));
+            for (texture, caption) in results.textures.iter().zip(captions) {
+                show(ui, texture, caption);
             }
         });
     }
 }
 
 impl Results {
-    /// Uploads the original and every result as textures, cropped to their centre if large.
-    fn upload(
-        ctx: &egui::Context,
-        key: (Source, u32),
-        image: &GreyImage,
-        rows: Vec<Comparison>,
-    ) -> Results {
-        let cropped = image.width > SHOWN_MAX || image.height > SHOWN_MAX;
-        let window = crop_window(image.width, image.height);
-        let texture = |name: &str, pixmap: Option<Pixmap>| -> TextureHandle {
-            let image = match pixmap {
-                Some(p) => egui::ColorImage::from_rgba_premultiplied(
-                    [p.width() as usize, p.height() as usize],
-                    p.data(),
-                ),
-                None => egui::ColorImage::filled([1, 1], Color32::WHITE),
-            };
-            ctx.load_texture(name, image, TextureOptions::NEAREST)
-        };
-        let original = texture(
-            "halftone-original",
-            pixmap_from_grey(&crop_grey(image, window)),
-        );
-        let bitmaps = rows
-            .iter()
-            .map(|row| {
-                texture(
-                    row.method.name(),
-                    pixmap_from_bitmap(&crop_bitmap(&row.bitmap, window)),
-                )
-            })
-            .collect();
+    /// The measured rows of `image`, its pictures not yet uploaded.
+    fn new(key: (Source, u32), image: GreyImage, rows: Vec<Comparison>) -> Results {
         Results {
             key,
             rows,
-            original,
-            bitmaps,
+            textures: Vec::new(),
             size: (image.width, image.height),
-            cropped,
+            cropped: image.width > SHOWN_MAX || image.height > SHOWN_MAX,
+            image: Some(image),
         }
+    }
+
+    /// Uploads the next picture (the original, then each result, cropped to their centre if
+    /// large); false once all are. One a frame: five at once stalled a browser's frame.
+    fn upload_next(&mut self, ctx: &egui::Context) -> bool {
+        let Some(image) = &self.image else {
+            return false;
+        };
+        let window = crop_window(image.width, image.height);
+        let (name, pixmap) = match self.textures.len().checked_sub(1) {
+            None => (
+                "halftone-original",
+                pixmap_from_grey(&crop_grey(image, window)),
+            ),
+            Some(i) => {
+                let row = &self.rows[i];
+                let pixmap = pixmap_from_bitmap(&crop_bitmap(&row.bitmap, window));
+                (row.method.name(), pixmap)
+            }
+        };
+        let picture = match pixmap {
+            Some(p) => egui::ColorImage::from_rgba_premultiplied(
+                [p.width() as usize, p.height() as usize],
+                p.data(),
+            ),
+            None => egui::ColorImage::filled([1, 1], Color32::WHITE),
+        };
+        self.textures
+            .push(ctx.load_texture(name, picture, TextureOptions::NEAREST));
+        if self.textures.len() > self.rows.len() {
+            self.image = None;
+        }
+        true
     }
 }
 

@@ -29,13 +29,13 @@ use crate::canvas::chromaticity::{
 use crate::colour::cie::{Rule, STEPS_NM, cmf_1nm};
 use crate::colour::metamer::metamer_pair;
 use crate::colour::rgb::LINEAR_SRGB_FROM_XYZ;
-use crate::colour::yiq::{RGB_FROM_YIQ, YIQ_FROM_RGB, channel_images};
+use crate::colour::yiq::{RGB_FROM_YIQ, YIQ_FROM_RGB, channel_images, channel_rows, channel_views};
 use crate::lessons::Check;
 use crate::lessons::colour::{
     ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_SLIDER_RANGE, Source,
     WAVELENGTH_RANGE_NM, drawn_wavelength_nm, presets, test_card,
 };
-use crate::light::halftone::{open_picture, picture_from_bytes};
+use crate::light::halftone::open_picture;
 use crate::link::Setup;
 use crate::num;
 use crate::work::{Step, Task};
@@ -73,14 +73,18 @@ struct Receiver {
     textures: Option<[TextureHandle; 4]>,
     /// Decoding a user's picture and splitting it, in the background.
     job: Option<Job<Result<[image::RgbaImage; 4], String>>>,
+    /// A finished split's pictures waiting to become textures, one a frame (four at once
+    /// stalled a browser's frame for a quarter of a second), and those made so far.
+    uploading: Option<(std::vec::IntoIter<image::RgbaImage>, Vec<TextureHandle>)>,
     path_text: String,
     /// Pictures picked in a browser or dropped on the window.
     pictures: Inbox,
     failure: Option<String>,
 }
 
-/// The largest side a picture is shown at; larger ones are scaled down before splitting.
-const RECEIVER_MAX_SIDE: u32 = 1024;
+/// The largest side a picture is shown at; larger ones are scaled down before splitting. The
+/// four views share half the canvas's width each, under 640 pixels on a 1920-pixel screen.
+const RECEIVER_MAX_SIDE: u32 = 640;
 
 impl ColourUi {
     /// The lesson as saved.
@@ -481,9 +485,13 @@ impl ColourUi {
     fn receiver_ui(&mut self, ui: &mut egui::Ui) {
         ui.label(RichText::new("A black-and-white receiver shows only Y").strong());
         let r = &mut self.receiver;
-        if r.textures.is_none() && r.job.is_none() {
+        if r.textures.is_none() && r.job.is_none() && r.uploading.is_none() {
             let card = test_card(360, 240);
-            r.textures = Some(upload(ui.ctx(), split(card)));
+            let mut i = 0;
+            r.textures = Some(split(card).map(|image| {
+                i += 1;
+                upload(ui.ctx(), RECEIVER_NAMES[i - 1], &image)
+            }));
         }
         if let Some(job) = &mut r.job {
             match job.poll() {
@@ -493,7 +501,7 @@ impl ColourUi {
                     }
                 }
                 Poll::Done(Ok(images)) => {
-                    r.textures = Some(upload(ui.ctx(), images));
+                    r.uploading = Some((Vec::from(images).into_iter(), Vec::new()));
                     r.failure = None;
                     r.job = None;
                 }
@@ -502,6 +510,20 @@ impl ColourUi {
                     r.job = None;
                 }
                 Poll::Stopped => r.job = None,
+            }
+        }
+        if let Some((images, done)) = &mut r.uploading {
+            match images.next() {
+                Some(image) => {
+                    done.push(upload(ui.ctx(), RECEIVER_NAMES[done.len()], &image));
+                    ui.ctx().request_repaint();
+                }
+                None => {
+                    if let Ok(textures) = <[TextureHandle; 4]>::try_from(std::mem::take(done)) {
+                        r.textures = Some(textures);
+                    }
+                    r.uploading = None;
+                }
             }
         }
         ui.horizontal_wrapped(|ui| {
@@ -514,7 +536,7 @@ impl ColourUi {
                 width: 140.0,
             };
             if let Some(path) = files::open_ui(ui, &r.pictures, &mut r.path_text, &field) {
-                let task = Receiving::Decode(path, None);
+                let task = Receiving::Open(path);
                 r.job = Some(Job::start(ui.ctx(), "Decoding…", task));
             }
         });
@@ -523,7 +545,7 @@ impl ColourUi {
             match file {
                 Ok(file) => {
                     r.path_text = file.path.display().to_string();
-                    let task = Receiving::Decode(file.path, Some(file.bytes));
+                    let task = Receiving::Decode(files::Decode::Start(file));
                     r.job = Some(Job::start(ui.ctx(), "Decoding…", task));
                 }
                 Err(message) => r.failure = Some(message),
@@ -570,43 +592,83 @@ fn split(image: image::RgbaImage) -> [image::RgbaImage; 4] {
     [image, y, i, q]
 }
 
-/// A picture decoded in one step (a browser bounds its size, see `MAX_DECODED_PIXELS`),
-/// brought to its shown size in the next and split into its channel views in the last: three
-/// steps of about equal cost, each short enough for a browser's frame.
+/// A picture decoded (see [`files::Decode`]; a browser bounds its size, see
+/// `MAX_DECODED_PIXELS`), brought to its shown size in the next step and split into its channel
+/// views in the last: steps short enough for a browser's frame.
 enum Receiving {
-    /// The file, and its bytes when a browser picked it or it was dropped.
-    Decode(PathBuf, Option<Arc<[u8]>>),
+    /// A file the desktop reads from its path.
+    Open(PathBuf),
+    /// A file's bytes, picked in a browser or dropped.
+    Decode(files::Decode),
     Shrink(image::DynamicImage),
-    Split(image::RgbaImage),
+    /// The picture and its views, filled up to `row`.
+    Split {
+        image: image::RgbaImage,
+        views: [image::RgbaImage; 3],
+        row: u32,
+    },
     Spent,
 }
+
+/// Rows of the channel views made in one step.
+const SPLIT_ROWS_PER_STEP: u32 = 128;
 
 impl Task for Receiving {
     type Output = Result<[image::RgbaImage; 4], String>;
 
     fn step(&mut self) -> Step<Self::Output> {
-        match std::mem::replace(self, Receiving::Spent) {
-            Receiving::Decode(path, bytes) => {
-                let picture = match bytes {
-                    Some(bytes) => picture_from_bytes(&bytes, &path),
-                    None => open_picture(&path),
-                };
-                match picture {
-                    Ok(picture) => {
-                        *self = Receiving::Shrink(picture);
-                        Step::Pending(0.4)
-                    }
-                    Err(e) => Step::Done(Err(e.to_string())),
+        let decoded = match std::mem::replace(self, Receiving::Spent) {
+            Receiving::Open(path) => open_picture(&path),
+            Receiving::Decode(mut decode) => match decode.step() {
+                Step::Pending(_) => {
+                    *self = Receiving::Decode(decode);
+                    return Step::Pending(0.1);
                 }
-            }
+                Step::Done(decoded) => decoded,
+            },
             Receiving::Shrink(picture) => {
-                *self = Receiving::Split(shown_size(picture));
-                Step::Pending(0.7)
+                let image = shown_size(picture);
+                let views = channel_views(&image);
+                *self = Receiving::Split {
+                    image,
+                    views,
+                    row: 0,
+                };
+                return Step::Pending(0.6);
             }
-            Receiving::Split(image) => Step::Done(Ok(split(image))),
+            Receiving::Split {
+                image,
+                mut views,
+                row,
+            } => {
+                let end = row + SPLIT_ROWS_PER_STEP;
+                channel_rows(&image, &mut views, row..end);
+                if end < image.height() {
+                    let fraction = 0.6 + 0.4 * end as f32 / image.height() as f32;
+                    *self = Receiving::Split {
+                        image,
+                        views,
+                        row: end,
+                    };
+                    return Step::Pending(fraction);
+                }
+                let [y, i, q] = views;
+                return Step::Done(Ok([image, y, i, q]));
+            }
             // A finished task is not stepped again (see `Task`).
-            Receiving::Spent => Step::Pending(1.0),
+            Receiving::Spent => return Step::Pending(1.0),
+        };
+        match decoded {
+            Ok(picture) => {
+                *self = Receiving::Shrink(picture);
+                Step::Pending(0.4)
+            }
+            Err(e) => Step::Done(Err(e.to_string())),
         }
+    }
+
+    fn waiting(&self) -> bool {
+        matches!(self, Receiving::Decode(decode) if decode.waiting())
     }
 }
 
@@ -620,19 +682,16 @@ fn shown_size(image: image::DynamicImage) -> image::RgbaImage {
     image.to_rgba8()
 }
 
-fn upload(ctx: &egui::Context, images: [image::RgbaImage; 4]) -> [TextureHandle; 4] {
-    let names = ["receiver-colour", "receiver-y", "receiver-i", "receiver-q"];
-    let mut i = 0;
-    images.map(|image| {
-        let size = [image.width() as usize, image.height() as usize];
-        let texture = ctx.load_texture(
-            names[i],
-            egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw()),
-            TextureOptions::LINEAR,
-        );
-        i += 1;
-        texture
-    })
+/// The texture names of the picture and its Y, I and Q views.
+const RECEIVER_NAMES: [&str; 4] = ["receiver-colour", "receiver-y", "receiver-i", "receiver-q"];
+
+fn upload(ctx: &egui::Context, name: &str, image: &image::RgbaImage) -> TextureHandle {
+    let size = [image.width() as usize, image.height() as usize];
+    ctx.load_texture(
+        name,
+        egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw()),
+        TextureOptions::LINEAR,
+    )
 }
 
 /// The narrowest a receiver picture is made to fit the height, in points.
