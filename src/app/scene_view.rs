@@ -42,7 +42,7 @@ pub struct SceneView {
     pub shown: Option<Shown>,
     /// Why the last render failed (the scene is refused), if it did.
     pub error: Option<String>,
-    /// The meshes of this view's renders.
+    /// The meshes of this view's renders, shared with the lesson's other views.
     meshes: MeshCache,
     /// The render the shown one replaced, whose buffers the next render fills again; dropped
     /// as soon as a frame asks for nothing new.
@@ -50,15 +50,17 @@ pub struct SceneView {
 }
 
 impl SceneView {
-    /// An empty view; `name` labels its textures.
-    pub fn new(name: &'static str) -> SceneView {
+    /// An empty view; `name` labels its textures, and its renders take their meshes from
+    /// `meshes` (one cache per lesson: the Shading lesson's Gouraud and Phong previews draw the
+    /// same smooth mesh, built once).
+    pub fn new(name: &'static str, meshes: &MeshCache) -> SceneView {
         SceneView {
             name,
             job: None,
             failed: None,
             shown: None,
             error: None,
-            meshes: MeshCache::default(),
+            meshes: meshes.clone(),
             spare: None,
         }
     }
@@ -145,5 +147,22 @@ impl SceneView {
             overflow,
             render,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_views_of_a_lesson_share_its_meshes() {
+        let meshes = MeshCache::default();
+        let views = [SceneView::new("a", &meshes), SceneView::new("b", &meshes)];
+        assert!(views.iter().all(|v| v.meshes.is_shared_with(&meshes)));
+        assert!(
+            !SceneView::new("c", &MeshCache::default())
+                .meshes
+                .is_shared_with(&meshes)
+        );
     }
 }

@@ -290,6 +290,12 @@ fn file_stamp(shape: &Shape) -> Option<(u64, SystemTime)> {
 }
 
 impl MeshCache {
+    /// Whether `other` is a clone of this cache (the same meshes), not another cache.
+    #[cfg(test)]
+    pub(crate) fn is_shared_with(&self, other: &MeshCache) -> bool {
+        Arc::ptr_eq(&self.entries, &other.entries)
+    }
+
     /// The mesh of `shape` with `normals` ([`Mesh::for_shape`]), built on first use.
     pub fn mesh(&self, shape: &Shape, normals: Normals) -> Result<Arc<Mesh>, Error> {
         let is_file = matches!(shape, Shape::Obj { asset } if !BUILT_IN_ASSETS.iter().any(|(n, _)| n == asset));

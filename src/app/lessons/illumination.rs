@@ -28,6 +28,7 @@ use crate::link::Setup;
 use crate::num;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
+use crate::shade::mesh::MeshCache;
 use crate::shade::render::Probe;
 
 /// What the Illumination lesson saves between runs: the lesson state (the same fields as
@@ -62,13 +63,14 @@ pub struct IlluminationUi {
 impl IlluminationUi {
     /// The lesson as saved.
     pub fn from_saved(saved: IlluminationSaved) -> IlluminationUi {
+        let meshes = MeshCache::default();
         IlluminationUi {
             history: History::new(saved.scene.clone()),
             lesson: saved,
             object: 0,
             views: [
-                SceneView::new("illumination"),
-                SceneView::new("illumination-other"),
+                SceneView::new("illumination", &meshes),
+                SceneView::new("illumination-other", &meshes),
             ],
             probe: None,
             clicked: None,

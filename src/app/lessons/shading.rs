@@ -27,6 +27,7 @@ use crate::link::Setup;
 use crate::num;
 use crate::raster::triangle::TriangleTrace;
 use crate::scene::{Normals, Scene, Shading, Shape};
+use crate::shade::mesh::MeshCache;
 use crate::shade::render::{normal_segments, profile};
 
 /// What the Shading lesson saves between runs: the lesson state (the same fields as before the
@@ -57,13 +58,14 @@ pub struct ShadingUi {
 impl ShadingUi {
     /// The lesson as saved.
     pub fn from_saved(saved: ShadingSaved) -> ShadingUi {
+        let meshes = MeshCache::default();
         ShadingUi {
             history: History::new(saved.scene.clone()),
             lesson: saved,
             views: [
-                SceneView::new("shading-flat"),
-                SceneView::new("shading-gouraud"),
-                SceneView::new("shading-phong"),
+                SceneView::new("shading-flat", &meshes),
+                SceneView::new("shading-gouraud", &meshes),
+                SceneView::new("shading-phong", &meshes),
             ],
             trace_preview: Preview::new("shading-trace"),
             note: None,
