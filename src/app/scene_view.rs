@@ -35,7 +35,8 @@ pub struct Shown {
 /// One preview's renders.
 pub struct SceneView {
     name: &'static str,
-    job: Option<(Job<Result<Render, String>>, Request)>,
+    /// The render under way, what it renders, and when it was asked for.
+    job: Option<(Job<Result<Render, String>>, Request, web_time::SystemTime)>,
     /// The request that failed last, so a refused scene is not rendered again every frame.
     failed: Option<Request>,
     /// The last finished render, if any.
@@ -69,11 +70,11 @@ impl SceneView {
     /// starts the next one if the request changed.
     pub fn request(&mut self, ctx: &egui::Context, scene: &Scene, width: u32, height: u32) {
         let wanted = (scene.clone(), width, height);
-        if let Some((job, request)) = &mut self.job {
+        if let Some((job, request, asked)) = &mut self.job {
             match job.poll() {
                 Poll::Running(_) => {}
                 Poll::Done(Ok(render)) => {
-                    super::trace::rendered(self.name, &render);
+                    super::trace::rendered(self.name, &render, *asked);
                     let request = request.clone();
                     let shown = self.upload(ctx, request, render);
                     self.spare = self.shown.replace(shown).map(|old| old.render);
@@ -109,7 +110,7 @@ impl SceneView {
         }
         let rendering = map(rendering, |r| r.map_err(|e| e.to_string()));
         let job = Job::start(ctx, "Rendering…", rendering);
-        self.job = Some((job, request));
+        self.job = Some((job, request, web_time::SystemTime::now()));
     }
 
     /// Whether a render is under way.

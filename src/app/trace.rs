@@ -30,23 +30,29 @@ fn write(line: std::fmt::Arguments) {
     }
 }
 
+/// Milliseconds since the Unix epoch, as `date +%s%3N` prints them.
+#[cfg(not(target_arch = "wasm32"))]
+fn unix_ms() -> u128 {
+    std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_millis())
+}
+
 /// Records that frame `n` was drawn: `frame N UNIX_MS` (first-frame time after launch,
 /// repaints while idle).
 pub fn frame(n: u64) {
     #[cfg(not(target_arch = "wasm32"))]
-    {
-        let ms = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_millis());
-        write(format_args!("frame {n} {ms}"));
-    }
+    write(format_args!("frame {n} {}", unix_ms()));
     #[cfg(target_arch = "wasm32")]
     let _ = n;
 }
 
-/// Records a finished scene render of the preview `name`:
-/// `render NAME WxH full|reshade MS` with the render's own time in milliseconds.
-pub fn rendered(name: &str, render: &Render) {
+/// Records a finished scene render of the preview `name`, asked for at `asked` and collected in
+/// this frame, which shows it: `render NAME WxH full|reshade MS` with the render's own time in
+/// milliseconds, and natively ` ASKED_UNIX_MS SHOWN_UNIX_MS` (for the drag latency: a drag step
+/// is on screen with the first picture asked for after it).
+#[cfg_attr(target_arch = "wasm32", allow(unused_variables))]
+pub fn rendered(name: &str, render: &Render, asked: web_time::SystemTime) {
     let kind = if render.reshaded { "reshade" } else { "full" };
     let line = format!(
         "render {name} {}x{} {kind} {:.3}",
@@ -55,7 +61,12 @@ pub fn rendered(name: &str, render: &Render) {
         render.elapsed.as_secs_f64() * 1e3
     );
     #[cfg(not(target_arch = "wasm32"))]
-    write(format_args!("{line}"));
+    {
+        let asked = asked
+            .duration_since(web_time::UNIX_EPOCH)
+            .map_or(0, |d| d.as_millis());
+        write(format_args!("{line} {asked} {}", unix_ms()));
+    }
     #[cfg(target_arch = "wasm32")]
     web_sys::console::debug_1(&line.into());
 }
