@@ -32,11 +32,14 @@ pub struct Shown {
     pub render: Render,
 }
 
+/// A render in the background; its error as text.
+type RenderJob = Job<Result<Render, String>>;
+
 /// One preview's renders.
 pub struct SceneView {
     name: &'static str,
     /// The render under way, what it renders, and when it was asked for.
-    job: Option<(Job<Result<Render, String>>, Request, web_time::SystemTime)>,
+    job: Option<(RenderJob, Request, web_time::SystemTime)>,
     /// The request that failed last, so a refused scene is not rendered again every frame.
     failed: Option<Request>,
     /// The last finished render, if any.

@@ -290,8 +290,9 @@ fn file_stamp(shape: &Shape) -> Option<(u64, SystemTime)> {
 }
 
 impl MeshCache {
-    /// Whether `other` is a clone of this cache (the same meshes), not another cache.
-    #[cfg(test)]
+    /// Whether `other` is a clone of this cache (the same meshes), not another cache: for the
+    /// app's tests that a lesson's previews share theirs.
+    #[cfg(all(test, feature = "gui"))]
     pub(crate) fn is_shared_with(&self, other: &MeshCache) -> bool {
         Arc::ptr_eq(&self.entries, &other.entries)
     }
