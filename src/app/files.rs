@@ -11,6 +11,7 @@ use std::sync::{Arc, Mutex};
 use image::DynamicImage;
 
 use crate::Error;
+use crate::app::widgets::layout::labelled;
 #[cfg(not(target_arch = "wasm32"))]
 use crate::light::halftone::picture_from_bytes;
 use crate::work::{Step, Task};
@@ -205,10 +206,12 @@ pub fn open_ui(
     } = *field;
     let mut clicked = None;
     if PATHS {
-        let label = ui.label(label);
-        ui.add(egui::TextEdit::singleline(path_text).desired_width(width))
-            .labelled_by(label.id)
-            .on_hover_text(hint);
+        labelled(
+            ui,
+            label,
+            egui::TextEdit::singleline(path_text).desired_width(width),
+        )
+        .on_hover_text(hint);
         if ui.button(button).clicked() {
             clicked = Some(PathBuf::from(path_text.trim()));
         }

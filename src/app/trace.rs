@@ -30,11 +30,10 @@ fn write(line: std::fmt::Arguments) {
     }
 }
 
-/// Milliseconds since the Unix epoch, as `date +%s%3N` prints them.
+/// `t` in milliseconds since the Unix epoch, as `date +%s%3N` prints them.
 #[cfg(not(target_arch = "wasm32"))]
-fn unix_ms() -> u128 {
-    std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
+fn unix_ms(t: web_time::SystemTime) -> u128 {
+    t.duration_since(web_time::UNIX_EPOCH)
         .map_or(0, |d| d.as_millis())
 }
 
@@ -42,7 +41,10 @@ fn unix_ms() -> u128 {
 /// repaints while idle).
 pub fn frame(n: u64) {
     #[cfg(not(target_arch = "wasm32"))]
-    write(format_args!("frame {n} {}", unix_ms()));
+    write(format_args!(
+        "frame {n} {}",
+        unix_ms(web_time::SystemTime::now())
+    ));
     #[cfg(target_arch = "wasm32")]
     let _ = n;
 }
@@ -53,6 +55,10 @@ pub fn frame(n: u64) {
 /// is on screen with the first picture asked for after it).
 #[cfg_attr(target_arch = "wasm32", allow(unused_variables))]
 pub fn rendered(name: &str, render: &Render, asked: web_time::SystemTime) {
+    #[cfg(not(target_arch = "wasm32"))]
+    if log().is_none() {
+        return;
+    }
     let kind = if render.reshaded { "reshade" } else { "full" };
     let line = format!(
         "render {name} {}x{} {kind} {:.3}",
@@ -61,12 +67,11 @@ pub fn rendered(name: &str, render: &Render, asked: web_time::SystemTime) {
         render.elapsed.as_secs_f64() * 1e3
     );
     #[cfg(not(target_arch = "wasm32"))]
-    {
-        let asked = asked
-            .duration_since(web_time::UNIX_EPOCH)
-            .map_or(0, |d| d.as_millis());
-        write(format_args!("{line} {asked} {}", unix_ms()));
-    }
+    write(format_args!(
+        "{line} {} {}",
+        unix_ms(asked),
+        unix_ms(web_time::SystemTime::now())
+    ));
     #[cfg(target_arch = "wasm32")]
     web_sys::console::debug_1(&line.into());
 }

@@ -7,14 +7,14 @@ import {
   serve,
   launch,
   open,
-  settle,
-  frames,
   pixels,
   distinctColours,
   regions,
   link,
   solidPng,
   dropFile,
+  framesWhile,
+  pressMeasure,
 } from "./harness.mjs";
 
 const LINES_STEP_3 = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=3/theme=dark");
@@ -102,13 +102,7 @@ test("a quick Cost of accuracy measurement finishes while frames keep coming", a
   const plotted = (shot) =>
     variantColours.filter((c) => regions(shot, c, 8).reduce((n, b) => n + b.n, 0) >= 20).length;
   assert.equal(plotted(await pixels(browser, page)), 0, "variants plotted before measuring");
-  const before = (await frames(page)).total;
-  await page.focus("#rasterlab_canvas");
-  await page.keyboard.press("Space");
-  // The progress bar appears: the measurement started.
-  await page.waitForFunction((n) => window.__frames.length > n + 2, before, { timeout: 30_000 });
-  await settle(page, 1000, 120_000);
-  const during = await frames(page, before);
+  const during = await framesWhile(page, () => pressMeasure(page));
   // A step times at most one batch of >= 10 ms, and a frame runs steps for 8 ms at most, so
   // each of the 6 variants x 5 samples lands in a frame of its own: 30 frames at least. (The
   // longest frame is printed: a benchmark figure, not asserted.)
@@ -126,14 +120,12 @@ test("a picture dropped on the Colour lesson is decoded by the browser and shown
   const green = [0x12, 0xa0, 0x3c];
   const area = (shot) => regions(shot, green, 2).reduce((n, b) => Math.max(n, b.n), 0);
   assert.ok(area(await pixels(browser, page)) < 100, "the green is on the page before the drop");
-  const before = (await frames(page)).total;
-  await dropFile(page, "green.png", solidPng(900, 600, green), "image/png");
-  await page.waitForFunction((n) => window.__frames.length > n + 2, before, { timeout: 30_000 });
-  await settle(page, 1000, 60_000);
+  const during = await framesWhile(page, () =>
+    dropFile(page, "green.png", solidPng(900, 600, green), "image/png"),
+  );
   // The colour view is at least 120 points wide, in the picture's 3:2.
   const shown = area(await pixels(browser, page));
   assert.ok(shown >= 120 * 80, `the dropped picture covers ${shown} pixels`);
-  const during = await frames(page, before);
   console.log(`decoding and splitting: ${during.count} frames, the longest ${during.maxMs.toFixed(0)} ms`);
   assert.deepEqual(errors, []);
   await page.close();
@@ -142,8 +134,9 @@ test("a picture dropped on the Colour lesson is decoded by the browser and shown
 test("a file that is not a picture gets the desktop's message and nothing breaks", async () => {
   const { page, errors } = await open(browser, server.base + link("v1/colour"));
   const before = await pixels(browser, page);
-  await dropFile(page, "notes.png", new TextEncoder().encode("not a picture at all"), "image/png");
-  await settle(page, 1000, 30_000);
+  await framesWhile(page, () =>
+    dropFile(page, "notes.png", new TextEncoder().encode("not a picture at all"), "image/png"),
+  );
   // The message is drawn in the theme's error colour (egui's light theme: #ff0000 text, a
   // little antialiased), which the page did not have as much of before; the test card is still
   // shown.

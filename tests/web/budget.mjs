@@ -4,7 +4,7 @@
 import { readFileSync, readdirSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync, brotliCompressSync, constants } from "node:zlib";
-import { DIST, serve, launch, open, link, settle } from "./harness.mjs";
+import { DIST, serve, launch, open, link, framesWhile, pressMeasure } from "./harness.mjs";
 
 const runs = Number(process.env.RUNS ?? 5);
 const kib = (n) => (n / 1024).toFixed(0) + " KiB";
@@ -72,13 +72,10 @@ for (const lesson of lessons) {
   const [, ...rest] = await page.evaluate(() => window.__frames.map((f) => f.ms));
   perLesson.push(`${lesson} ${longest(rest)}`);
   if (lesson === "accuracy") {
-    const before = await page.evaluate(() => window.__frames.length);
-    await page.focus("#rasterlab_canvas");
-    await page.keyboard.press("Space");
-    await page.waitForFunction((n) => window.__frames.length > n + 2, before, { timeout: 30_000 });
-    await settle(page, 1000, 120_000);
-    const during = await page.evaluate((n) => window.__frames.slice(n).map((f) => f.ms), before);
-    perLesson.push(`accuracy measuring (quick, lines) ${longest(during)} in ${during.length} frames`);
+    const during = await framesWhile(page, () => pressMeasure(page));
+    perLesson.push(
+      `accuracy measuring (quick, lines) ${during.maxMs.toFixed(0)} in ${during.count} frames`,
+    );
   }
   await page.close();
 }

@@ -124,6 +124,24 @@ export async function settle(page, quietMs = 500, timeout = 60_000) {
   );
 }
 
+/**
+ * Does `act` (a key press, a drop), waits until the app draws because of it and then idles
+ * again (at most `timeout` ms), and returns the frames drawn meanwhile, as {@link frames}.
+ */
+export async function framesWhile(page, act, timeout = 120_000) {
+  const before = (await frames(page)).total;
+  await act();
+  await page.waitForFunction((n) => window.__frames.length > n + 2, before, { timeout: 30_000 });
+  await settle(page, 1000, timeout);
+  return frames(page, before);
+}
+
+/** Starts the Cost of accuracy lesson's measurement (Space, with the canvas focused). */
+export async function pressMeasure(page) {
+  await page.focus("#rasterlab_canvas");
+  await page.keyboard.press("Space");
+}
+
 /** The frames drawn since index `from`: {count, maxMs, spanMs}. */
 export async function frames(page, from = 0) {
   return page.evaluate((from) => {

@@ -18,6 +18,7 @@ use super::{Lesson, LessonEnv};
 use crate::accuracy::{MIN_SAMPLE_NS, Measurement, Row, Topic, pareto_front, speed_ranks, to_csv};
 use crate::app::files;
 use crate::app::job::{Job, Poll, progress_ui};
+use crate::app::widgets::layout::labelled;
 use crate::lessons::Check;
 use crate::link::Setup;
 
@@ -445,9 +446,11 @@ impl Lesson for AccuracyUi {
             // In a browser both are downloads.
             if files::PATHS {
                 ui.horizontal(|ui| {
-                    let label = ui.label("Export to folder");
-                    ui.add(egui::TextEdit::singleline(&mut self.folder).desired_width(180.0))
-                        .labelled_by(label.id);
+                    labelled(
+                        ui,
+                        "Export to folder",
+                        egui::TextEdit::singleline(&mut self.folder).desired_width(180.0),
+                    );
                 });
             }
             ui.horizontal(|ui| {

@@ -7,7 +7,7 @@ use std::borrow::Cow;
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use egui::{Color32, Key, RichText, TextureHandle, TextureOptions, Vec2};
+use egui::{Color32, ColorImage, Key, RichText, TextureHandle, TextureOptions, Vec2};
 use egui_plot::{Line, Plot, PlotPoints, Points};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
@@ -20,8 +20,9 @@ use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_ui, preset_buttons_ui};
+use crate::app::widgets::layout::{errata_ui, labelled, preset_buttons_ui};
 use crate::app::widgets::matrix::cell_text;
+use crate::app::widgets::staged::{Pictures, Staged};
 use crate::canvas::achromatic::{
     MAX_CELL_PX, ladder, pattern_cell_rect, pattern_table, pixmap_from_bitmap, pixmap_from_grey,
     ramp_caption, ramp_rect, ramps,
@@ -79,11 +80,20 @@ type RampsKey = (f64, f64, u32, u32, CanvasStyle);
 /// What the pattern table is rendered from: n, dot size, style.
 type PatternKey = (u32, u32, CanvasStyle);
 
-/// A finished measurement: the picture and every method's result, or why it failed.
-type Measured = Result<(GreyImage, Vec<Comparison>), String>;
+/// A finished measurement, or why it failed.
+type Measured = Result<Finished, String>;
+
+/// Every method's result on the picture, and the pictures to show.
+struct Finished {
+    /// The picture's full size.
+    size: (u32, u32),
+    rows: Vec<Comparison>,
+    /// The original, then each result, cropped to their centre if large (see [`crop_window`]).
+    pictures: Pictures,
+}
 
 /// The picture, read (or made) in the first step and, for a file, made grey in the next, then
-/// [`Comparing`] the methods on it.
+/// [`Comparing`] the methods on it, then the pictures to show made one a step.
 enum Measuring {
     Picture {
         lesson: AchromaticLesson,
@@ -102,6 +112,11 @@ enum Measuring {
         n: u32,
     },
     Comparing(Box<Comparing<'static>>),
+    Pictures {
+        image: GreyImage,
+        rows: Vec<Comparison>,
+        pictures: Pictures,
+    },
     Spent,
 }
 
@@ -150,8 +165,35 @@ impl Task for Measuring {
                     *self = Measuring::Comparing(comparing);
                     Step::Pending(f)
                 }
-                Step::Done(rows) => Step::Done(Ok((comparing.into_image(), rows))),
+                Step::Done(rows) => {
+                    *self = Measuring::Pictures {
+                        image: comparing.into_image(),
+                        rows,
+                        pictures: Vec::new(),
+                    };
+                    Step::Pending(1.0)
+                }
             },
+            Measuring::Pictures {
+                image,
+                rows,
+                mut pictures,
+            } => {
+                pictures.push(shown_picture(&image, &rows, pictures.len()));
+                if pictures.len() > rows.len() {
+                    return Step::Done(Ok(Finished {
+                        size: (image.width, image.height),
+                        rows,
+                        pictures,
+                    }));
+                }
+                *self = Measuring::Pictures {
+                    image,
+                    rows,
+                    pictures,
+                };
+                Step::Pending(1.0)
+            }
             // A finished task is not stepped again (see `Task`).
             Measuring::Spent => Step::Pending(1.0),
         }
@@ -179,10 +221,10 @@ impl Measuring {
 struct Results {
     key: (Source, u32),
     rows: Vec<Comparison>,
-    /// The original, then one picture per row, as uploaded so far (see [`Results::upload_next`]).
+    /// The original, then one picture per row, once all are textures.
     textures: Vec<TextureHandle>,
-    /// The image, until every texture is made.
-    image: Option<GreyImage>,
+    /// The pictures becoming textures, until all are.
+    staged: Option<Staged>,
     /// The image's full size, and whether only its centre is shown.
     size: (u32, u32),
     cropped: bool,
@@ -272,23 +314,23 @@ impl AchromaticUi {
     fn levels_ui(&mut self, ui: &mut egui::Ui) {
         ui.label(RichText::new("Intensity levels").strong());
         egui::Grid::new("levels").num_columns(2).show(ui, |ui| {
-            let label = ui.label("Lowest intensity I0");
-            ui.add(
+            labelled(
+                ui,
+                "Lowest intensity I0",
                 field::drag(&mut self.lesson.i0, I0_RANGE)
                     .speed(0.001)
                     .decimals(4)
                     .name("I0"),
             )
-            .labelled_by(label.id)
             .on_hover_text("The darkest level the display can show, as a fraction of white");
             ui.end_row();
-            let label = ui.label("Number of levels k");
-            ui.add(
+            labelled(
+                ui,
+                "Number of levels k",
                 field::slider(&mut self.lesson.k, K_RANGE)
                     .logarithmic(1.0)
                     .name("k"),
-            )
-            .labelled_by(label.id);
+            );
             ui.end_row();
         });
         match self.lesson.levels() {
@@ -314,21 +356,21 @@ impl AchromaticUi {
     fn gamma_ui(&mut self, ui: &mut egui::Ui) {
         ui.label(RichText::new("Gamma").strong());
         egui::Grid::new("gamma").num_columns(2).show(ui, |ui| {
-            let label = ui.label("γ");
-            ui.add(
+            labelled(
+                ui,
+                "γ",
                 field::slider(&mut self.lesson.gamma, GAMMA_RANGE)
                     .decimals(2)
                     .name("γ"),
-            )
-            .labelled_by(label.id);
+            );
             ui.end_row();
-            let label = ui.label("CRT constant K");
-            ui.add(
+            labelled(
+                ui,
+                "CRT constant K",
                 field::drag(&mut self.lesson.k_crt, K_CRT_RANGE)
                     .speed(0.01)
                     .name("K"),
             )
-            .labelled_by(label.id)
             .on_hover_text("The intensity at full voltage V = 1");
             ui.end_row();
         });
@@ -376,9 +418,11 @@ impl AchromaticUi {
     fn halftone_controls_ui(&mut self, ui: &mut egui::Ui) {
         ui.label(RichText::new("Halftoning").strong());
         ui.horizontal(|ui| {
-            let label = ui.label("Pattern size n");
-            ui.add(field::slider(&mut self.lesson.n, N_RANGE).name("n"))
-                .labelled_by(label.id);
+            labelled(
+                ui,
+                "Pattern size n",
+                field::slider(&mut self.lesson.n, N_RANGE).name("n"),
+            );
         });
         let n = self.lesson.n;
         ui.label(format!(
@@ -437,9 +481,11 @@ impl AchromaticUi {
     /// Starts a comparison when what it depends on changed, and collects a finished one.
     fn update_job(&mut self, ctx: &egui::Context) {
         if let Some(results) = &mut self.results
-            && results.upload_next(ctx)
+            && let Some(staged) = &mut results.staged
+            && let Some(made) = staged.upload_next(ctx)
         {
-            ctx.request_repaint();
+            results.textures = made;
+            results.staged = None;
         }
         let key = (self.lesson.source.clone(), self.lesson.n);
         let shown = self.results.as_ref().is_some_and(|r| r.key == key);
@@ -463,8 +509,8 @@ impl AchromaticUi {
         };
         match job.poll() {
             Poll::Running(_) => {}
-            Poll::Done(Ok((image, rows))) => {
-                self.results = Some(Results::new(key.clone(), image, rows));
+            Poll::Done(Ok(finished)) => {
+                self.results = Some(Results::new(key.clone(), finished));
                 self.job = None;
             }
             Poll::Done(Err(message)) => {
@@ -708,7 +754,7 @@ impl AchromaticUi {
             };
             let captions =
                 std::iter::once("Original").chain(results.rows.iter().map(|r| r.method.name()));
-            for (texture, caption) in results.textures.iter().zip(captions) {
+            for (texture, caption) in results.shown().iter().zip(captions) {
                 show(ui, texture, caption);
             }
         });
@@ -716,49 +762,22 @@ impl AchromaticUi {
 }
 
 impl Results {
-    /// The measured rows of `image`, its pictures not yet uploaded.
-    fn new(key: (Source, u32), image: GreyImage, rows: Vec<Comparison>) -> Results {
+    /// The finished measurement, its pictures not yet textures.
+    fn new(key: (Source, u32), finished: Finished) -> Results {
+        let (width, height) = finished.size;
         Results {
             key,
-            rows,
+            rows: finished.rows,
             textures: Vec::new(),
-            size: (image.width, image.height),
-            cropped: image.width > SHOWN_MAX || image.height > SHOWN_MAX,
-            image: Some(image),
+            staged: Some(Staged::new(finished.pictures, TextureOptions::NEAREST)),
+            size: finished.size,
+            cropped: width > SHOWN_MAX || height > SHOWN_MAX,
         }
     }
 
-    /// Uploads the next picture (the original, then each result, cropped to their centre if
-    /// large); false once all are. One a frame: five at once stalled a browser's frame.
-    fn upload_next(&mut self, ctx: &egui::Context) -> bool {
-        let Some(image) = &self.image else {
-            return false;
-        };
-        let window = crop_window(image.width, image.height);
-        let (name, pixmap) = match self.textures.len().checked_sub(1) {
-            None => (
-                "halftone-original",
-                pixmap_from_grey(&crop_grey(image, window)),
-            ),
-            Some(i) => {
-                let row = &self.rows[i];
-                let pixmap = pixmap_from_bitmap(&crop_bitmap(&row.bitmap, window));
-                (row.method.name(), pixmap)
-            }
-        };
-        let picture = match pixmap {
-            Some(p) => egui::ColorImage::from_rgba_premultiplied(
-                [p.width() as usize, p.height() as usize],
-                p.data(),
-            ),
-            None => egui::ColorImage::filled([1, 1], Color32::WHITE),
-        };
-        self.textures
-            .push(ctx.load_texture(name, picture, TextureOptions::NEAREST));
-        if self.textures.len() > self.rows.len() {
-            self.image = None;
-        }
-        true
+    /// The textures made so far: the original, then one per row.
+    fn shown(&self) -> &[TextureHandle] {
+        self.staged.as_ref().map_or(&self.textures, Staged::made)
     }
 }
 
@@ -768,6 +787,29 @@ fn render_ramps(&(gamma, k_crt, w, h, style): &RampsKey) -> Option<Pixmap> {
 
 fn render_patterns(&(n, dot_px, style): &PatternKey) -> Option<Pixmap> {
     pattern_table(n, dot_px, style)
+}
+
+/// Picture `i` shown under the table, cropped to the centre if large: the original (0), then
+/// each row's result.
+fn shown_picture(image: &GreyImage, rows: &[Comparison], i: usize) -> (String, ColorImage) {
+    let window = crop_window(image.width, image.height);
+    let (name, pixmap) = match i.checked_sub(1).and_then(|i| rows.get(i)) {
+        None => (
+            "halftone-original",
+            pixmap_from_grey(&crop_grey(image, window)),
+        ),
+        Some(row) => (
+            row.method.name(),
+            pixmap_from_bitmap(&crop_bitmap(&row.bitmap, window)),
+        ),
+    };
+    let picture = match pixmap {
+        Some(p) => {
+            ColorImage::from_rgba_premultiplied([p.width() as usize, p.height() as usize], p.data())
+        }
+        None => ColorImage::filled([1, 1], Color32::WHITE),
+    };
+    (name.to_owned(), picture)
 }
 
 /// `(x0, y0, width, height)` of the part shown.

@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 use std::sync::Arc;
 
-use egui::{Color32, Key, RichText, TextureHandle, TextureOptions, Vec2};
+use egui::{Color32, ColorImage, Key, RichText, TextureHandle, TextureOptions, Vec2};
 use egui_plot::{Line, Plot, PlotPoints, VLine};
 use glam::DVec2;
 use serde::{Deserialize, Serialize};
@@ -20,9 +20,10 @@ use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_ui, preset_buttons_ui};
+use crate::app::widgets::layout::{errata_ui, labelled, preset_buttons_ui};
 use crate::app::widgets::matrix::cell_text;
 use crate::app::widgets::readout::Readout;
+use crate::app::widgets::staged::{Pictures, Staged};
 use crate::canvas::chromaticity::{
     ChromaticityCanvas, ChromaticityView, D65_XY, locus_labels, render,
 };
@@ -72,10 +73,9 @@ struct Receiver {
     /// Original, Y, I, Q, once made.
     textures: Option<[TextureHandle; 4]>,
     /// Decoding a user's picture and splitting it, in the background.
-    job: Option<Job<Result<[image::RgbaImage; 4], String>>>,
-    /// A finished split's pictures waiting to become textures, one a frame (four at once
-    /// stalled a browser's frame for a quarter of a second), and those made so far.
-    uploading: Option<(std::vec::IntoIter<image::RgbaImage>, Vec<TextureHandle>)>,
+    job: Option<Job<Result<Pictures, String>>>,
+    /// The views of a finished split, becoming textures.
+    uploading: Option<Staged>,
     path_text: String,
     /// Pictures picked in a browser or dropped on the window.
     pictures: Inbox,
@@ -134,14 +134,14 @@ impl ColourUi {
         match self.lesson.source {
             Source::Monochromatic => {
                 ui.horizontal(|ui| {
-                    let label = ui.label("Wavelength λ");
-                    ui.add(
+                    labelled(
+                        ui,
+                        "Wavelength λ",
                         field::slider(&mut self.lesson.wavelength_nm, WAVELENGTH_RANGE_NM)
                             .suffix(" nm")
                             .decimals(1)
                             .name("λ"),
-                    )
-                    .labelled_by(label.id);
+                    );
                 });
                 ui.label(
                     "Visible light is roughly 400–700 nm; the colour matching functions go on, \
@@ -150,15 +150,15 @@ impl ColourUi {
             }
             Source::BlackBody => {
                 ui.horizontal(|ui| {
-                    let label = ui.label("Temperature T");
-                    ui.add(
+                    labelled(
+                        ui,
+                        "Temperature T",
                         field::slider(&mut self.lesson.kelvin, KELVIN_SLIDER_RANGE)
                             .logarithmic(1000.0)
                             .suffix(" K")
                             .decimals(0)
                             .name("T"),
-                    )
-                    .labelled_by(label.id);
+                    );
                 });
                 let peak = 2.897_771_955e6 / self.lesson.kelvin;
                 ui.label(format!(
@@ -486,12 +486,8 @@ impl ColourUi {
         ui.label(RichText::new("A black-and-white receiver shows only Y").strong());
         let r = &mut self.receiver;
         if r.textures.is_none() && r.job.is_none() && r.uploading.is_none() {
-            let card = test_card(360, 240);
-            let mut i = 0;
-            r.textures = Some(split(card).map(|image| {
-                i += 1;
-                upload(ui.ctx(), RECEIVER_NAMES[i - 1], &image)
-            }));
+            let card = split(test_card(360, 240));
+            r.uploading = Some(Staged::new(pictures(card), TextureOptions::LINEAR));
         }
         if let Some(job) = &mut r.job {
             match job.poll() {
@@ -500,8 +496,8 @@ impl ColourUi {
                         job.cancel();
                     }
                 }
-                Poll::Done(Ok(images)) => {
-                    r.uploading = Some((Vec::from(images).into_iter(), Vec::new()));
+                Poll::Done(Ok(pictures)) => {
+                    r.uploading = Some(Staged::new(pictures, TextureOptions::LINEAR));
                     r.failure = None;
                     r.job = None;
                 }
@@ -512,19 +508,11 @@ impl ColourUi {
                 Poll::Stopped => r.job = None,
             }
         }
-        if let Some((images, done)) = &mut r.uploading {
-            match images.next() {
-                Some(image) => {
-                    done.push(upload(ui.ctx(), RECEIVER_NAMES[done.len()], &image));
-                    ui.ctx().request_repaint();
-                }
-                None => {
-                    if let Ok(textures) = <[TextureHandle; 4]>::try_from(std::mem::take(done)) {
-                        r.textures = Some(textures);
-                    }
-                    r.uploading = None;
-                }
-            }
+        if let Some(staged) = &mut r.uploading
+            && let Some(made) = staged.upload_next(ui.ctx())
+        {
+            r.textures = <[TextureHandle; 4]>::try_from(made).ok();
+            r.uploading = None;
         }
         ui.horizontal_wrapped(|ui| {
             let field = OpenField {
@@ -614,7 +602,7 @@ enum Receiving {
 const SPLIT_ROWS_PER_STEP: u32 = 128;
 
 impl Task for Receiving {
-    type Output = Result<[image::RgbaImage; 4], String>;
+    type Output = Result<Pictures, String>;
 
     fn step(&mut self) -> Step<Self::Output> {
         let decoded = match std::mem::replace(self, Receiving::Spent) {
@@ -653,7 +641,7 @@ impl Task for Receiving {
                     return Step::Pending(fraction);
                 }
                 let [y, i, q] = views;
-                return Step::Done(Ok([image, y, i, q]));
+                return Step::Done(Ok(pictures([image, y, i, q])));
             }
             // A finished task is not stepped again (see `Task`).
             Receiving::Spent => return Step::Pending(1.0),
@@ -682,16 +670,18 @@ fn shown_size(image: image::DynamicImage) -> image::RgbaImage {
     image.to_rgba8()
 }
 
-/// The texture names of the picture and its Y, I and Q views.
-const RECEIVER_NAMES: [&str; 4] = ["receiver-colour", "receiver-y", "receiver-i", "receiver-q"];
-
-fn upload(ctx: &egui::Context, name: &str, image: &image::RgbaImage) -> TextureHandle {
-    let size = [image.width() as usize, image.height() as usize];
-    ctx.load_texture(
-        name,
-        egui::ColorImage::from_rgba_unmultiplied(size, image.as_raw()),
-        TextureOptions::LINEAR,
-    )
+/// The picture and its Y, I and Q views as named pictures for textures.
+fn pictures(images: [image::RgbaImage; 4]) -> Pictures {
+    let names = ["receiver-colour", "receiver-y", "receiver-i", "receiver-q"];
+    names
+        .into_iter()
+        .zip(images)
+        .map(|(name, image)| {
+            let size = [image.width() as usize, image.height() as usize];
+            let picture = ColorImage::from_rgba_unmultiplied(size, image.as_raw());
+            (name.to_owned(), picture)
+        })
+        .collect()
 }
 
 /// The narrowest a receiver picture is made to fit the height, in points.

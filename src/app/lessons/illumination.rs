@@ -15,7 +15,7 @@ use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_ui, reasoning_ui};
+use crate::app::widgets::layout::{errata_ui, labelled, reasoning_ui};
 use crate::app::widgets::scene_controls::{
     file_ui, light_ui, material_ui, orbit, output_ui, plan_ui, presets_ui, shading_ui, shape_ui,
 };
@@ -477,9 +477,11 @@ impl Lesson for IlluminationUi {
                 let count = self.lesson.scene.objects.len();
                 if count > 1 {
                     ui.horizontal_wrapped(|ui| {
-                        let label = ui.label("Object");
-                        ui.add(field::slider(&mut self.object, 0..=count - 1).name("object"))
-                            .labelled_by(label.id);
+                        labelled(
+                            ui,
+                            "Object",
+                            field::slider(&mut self.object, 0..=count - 1).name("object"),
+                        );
                     });
                 }
                 self.object = self.object.min(count.saturating_sub(1));

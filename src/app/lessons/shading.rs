@@ -16,7 +16,7 @@ use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_ui, reasoning_ui};
+use crate::app::widgets::layout::{errata_ui, labelled, reasoning_ui};
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::scene_controls::{plan_ui, presets_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
@@ -303,9 +303,11 @@ impl ShadingUi {
     fn profile_ui(&mut self, ui: &mut egui::Ui, height: f32) {
         ui.label(RichText::new("Mach bands: the intensity along a scanline").strong());
         ui.horizontal_wrapped(|ui| {
-            let label = ui.label("Scanline");
-            ui.add(egui::Slider::new(&mut self.lesson.scanline, 0.0..=1.0).show_value(false))
-                .labelled_by(label.id);
+            labelled(
+                ui,
+                "Scanline",
+                egui::Slider::new(&mut self.lesson.scanline, 0.0..=1.0).show_value(false),
+            );
         });
         let Some(shown) = &self.views[0].shown else {
             return;

@@ -16,7 +16,7 @@ use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui, reasoning_ui};
+use crate::app::widgets::layout::{errata_notes_ui, labelled, preset_buttons_ui, reasoning_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_edit_ui, matrix_ui};
 use crate::canvas::affine::AffineCanvas;
 use crate::canvas::palette::Palette;
@@ -351,9 +351,11 @@ impl TransformsUi {
                     animation.k = 0;
                 }
             }
-            let label = ui.label("Factors applied");
-            ui.add(field::slider(&mut animation.k, 0..=n).name("factors applied"))
-                .labelled_by(label.id);
+            labelled(
+                ui,
+                "Factors applied",
+                field::slider(&mut animation.k, 0..=n).name("factors applied"),
+            );
         });
         let (_, partial) = self.lesson.animation(animation.reading, animation.k);
         ui.label(format!(
@@ -490,13 +492,13 @@ impl TransformsUi {
         ui.separator();
         let l = &mut self.lesson;
         ui.horizontal_wrapped(|ui| {
-            let label = ui.label("α");
-            ui.add(
+            labelled(
+                ui,
+                "α",
                 field::slider(&mut l.alpha, -1.0..=2.0)
                     .decimals(2)
                     .name("α"),
-            )
-            .labelled_by(label.id);
+            );
         });
         let p = Point(DVec3::new(l.p[0], l.p[1], 0.0));
         let q = Point(DVec3::new(l.q[0], l.q[1], 0.0));

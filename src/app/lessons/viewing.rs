@@ -14,7 +14,7 @@ use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_notes_ui, preset_buttons_ui, reasoning_ui};
+use crate::app::widgets::layout::{errata_notes_ui, labelled, preset_buttons_ui, reasoning_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_ui};
 use crate::canvas::viewing::{Figure6Canvas, SceneStats, ViewCanvas, render_figure6, render_scene};
 use crate::lessons::Check;
@@ -104,40 +104,40 @@ impl ViewingUi {
         egui::Grid::new("viewing-parameters")
             .num_columns(2)
             .show(ui, |ui| {
-                let label = ui.label("Distance d from E to the screen");
-                ui.add(
+                labelled(
+                    ui,
+                    "Distance d from E to the screen",
                     field::slider(&mut self.lesson.d, D_RANGE)
                         .logarithmic(0.25)
                         .decimals(2)
                         .name("d"),
-                )
-                .labelled_by(label.id);
+                );
                 ui.end_row();
-                let label = ui.label("Move the scene along z");
-                ui.add(
+                labelled(
+                    ui,
+                    "Move the scene along z",
                     field::slider(&mut self.lesson.scene_z, SCENE_Z_RANGE)
                         .decimals(2)
                         .name("scene z"),
-                )
-                .labelled_by(label.id);
+                );
                 ui.end_row();
-                let label = ui.label("Turn the scene (yaw)");
-                ui.add(
+                labelled(
+                    ui,
+                    "Turn the scene (yaw)",
                     field::slider(&mut self.lesson.yaw_deg, YAW_RANGE_DEG)
                         .suffix("°")
                         .decimals(1)
                         .name("yaw"),
-                )
-                .labelled_by(label.id);
+                );
                 ui.end_row();
-                let label = ui.label("Tilt the scene (pitch)");
-                ui.add(
+                labelled(
+                    ui,
+                    "Tilt the scene (pitch)",
                     field::slider(&mut self.lesson.pitch_deg, PITCH_RANGE_DEG)
                         .suffix("°")
                         .decimals(1)
                         .name("pitch"),
-                )
-                .labelled_by(label.id);
+                );
                 ui.end_row();
             });
         ui.label(RichText::new("The notes' perspective matrix P(d):").strong());
@@ -151,9 +151,11 @@ impl ViewingUi {
         }
         self.lesson.picked = self.lesson.picked.min(vertices.len() - 1);
         ui.horizontal(|ui| {
-            let label = ui.label("Picked vertex");
-            ui.add(field::slider(&mut self.lesson.picked, 0..=vertices.len() - 1).name("vertex"))
-                .labelled_by(label.id);
+            labelled(
+                ui,
+                "Picked vertex",
+                field::slider(&mut self.lesson.picked, 0..=vertices.len() - 1).name("vertex"),
+            );
         });
         let row = project_vertex(vertices[self.lesson.picked], self.lesson.d);
         explanation_ui(ui, &vertex_pipeline(&row, self.lesson.d), false);

@@ -132,3 +132,14 @@ pub fn preset_buttons_ui<'a>(
     }
     clicked
 }
+
+/// `widget` after its label, and named by it: screen readers read the label for the widget, and
+/// the tests find the widget by it.
+pub fn labelled(
+    ui: &mut egui::Ui,
+    label: impl Into<egui::WidgetText>,
+    widget: impl egui::Widget,
+) -> egui::Response {
+    let label = ui.label(label);
+    ui.add(widget).labelled_by(label.id)
+}

@@ -9,5 +9,6 @@ pub mod matrix;
 pub mod pixel_grid;
 pub mod readout;
 pub mod scene_controls;
+pub mod staged;
 pub mod step_table;
 pub mod stepper;

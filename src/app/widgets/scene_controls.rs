@@ -7,6 +7,7 @@ use egui::RichText;
 
 use crate::app::files::{self, Inbox, OpenField};
 use crate::app::widgets::field;
+use crate::app::widgets::layout::labelled;
 use crate::lessons::illumination::material_presets;
 use crate::num;
 use crate::scene::{
@@ -139,9 +140,7 @@ fn coefficient_ui(
     range: std::ops::RangeInclusive<f64>,
 ) {
     ui.horizontal_wrapped(|ui| {
-        let label = ui.label(name);
-        ui.add(field::slider(value, range).name(name))
-            .labelled_by(label.id);
+        labelled(ui, name, field::slider(value, range).name(name));
     });
 }
 
@@ -297,9 +296,11 @@ pub fn output_ui(ui: &mut egui::Ui, scene: &mut Scene) {
     });
     if let Output::Bilevel { n } = &mut scene.output {
         ui.horizontal_wrapped(|ui| {
-            let label = ui.label("Pattern size n");
-            ui.add(field::slider(n, crate::light::halftone::N_RANGE).name("n"))
-                .labelled_by(label.id);
+            labelled(
+                ui,
+                "Pattern size n",
+                field::slider(n, crate::light::halftone::N_RANGE).name("n"),
+            );
         });
     }
     coefficient_ui(ui, "Display gamma γ", &mut scene.gamma, 0.5..=3.0);
@@ -393,9 +394,11 @@ pub fn shape_ui(ui: &mut egui::Ui, shape: &mut Shape) {
         }
         Shape::Obj { asset } => {
             ui.horizontal_wrapped(|ui| {
-                let label = ui.label("OBJ model (built-in name or file path)");
-                ui.add(egui::TextEdit::singleline(asset).desired_width(160.0))
-                    .labelled_by(label.id);
+                labelled(
+                    ui,
+                    "OBJ model (built-in name or file path)",
+                    egui::TextEdit::singleline(asset).desired_width(160.0),
+                );
             });
         }
         Shape::Cube | Shape::Plane => {}

@@ -4,6 +4,7 @@
 use egui::Key;
 
 use crate::app::widgets::field;
+use crate::app::widgets::layout::labelled;
 use crate::raster::stepper::Stepper;
 
 /// The step buttons and timeline for an algorithm with `len` decisions.
@@ -49,15 +50,15 @@ pub fn stepper_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
         }
     });
     ui.horizontal_wrapped(|ui| {
-        let label = ui.label("Speed");
-        ui.add(
+        labelled(
+            ui,
+            "Speed",
             field::slider(&mut stepper.steps_per_second, Stepper::SPEED_RANGE)
                 .logarithmic(f64::from(*Stepper::SPEED_RANGE.start()))
                 .decimals(1)
                 .suffix(" steps/s")
                 .name("speed"),
-        )
-        .labelled_by(label.id);
+        );
     });
     ui.horizontal_wrapped(|ui| {
         let label = ui.label("Timeline");
