@@ -614,8 +614,8 @@ fn a_link_to_a_setup_out_of_its_lessons_range_changes_nothing() {
 fn the_lesson_pages_example_links_open_in_full() {
     // As docs/lessons/transforms.md and shading.md print them.
     for link in [
-        "rasterlab:#v1/transforms/steps=T(3,0,0)*Rz(30)/object=f/point=1,1,0/vector=1,1,0/\
-         p=-2,-1/q=2,1.5/alpha=0.25/u=2,0.5/v=0.5,2/view=0,89,1/check=bdbf94",
+        "rasterlab:#v1/transforms/steps=T(3,0,0)*Rz(30)/object=cube/point=1,1,0/vector=1,1,0/\
+         p=-2,-1/q=2,1.5/alpha=0.25/u=2,0.5/v=0.5,2/view=0,89,0.75/check=87796a",
         "rasterlab:#v1/shading/scene=mach_bands/scanline=0.3/trace=normals/step=12/\
          present=on/check=f390ab",
     ] {
