@@ -154,6 +154,8 @@ fn snapshot_of_the_lines_lesson_in_presentation_mode_on_a_projector() {
     let mut app = RasterlabApp::default();
     app.settings.presentation = true;
     app.settings.welcomed = true;
+    // Measured times differ from run to run: a snapshot shows none.
+    app.settings.show_timings = false;
     let mut harness = Harness::builder()
         .with_size(Vec2::new(1280.0, 720.0))
         .with_context_setup(rasterlab::app::setup_context)

@@ -49,7 +49,6 @@ fn halftoning_is_measured_in_the_background_and_the_table_fills() {
         .next()
         .expect("the Halftoning page")
         .click();
-    harness.run();
     let mut frames = 0;
     while harness.state().achromatic.comparison().is_none() && frames < 2000 {
         std::thread::sleep(std::time::Duration::from_millis(5));
