@@ -18,7 +18,9 @@
 //! thread ([`crate::shade::render::render_on_this_thread`]): handing a small frame's bands to
 //! another thread costs a scheduler wait on a busy machine, milliseconds that would swamp it.
 //!
-//! Variant names: `flat 8×16`, `gouraud 8×16`, `phong 8×16` ([`variant_name`]).
+//! Variant names: `flat 8×16`, `gouraud 8×16`, `phong 8×16` ([`variant_name`]), and
+//! `phong 8×16 f64`: Phong with its per-pixel lighting in the f64 reference instead of the
+//! renderer's f32 lanes, so the table shows what the lanes save and what they cost.
 
 use glam::{DVec3, DVec4};
 
@@ -26,8 +28,8 @@ use super::{Offer, Variant};
 use crate::colour::rgb::srgb_encode;
 use crate::scene::{Light, Material, Object, Scene, Shading, Shape};
 use crate::shade::lighting::{EyeLight, Shader, TermCounts, apply_overflow, rgb};
-use crate::shade::plan::Plan;
-use crate::shade::render::{clip_from_view, render, render_on_this_thread, view_from_world};
+use crate::shade::plan::{Plan, Precision};
+use crate::shade::render::{clip_from_view, render_on_this_thread, view_from_world};
 use crate::work::once;
 
 /// The background, a blue that the grey sphere can never produce, so coverage can be read back
@@ -170,27 +172,42 @@ pub(super) fn offers(quick: bool) -> Vec<Offer> {
     } else {
         (256, &LEVELS)
     };
-    let modes = [Shading::Flat, Shading::Gouraud, Shading::Phong];
+    // Phong twice: in the renderer's f32 lanes, and in the f64 reference they replace.
+    let modes = [
+        (Shading::Flat, Precision::Lanes),
+        (Shading::Gouraud, Precision::Lanes),
+        (Shading::Phong, Precision::Lanes),
+        (Shading::Phong, Precision::Reference),
+    ];
     stacks
         .iter()
-        .flat_map(|&level| modes.map(|shading| (shading, level)))
-        .map(|(shading, level)| {
+        .flat_map(|&level| modes.map(|(shading, precision)| (shading, precision, level)))
+        .map(|(shading, precision, level)| {
             Offer::new(
-                variant_name(shading, level),
-                once(move || prepare(shading, level, size)),
+                named(shading, precision, level),
+                once(move || prepare(shading, precision, level, size)),
             )
         })
         .collect()
 }
 
+/// [`variant_name`], with ` f64` after the reference's.
+fn named(shading: Shading, precision: Precision, stacks: u32) -> String {
+    match precision {
+        Precision::Lanes => variant_name(shading, stacks),
+        Precision::Reference => format!("{} f64", variant_name(shading, stacks)),
+    }
+}
+
 /// The sphere at `stacks`, shaded by `shading` at `size`², with its error against
 /// [`reference`].
-fn prepare(shading: Shading, stacks: u32, size: u32) -> Option<Variant> {
+fn prepare(shading: Shading, precision: Precision, stacks: u32, size: u32) -> Option<Variant> {
     let scene = scene(shading, stacks);
     let exact = reference(&scene, size, size);
-    // The scene is fixed and valid (the tests render every level), so `render` does not fail
+    // The scene is fixed and valid (the tests render every level), so the render does not fail
     // here; if it ever did, the topic would end without rows rather than panic.
-    let error = ShadingError::of(render(&scene, size, size).ok()?.pixmap.data(), &exact);
+    let rendered = render_on_this_thread(&scene, size, size, precision).ok()?;
+    let error = ShadingError::of(rendered.pixmap.data(), &exact);
     let error = vec![
         ("rmse", error.rmse),
         ("max_error", error.max_error),
@@ -199,9 +216,9 @@ fn prepare(shading: Shading, stacks: u32, size: u32) -> Option<Variant> {
     // On this thread: a frame handed to another thread waits for the scheduler on a busy
     // machine, which would time the machine's load, not the shading.
     Some(Variant::new(
-        variant_name(shading, stacks),
+        named(shading, precision, stacks),
         1,
         error,
-        move || render_on_this_thread(&scene, size, size).map(|r| r.counters.fragments),
+        move || render_on_this_thread(&scene, size, size, precision).map(|r| r.counters.fragments),
     ))
 }

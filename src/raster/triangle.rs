@@ -165,7 +165,8 @@ pub enum Cull {
 #[derive(Clone, Copy, Debug)]
 pub struct TriangleSetup<const N: usize> {
     fixed: [[i64; 2]; 3],
-    area2: i64,
+    /// `1 / area2`, once per triangle rather than per fragment.
+    inv_area: f64,
     bias: [i64; 3],
     /// The first and last pixel (inclusive) of the bounding box, inside the viewport.
     min: IVec2,
@@ -255,7 +256,7 @@ impl<const N: usize> TriangleSetup<N> {
         }
         Some(TriangleSetup {
             fixed,
-            area2,
+            inv_area: 1.0 / area2 as f64,
             bias,
             min,
             max,
@@ -305,13 +306,19 @@ impl<const N: usize> TriangleSetup<N> {
     /// The fragment at `pixel` from its biased edge values `e`.
     #[inline(always)]
     fn fragment(&self, pixel: IVec2, e: [i64; 3]) -> Fragment {
-        let inv_area = 1.0 / self.area2 as f64;
-        // Undo the bias for the weights: it only decides ties.
-        let b = [0, 1, 2].map(|k| (e[k] - self.bias[k]) as f64 * inv_area);
-        let z = self.vertices.map(|v| v.z);
+        let inv_area = self.inv_area;
+        // Undo the bias for the weights: it only decides ties. (Written out rather than with
+        // array maps, which are not always inlined in this, the hottest loop.)
+        let bias = self.bias;
+        let b = [
+            (e[0] - bias[0]) as f64 * inv_area,
+            (e[1] - bias[1]) as f64 * inv_area,
+            (e[2] - bias[2]) as f64 * inv_area,
+        ];
+        let [v0, v1, v2] = &self.vertices;
         Fragment {
             pixel,
-            z: b[0] * z[0] + b[1] * z[1] + b[2] * z[2],
+            z: b[0] * v0.z + b[1] * v1.z + b[2] * v2.z,
             b,
         }
     }
@@ -320,14 +327,18 @@ impl<const N: usize> TriangleSetup<N> {
     /// exact integers, so evaluating one directly equals stepping to it), whether or not the
     /// pixel is covered: a visibility buffer stores only which triangle a pixel shows and
     /// gets its barycentrics back from here.
+    #[inline]
     pub fn fragment_at(&self, pixel: IVec2) -> Fragment {
         let [v0, v1, v2] = self.fixed;
         let p = [
             i64::from(pixel.x) * ONE + HALF,
             i64::from(pixel.y) * ONE + HALF,
         ];
-        let edges = [(v1, v2), (v2, v0), (v0, v1)];
-        let e = [0usize, 1, 2].map(|k| edge(edges[k].0, edges[k].1, p) + self.bias[k]);
+        let e = [
+            edge(v1, v2, p) + self.bias[0],
+            edge(v2, v0, p) + self.bias[1],
+            edge(v0, v1, p) + self.bias[2],
+        ];
         self.fragment(pixel, e)
     }
 
@@ -335,27 +346,22 @@ impl<const N: usize> TriangleSetup<N> {
     /// screen-space barycentrics.
     #[inline]
     pub fn weights(&self, b: &[f64; 3]) -> [f64; 3] {
-        let [a, c, d] = self.vertices.map(|v| v.inv_w);
-        let p = [b[0] * a, b[1] * c, b[2] * d];
+        let [a, c, d] = &self.vertices;
+        let p = [b[0] * a.inv_w, b[1] * c.inv_w, b[2] * d.inv_w];
         let inv_sum = 1.0 / (p[0] + p[1] + p[2]);
         [p[0] * inv_sum, p[1] * inv_sum, p[2] * inv_sum]
     }
 
     /// The attributes at perspective-correct weights `weights`: `Σ w_k · varyings_k`.
-    pub fn interpolate(&self, weights: &[f64; 3]) -> [f64; N] {
-        interpolate(&self.vertices.map(|v| v.varyings), weights)
+    #[inline]
+    pub fn interpolate(&self, w: &[f64; 3]) -> [f64; N] {
+        let [a, b, c] = &self.vertices;
+        let mut out = [0.0; N];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = w[0] * a.varyings[k] + w[1] * b.varyings[k] + w[2] * c.varyings[k];
+        }
+        out
     }
-}
-
-/// `Σ w_k · values_k`, the perspective-correct interpolation of three vertices' attributes
-/// (shared by the fast path and the all-stages path so that they agree to the bit).
-#[inline]
-pub fn interpolate<const N: usize>(values: &[[f64; N]; 3], w: &[f64; 3]) -> [f64; N] {
-    let mut out = [0.0; N];
-    for (k, o) in out.iter_mut().enumerate() {
-        *o = w[0] * values[0][k] + w[1] * values[1][k] + w[2] * values[2][k];
-    }
-    out
 }
 
 /// What one step of the traced scan conversion does.

@@ -2,6 +2,7 @@
 //! decides what a scene needs computed, and the renderer.
 
 pub mod edit;
+pub mod lanes;
 pub mod lighting;
 pub mod mesh;
 pub mod plan;

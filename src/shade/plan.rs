@@ -97,6 +97,27 @@ pub struct LightPlan {
     pub terms: Terms,
 }
 
+/// The arithmetic of the lighting at every pixel (Phong shading).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+pub enum Precision {
+    /// f32, eight points at a time ([`crate::shade::lanes`]): at most one 8-bit level from
+    /// the reference over every preset, several times faster.
+    #[default]
+    Lanes,
+    /// f64, one point at a time: the reference the lanes are tested against.
+    Reference,
+}
+
+impl Precision {
+    /// How the plan prints it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Precision::Lanes => "f32, 8 lanes",
+            Precision::Reference => "f64 (reference)",
+        }
+    }
+}
+
 /// What the renderer will compute for a scene.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct Plan {
@@ -106,6 +127,8 @@ pub struct Plan {
     pub lights: Vec<LightPlan>,
     /// Whether this is the all-stages plan (nothing skipped).
     pub all_stages: bool,
+    /// The per-pixel lighting's arithmetic (the all-stages plan's is the reference).
+    pub precision: Precision,
 }
 
 impl Plan {
@@ -187,7 +210,17 @@ impl Plan {
             stage_list: stages,
             lights,
             all_stages: all,
+            precision: if all {
+                Precision::Reference
+            } else {
+                Precision::Lanes
+            },
         }
+    }
+
+    /// The same plan lighting pixels with `precision`.
+    pub fn with_precision(self, precision: Precision) -> Plan {
+        Plan { precision, ..self }
     }
 
     /// The names of the stages that run, in order.
@@ -225,6 +258,9 @@ impl Plan {
         let mut text = String::from("stages:\n");
         for name in self.stages() {
             text += &format!("  {name}\n");
+        }
+        if self.runs(Stage::LightPerPixel) {
+            text += &format!("per-pixel lighting: {}\n", self.precision.name());
         }
         if self.lights.is_empty() {
             text += "lights: none evaluated\n";

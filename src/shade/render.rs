@@ -32,11 +32,12 @@ use crate::light::halftone::{clustered_order, level_boundary};
 use crate::raster::triangle::{ClipVertex, Cull, ScreenVertex, TriangleSetup, clip_polygon};
 use crate::scene::{Camera, Output, Overflow, Scene, Shading};
 use crate::shade::edit::{Redo, redo};
+use crate::shade::lanes::{LANES, Lanes, Points};
 use crate::shade::lighting::{
     Breakdown, EyeLight, Shader, TermCounts, apply_overflow, luminance, rgb, view_vector,
 };
 use crate::shade::mesh::{Mesh, MeshCache};
-use crate::shade::plan::{Plan, Stage};
+use crate::shade::plan::{Plan, Precision, Stage};
 use crate::work::{Step, Task};
 
 /// Largest render, pixels per side.
@@ -257,6 +258,26 @@ struct Prepared {
     setup: TriangleSetup<3>,
     object: usize,
     triangle: usize,
+    /// The clip left the triangle whole: its varyings are the identity, so the interpolated
+    /// barycentrics are the weights themselves (`w·1 + 0 + 0 = w` exactly), in the setup's
+    /// order.
+    whole: bool,
+}
+
+impl Prepared {
+    /// The perspective-correct barycentrics of the triangle's own vertices at `pixel`, as
+    /// [`TriangleSetup::interpolate`] gives them, bit for bit.
+    #[inline]
+    fn beta(&self, pixel: IVec2) -> [f64; 3] {
+        let f = self.setup.fragment_at(pixel);
+        let w = self.setup.weights(&f.b);
+        match (self.whole, self.setup.front_facing) {
+            // A front face's setup swapped vertices 1 and 2.
+            (true, true) => [w[0], w[2], w[1]],
+            (true, false) => w,
+            (false, _) => self.setup.interpolate(&w),
+        }
+    }
 }
 
 /// The scene's geometry through the camera: the objects in eye space and the triangles set up
@@ -324,11 +345,15 @@ impl Visibility {
 /// vertex, and the last stages' settings. Everything a lighting-only edit changes.
 struct Lighting {
     shaders: Vec<Shader>,
+    /// Each object's shader in f32 lanes, when Phong shading lights pixels with
+    /// [`Precision::Lanes`] and the object's numbers fit f32 (else its pixels take the f64
+    /// reference).
+    lanes: Vec<Option<Lanes>>,
     /// Flat shading's colour of each prepared triangle and whether its sum overflowed.
     flat: Vec<(DVec3, bool)>,
     /// Gouraud shading's vertex colours (after the overflow rule) and the sum's largest
-    /// component, per object, for the vertices of drawn triangles.
-    vertex_colour: Vec<Vec<Option<(DVec3, f64)>>>,
+    /// component, at the corners of each prepared triangle: one load per pixel.
+    corners: Vec<[(DVec3, f64); 3]>,
     shading: Shading,
     overflow: Overflow,
     all_stages: bool,
@@ -443,6 +468,8 @@ impl Geometry {
                 });
                 let poly = clip_polygon(vertices);
                 let pieces = poly.vertices();
+                let whole =
+                    pieces.len() == 3 && pieces.iter().zip(identity).all(|(v, i)| v.varyings == i);
                 for k in 1..pieces.len().saturating_sub(1) {
                     let screen = [pieces[0], pieces[k], pieces[k + 1]]
                         .map(|v| ScreenVertex::from_clip(&v, self.width, self.height));
@@ -464,6 +491,7 @@ impl Geometry {
                         setup,
                         object: o,
                         triangle: t,
+                        whole,
                     });
                 }
             }
@@ -512,10 +540,26 @@ impl Lighting {
             Output::Bilevel { n } => n,
             _ => 0,
         };
+        let shaders = shaders(scene, plan);
+        let in_lanes = scene.shading == Shading::Phong
+            && !plan.all_stages
+            && plan.precision == Precision::Lanes;
+        let lanes = shaders
+            .iter()
+            .zip(&geometry.objects)
+            .map(|(shader, object)| {
+                let extent = object
+                    .p_eye
+                    .iter()
+                    .fold(0.0f64, |m, p| m.max(p.abs().max_element()));
+                in_lanes.then(|| Lanes::new(shader, extent)).flatten()
+            })
+            .collect();
         let mut light = Lighting {
-            shaders: shaders(scene, plan),
+            shaders,
+            lanes,
             flat: Vec::new(),
-            vertex_colour: Vec::new(),
+            corners: Vec::new(),
             shading: scene.shading,
             overflow: scene.overflow,
             all_stages: plan.all_stages,
@@ -567,24 +611,27 @@ impl Lighting {
                 }
             }
             Shading::Gouraud => {
-                self.vertex_colour = geometry
+                // Each vertex is lit once, however many triangles share it.
+                let mut lit: Vec<Vec<Option<(DVec3, f64)>>> = geometry
                     .objects
                     .iter()
                     .map(|o| vec![None; o.p_eye.len()])
                     .collect();
                 for prep in &geometry.prepared {
                     let object = &geometry.objects[prep.object];
-                    for i in object.mesh.triangles[prep.triangle] {
-                        let slot = &mut self.vertex_colour[prep.object][i as usize];
-                        if slot.is_none() {
+                    let tri = object.mesh.triangles[prep.triangle];
+                    let mut corner = |i: u32| {
+                        *lit[prep.object][i as usize].get_or_insert_with(|| {
                             let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
                             c.vertex_lightings += 1;
                             let sum = self.shaders[prep.object].shade(p, n, &mut counts);
                             c.overflow_rule += 1;
                             let (after, _) = apply_overflow(sum, self.overflow);
-                            *slot = Some((after, sane_max(sum)));
-                        }
-                    }
+                            (after, sane_max(sum))
+                        })
+                    };
+                    let corners = [corner(tri[0]), corner(tri[1]), corner(tri[2])];
+                    self.corners.push(corners);
                 }
             }
             Shading::Phong => {}
@@ -608,93 +655,218 @@ impl Lighting {
         // a band's worth would be fresh pages (faults and clearing) every band of every frame.
         let mut colour = vec![self.background; w];
         let mut counts = TermCounts::default();
-        // Flat shading's fast path needs no attribute, only the face's colour.
-        let flat_fast = self.shading == Shading::Flat && !self.all_stages;
         let mut shaded = 0u64;
         let rows = seen
             .chunks(w)
             .zip(overflow.chunks_mut(w))
             .zip(rgba.chunks_mut(w * 4));
+        let in_lanes = !self.lanes.is_empty() && self.lanes.iter().all(Option::is_some);
         for (row, ((seen, overflow), rgba)) in rows.enumerate() {
             let y = y0 + row;
-            for (x, (&s, (col, over))) in seen
-                .iter()
-                .zip(colour.iter_mut().zip(overflow.iter_mut()))
-                .enumerate()
-            {
-                let Some(index) = s.checked_sub(1) else {
-                    (*col, *over) = (self.background, false);
-                    continue;
-                };
-                shaded += 1;
-                let index = index as usize;
-                if flat_fast {
-                    (*col, *over) = self.flat[index];
-                    continue;
+            let colour = &mut colour[..seen.len()];
+            shaded += match (self.shading, self.all_stages) {
+                (Shading::Phong, false) if in_lanes => {
+                    self.phong_row(geometry, y, seen, colour, overflow, c, &mut counts)
                 }
-                let prep = &geometry.prepared[index];
-                let object = &geometry.objects[prep.object];
-                let tri = object.mesh.triangles[prep.triangle];
-                let f = prep.setup.fragment_at(IVec2::new(x as i32, y as i32));
-                let beta = prep.setup.interpolate(&prep.setup.weights(&f.b));
-                (*col, *over) =
-                    self.shade_fragment(object, tri, index, prep, &beta, c, &mut counts);
-            }
-            self.post_process(y as i32, w, &colour[..seen.len()], rgba, c);
+                (Shading::Gouraud, false) => {
+                    let n = self.gouraud_row(geometry, y, seen, colour, overflow);
+                    c.colour_interpolations += n;
+                    n
+                }
+                _ => self.fragment_row(geometry, y, seen, colour, overflow, c, &mut counts),
+            };
+            self.post_process(y as i32, w, colour, rgba, c);
         }
         c.pixels_shaded += shaded;
         c.terms.add(&counts);
     }
 
-    /// The colour of one visible fragment (after the overflow rule) and whether its sum
-    /// overflowed.
-    #[inline]
+    /// Row `y` a fragment at a time: flat shading's face colours, and the f64 reference and
+    /// all-stages paths. Returns the pixels shaded.
     #[allow(clippy::too_many_arguments)]
+    fn fragment_row(
+        &self,
+        geometry: &Geometry,
+        y: usize,
+        seen: &[u32],
+        colour: &mut [DVec3],
+        overflow: &mut [bool],
+        c: &mut Counters,
+        counts: &mut TermCounts,
+    ) -> u64 {
+        // Flat shading's fast path needs no attribute, only the face's colour.
+        let flat_fast = self.shading == Shading::Flat && !self.all_stages;
+        let mut shaded = 0;
+        for (x, (&s, (col, over))) in seen
+            .iter()
+            .zip(colour.iter_mut().zip(overflow.iter_mut()))
+            .enumerate()
+        {
+            let Some(index) = s.checked_sub(1) else {
+                (*col, *over) = (self.background, false);
+                continue;
+            };
+            shaded += 1;
+            let index = index as usize;
+            if flat_fast {
+                (*col, *over) = self.flat[index];
+                continue;
+            }
+            let prep = &geometry.prepared[index];
+            let object = &geometry.objects[prep.object];
+            let tri = object.mesh.triangles[prep.triangle];
+            let beta = prep.beta(IVec2::new(x as i32, y as i32));
+            (*col, *over) = self.shade_fragment(object, tri, prep, &beta, c, counts);
+        }
+        shaded
+    }
+
+    /// Gouraud shading of row `y`: each pixel mixes its triangle's corner colours. Returns
+    /// the pixels shaded.
+    fn gouraud_row(
+        &self,
+        geometry: &Geometry,
+        y: usize,
+        seen: &[u32],
+        colour: &mut [DVec3],
+        overflow: &mut [bool],
+    ) -> u64 {
+        let mut shaded = 0;
+        for (x, &s) in seen.iter().enumerate() {
+            let Some(index) = s.checked_sub(1) else {
+                (colour[x], overflow[x]) = (self.background, false);
+                continue;
+            };
+            shaded += 1;
+            let index = index as usize;
+            let beta = geometry.prepared[index].beta(IVec2::new(x as i32, y as i32));
+            let [a, b, d] = &self.corners[index];
+            colour[x] = a.0 * beta[0] + b.0 * beta[1] + d.0 * beta[2];
+            overflow[x] = a.1 * beta[0] + b.1 * beta[1] + d.1 * beta[2] > 1.0;
+        }
+        shaded
+    }
+
+    /// Phong shading of row `y` in f32 lanes: the points of one object gathered eight at a
+    /// time (position and normal interpolated in f64, as the reference does), lit together.
+    /// Returns the pixels shaded.
+    #[allow(clippy::too_many_arguments)]
+    fn phong_row(
+        &self,
+        geometry: &Geometry,
+        y: usize,
+        seen: &[u32],
+        colour: &mut [DVec3],
+        overflow: &mut [bool],
+        c: &mut Counters,
+        counts: &mut TermCounts,
+    ) -> u64 {
+        let mut batch = Batch::default();
+        let mut shaded = 0;
+        for (x, &s) in seen.iter().enumerate() {
+            let Some(index) = s.checked_sub(1) else {
+                (colour[x], overflow[x]) = (self.background, false);
+                continue;
+            };
+            shaded += 1;
+            let prep = &geometry.prepared[index as usize];
+            if batch.count > 0 && batch.object != prep.object {
+                self.flush(&mut batch, colour, overflow, c, counts);
+            }
+            let object = &geometry.objects[prep.object];
+            let tri = object.mesh.triangles[prep.triangle];
+            let beta = prep.beta(IVec2::new(x as i32, y as i32));
+            let [i, j, k] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
+            let p =
+                object.p_eye[i] * beta[0] + object.p_eye[j] * beta[1] + object.p_eye[k] * beta[2];
+            let n =
+                object.n_eye[i] * beta[0] + object.n_eye[j] * beta[1] + object.n_eye[k] * beta[2];
+            let lane = batch.count;
+            for (axis, (pv, nv)) in [(p.x, n.x), (p.y, n.y), (p.z, n.z)].into_iter().enumerate() {
+                batch.points.p[axis][lane] = pv as f32;
+                batch.points.n[axis][lane] = nv as f32;
+            }
+            batch.x[lane] = x;
+            batch.object = prep.object;
+            batch.count += 1;
+            if batch.count == LANES {
+                self.flush(&mut batch, colour, overflow, c, counts);
+            }
+        }
+        if batch.count > 0 {
+            self.flush(&mut batch, colour, overflow, c, counts);
+        }
+        shaded
+    }
+
+    /// Lights a batch's points and writes their colours; empties the batch.
+    fn flush(
+        &self,
+        batch: &mut Batch,
+        colour: &mut [DVec3],
+        overflow: &mut [bool],
+        c: &mut Counters,
+        counts: &mut TermCounts,
+    ) {
+        let Some(lanes) = &self.lanes[batch.object] else {
+            return;
+        };
+        let n = batch.count;
+        let sums = lanes.shade(&batch.points, n, counts);
+        for (&x, &sum) in batch.x[..n].iter().zip(&sums) {
+            (colour[x], overflow[x]) = apply_overflow(sum, self.overflow);
+        }
+        let n = n as u64;
+        c.normal_interpolations += n;
+        c.pixel_lightings += n;
+        c.overflow_rule += n;
+        batch.count = 0;
+    }
+
+    /// The colour of one visible fragment (after the overflow rule) and whether its sum
+    /// overflowed, lit where the fragment is: the all-stages path, and Phong's f64 reference.
+    /// (The plan's flat and Gouraud pixels read the colours lit once per face or vertex.)
+    #[inline]
     fn shade_fragment(
         &self,
         object: &ObjectGeometry,
         tri: [u32; 3],
-        index: usize,
         prep: &Prepared,
         beta: &[f64; 3],
         c: &mut Counters,
         counts: &mut TermCounts,
     ) -> (DVec3, bool) {
         let shader = &self.shaders[prep.object];
-        let mix = |v: [DVec3; 3]| v[0] * beta[0] + v[1] * beta[1] + v[2] * beta[2];
-        match (self.shading, self.all_stages) {
-            (Shading::Flat, false) => self.flat[index],
-            (Shading::Flat, true) => {
+        // Indexing written out: array maps are not always inlined in this hot loop.
+        let mix = |v: &[DVec3], [i, j, k]: [u32; 3]| {
+            v[i as usize] * beta[0] + v[j as usize] * beta[1] + v[k as usize] * beta[2]
+        };
+        match self.shading {
+            Shading::Flat => {
                 c.pixel_lightings += 1;
                 let (p, n) = object.face(tri);
                 let sum = shader.shade(p, n, counts);
                 c.overflow_rule += 1;
                 apply_overflow(sum, self.overflow)
             }
-            (Shading::Gouraud, all) => {
-                let vertex = |i: u32, c: &mut Counters, counts: &mut TermCounts| {
-                    if all {
-                        let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
-                        let sum = shader.shade(p, n, counts);
-                        c.overflow_rule += 1;
-                        (apply_overflow(sum, self.overflow).0, sane_max(sum))
-                    } else {
-                        self.vertex_colour[prep.object][i as usize].unwrap_or_default()
-                    }
+            Shading::Gouraud => {
+                c.pixel_lightings += 1;
+                let mut vertex = |i: u32| {
+                    let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
+                    let sum = shader.shade(p, n, counts);
+                    c.overflow_rule += 1;
+                    (apply_overflow(sum, self.overflow).0, sane_max(sum))
                 };
-                if all {
-                    c.pixel_lightings += 1;
-                }
-                let v = tri.map(|i| vertex(i, c, counts));
+                let v = [vertex(tri[0]), vertex(tri[1]), vertex(tri[2])];
                 c.colour_interpolations += 1;
-                let colour = mix([v[0].0, v[1].0, v[2].0]);
+                let colour = v[0].0 * beta[0] + v[1].0 * beta[1] + v[2].0 * beta[2];
                 let raw = v[0].1 * beta[0] + v[1].1 * beta[1] + v[2].1 * beta[2];
                 (colour, raw > 1.0)
             }
-            (Shading::Phong, _) => {
+            Shading::Phong => {
                 c.normal_interpolations += 1;
-                let p = mix(tri.map(|i| object.p_eye[i as usize]));
-                let n = mix(tri.map(|i| object.n_eye[i as usize])).normalize_or_zero();
+                let p = mix(&object.p_eye, tri);
+                let n = mix(&object.n_eye, tri).normalize_or_zero();
                 c.pixel_lightings += 1;
                 let sum = shader.shade(p, n, counts);
                 c.overflow_rule += 1;
@@ -751,6 +923,16 @@ impl Lighting {
     }
 }
 
+/// Points of one object waiting to be lit together.
+#[derive(Default)]
+struct Batch {
+    points: Points,
+    /// The pixel column of each.
+    x: [usize; LANES],
+    object: usize,
+    count: usize,
+}
+
 /// One band of rows: its first row, its RGBA bytes, its overflow flags and what its pixels
 /// show (written by a full render, read by a re-shade).
 #[cfg(not(target_arch = "wasm32"))]
@@ -770,12 +952,25 @@ pub fn render(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
     render_with(scene, width, height, Plan::compile(scene), true)
 }
 
-/// [`render`] with every band on the calling thread: the same pixels, without handing bands to
-/// other threads. On a busy machine each hand-off waits for the scheduler (milliseconds, far
-/// more than a small frame), so the Cost of accuracy lesson times this to compare the shading
-/// methods themselves.
-pub fn render_on_this_thread(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
-    render_with(scene, width, height, Plan::compile(scene), false)
+/// [`render`] with the per-pixel lighting in f64, [`Precision::Reference`]: what the f32
+/// lanes are measured against, and what the all-stages path must match bit for bit.
+pub fn render_reference(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
+    let plan = Plan::compile(scene).with_precision(Precision::Reference);
+    render_with(scene, width, height, plan, true)
+}
+
+/// [`render`] with every band on the calling thread and the given per-pixel `precision`: the
+/// same pixels, without handing bands to other threads. On a busy machine each hand-off waits
+/// for the scheduler (milliseconds, far more than a small frame), so the Cost of accuracy
+/// lesson times this to compare the shading methods themselves.
+pub fn render_on_this_thread(
+    scene: &Scene,
+    width: u32,
+    height: u32,
+    precision: Precision,
+) -> Result<Render, Error> {
+    let plan = Plan::compile(scene).with_precision(precision);
+    render_with(scene, width, height, plan, false)
 }
 
 /// The same picture with nothing skipped that the picture does not rule out (see
@@ -834,6 +1029,7 @@ struct Request {
     reuse: Option<Arc<Visibility>>,
     /// A finished render whose buffers this one may fill again.
     spare: Option<Render>,
+    precision: Precision,
 }
 
 /// The per-pixel buffers of a render: the pixmap, the overflow flags, and the visibility
@@ -904,6 +1100,7 @@ impl Rendering {
                 meshes: MeshCache::default(),
                 reuse: None,
                 spare: None,
+                precision: Precision::default(),
             }),
             bands: None,
             fixed_rows,
@@ -931,6 +1128,15 @@ impl Rendering {
     pub fn recycling(mut self, spare: Render) -> Rendering {
         if let Some(r) = &mut self.request {
             r.spare = Some(spare);
+        }
+        self
+    }
+
+    /// The same render lighting its pixels with `precision` (by default
+    /// [`Precision::Lanes`]).
+    pub fn precision(mut self, precision: Precision) -> Rendering {
+        if let Some(r) = &mut self.request {
+            r.precision = precision;
         }
         self
     }
@@ -1019,8 +1225,9 @@ impl Bands {
             meshes,
             reuse,
             spare,
+            precision,
         } = request;
-        let plan = Plan::compile(&scene);
+        let plan = Plan::compile(&scene).with_precision(precision);
         match reuse {
             Some(visibility) => Bands::reshade(scene, plan, visibility, spare),
             None => Bands::full(&scene, width, height, plan, &meshes, spare, true),
@@ -1270,10 +1477,12 @@ fn sane_max(c: DVec3) -> f64 {
 /// [`crate::colour::rgb::srgb8_from_linear`] without a power per pixel.
 ///
 /// `thresholds[k]` is the linear intensity at which the code steps from `k` to `k + 1`, so the
-/// code of `x` is the number of thresholds ≤ `x`; `start[i]` is that count at `i/4096`, and a
-/// few comparisons finish the count inside the bucket.
+/// code of `x` is the number of thresholds ≤ `x`; `start[i]` is that count at `i/4096`. The
+/// steepest step of the sRGB curve (12.92 at 0) puts thresholds at least 1/3295 apart, wider
+/// than a bucket, so one comparison (no loop, no branch) finishes the count inside it.
 struct Encoder {
-    thresholds: [f64; 255],
+    /// With `+∞` after the last, so that the comparison needs no bound check of its own.
+    thresholds: [f64; 256],
     start: Vec<u8>,
 }
 
@@ -1282,19 +1491,24 @@ const ENCODER_BUCKETS: usize = 4096;
 impl Encoder {
     #[inline]
     fn code(&self, x: f64) -> u8 {
-        let x = if x.is_nan() { 0.0 } else { x.clamp(0.0, 1.0) };
-        let mut code = self.start[(x * ENCODER_BUCKETS as f64) as usize];
-        while code < 255 && x >= self.thresholds[code as usize] {
-            code += 1;
-        }
-        code
+        // NaN stays NaN, which `as` turns into bucket 0 and the comparison into code 0: no
+        // branch for it.
+        let x = x.clamp(0.0, 1.0);
+        let code = self.start[(x * ENCODER_BUCKETS as f64) as usize];
+        code + u8::from(x >= self.thresholds[code as usize])
     }
 }
 
 fn encoder() -> &'static Encoder {
     static ENCODER: OnceLock<Encoder> = OnceLock::new();
     ENCODER.get_or_init(|| {
-        let thresholds: [f64; 255] = std::array::from_fn(|k| srgb_decode((k as f64 + 0.5) / 255.0));
+        let thresholds: [f64; 256] = std::array::from_fn(|k| {
+            if k < 255 {
+                srgb_decode((k as f64 + 0.5) / 255.0)
+            } else {
+                f64::INFINITY
+            }
+        });
         let start = (0..=ENCODER_BUCKETS)
             .map(|i| {
                 let x = i as f64 / ENCODER_BUCKETS as f64;
@@ -1389,8 +1603,7 @@ fn probe_seen(
     let object = &geometry.objects[prep.object];
     let shader = shaders(scene, plan).into_iter().nth(prep.object)?;
     let tri = object.mesh.triangles[prep.triangle];
-    let f = prep.setup.fragment_at(pixel);
-    let beta = prep.setup.interpolate(&prep.setup.weights(&f.b));
+    let beta = prep.beta(pixel);
     let (width, height) = (geometry.width, geometry.height);
     let mix = |v: [DVec3; 3]| v[0] * beta[0] + v[1] * beta[1] + v[2] * beta[2];
     let point = mix(tri.map(|i| object.p_eye[i as usize]));
@@ -1572,6 +1785,13 @@ mod tests {
         }
         for code in 0..=255u8 {
             assert_eq!(e.code(linear_from_srgb8(code)), code);
+        }
+        // Either side of every step one comparison must count the thresholds ≤ x.
+        for &t in &e.thresholds[..255] {
+            for x in [t, t.next_down(), t.next_up()] {
+                let count = e.thresholds.partition_point(|&t| t <= x);
+                assert_eq!(usize::from(e.code(x)), count, "{x}");
+            }
         }
         assert_eq!((e.code(-1.0), e.code(2.0), e.code(f64::NAN)), (0, 255, 0));
     }

@@ -10,6 +10,7 @@ mod cli_shade;
 mod cli_transform;
 mod colour;
 mod explain;
+mod lanes;
 mod light;
 mod lines;
 mod link;

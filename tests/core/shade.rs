@@ -404,7 +404,9 @@ fn rendering_on_one_thread_gives_the_same_pixels() {
     for name in ["phong_sphere", "flat_near_viewer", "eight_lights"] {
         let scene = rasterlab::scene::preset(name).unwrap();
         let parallel = render(&scene, 67, 45).unwrap();
-        let serial = rasterlab::shade::render::render_on_this_thread(&scene, 67, 45).unwrap();
+        let serial =
+            rasterlab::shade::render::render_on_this_thread(&scene, 67, 45, Default::default())
+                .unwrap();
         assert_eq!(parallel.pixmap.data(), serial.pixmap.data(), "{name}");
         assert_eq!(parallel.overflow, serial.overflow, "{name}");
     }

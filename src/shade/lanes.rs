@@ -1,0 +1,324 @@
+//! The lighting of [`Shader`] at eight points at once, in f32: the per-pixel Phong path's
+//! speed. Every step is a loop over the lanes with no branch a compiler cannot turn into a
+//! select, so each becomes SIMD instructions (4 or 8 wide). [`Shader::shade`] in f64 stays the
+//! reference; `tests/core/lanes.rs` holds the two at most one 8-bit level apart over every
+//! preset, and Cost of accuracy times one against the other.
+//!
+//! f32 has 24 bits and a range to 10³⁸: [`Lanes::new`] takes only shaders whose numbers stay
+//! well inside both (the f64 path takes lights at 10³⁰⁸).
+
+use glam::DVec3;
+
+use super::lighting::{Shader, TermCounts};
+use crate::scene::SpecularModel;
+
+/// Points lit at once.
+pub const LANES: usize = 8;
+
+type L = [f32; LANES];
+
+/// The largest coordinate, coefficient or intensity the f32 path takes: squares stay far from
+/// f32's overflow and differences keep enough bits.
+const RANGE: f64 = 1e6;
+
+/// One light, in f32.
+#[derive(Clone, Debug)]
+struct Light {
+    index: usize,
+    enabled: bool,
+    /// The terms that run, in [`TermCounts`] order: ambient, diffuse, specular, attenuation,
+    /// spot.
+    terms: [bool; 5],
+    positional: bool,
+    position: [f32; 3],
+    ambient: [f32; 3],
+    diffuse: [f32; 3],
+    specular: [f32; 3],
+    k: [f32; 3],
+    /// Spot axis, cos(cutoff) and exponent, when the light is a spot whose term runs.
+    spot: Option<([f32; 3], f32, f32)>,
+}
+
+/// The points of one batch: eye-space positions and interpolated (not yet unit) normals.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Points {
+    /// `p`, eye space.
+    pub p: [L; 3],
+    /// The interpolated normal, normalized in the lanes.
+    pub n: [L; 3],
+}
+
+/// A [`Shader`] compiled to f32 lanes.
+#[derive(Clone, Debug)]
+pub struct Lanes {
+    base: [f32; 3],
+    lights: Vec<Light>,
+    shininess: f32,
+    /// The shininess as a whole number, when it is one (powers by squaring).
+    whole: Option<u32>,
+    blinn: bool,
+    local_viewer: bool,
+    clamp_attenuation: bool,
+}
+
+fn f3(v: DVec3) -> [f32; 3] {
+    [v.x as f32, v.y as f32, v.z as f32]
+}
+
+fn in_range(v: DVec3) -> bool {
+    v.abs().max_element() <= RANGE
+}
+
+impl Lanes {
+    /// `shader` in f32 for points whose coordinates are at most `extent` in size, or `None`
+    /// when a number is outside what f32 keeps well enough (then the f64 reference lights
+    /// them).
+    pub fn new(shader: &Shader, extent: f64) -> Option<Lanes> {
+        let base = shader.emission + shader.global_ambient;
+        let mut ok =
+            in_range(base) && extent <= RANGE && (0.0..=1024.0).contains(&shader.shininess);
+        let lights = shader
+            .lights
+            .iter()
+            .map(|sl| {
+                let (l, p, t) = (&sl.light, &sl.products, sl.terms);
+                ok &= [
+                    l.position,
+                    p.ambient,
+                    p.diffuse,
+                    p.specular,
+                    l.spot_direction,
+                ]
+                .into_iter()
+                .all(in_range)
+                    && l.k.iter().all(|k| k.abs() <= RANGE)
+                    && (0.0..=128.0).contains(&l.spot_exponent);
+                Light {
+                    index: l.index.min(crate::scene::MAX_LIGHTS - 1),
+                    enabled: sl.enabled,
+                    terms: [t.ambient, t.diffuse, t.specular, t.attenuation, t.spot],
+                    positional: l.positional,
+                    position: f3(l.position),
+                    ambient: f3(p.ambient),
+                    diffuse: f3(p.diffuse),
+                    specular: f3(p.specular),
+                    k: l.k.map(|k| k as f32),
+                    spot: (t.spot && l.is_spot()).then(|| {
+                        (
+                            f3(l.spot_direction),
+                            sl.cos_cutoff as f32,
+                            l.spot_exponent as f32,
+                        )
+                    }),
+                }
+            })
+            .collect();
+        let s = shader.shininess;
+        ok.then(|| Lanes {
+            base: f3(base),
+            lights,
+            shininess: s as f32,
+            whole: (s.fract() == 0.0).then_some(s as u32),
+            blinn: shader.specular_model == SpecularModel::BlinnPhong,
+            local_viewer: shader.local_viewer,
+            clamp_attenuation: shader.clamp_attenuation,
+        })
+    }
+
+    /// The colours (before the overflow rule) at the first `count` points, as
+    /// [`Shader::shade`] gives them but in f32; counts the terms as it does.
+    pub fn shade(&self, points: &Points, count: usize, counts: &mut TermCounts) -> [DVec3; LANES] {
+        counts.evaluations += count as u64;
+        for light in &self.lights {
+            for (k, &on) in light.terms.iter().enumerate() {
+                if on {
+                    counts.per_light[light.index][k] += count as u64;
+                }
+            }
+        }
+        let p = &points.p;
+        let n = normalize(&points.n);
+        let v = if self.local_viewer {
+            // V towards the eye; at the eye itself, N (as the reference has it).
+            let minus_p = p.map(|c| c.map(|x| -x));
+            let (v, len) = unit(&minus_p);
+            select3(&len, &v, &n)
+        } else {
+            [[0.0; LANES], [0.0; LANES], [1.0; LANES]]
+        };
+        let mut sum = self.base.map(|b| [b; LANES]);
+        for light in self.lights.iter().filter(|l| l.enabled) {
+            let c = self.light(light, p, &n, &v);
+            for (s, c) in sum.iter_mut().zip(&c) {
+                for i in 0..LANES {
+                    s[i] += c[i];
+                }
+            }
+        }
+        std::array::from_fn(|i| {
+            DVec3::new(
+                f64::from(sum[0][i]),
+                f64::from(sum[1][i]),
+                f64::from(sum[2][i]),
+            )
+        })
+    }
+
+    /// One light's contribution at every lane.
+    fn light(&self, light: &Light, p: &[L; 3], n: &[L; 3], v: &[L; 3]) -> [L; 3] {
+        let [ambient, diffuse, specular, attenuation, _] = light.terms;
+        let (l, distance) = if light.positional {
+            let d: [L; 3] = std::array::from_fn(|k| {
+                let mut d = [0.0; LANES];
+                for i in 0..LANES {
+                    d[i] = light.position[k] - p[k][i];
+                }
+                d
+            });
+            let (l, len) = unit(&d);
+            // At the light itself L is N, as the reference has it.
+            (select3(&len, &l, n), len)
+        } else {
+            (light.position.map(|x| [x; LANES]), [f32::INFINITY; LANES])
+        };
+        let n_dot_l = dot(n, &l);
+        let mut c = [[0.0f32; LANES]; 3];
+        for (k, c) in c.iter_mut().enumerate() {
+            let a = if ambient { light.ambient[k] } else { 0.0 };
+            let d = if diffuse { light.diffuse[k] } else { 0.0 };
+            for i in 0..LANES {
+                c[i] = a + d * n_dot_l[i].max(0.0);
+            }
+        }
+        if specular {
+            let mut s = if self.blinn {
+                let h: [L; 3] = std::array::from_fn(|k| {
+                    let mut h = [0.0; LANES];
+                    for i in 0..LANES {
+                        h[i] = l[k][i] + v[k][i];
+                    }
+                    h
+                });
+                dot(n, &normalize(&h))
+            } else {
+                let r: [L; 3] = std::array::from_fn(|k| {
+                    let mut r = [0.0; LANES];
+                    for i in 0..LANES {
+                        r[i] = n[k][i] * (2.0 * n_dot_l[i]) - l[k][i];
+                    }
+                    r
+                });
+                dot(&r, v)
+            };
+            for x in &mut s {
+                // NaN fails both comparisons and becomes 0.
+                *x = if *x > 0.0 { x.min(1.0) } else { 0.0 };
+            }
+            let s = self.power(&s);
+            for (k, c) in c.iter_mut().enumerate() {
+                for i in 0..LANES {
+                    let lit = if n_dot_l[i] > 0.0 { s[i] } else { 0.0 };
+                    c[i] += light.specular[k] * lit;
+                }
+            }
+        }
+        let mut factor = [1.0f32; LANES];
+        if attenuation && light.positional {
+            let [k_c, k_l, k_q] = light.k;
+            for i in 0..LANES {
+                let d = distance[i];
+                // A zero coefficient drops its term, so 0·∞ makes no NaN.
+                let lin = if k_l != 0.0 { k_l * d } else { 0.0 };
+                let quad = if k_q != 0.0 { k_q * d * d } else { 0.0 };
+                let att = 1.0 / (k_c + lin + quad);
+                let att = if att.is_finite() { att } else { 1.0 };
+                factor[i] = if self.clamp_attenuation {
+                    att.min(1.0)
+                } else {
+                    att
+                };
+            }
+        }
+        if let Some((axis, cos_cutoff, exponent)) = light.spot {
+            for i in 0..LANES {
+                let cos_angle = -(l[0][i] * axis[0] + l[1][i] * axis[1] + l[2][i] * axis[2]);
+                let spot = if cos_angle >= cos_cutoff {
+                    cos_angle.max(0.0).powf(exponent)
+                } else {
+                    0.0
+                };
+                factor[i] *= spot;
+            }
+        }
+        for c in &mut c {
+            for i in 0..LANES {
+                c[i] *= factor[i];
+            }
+        }
+        c
+    }
+
+    /// `x^σ` at every lane, by squaring when σ is whole (as the reference's `powi`).
+    fn power(&self, x: &L) -> L {
+        let Some(mut e) = self.whole else {
+            return x.map(|x| x.powf(self.shininess));
+        };
+        let (mut base, mut out) = (*x, [1.0f32; LANES]);
+        while e > 0 {
+            if e & 1 == 1 {
+                for i in 0..LANES {
+                    out[i] *= base[i];
+                }
+            }
+            for b in &mut base {
+                *b *= *b;
+            }
+            e >>= 1;
+        }
+        out
+    }
+}
+
+fn dot(a: &[L; 3], b: &[L; 3]) -> L {
+    let mut d = [0.0; LANES];
+    for i in 0..LANES {
+        d[i] = a[0][i] * b[0][i] + a[1][i] * b[1][i] + a[2][i] * b[2][i];
+    }
+    d
+}
+
+/// The unit vectors and lengths; zero (and length 0) where a vector is zero or not finite.
+fn unit(v: &[L; 3]) -> ([L; 3], L) {
+    let len2 = dot(v, v);
+    let mut len = [0.0; LANES];
+    let mut inv = [0.0; LANES];
+    for i in 0..LANES {
+        let l = len2[i].sqrt();
+        let ok = l > 0.0 && l.is_finite();
+        len[i] = if ok { l } else { 0.0 };
+        inv[i] = if ok { 1.0 / l } else { 0.0 };
+    }
+    let u = std::array::from_fn(|k| {
+        let mut u = [0.0; LANES];
+        for i in 0..LANES {
+            u[i] = v[k][i] * inv[i];
+        }
+        u
+    });
+    (u, len)
+}
+
+fn normalize(v: &[L; 3]) -> [L; 3] {
+    unit(v).0
+}
+
+/// `a` where `len > 0`, else `b`.
+fn select3(len: &L, a: &[L; 3], b: &[L; 3]) -> [L; 3] {
+    std::array::from_fn(|k| {
+        let mut out = [0.0; LANES];
+        for i in 0..LANES {
+            out[i] = if len[i] > 0.0 { a[k][i] } else { b[k][i] };
+        }
+        out
+    })
+}

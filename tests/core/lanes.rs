@@ -1,0 +1,186 @@
+//! The f32 lanes against the f64 reference: at most one 8-bit level apart on every preset
+//! under every technique and specular model, and close in linear light on random lights,
+//! materials and points, the hard cases among them.
+
+#![allow(clippy::unwrap_used)]
+
+use glam::DVec3;
+use proptest::prelude::*;
+use rasterlab::scene::{Light, LightKind, Material, Shading, SpecularModel, Technique, presets};
+use rasterlab::shade::lanes::{LANES, Lanes, Points};
+use rasterlab::shade::lighting::{EyeLight, Shader, TermCounts, Terms};
+use rasterlab::shade::render::{render, render_reference};
+
+/// The largest difference of any channel of any pixel, in 8-bit levels.
+fn levels_apart(a: &[u8], b: &[u8]) -> u8 {
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| x.abs_diff(*y))
+        .max()
+        .unwrap_or(0)
+}
+
+#[test]
+fn every_preset_in_lanes_is_within_one_level_of_the_reference() {
+    let mut phong_pixels = 0;
+    for (name, _, preset) in presets() {
+        for technique in Technique::ALL {
+            for model in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
+                let mut scene = preset.clone();
+                scene.shading = Shading::Phong;
+                scene.technique = technique;
+                scene.specular_model = model;
+                let lanes = render(&scene, 64, 48).unwrap();
+                let reference = render_reference(&scene, 64, 48).unwrap();
+                let apart = levels_apart(lanes.pixmap.data(), reference.pixmap.data());
+                assert!(
+                    apart <= 1,
+                    "{name}, {technique:?}, {model:?}: {apart} levels apart"
+                );
+                phong_pixels += lanes.counters.pixel_lightings;
+            }
+        }
+    }
+    // The test compares something: the presets light many pixels in lanes.
+    assert!(phong_pixels > 100_000, "{phong_pixels} pixels lit");
+}
+
+#[test]
+fn the_plan_says_which_arithmetic_lights_the_pixels() {
+    let (_, _, scene) = presets().into_iter().next().unwrap();
+    let mut scene = scene;
+    scene.shading = Shading::Phong;
+    let lanes = render(&scene, 16, 16).unwrap();
+    let reference = render_reference(&scene, 16, 16).unwrap();
+    assert!(
+        lanes
+            .plan
+            .to_table()
+            .contains("per-pixel lighting: f32, 8 lanes")
+    );
+    assert!(
+        reference
+            .plan
+            .to_table()
+            .contains("per-pixel lighting: f64 (reference)")
+    );
+}
+
+#[test]
+fn numbers_beyond_f32_take_the_reference() {
+    let light = EyeLight::from_scene(
+        &Light {
+            kind: LightKind::Positional,
+            position: [1e300, 0.0, 0.0],
+            ..Light::default()
+        },
+        0,
+        &glam::DMat4::IDENTITY,
+    );
+    let shader = Shader::opengl(
+        &Material::default(),
+        DVec3::splat(0.2),
+        &[light],
+        SpecularModel::BlinnPhong,
+        true,
+    );
+    assert!(Lanes::new(&shader, 1.0).is_none());
+    assert!(Lanes::new(&shader_at([1.0, 2.0, 3.0]), 1e30).is_none());
+    assert!(Lanes::new(&shader_at([1.0, 2.0, 3.0]), 10.0).is_some());
+}
+
+fn shader_at(position: [f64; 3]) -> Shader {
+    let light = EyeLight::from_scene(
+        &Light {
+            position,
+            ..Light::default()
+        },
+        0,
+        &glam::DMat4::IDENTITY,
+    );
+    Shader::opengl(
+        &Material::default(),
+        DVec3::splat(0.2),
+        &[light],
+        SpecularModel::BlinnPhong,
+        true,
+    )
+}
+
+fn coordinate() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        -10.0..10.0f64,
+        Just(0.0),
+        // Near the light and near the eye: the lengths that divide.
+        -1e-3..1e-3f64,
+    ]
+}
+
+fn point() -> impl Strategy<Value = [f64; 3]> {
+    [coordinate(), coordinate(), coordinate()]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// Each lane gives the reference's colour within 1e-4 of the larger of 1 and the
+    /// colour, whatever the light, the material and the points (a point on the light, at
+    /// the eye, a zero normal among them).
+    #[test]
+    fn lanes_light_as_the_reference_does(
+        light in point(),
+        positional in any::<bool>(),
+        spot in prop_oneof![Just(180.0), 5.0..90.0f64],
+        k in [0.0..2.0f64, 0.0..1.0f64, 0.0..1.0f64],
+        shininess in prop_oneof![Just(0.0), Just(1.0), 1.0..128.0f64, (1u32..200).prop_map(f64::from)],
+        local_viewer in any::<bool>(),
+        blinn in any::<bool>(),
+        technique in prop::sample::select(Technique::ALL.to_vec()),
+        points in prop::collection::vec((point(), point()), LANES),
+    ) {
+        let scene_light = Light {
+            kind: if positional { LightKind::Positional } else { LightKind::Directional },
+            position: light,
+            spot_cutoff_deg: spot,
+            spot_direction: [-light[0], -light[1], -light[2]],
+            spot_exponent: 2.0,
+            k_c: k[0].max(0.1),
+            k_l: k[1],
+            k_q: k[2],
+            ..Light::default()
+        };
+        let eye = EyeLight::from_scene(&scene_light, 0, &glam::DMat4::IDENTITY);
+        let material = Material { shininess, ..Material::default() };
+        let model = if blinn { SpecularModel::BlinnPhong } else { SpecularModel::Phong };
+        let shader = Shader::new(
+            technique,
+            &material,
+            DVec3::splat(0.2),
+            &[eye],
+            &[Terms::ALL],
+            &[true],
+            model,
+            local_viewer,
+        );
+        let lanes = Lanes::new(&shader, 20.0).unwrap();
+        let mut batch = Points::default();
+        for (i, (p, n)) in points.iter().enumerate() {
+            for k in 0..3 {
+                batch.p[k][i] = p[k] as f32;
+                batch.n[k][i] = n[k] as f32;
+            }
+        }
+        let got = lanes.shade(&batch, LANES, &mut TermCounts::default());
+        for i in 0..LANES {
+            // The reference at the very f32 inputs the lanes saw.
+            let p = DVec3::from(batch.p.map(|c| f64::from(c[i])));
+            let n = DVec3::from(batch.n.map(|c| f64::from(c[i]))).normalize_or_zero();
+            let want = shader.shade(p, n, &mut TermCounts::default());
+            let tolerance = 1e-4 * want.abs().max_element().max(1.0);
+            prop_assert!(
+                (got[i] - want).abs().max_element() <= tolerance,
+                "lane {i}: {:?} against {:?}", got[i], want
+            );
+        }
+    }
+}
