@@ -205,6 +205,23 @@ fn is_top_left(a: [i64; 2], b: [i64; 2]) -> bool {
     (dy == 0 && dx > 0) || dy < 0
 }
 
+/// The steps `k` in `0..=last` at which all three edge functions `e + k·step` are ≥ 0, as
+/// one range, or `None`. (Each is linear in `k`, so where it is ≥ 0 is a half-line.)
+fn span(e: [i64; 3], step: [i64; 3], last: i64) -> Option<(i64, i64)> {
+    let (mut from, mut to) = (0, last);
+    for k in 0..3 {
+        match step[k].cmp(&0) {
+            // ≥ 0 from ⌈−e/s⌉ on.
+            std::cmp::Ordering::Greater => from = from.max(-e[k].div_euclid(step[k])),
+            // ≥ 0 up to ⌊e/t⌋, t = −s.
+            std::cmp::Ordering::Less => to = to.min(e[k].div_euclid(-step[k])),
+            std::cmp::Ordering::Equal if e[k] < 0 => return None,
+            std::cmp::Ordering::Equal => {}
+        }
+    }
+    (from <= to).then_some((from, to))
+}
+
 impl<const N: usize> TriangleSetup<N> {
     /// Snaps and orders a screen triangle for a `width × height` viewport; `None` when it has
     /// zero area after snapping, is culled, or lies outside the viewport.
@@ -287,14 +304,17 @@ impl<const N: usize> TriangleSetup<N> {
             i64::from(y0) * ONE + HALF,
         ];
         let mut row = [0usize, 1, 2].map(|k| edge(edges[k].0, edges[k].1, start) + self.bias[k]);
+        let last = i64::from(self.max.x - self.min.x);
         for y in y0..=y1 {
-            let mut e = row;
-            for x in self.min.x..=self.max.x {
-                if (e[0] | e[1] | e[2]) >= 0 {
-                    f(self.fragment(IVec2::new(x, y), e));
-                }
-                for k in 0..3 {
-                    e[k] += step_x[k];
+            // The covered span of the row, solved from the three edge functions (exact
+            // integers, so the same pixels as testing each one of the bounding box).
+            if let Some((from, to)) = span(row, step_x, last) {
+                let mut e = [0, 1, 2].map(|k| row[k] + from * step_x[k]);
+                for k in from..=to {
+                    f(self.fragment(IVec2::new(self.min.x + k as i32, y), e));
+                    for k in 0..3 {
+                        e[k] += step_x[k];
+                    }
                 }
             }
             for k in 0..3 {
@@ -773,6 +793,36 @@ mod tests {
                 // up to the 1/256-pixel snapping of the vertices for the span values.
                 prop_assert!((*v - *w).abs().max_element() < 1e-6, "{} vs {}", v, w);
             }
+        }
+    }
+
+    proptest! {
+        /// The spans solved per row cover exactly the pixels of the bounding box whose three
+        /// biased edge functions are ≥ 0, slivers and huge triangles among them.
+        #[test]
+        fn a_row_s_span_is_the_pixels_the_edge_functions_accept(
+            a in prop::array::uniform2(prop_oneof![-8.0f64..40.0, -1e6f64..1e6]),
+            b in prop::array::uniform2(prop_oneof![-8.0f64..40.0, -1e6f64..1e6]),
+            c in prop::array::uniform2(-8.0f64..40.0),
+        ) {
+            let v = [DVec2::from(a), DVec2::from(b), DVec2::from(c)];
+            let Some(setup) = TriangleSetup::new(v.map(screen), 32, 32, Cull::None) else {
+                return Ok(());
+            };
+            let mut scanned = Vec::new();
+            setup.scan(0, 32, |f| scanned.push(f.pixel));
+            let [v0, v1, v2] = setup.fixed;
+            let mut tested = Vec::new();
+            for y in setup.min.y..=setup.max.y {
+                for x in setup.min.x..=setup.max.x {
+                    let p = [i64::from(x) * ONE + HALF, i64::from(y) * ONE + HALF];
+                    let e = [edge(v1, v2, p), edge(v2, v0, p), edge(v0, v1, p)];
+                    if (0..3).all(|k| e[k] + setup.bias[k] >= 0) {
+                        tested.push(IVec2::new(x, y));
+                    }
+                }
+            }
+            prop_assert_eq!(scanned, tested);
         }
     }
 
