@@ -1365,7 +1365,8 @@ fn band_rows(height: usize) -> (usize, usize) {
             .unwrap_or(1)
             .clamp(1, 8)
     });
-    let band = height.div_ceil(threads * 4).max(8);
+    // Eight bands a thread, so that the threads' shares even out as they take them.
+    let band = height.div_ceil(threads * 8).max(8);
     (threads, band)
 }
 
@@ -1404,7 +1405,6 @@ fn run_bands(
     let w = geometry.width as usize;
     let (threads, band_height) = band_rows(overflow.len() / w);
     let threads = if parallel { threads } else { 1 };
-    let mut work: Vec<Vec<Band>> = (0..threads).map(|_| Vec::new()).collect();
     let n = band_height * w;
     let seen_bands: Vec<Seen> = match seen {
         Seen::Fresh(s, d) => s
@@ -1414,31 +1414,28 @@ fn run_bands(
             .collect(),
         Seen::Cached(s) => s.chunks(n).map(Seen::Cached).collect(),
     };
-    for (i, ((px, ov), seen)) in rgba
+    let bands: Vec<Band> = rgba
         .chunks_mut(n * 4)
         .zip(overflow.chunks_mut(n))
         .zip(seen_bands)
         .enumerate()
-    {
-        work[i % threads].push((y0 + i * band_height, px, ov, seen));
-    }
+        .map(|(i, ((px, ov), seen))| (y0 + i * band_height, px, ov, seen))
+        .collect();
+    // Each thread takes the next band when it finishes one: a core that other programs slow
+    // down does fewer bands instead of holding the frame back.
+    let queue = std::sync::Mutex::new(bands.into_iter());
+    let work = || {
+        let mut c = Counters::default();
+        // A band that panicked poisons the queue; the other threads then stop taking bands.
+        while let Some((y0, px, ov, seen)) = queue.lock().ok().and_then(|mut q| q.next()) {
+            band(geometry, lighting, y0, px, ov, seen, &mut c);
+        }
+        c
+    };
     let mut total = Counters::default();
     std::thread::scope(|scope| {
-        let mut handles = Vec::new();
-        let mut work = work.into_iter();
-        let mine = work.next().unwrap_or_default();
-        for bands in work {
-            handles.push(scope.spawn(move || {
-                let mut c = Counters::default();
-                for (y0, px, ov, seen) in bands {
-                    band(geometry, lighting, y0, px, ov, seen, &mut c);
-                }
-                c
-            }));
-        }
-        for (y0, px, ov, seen) in mine {
-            band(geometry, lighting, y0, px, ov, seen, &mut total);
-        }
+        let handles: Vec<_> = (1..threads).map(|_| scope.spawn(work)).collect();
+        total.add(&work());
         for h in handles {
             // A band panicking would be a bug in this module; its counters are then lost
             // but the picture's other bands are still returned.
