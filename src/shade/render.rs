@@ -300,7 +300,7 @@ pub struct Visibility {
     geometry: Geometry,
     /// Row-major: 1 + the index of the prepared triangle seen, 0 where the background shows.
     seen: Vec<u32>,
-    /// Row-major: the NDC depth of the fragment seen, +∞ where the background shows.
+    /// Row-major: the z-buffer of the scan, written only when the plan runs the depth test.
     depth: Vec<f32>,
 }
 
@@ -337,7 +337,8 @@ impl Visibility {
         let i = pixel.y as usize * w as usize + pixel.x as usize;
         let seen = self.seen[i].checked_sub(1)?;
         let prep = &self.geometry.prepared[seen as usize];
-        Some((prep.object, self.depth[i]))
+        // The depth the scan had, bit for bit (the buffer holds it only under a z-buffer).
+        Some((prep.object, prep.setup.fragment_at(pixel).z as f32))
     }
 }
 
@@ -505,7 +506,9 @@ impl Geometry {
         let rows = seen.len() / w;
         let (r0, r1) = (y0 as i32, (y0 + rows) as i32);
         seen.fill(0);
-        depth.fill(f32::INFINITY);
+        if self.depth_test {
+            depth.fill(f32::INFINITY);
+        }
         let mut fragments = 0u64;
         for (index, prep) in self.prepared.iter().enumerate() {
             let (top, bottom) = prep.setup.rows();
@@ -513,16 +516,25 @@ impl Geometry {
                 continue;
             }
             let id = index as u32 + 1;
-            prep.setup.scan(r0, r1, |f| {
-                fragments += 1;
-                let i = (f.pixel.y - r0) as usize * w + f.pixel.x as usize;
-                let z = f.z as f32;
-                if self.depth_test && z >= depth[i] {
-                    return;
-                }
-                depth[i] = z;
-                seen[i] = id;
-            });
+            if self.depth_test {
+                prep.setup.scan(r0, r1, |f| {
+                    fragments += 1;
+                    let i = (f.pixel.y - r0) as usize * w + f.pixel.x as usize;
+                    let z = f.z as f32;
+                    if z >= depth[i] {
+                        return;
+                    }
+                    depth[i] = z;
+                    seen[i] = id;
+                });
+            } else {
+                // Nothing overlaps (the plan says so): the last fragment is the only one, and
+                // its depth is not needed (`Visibility::at` works it out from the pixel).
+                prep.setup.scan(r0, r1, |f| {
+                    fragments += 1;
+                    seen[(f.pixel.y - r0) as usize * w + f.pixel.x as usize] = id;
+                });
+            }
         }
         c.fragments += fragments;
         if self.depth_test {
