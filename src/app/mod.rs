@@ -458,6 +458,7 @@ impl RasterlabApp {
 
     /// Draws one frame: call from `eframe::App::ui` or a test harness.
     pub fn show(&mut self, ui: &mut egui::Ui) {
+        let started = web_time::Instant::now();
         let ctx = ui.ctx().clone();
         if let Some(link) = self.page.link_to_open(&ctx) {
             self.open_link(&link);
@@ -500,7 +501,7 @@ impl RasterlabApp {
             }
         }
         self.lesson().end_frame(&ctx);
-        self.log_frame();
+        self.log_frame(started.elapsed());
     }
 
     fn apply_settings(&self, ctx: &Context) {
@@ -825,9 +826,9 @@ impl RasterlabApp {
         self.show_shortcuts = open;
     }
 
-    fn log_frame(&mut self) {
+    fn log_frame(&mut self, update: web_time::Duration) {
         self.frames += 1;
-        trace::frame(self.frames);
+        trace::frame(self.frames, update);
     }
 
     fn saved(&self) -> Saved {

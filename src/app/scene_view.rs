@@ -79,8 +79,13 @@ impl SceneView {
                 Poll::Done(Ok(render)) => {
                     super::trace::rendered(self.name, &render, *asked);
                     let request = request.clone();
-                    let shown = self.upload(ctx, request, render);
-                    self.spare = self.shown.replace(shown).map(|old| old.render);
+                    let old = self.shown.take();
+                    let (textures, spare) = match old {
+                        Some(old) => ((Some(old.texture), old.overflow), Some(old.render)),
+                        None => ((None, None), None),
+                    };
+                    self.shown = Some(self.upload(ctx, request, render, textures));
+                    self.spare = spare;
                     self.error = None;
                     self.job = None;
                 }
@@ -121,11 +126,26 @@ impl SceneView {
         self.job.is_some()
     }
 
-    fn upload(&self, ctx: &egui::Context, request: Request, render: Render) -> Shown {
+    /// The textures of `render`, filling the last picture's `old` textures again when they
+    /// have its size (a drag re-uploads the pixels instead of making new textures).
+    fn upload(
+        &self,
+        ctx: &egui::Context,
+        request: Request,
+        render: Render,
+        old: (Option<TextureHandle>, Option<TextureHandle>),
+    ) -> Shown {
         let p = &render.pixmap;
         let size = [p.width() as usize, p.height() as usize];
+        let fill = |old: Option<TextureHandle>, name: String, image: ColorImage| match old {
+            Some(mut texture) if texture.size() == size => {
+                texture.set(image, TextureOptions::NEAREST);
+                texture
+            }
+            _ => ctx.load_texture(name, image, TextureOptions::NEAREST),
+        };
         let image = ColorImage::from_rgba_premultiplied(size, p.data());
-        let texture = ctx.load_texture(self.name, image, TextureOptions::NEAREST);
+        let texture = fill(old.0, self.name.to_owned(), image);
         let overflow = render.overflow.iter().any(|&o| o).then(|| {
             let pixels = render
                 .overflow
@@ -138,11 +158,10 @@ impl SceneView {
                     }
                 })
                 .collect();
-            let image = ColorImage::new(size, pixels);
-            ctx.load_texture(
+            fill(
+                old.1,
                 format!("{}-overflow", self.name),
-                image,
-                TextureOptions::NEAREST,
+                ColorImage::new(size, pixels),
             )
         });
         Shown {

@@ -37,16 +37,17 @@ fn unix_ms(t: web_time::SystemTime) -> u128 {
         .map_or(0, |d| d.as_millis())
 }
 
-/// Records that frame `n` was drawn: `frame N UNIX_MS` (first-frame time after launch,
-/// repaints while idle).
-pub fn frame(n: u64) {
+/// Records that frame `n` was drawn: `frame N UNIX_MS UPDATE_MS`, when the app's own code for
+/// the frame ended and how long it took (first-frame time after launch, repaints while idle,
+/// and how much of a frame is the app's against the painting after it).
+#[cfg_attr(target_arch = "wasm32", allow(unused_variables))]
+pub fn frame(n: u64, update: web_time::Duration) {
     #[cfg(not(target_arch = "wasm32"))]
     write(format_args!(
-        "frame {n} {}",
-        unix_ms(web_time::SystemTime::now())
+        "frame {n} {} {:.3}",
+        unix_ms(web_time::SystemTime::now()),
+        update.as_secs_f64() * 1e3
     ));
-    #[cfg(target_arch = "wasm32")]
-    let _ = n;
 }
 
 /// Records a finished scene render of the preview `name`, asked for at `asked` and collected in
