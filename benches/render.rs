@@ -9,7 +9,8 @@
 //! view's cache, the replaced frame's buffers filled again); `fresh meshes` is `render`, which
 //! builds the sphere and allocates every buffer again, as every frame did before; `re-shade`
 //! is a lighting edit (the first light's diffuse) re-shaded from the last frame's visibility
-//! buffer, as the app does it. Then the plan against the all-stages path on `phong_sphere`.
+//! buffer, as the app does it; `re-light` (Phong) is the next such edit, re-lit from the light
+//! factors that re-shade kept. Then the plan against the all-stages path on `phong_sphere`.
 //!
 //! `cargo bench --no-default-features --bench render [-- FILTER]`; `RASTERLAB_FRAMES` sets
 //! the frames per row (default 30).
@@ -100,6 +101,21 @@ fn main() {
                     }
                     spare = rasterlab::work::run(&mut task, |_| true).and_then(Result::ok);
                     black_box(&spare);
+                });
+            }
+            // The second edit of a drag: re-lit from the first re-shade's light factors (Phong).
+            let relight = format!("{name} {size}² re-light");
+            if relight.contains(&filter) && scene.shading == Shading::Phong {
+                let first = full(&scene, size, &meshes, None);
+                let mut task = Rendering::new(lit.clone(), size, size).reusing(&first);
+                let Some(Ok(kept)) = rasterlab::work::run(&mut task, |_| true) else {
+                    panic!("the anchor scene re-shades");
+                };
+                let mut brighter = lit.clone();
+                brighter.lights[0].diffuse = [0.6, 0.8, 1.0, 1.0];
+                row(relight, &mut || {
+                    let mut task = Rendering::new(brighter.clone(), size, size).reusing(&kept);
+                    black_box(rasterlab::work::run(&mut task, |_| true));
                 });
             }
         }

@@ -39,6 +39,12 @@ struct Light {
     spot: Option<([f32; 3], f32, f32)>,
 }
 
+/// What one enabled light contributes at one point apart from the colours: `max(N·L, 0)`,
+/// the specular dot clamped to 0–1 (before the power) and attenuation × spot. An edit of
+/// colours or shininess only re-lights a point from these.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Factors(pub [f32; 3]);
+
 /// The points of one batch: eye-space positions and interpolated (not yet unit) normals.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Points {
@@ -126,8 +132,15 @@ impl Lanes {
     }
 
     /// The colours (before the overflow rule) at the first `count` points, as
-    /// [`Shader::shade`] gives them but in f32; counts the terms as it does.
-    pub fn shade(&self, points: &Points, count: usize, counts: &mut TermCounts) -> [DVec3; LANES] {
+    /// [`Shader::shade`] gives them but in f32; counts the terms as it does. With `record`,
+    /// also each point's [`Factors`], [`Lanes::factor_count`] a point, point after point.
+    pub fn shade(
+        &self,
+        points: &Points,
+        count: usize,
+        counts: &mut TermCounts,
+        mut record: Option<&mut [Factors]>,
+    ) -> [DVec3; LANES] {
         counts.evaluations += count as u64;
         for light in &self.lights {
             for (k, &on) in light.terms.iter().enumerate() {
@@ -147,25 +160,90 @@ impl Lanes {
             [[0.0; LANES], [0.0; LANES], [1.0; LANES]]
         };
         let mut sum = self.base.map(|b| [b; LANES]);
-        for light in self.lights.iter().filter(|l| l.enabled) {
-            let c = self.light(light, p, &n, &v);
+        let lights = self.factor_count();
+        for (j, light) in self.lights.iter().filter(|l| l.enabled).enumerate() {
+            let (c, factors) = self.light(light, p, &n, &v);
             for (s, c) in sum.iter_mut().zip(&c) {
                 for i in 0..LANES {
                     s[i] += c[i];
                 }
             }
+            if let Some(record) = record.as_deref_mut() {
+                for i in 0..count {
+                    record[i * lights + j] = Factors([factors[0][i], factors[1][i], factors[2][i]]);
+                }
+            }
         }
-        std::array::from_fn(|i| {
-            DVec3::new(
-                f64::from(sum[0][i]),
-                f64::from(sum[1][i]),
-                f64::from(sum[2][i]),
-            )
-        })
+        widen(&sum)
     }
 
-    /// One light's contribution at every lane.
-    fn light(&self, light: &Light, p: &[L; 3], n: &[L; 3], v: &[L; 3]) -> [L; 3] {
+    /// The [`Factors`] each point records: one per enabled light.
+    pub fn factor_count(&self) -> usize {
+        self.lights.iter().filter(|l| l.enabled).count()
+    }
+
+    /// Whether `other` lights every point with the same [`Factors`]: the same lights in the
+    /// same places with the same terms, spots and attenuation, the same viewer and specular
+    /// model. Only colours (the products, emission and global ambient) and the shininess may
+    /// differ.
+    pub fn same_factors(&self, other: &Lanes) -> bool {
+        let key = |l: &Light| {
+            (
+                l.index,
+                l.enabled,
+                l.terms,
+                l.positional,
+                l.position,
+                l.k,
+                l.spot,
+            )
+        };
+        self.lights.len() == other.lights.len()
+            && self
+                .lights
+                .iter()
+                .zip(&other.lights)
+                .all(|(a, b)| key(a) == key(b))
+            && (self.blinn, self.local_viewer, self.clamp_attenuation)
+                == (other.blinn, other.local_viewer, other.clamp_attenuation)
+    }
+
+    /// The colours at the first `count` points from their recorded `factors` (point after
+    /// point, as [`Lanes::shade`] records them; see [`Lanes::same_factors`]): the very
+    /// operations of [`Lanes::shade`] after the geometry, so the same bits.
+    pub fn relight(&self, factors: &[Factors], count: usize) -> [DVec3; LANES] {
+        let lights = self.factor_count();
+        let mut sum = self.base.map(|b| [b; LANES]);
+        for (j, light) in self.lights.iter().filter(|l| l.enabled).enumerate() {
+            let [ambient, diffuse, specular, _, _] = light.terms;
+            let mut f = [[0.0f32; LANES]; 3];
+            for i in 0..count {
+                let Factors(point) = factors[i * lights + j];
+                for (f, v) in f.iter_mut().zip(point) {
+                    f[i] = v;
+                }
+            }
+            let [positive, dot, factor] = f;
+            let power = self.power(&dot);
+            for (k, s) in sum.iter_mut().enumerate() {
+                let a = if ambient { light.ambient[k] } else { 0.0 };
+                let d = if diffuse { light.diffuse[k] } else { 0.0 };
+                for i in 0..LANES {
+                    let mut c = a + d * positive[i];
+                    if specular {
+                        let lit = if positive[i] > 0.0 { power[i] } else { 0.0 };
+                        c += light.specular[k] * lit;
+                    }
+                    s[i] += c * factor[i];
+                }
+            }
+        }
+        widen(&sum)
+    }
+
+    /// One light's contribution at every lane, and its factors: `max(N·L, 0)`, the specular
+    /// dot (clamped to 0–1) and attenuation × spot.
+    fn light(&self, light: &Light, p: &[L; 3], n: &[L; 3], v: &[L; 3]) -> ([L; 3], [L; 3]) {
         let [ambient, diffuse, specular, attenuation, _] = light.terms;
         let (l, distance) = if light.positional {
             let d: [L; 3] = std::array::from_fn(|k| {
@@ -182,14 +260,19 @@ impl Lanes {
             (light.position.map(|x| [x; LANES]), [f32::INFINITY; LANES])
         };
         let n_dot_l = dot(n, &l);
+        let mut positive = [0.0f32; LANES];
+        for i in 0..LANES {
+            positive[i] = n_dot_l[i].max(0.0);
+        }
         let mut c = [[0.0f32; LANES]; 3];
         for (k, c) in c.iter_mut().enumerate() {
             let a = if ambient { light.ambient[k] } else { 0.0 };
             let d = if diffuse { light.diffuse[k] } else { 0.0 };
             for i in 0..LANES {
-                c[i] = a + d * n_dot_l[i].max(0.0);
+                c[i] = a + d * positive[i];
             }
         }
+        let mut specular_dot = [0.0f32; LANES];
         if specular {
             let mut s = if self.blinn {
                 let h: [L; 3] = std::array::from_fn(|k| {
@@ -214,6 +297,7 @@ impl Lanes {
                 // NaN fails both comparisons and becomes 0.
                 *x = if *x > 0.0 { x.min(1.0) } else { 0.0 };
             }
+            specular_dot = s;
             let s = self.power(&s);
             for (k, c) in c.iter_mut().enumerate() {
                 for i in 0..LANES {
@@ -255,7 +339,7 @@ impl Lanes {
                 c[i] *= factor[i];
             }
         }
-        c
+        (c, [positive, specular_dot, factor])
     }
 
     /// `x^σ` at every lane, by squaring when σ is whole (as the reference's `powi`).
@@ -277,6 +361,17 @@ impl Lanes {
         }
         out
     }
+}
+
+/// The lanes' colours in f64.
+fn widen(sum: &[L; 3]) -> [DVec3; LANES] {
+    std::array::from_fn(|i| {
+        DVec3::new(
+            f64::from(sum[0][i]),
+            f64::from(sum[1][i]),
+            f64::from(sum[2][i]),
+        )
+    })
 }
 
 fn dot(a: &[L; 3], b: &[L; 3]) -> L {

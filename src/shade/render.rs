@@ -32,7 +32,7 @@ use crate::light::halftone::{clustered_order, level_boundary};
 use crate::raster::triangle::{ClipVertex, Cull, ScreenVertex, TriangleSetup, clip_polygon};
 use crate::scene::{Camera, Output, Overflow, Scene, Shading};
 use crate::shade::edit::{Redo, redo};
-use crate::shade::lanes::{LANES, Lanes, Points};
+use crate::shade::lanes::{Factors, LANES, Lanes, Points};
 use crate::shade::lighting::{
     Breakdown, EyeLight, Shader, TermCounts, apply_overflow, luminance, rgb, view_vector,
 };
@@ -80,6 +80,8 @@ pub struct Counters {
     pub encoded_pixels: u64,
     /// Covered pixels shaded from the visibility buffer (each once, whatever the overdraw).
     pub pixels_shaded: u64,
+    /// Of those, pixels re-lit from the light factors of the last re-shade.
+    pub pixels_relit: u64,
     /// Every evaluation of the lighting model, per light and term.
     pub terms: TermCounts,
 }
@@ -124,6 +126,7 @@ impl Counters {
         self.halftone_pixels += o.halftone_pixels;
         self.encoded_pixels += o.encoded_pixels;
         self.pixels_shaded += o.pixels_shaded;
+        self.pixels_relit += o.pixels_relit;
         self.terms.add(&o.terms);
     }
 }
@@ -146,6 +149,9 @@ pub struct Render {
     pub overflow: Vec<bool>,
     /// What every pixel shows, for the next lighting-only edit and the click probe.
     pub visibility: Arc<Visibility>,
+    /// A Phong re-shade's light factors at every pixel, for an edit of colours or the
+    /// shininess after it.
+    pub factors: Option<Arc<LightFactors>>,
     /// Wall-clock time of the render.
     pub elapsed: Duration,
 }
@@ -154,7 +160,14 @@ impl Render {
     /// What the frame ran and what it reused, as the plan panel and `rasterlab plan` say it.
     pub fn summary(&self) -> String {
         let c = &self.counters;
-        if self.reshaded {
+        if c.pixels_relit > 0 {
+            format!(
+                "re-lit {} pixels from the cached visibility buffer and light factors (only \
+                 colours or the shininess changed); rasterized {} triangles",
+                thousands(c.pixels_relit),
+                thousands(c.triangles_rasterized),
+            )
+        } else if self.reshaded {
             format!(
                 "re-shaded {} pixels from the cached visibility buffer; rasterized {} triangles",
                 thousands(c.pixels_shaded),
@@ -350,6 +363,9 @@ struct Lighting {
     /// [`Precision::Lanes`] and the object's numbers fit f32 (else its pixels take the f64
     /// reference).
     lanes: Vec<Option<Lanes>>,
+    /// The light factors a pixel keeps ([`Lanes::factor_count`], the same for every object:
+    /// the scene's lights).
+    factor_count: usize,
     /// Flat shading's colour of each prepared triangle and whether its sum overflowed.
     flat: Vec<(DVec3, bool)>,
     /// Gouraud shading's vertex colours (after the overflow rule) and the sum's largest
@@ -556,7 +572,7 @@ impl Lighting {
         let in_lanes = scene.shading == Shading::Phong
             && !plan.all_stages
             && plan.precision == Precision::Lanes;
-        let lanes = shaders
+        let lanes: Vec<Option<Lanes>> = shaders
             .iter()
             .zip(&geometry.objects)
             .map(|(shader, object)| {
@@ -567,9 +583,11 @@ impl Lighting {
                 in_lanes.then(|| Lanes::new(shader, extent)).flatten()
             })
             .collect();
+        let factor_count = lanes.iter().flatten().next().map_or(0, Lanes::factor_count);
         let mut light = Lighting {
             shaders,
             lanes,
+            factor_count,
             flat: Vec::new(),
             corners: Vec::new(),
             shading: scene.shading,
@@ -592,6 +610,20 @@ impl Lighting {
         }
         light.light_faces_and_vertices(geometry);
         Ok(light)
+    }
+
+    /// Whether every object's pixels are lit in f32 lanes.
+    fn in_lanes(&self) -> bool {
+        !self.lanes.is_empty() && self.lanes.iter().all(Option::is_some)
+    }
+
+    /// Whether `last`'s lanes left factors that light this frame's pixels too.
+    fn same_factors(&self, last: &[Option<Lanes>]) -> bool {
+        self.lanes.len() == last.len()
+            && self.lanes.iter().zip(last).all(|(a, b)| match (a, b) {
+                (Some(a), Some(b)) => a.same_factors(b),
+                _ => false,
+            })
     }
 
     fn light_faces_and_vertices(&mut self, geometry: &Geometry) {
@@ -653,11 +685,13 @@ impl Lighting {
 
     /// Shades rows `y0..` (as many as `seen` holds) from what each pixel shows, then
     /// post-processes and encodes them into `rgba`.
+    #[allow(clippy::too_many_arguments)]
     fn shade(
         &self,
         geometry: &Geometry,
         y0: usize,
         seen: &[u32],
+        mut relit: Relit,
         rgba: &mut [u8],
         overflow: &mut [bool],
         c: &mut Counters,
@@ -672,15 +706,27 @@ impl Lighting {
             .chunks(w)
             .zip(overflow.chunks_mut(w))
             .zip(rgba.chunks_mut(w * 4));
-        let in_lanes = !self.lanes.is_empty() && self.lanes.iter().all(Option::is_some);
+        let in_lanes = self.in_lanes();
+        let per_row = w * self.factor_count;
         for (row, ((seen, overflow), rgba)) in rows.enumerate() {
             let y = y0 + row;
             let colour = &mut colour[..seen.len()];
-            shaded += match (self.shading, self.all_stages) {
-                (Shading::Phong, false) if in_lanes => {
-                    self.phong_row(geometry, y, seen, colour, overflow, c, &mut counts)
+            let factors = row * per_row..(row + 1) * per_row;
+            shaded += match (self.shading, self.all_stages, &mut relit) {
+                (Shading::Phong, false, Relit::Relight(f)) if in_lanes => {
+                    let n = self.relight_row(geometry, seen, colour, overflow, &f[factors]);
+                    c.pixels_relit += n;
+                    c.overflow_rule += n;
+                    n
                 }
-                (Shading::Gouraud, false) => {
+                (Shading::Phong, false, Relit::Record(f)) if in_lanes => {
+                    let record = Some(&mut f[factors]);
+                    self.phong_row(geometry, y, seen, colour, overflow, record, c, &mut counts)
+                }
+                (Shading::Phong, false, _) if in_lanes => {
+                    self.phong_row(geometry, y, seen, colour, overflow, None, c, &mut counts)
+                }
+                (Shading::Gouraud, false, _) => {
                     let n = self.gouraud_row(geometry, y, seen, colour, overflow);
                     c.colour_interpolations += n;
                     n
@@ -770,6 +816,7 @@ impl Lighting {
         seen: &[u32],
         colour: &mut [DVec3],
         overflow: &mut [bool],
+        mut record: Option<&mut [Factors]>,
         c: &mut Counters,
         counts: &mut TermCounts,
     ) -> u64 {
@@ -783,7 +830,14 @@ impl Lighting {
             shaded += 1;
             let prep = &geometry.prepared[index as usize];
             if batch.count > 0 && batch.object != prep.object {
-                self.flush(&mut batch, colour, overflow, c, counts);
+                self.flush(
+                    &mut batch,
+                    colour,
+                    overflow,
+                    record.as_deref_mut(),
+                    c,
+                    counts,
+                );
             }
             let object = &geometry.objects[prep.object];
             let tri = object.mesh.triangles[prep.triangle];
@@ -802,21 +856,83 @@ impl Lighting {
             batch.object = prep.object;
             batch.count += 1;
             if batch.count == LANES {
-                self.flush(&mut batch, colour, overflow, c, counts);
+                self.flush(
+                    &mut batch,
+                    colour,
+                    overflow,
+                    record.as_deref_mut(),
+                    c,
+                    counts,
+                );
             }
         }
         if batch.count > 0 {
-            self.flush(&mut batch, colour, overflow, c, counts);
+            self.flush(&mut batch, colour, overflow, record, c, counts);
         }
         shaded
     }
 
-    /// Lights a batch's points and writes their colours; empties the batch.
+    /// Phong shading of one row from the light factors a re-shade kept: only colours or the
+    /// shininess changed since. Returns the pixels re-lit.
+    fn relight_row(
+        &self,
+        geometry: &Geometry,
+        seen: &[u32],
+        colour: &mut [DVec3],
+        overflow: &mut [bool],
+        factors: &[Factors],
+    ) -> u64 {
+        let l = self.factor_count;
+        // Up to eight points of one object, re-lit together as `phong_row` batches them.
+        let mut kept = [Factors::default(); LANES * crate::scene::MAX_LIGHTS];
+        let (mut xs, mut count, mut object) = ([0usize; LANES], 0, 0);
+        let mut relit = 0;
+        for (x, &s) in seen.iter().enumerate() {
+            let Some(index) = s.checked_sub(1) else {
+                (colour[x], overflow[x]) = (self.background, false);
+                continue;
+            };
+            relit += 1;
+            let o = geometry.prepared[index as usize].object;
+            if count == LANES || (count > 0 && o != object) {
+                self.relight_batch(&xs[..count], object, &kept, colour, overflow);
+                count = 0;
+            }
+            kept[count * l..(count + 1) * l].copy_from_slice(&factors[x * l..(x + 1) * l]);
+            (xs[count], object) = (x, o);
+            count += 1;
+        }
+        if count > 0 {
+            self.relight_batch(&xs[..count], object, &kept, colour, overflow);
+        }
+        relit
+    }
+
+    /// Re-lights the points at columns `xs` of `object` from their `kept` factors.
+    fn relight_batch(
+        &self,
+        xs: &[usize],
+        object: usize,
+        kept: &[Factors],
+        colour: &mut [DVec3],
+        overflow: &mut [bool],
+    ) {
+        if let Some(lanes) = &self.lanes[object] {
+            let sums = lanes.relight(kept, xs.len());
+            for (&x, &sum) in xs.iter().zip(&sums) {
+                (colour[x], overflow[x]) = apply_overflow(sum, self.overflow);
+            }
+        }
+    }
+
+    /// Lights a batch's points and writes their colours (and with `record` their factors, at
+    /// their columns); empties the batch.
     fn flush(
         &self,
         batch: &mut Batch,
         colour: &mut [DVec3],
         overflow: &mut [bool],
+        record: Option<&mut [Factors]>,
         c: &mut Counters,
         counts: &mut TermCounts,
     ) {
@@ -824,9 +940,21 @@ impl Lighting {
             return;
         };
         let n = batch.count;
-        let sums = lanes.shade(&batch.points, n, counts);
+        let l = self.factor_count;
+        let mut kept = [Factors::default(); LANES * crate::scene::MAX_LIGHTS];
+        let sums = lanes.shade(
+            &batch.points,
+            n,
+            counts,
+            record.is_some().then_some(&mut kept[..n * l]),
+        );
         for (&x, &sum) in batch.x[..n].iter().zip(&sums) {
             (colour[x], overflow[x]) = apply_overflow(sum, self.overflow);
+        }
+        if let Some(record) = record {
+            for (i, &x) in batch.x[..n].iter().enumerate() {
+                record[x * l..(x + 1) * l].copy_from_slice(&kept[i * l..(i + 1) * l]);
+            }
         }
         let n = n as u64;
         c.normal_interpolations += n;
@@ -954,8 +1082,57 @@ type Band<'a> = (usize, &'a mut [u8], &'a mut [bool], Seen<'a>);
 enum Seen<'a> {
     /// A full render: rasterize into these (triangle seen, depth), then shade.
     Fresh(&'a mut [u32], &'a mut [f32]),
-    /// A re-shade: shade from what an earlier render saw.
-    Cached(&'a [u32]),
+    /// A re-shade: shade from what an earlier render saw, and its light factors.
+    Cached(&'a [u32], Relit<'a>),
+}
+
+/// A re-shade's use of the light factors ([`Factors`]), [`Lighting::factor_count`] a pixel.
+enum Relit<'a> {
+    /// None kept: not Phong in lanes, or too large a buffer.
+    Unused,
+    /// Lit in full, keeping each pixel's factors for the next edit.
+    Record(&'a mut [Factors]),
+    /// Re-lit from the last re-shade's factors: only colours or the shininess changed.
+    Relight(&'a [Factors]),
+}
+
+impl<'a> Relit<'a> {
+    /// The share of rows `from..to` of the factors `source` holds (`per_row` a row).
+    fn of(source: &'a mut FactorSource, per_row: usize, from: usize, to: usize) -> Relit<'a> {
+        match source {
+            FactorSource::Unused => Relit::Unused,
+            FactorSource::Record(f) => Relit::Record(&mut f[from * per_row..to * per_row]),
+            FactorSource::Relight(f) => Relit::Relight(&f.factors[from * per_row..to * per_row]),
+        }
+    }
+
+    /// Consecutive shares of `per_band` factors, `count` of them.
+    #[cfg(not(target_arch = "wasm32"))]
+    fn bands(self, per_band: usize, count: usize) -> Vec<Relit<'a>> {
+        match self {
+            Relit::Unused => (0..count).map(|_| Relit::Unused).collect(),
+            Relit::Record(f) => f.chunks_mut(per_band).map(Relit::Record).collect(),
+            Relit::Relight(f) => f.chunks(per_band).map(Relit::Relight).collect(),
+        }
+    }
+}
+
+/// The light factors a Phong re-shade kept of every pixel, and the lanes that lit them.
+#[derive(Debug)]
+pub struct LightFactors {
+    lanes: Vec<Option<Lanes>>,
+    /// Row-major, [`Lighting::factor_count`] a pixel (the background's unused).
+    factors: Vec<Factors>,
+}
+
+/// The most light factors a re-shade keeps (48 MiB): beyond, every edit lights in full.
+const MAX_FACTORS: usize = 4 << 20;
+
+/// Where a re-shade's factors come from and go.
+enum FactorSource {
+    Unused,
+    Record(Vec<Factors>),
+    Relight(Arc<LightFactors>),
 }
 
 /// Renders `scene` into a `width × height` pixmap (each 1 to [`MAX_SIZE`]), following its
@@ -1042,6 +1219,8 @@ struct Request {
     /// A finished render whose buffers this one may fill again.
     spare: Option<Render>,
     precision: Precision,
+    /// The earlier frame's light factors, when re-shading from it.
+    factors: Option<Arc<LightFactors>>,
 }
 
 /// The per-pixel buffers of a render: the pixmap, the overflow flags, and the visibility
@@ -1113,6 +1292,7 @@ impl Rendering {
                 reuse: None,
                 spare: None,
                 precision: Precision::default(),
+                factors: None,
             }),
             bands: None,
             fixed_rows,
@@ -1161,6 +1341,7 @@ impl Rendering {
             && redo(&last.scene, &r.scene) == Redo::Reshade
         {
             r.reuse = Some(Arc::clone(&last.visibility));
+            r.factors = last.factors.clone();
         }
         self
     }
@@ -1226,6 +1407,7 @@ struct Bands {
     next_row: usize,
     /// Whether bands go to other threads (natively; a browser tab has one thread).
     parallel: bool,
+    factors: FactorSource,
 }
 
 impl Bands {
@@ -1238,10 +1420,11 @@ impl Bands {
             reuse,
             spare,
             precision,
+            factors,
         } = request;
         let plan = Plan::compile(&scene).with_precision(precision);
         match reuse {
-            Some(visibility) => Bands::reshade(scene, plan, visibility, spare),
+            Some(visibility) => Bands::reshade(scene, plan, visibility, spare, factors),
             None => Bands::full(&scene, width, height, plan, &meshes, spare, true),
         }
     }
@@ -1275,6 +1458,7 @@ impl Bands {
             counters,
             next_row: 0,
             parallel,
+            factors: FactorSource::Unused,
         })
     }
 
@@ -1283,11 +1467,29 @@ impl Bands {
         plan: Plan,
         visibility: Arc<Visibility>,
         spare: Option<Render>,
+        last: Option<Arc<LightFactors>>,
     ) -> Result<Bands, Error> {
         let lighting = Lighting::new(&scene, &visibility.geometry, &plan)?;
         let counters = lighting.counters;
         let (width, height) = visibility.size();
+        let count = width as usize * height as usize * lighting.factor_count;
+        // The replaced frame's factors, when nothing else holds them: filled again, not made.
+        let mut spare = spare;
+        let recycled = spare
+            .as_mut()
+            .and_then(|r| r.factors.take())
+            .and_then(|f| Arc::try_unwrap(f).ok())
+            .map(|f| f.factors)
+            .filter(|f| f.len() == count);
         let buffers = Buffers::new(width, height, spare, false)?;
+        let factors = match last {
+            _ if !lighting.in_lanes() || count == 0 || count > MAX_FACTORS => FactorSource::Unused,
+            Some(last) if last.factors.len() == count && lighting.same_factors(&last.lanes) => {
+                FactorSource::Relight(last)
+            }
+            // Every covered pixel's factors are written before they are read.
+            _ => FactorSource::Record(recycled.unwrap_or_else(|| vec![Factors::default(); count])),
+        };
         Ok(Bands {
             source: Source::Cached(visibility),
             lighting,
@@ -1298,6 +1500,7 @@ impl Bands {
             counters,
             next_row: 0,
             parallel: true,
+            factors,
         })
     }
 
@@ -1331,7 +1534,8 @@ impl Bands {
                 )
             }
             Source::Cached(v) => {
-                let seen = Seen::Cached(&v.seen[range]);
+                let relit = Relit::of(&mut self.factors, w * self.lighting.factor_count, y0, y1);
+                let seen = Seen::Cached(&v.seen[range], relit);
                 run_bands(
                     &v.geometry,
                     &self.lighting,
@@ -1353,6 +1557,14 @@ impl Bands {
             Source::Fresh(v) => (Arc::new(*v), false),
             Source::Cached(v) => (v, true),
         };
+        let factors = match self.factors {
+            FactorSource::Unused => None,
+            FactorSource::Record(factors) => Some(Arc::new(LightFactors {
+                lanes: self.lighting.lanes.clone(),
+                factors,
+            })),
+            FactorSource::Relight(last) => Some(last),
+        };
         Render {
             pixmap: self.pixmap,
             scene: self.scene,
@@ -1361,6 +1573,7 @@ impl Bands {
             reshaded,
             overflow: self.overflow,
             visibility,
+            factors,
             elapsed,
         }
     }
@@ -1392,14 +1605,14 @@ fn band(
     seen: Seen,
     c: &mut Counters,
 ) {
-    let seen: &[u32] = match seen {
+    let (seen, relit): (&[u32], Relit) = match seen {
         Seen::Fresh(seen, depth) => {
             geometry.rasterize(y0, seen, depth, c);
-            seen
+            (seen, Relit::Unused)
         }
-        Seen::Cached(seen) => seen,
+        Seen::Cached(seen, relit) => (seen, relit),
     };
-    lighting.shade(geometry, y0, seen, rgba, overflow, c);
+    lighting.shade(geometry, y0, seen, relit, rgba, overflow, c);
 }
 
 /// Renders rows `y0..` (as many as `overflow` holds) into `rgba` and `overflow`, in parallel
@@ -1424,7 +1637,13 @@ fn run_bands(
             .zip(d.chunks_mut(n))
             .map(|(s, d)| Seen::Fresh(s, d))
             .collect(),
-        Seen::Cached(s) => s.chunks(n).map(Seen::Cached).collect(),
+        Seen::Cached(s, relit) => {
+            let count = s.len().div_ceil(n);
+            s.chunks(n)
+                .zip(relit.bands(n * lighting.factor_count, count))
+                .map(|(s, r)| Seen::Cached(s, r))
+                .collect()
+        }
     };
     let bands: Vec<Band> = rgba
         .chunks_mut(n * 4)

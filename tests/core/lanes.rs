@@ -170,7 +170,7 @@ proptest! {
                 batch.n[k][i] = n[k] as f32;
             }
         }
-        let got = lanes.shade(&batch, LANES, &mut TermCounts::default());
+        let got = lanes.shade(&batch, LANES, &mut TermCounts::default(), None);
         for i in 0..LANES {
             // The reference at the very f32 inputs the lanes saw.
             let p = DVec3::from(batch.p.map(|c| f64::from(c[i])));

@@ -201,6 +201,44 @@ fn a_chain_of_lighting_edits_keeps_re_shading_the_first_frame() {
     }
 }
 
+/// After a Phong re-shade, every lighting edit of every preset taken from that re-shade: edits
+/// of colours or the shininess re-light from its light factors, the others light in full, and
+/// either way the pixels are a full render's.
+#[test]
+fn colour_and_shininess_edits_re_light_from_the_last_re_shade_s_factors() {
+    let mut relit_edits = 0;
+    for (name, _, scene) in presets() {
+        let mut scene = scene;
+        scene.shading = Shading::Phong;
+        let first = render(&scene, W, H).unwrap();
+        let mut warm = scene.clone();
+        warm.global_ambient = [0.3, 0.2, 0.1, 1.0];
+        let warm_render = rerender(&first, &warm, W, H).unwrap();
+        assert_eq!(
+            warm_render.counters.pixels_relit, 0,
+            "{name}: nothing to re-light from yet"
+        );
+        for (what, f) in lighting_edits(&warm) {
+            let mut edited = warm.clone();
+            f(&mut edited);
+            let what = format!("{name}: {what}");
+            let next = rerender(&warm_render, &edited, W, H).unwrap();
+            assert_same_picture(&next, &render(&edited, W, H).unwrap(), &what);
+            if next.counters.pixels_relit > 0 {
+                relit_edits += 1;
+                assert_eq!(
+                    next.counters.pixels_relit,
+                    first.visibility.covered() as u64,
+                    "{what}"
+                );
+                assert!(next.summary().starts_with("re-lit "), "{what}");
+            }
+        }
+    }
+    // Material and light colours and the shininess, over the presets that show something.
+    assert!(relit_edits > 50, "only {relit_edits} edits re-lit");
+}
+
 #[test]
 fn every_geometry_edit_renders_in_full() {
     for (name, _, scene) in presets() {

@@ -190,8 +190,9 @@ fn the_circles_lesson_steps_with_its_mirrors() {
     harness
         .get_by_label_contains("circle of radius 10 around (0,0), step 3 of 7")
         .hover();
-    click(&mut harness, "Variants side by side");
-    // The comparison runs in the background: give it frames until it has finished.
+    // The comparison runs in the background: give it frames, one at a time, until it has
+    // finished (run-until-settled would fail while the job reports progress).
+    harness.get_by_label("Variants side by side").click();
     for _ in 0..2000 {
         if harness.query_all_by_label("same pixels").count() == 4 {
             break;
