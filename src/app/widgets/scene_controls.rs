@@ -15,6 +15,7 @@ use crate::scene::{
     Material, MaterialInput, Output, Rgba, Scene, Shading, Shape, Technique, presets,
 };
 use crate::shade::mesh::BUILT_IN_ASSETS;
+use crate::shade::plan::{Precision, Stage};
 use crate::shade::render::Render;
 use crate::space::COORDINATE_RANGE;
 
@@ -322,6 +323,15 @@ pub fn plan_ui(ui: &mut egui::Ui, render: &Render, timings: bool) {
                 terms.join(", ")
             }
         ));
+    }
+    if render.plan.runs(Stage::LightPerPixel) {
+        ui.label(match render.plan.precision {
+            Precision::Lanes => {
+                "Per-pixel lighting: f32, 8 pixels at a time (within one 8-bit level of the f64 \
+                 reference; Cost of accuracy times both)."
+            }
+            Precision::Reference => "Per-pixel lighting: f64, the reference.",
+        });
     }
     let c = &render.counters;
     ui.label(format!("Last frame: {}.", render.summary()));
