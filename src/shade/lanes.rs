@@ -81,8 +81,11 @@ impl Lanes {
     /// them).
     pub fn new(shader: &Shader, extent: f64) -> Option<Lanes> {
         let base = shader.emission + shader.global_ambient;
-        let mut ok =
-            in_range(base) && extent <= RANGE && (0.0..=1024.0).contains(&shader.shininess);
+        // At most the scene's light limit: a batch keeps that many factors a point.
+        let mut ok = in_range(base)
+            && shader.lights.len() <= crate::scene::MAX_LIGHTS
+            && extent <= RANGE
+            && (0.0..=1024.0).contains(&shader.shininess);
         let lights = shader
             .lights
             .iter()
