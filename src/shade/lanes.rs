@@ -18,8 +18,9 @@ pub const LANES: usize = 8;
 type L = [f32; LANES];
 
 /// The largest coordinate, coefficient or intensity the f32 path takes: squares stay far from
-/// f32's overflow and differences keep enough bits.
-const RANGE: f64 = 1e6;
+/// f32's overflow, and a difference of two coordinates keeps its first ten bits or so even
+/// for a light a unit from a surface 10⁴ units away (f32's step there is 1/1024).
+const RANGE: f64 = 1e4;
 
 /// One light, in f32.
 #[derive(Clone, Debug)]
@@ -399,7 +400,8 @@ fn unit(v: &[L; 3]) -> ([L; 3], L) {
     let u = std::array::from_fn(|k| {
         let mut u = [0.0; LANES];
         for i in 0..LANES {
-            u[i] = v[k][i] * inv[i];
+            // Selected, not multiplied by 0: a NaN component times 0 is still NaN.
+            u[i] = if len[i] > 0.0 { v[k][i] * inv[i] } else { 0.0 };
         }
         u
     });

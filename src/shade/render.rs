@@ -360,8 +360,8 @@ impl Visibility {
 struct Lighting {
     shaders: Vec<Shader>,
     /// Each object's shader in f32 lanes, when Phong shading lights pixels with
-    /// [`Precision::Lanes`] and the object's numbers fit f32 (else its pixels take the f64
-    /// reference).
+    /// [`Precision::Lanes`] and the object's numbers fit f32. Unless every object has one, the
+    /// whole frame takes the f64 reference (and its plan says so).
     lanes: Vec<Option<Lanes>>,
     /// The light factors a pixel keeps ([`Lanes::factor_count`], the same for every object:
     /// the scene's lights).
@@ -610,6 +610,17 @@ impl Lighting {
         }
         light.light_faces_and_vertices(geometry);
         Ok(light)
+    }
+
+    /// `plan`, saying [`Precision::Reference`] when it asked for lanes that a number out of
+    /// f32's range ruled out.
+    fn honest(&self, plan: Plan) -> Plan {
+        if plan.precision == Precision::Lanes && self.shading == Shading::Phong && !self.in_lanes()
+        {
+            plan.with_precision(Precision::Reference)
+        } else {
+            plan
+        }
     }
 
     /// Whether every object's pixels are lit in f32 lanes.
@@ -936,10 +947,11 @@ impl Lighting {
         c: &mut Counters,
         counts: &mut TermCounts,
     ) {
+        let n = batch.count;
+        batch.count = 0;
         let Some(lanes) = &self.lanes[batch.object] else {
             return;
         };
-        let n = batch.count;
         let l = self.factor_count;
         let mut kept = [Factors::default(); LANES * crate::scene::MAX_LIGHTS];
         let sums = lanes.shade(
@@ -960,7 +972,6 @@ impl Lighting {
         c.normal_interpolations += n;
         c.pixel_lightings += n;
         c.overflow_rule += n;
-        batch.count = 0;
     }
 
     /// The colour of one visible fragment (after the overflow rule) and whether its sum
@@ -1440,6 +1451,7 @@ impl Bands {
     ) -> Result<Bands, Error> {
         let geometry = Geometry::new(scene, width, height, &plan, meshes)?;
         let lighting = Lighting::new(scene, &geometry, &plan)?;
+        let plan = lighting.honest(plan);
         let mut counters = geometry.counters;
         counters.add(&lighting.counters);
         let buffers = Buffers::new(width, height, spare, true)?;
@@ -1470,6 +1482,7 @@ impl Bands {
         last: Option<Arc<LightFactors>>,
     ) -> Result<Bands, Error> {
         let lighting = Lighting::new(&scene, &visibility.geometry, &plan)?;
+        let plan = lighting.honest(plan);
         let counters = lighting.counters;
         let (width, height) = visibility.size();
         let count = width as usize * height as usize * lighting.factor_count;
@@ -1657,7 +1670,8 @@ fn run_bands(
     let queue = std::sync::Mutex::new(bands.into_iter());
     let work = || {
         let mut c = Counters::default();
-        // A band that panicked poisons the queue; the other threads then stop taking bands.
+        // The lock is held only to take a band, so a band that panics leaves the queue to the
+        // other threads.
         while let Some((y0, px, ov, seen)) = queue.lock().ok().and_then(|mut q| q.next()) {
             band(geometry, lighting, y0, px, ov, seen, &mut c);
         }

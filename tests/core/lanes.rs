@@ -184,3 +184,15 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn a_scene_beyond_f32_is_lit_by_the_reference_and_its_plan_says_so() {
+    let (_, _, mut scene) = presets().into_iter().next().unwrap();
+    scene.shading = Shading::Phong;
+    scene.lights[0].kind = LightKind::Positional;
+    scene.lights[0].position = [1e5, 1e5, 1e5];
+    let lanes = render(&scene, 24, 24).unwrap();
+    let reference = render_reference(&scene, 24, 24).unwrap();
+    assert!(lanes.pixmap.data() == reference.pixmap.data());
+    assert!(lanes.plan.to_table().contains("per-pixel lighting: f64 (reference)"));
+}
