@@ -194,5 +194,10 @@ fn a_scene_beyond_f32_is_lit_by_the_reference_and_its_plan_says_so() {
     let lanes = render(&scene, 24, 24).unwrap();
     let reference = render_reference(&scene, 24, 24).unwrap();
     assert!(lanes.pixmap.data() == reference.pixmap.data());
-    assert!(lanes.plan.to_table().contains("per-pixel lighting: f64 (reference)"));
+    assert!(
+        lanes
+            .plan
+            .to_table()
+            .contains("per-pixel lighting: f64 (reference)")
+    );
 }
