@@ -20,7 +20,7 @@ use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_ui, labelled, preset_buttons_ui};
+use crate::app::widgets::layout::{errata_ui, labelled, preset_buttons_ui, section_title};
 use crate::app::widgets::matrix::cell_text;
 use crate::app::widgets::staged::{Pictures, Staged};
 use crate::canvas::achromatic::{
@@ -384,30 +384,33 @@ impl AchromaticUi {
         };
         match gamma_lut(&levels, self.lesson.k_crt, self.lesson.gamma) {
             Ok(lut) => {
-                egui::CollapsingHeader::new(format!("Lookup table ({} levels)", lut.len()))
-                    .id_salt("gamma-lut")
-                    .show(ui, |ui| {
-                        egui::ScrollArea::vertical()
-                            .max_height(220.0)
-                            .show(ui, |ui| {
-                                egui::Grid::new("lut").striped(true).num_columns(4).show(
-                                    ui,
-                                    |ui| {
-                                        for head in ["j", "I = I0·r^j", "V", "8-bit code"] {
-                                            ui.label(RichText::new(head).strong());
-                                        }
+                egui::CollapsingHeader::new(section_title(
+                    ui,
+                    format!("Lookup table ({} levels)", lut.len()),
+                ))
+                .id_salt("gamma-lut")
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical()
+                        .max_height(220.0)
+                        .show(ui, |ui| {
+                            egui::Grid::new("lut")
+                                .striped(true)
+                                .num_columns(4)
+                                .show(ui, |ui| {
+                                    for head in ["j", "I = I0·r^j", "V", "8-bit code"] {
+                                        ui.label(RichText::new(head).strong());
+                                    }
+                                    ui.end_row();
+                                    for e in &lut {
+                                        ui.monospace(e.j.to_string());
+                                        ui.monospace(num::kept(e.intensity, 5));
+                                        ui.monospace(num::kept(e.voltage, 5));
+                                        ui.monospace(e.code8.to_string());
                                         ui.end_row();
-                                        for e in &lut {
-                                            ui.monospace(e.j.to_string());
-                                            ui.monospace(num::kept(e.intensity, 5));
-                                            ui.monospace(num::kept(e.voltage, 5));
-                                            ui.monospace(e.code8.to_string());
-                                            ui.end_row();
-                                        }
-                                    },
-                                );
-                            });
-                    });
+                                    }
+                                });
+                        });
+                });
             }
             Err(e) => {
                 ui.colored_label(ui.visuals().error_fg_color, e.to_string());

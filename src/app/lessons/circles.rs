@@ -15,7 +15,9 @@ use crate::app::preview::Preview;
 use crate::app::widgets::canvas::texels_per_point;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
+use crate::app::widgets::layout::{
+    ViewRequest, bottom_split_ui, errata_ui, section_title, view_toolbar_ui,
+};
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
 use crate::app::widgets::readout::Readout;
@@ -299,7 +301,7 @@ impl CirclesUi {
             "Show the notes' circlepoints duplicates",
         )
         .on_hover_text("Rings mark pixels that circlepoints plots more than once");
-        egui::CollapsingHeader::new("Why duplicates matter")
+        egui::CollapsingHeader::new(section_title(ui, "Why duplicates matter"))
             .id_salt("why-duplicates")
             .show(ui, |ui| {
                 ui.label(
@@ -560,7 +562,7 @@ impl Lesson for CirclesUi {
         ui.separator();
         self.step_ui(ui);
         ui.separator();
-        egui::CollapsingHeader::new("8-way symmetry")
+        egui::CollapsingHeader::new(section_title(ui, "8-way symmetry"))
             .id_salt("circle-mirrors")
             .default_open(true)
             .show(ui, |ui| self.mirrors_ui(ui, env));
@@ -568,7 +570,7 @@ impl Lesson for CirclesUi {
             .last_canvas
             .map_or(DVec2::new(800.0, 500.0), |c| c.size.as_dvec2())
             / f64::from(ui.ctx().pixels_per_point());
-        egui::CollapsingHeader::new("Prepared cases")
+        egui::CollapsingHeader::new(section_title(ui, "Prepared cases"))
             .id_salt("circle-presets")
             .default_open(true)
             .show(ui, |ui| {
@@ -577,15 +579,15 @@ impl Lesson for CirclesUi {
                     ui.label(RichText::new(note).italics());
                 }
             });
-        egui::CollapsingHeader::new("Centre and radius")
+        egui::CollapsingHeader::new(section_title(ui, "Centre and radius"))
             .id_salt("circle-params")
             .default_open(true)
             .show(ui, |ui| self.circle_ui(ui));
-        egui::CollapsingHeader::new("Variants and duplicates")
+        egui::CollapsingHeader::new(section_title(ui, "Variants and duplicates"))
             .id_salt("circle-variants")
             .default_open(true)
             .show(ui, |ui| self.variant_ui(ui, env.timings));
-        egui::CollapsingHeader::new("Variants side by side")
+        egui::CollapsingHeader::new(section_title(ui, "Variants side by side"))
             .id_salt("circle-compare")
             .show(ui, |ui| self.compare_ui(ui));
         errata_ui(

@@ -20,7 +20,7 @@ use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_ui, labelled, preset_buttons_ui};
+use crate::app::widgets::layout::{errata_ui, labelled, preset_buttons_ui, section_title};
 use crate::app::widgets::matrix::cell_text;
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::staged::{Pictures, Staged};
@@ -808,7 +808,7 @@ impl Lesson for ColourUi {
         ui.separator();
         self.numbers_ui(ui);
         ui.separator();
-        egui::CollapsingHeader::new("Metamers")
+        egui::CollapsingHeader::new(section_title(ui, "Metamers"))
             .id_salt("metamers")
             .default_open(true)
             .show(ui, |ui| self.metamers_ui(ui));

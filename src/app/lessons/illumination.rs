@@ -15,7 +15,7 @@ use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_ui, labelled, reasoning_ui};
+use crate::app::widgets::layout::{errata_ui, labelled, reasoning_ui, section_title};
 use crate::app::widgets::scene_controls::{
     file_ui, light_ui, material_ui, orbit, output_ui, plan_ui, presets_ui, shading_ui, shape_ui,
 };
@@ -470,7 +470,7 @@ impl Lesson for IlluminationUi {
         ui.separator();
         self.probe_ui(ui);
         ui.separator();
-        egui::CollapsingHeader::new("Material")
+        egui::CollapsingHeader::new(section_title(ui, "Material"))
             .id_salt("material")
             .default_open(true)
             .show(ui, |ui| {
@@ -491,32 +491,35 @@ impl Lesson for IlluminationUi {
                 }
                 reasoning_ui(ui, &SHININESS, |_| {});
             });
-        egui::CollapsingHeader::new(format!("Lights ({})", self.lesson.scene.lights.len()))
-            .id_salt("lights")
-            .show(ui, |ui| {
-                reasoning_ui(ui, &ATTENUATION, |_| {});
-                let mut remove = None;
-                for (i, light) in self.lesson.scene.lights.iter_mut().enumerate() {
-                    if light_ui(ui, i, light) {
-                        remove = Some(i);
-                    }
-                    ui.separator();
+        egui::CollapsingHeader::new(section_title(
+            ui,
+            format!("Lights ({})", self.lesson.scene.lights.len()),
+        ))
+        .id_salt("lights")
+        .show(ui, |ui| {
+            reasoning_ui(ui, &ATTENUATION, |_| {});
+            let mut remove = None;
+            for (i, light) in self.lesson.scene.lights.iter_mut().enumerate() {
+                if light_ui(ui, i, light) {
+                    remove = Some(i);
                 }
-                if let Some(i) = remove {
-                    self.lesson.scene.lights.remove(i);
-                }
-                if self.lesson.scene.lights.len() < crate::scene::MAX_LIGHTS {
-                    ui.horizontal_wrapped(|ui| {
-                        ui.label("Add");
-                        for (name, light) in light_presets() {
-                            if ui.button(name).clicked() {
-                                self.lesson.scene.lights.push(light);
-                            }
+                ui.separator();
+            }
+            if let Some(i) = remove {
+                self.lesson.scene.lights.remove(i);
+            }
+            if self.lesson.scene.lights.len() < crate::scene::MAX_LIGHTS {
+                ui.horizontal_wrapped(|ui| {
+                    ui.label("Add");
+                    for (name, light) in light_presets() {
+                        if ui.button(name).clicked() {
+                            self.lesson.scene.lights.push(light);
                         }
-                    });
-                }
-            });
-        egui::CollapsingHeader::new("Output and gamma")
+                    }
+                });
+            }
+        });
+        egui::CollapsingHeader::new(section_title(ui, "Output and gamma"))
             .id_salt("output")
             .show(ui, |ui| output_ui(ui, &mut self.lesson.scene));
         ui.separator();

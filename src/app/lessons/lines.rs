@@ -13,7 +13,9 @@ use crate::app::preview::Preview;
 use crate::app::widgets::canvas::texels_per_point;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{ViewRequest, bottom_split_ui, errata_ui, view_toolbar_ui};
+use crate::app::widgets::layout::{
+    ViewRequest, bottom_split_ui, errata_ui, section_title, view_toolbar_ui,
+};
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
 use crate::app::widgets::readout::Readout;
@@ -168,11 +170,14 @@ impl LinesUi {
             "Overlay the line drawn backwards (to → from)",
         )
         .on_hover_text("Rings mark the reversed line's pixels; thick rings mark where it differs");
-        egui::CollapsingHeader::new("Why the notes' rule is not reversible, and the fix")
-            .id_salt("why-reversible")
-            .show(ui, |ui| {
-                ui.label(
-                    "At a tie the midpoint M lies exactly on the line, so both candidates are \
+        egui::CollapsingHeader::new(section_title(
+            ui,
+            "Why the notes' rule is not reversible, and the fix",
+        ))
+        .id_salt("why-reversible")
+        .show(ui, |ui| {
+            ui.label(
+                "At a tie the midpoint M lies exactly on the line, so both candidates are \
                      equally close. The notes treat d = 0 like d > 0 and take the diagonal step: \
                      ties round away from the start. Drawn backwards, 'away from the start' is the \
                      other way, so the same tie picks the other pixel. The symmetric rule decides \
@@ -180,8 +185,8 @@ impl LinesUi {
                      both directions agree. The notes' rule is the default, so the pixels match \
                      Figure 1; choose symmetric when a line must look the same drawn either way. \
                      Compare the 'Slope ½ (ties)' and 'Slope ½, symmetric fix' presets.",
-                );
-            });
+            );
+        });
     }
 
     fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2) {
@@ -397,7 +402,7 @@ impl Lesson for LinesUi {
             .last_canvas
             .map_or(DVec2::new(800.0, 500.0), |c| c.size.as_dvec2())
             / ui.ctx().pixels_per_point() as f64;
-        egui::CollapsingHeader::new("Prepared cases")
+        egui::CollapsingHeader::new(section_title(ui, "Prepared cases"))
             .id_salt("lines-presets")
             .default_open(true)
             .show(ui, |ui| {
@@ -406,11 +411,11 @@ impl Lesson for LinesUi {
                     ui.label(RichText::new(note).italics());
                 }
             });
-        egui::CollapsingHeader::new("Endpoints")
+        egui::CollapsingHeader::new(section_title(ui, "Endpoints"))
             .id_salt("lines-endpoints")
             .default_open(true)
             .show(ui, |ui| self.endpoints_ui(ui));
-        egui::CollapsingHeader::new("Ties and reversibility")
+        egui::CollapsingHeader::new(section_title(ui, "Ties and reversibility"))
             .id_salt("lines-ties")
             .default_open(true)
             .show(ui, |ui| self.tie_ui(ui, env.timings));

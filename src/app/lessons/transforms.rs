@@ -16,7 +16,9 @@ use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_notes_ui, labelled, preset_buttons_ui, reasoning_ui};
+use crate::app::widgets::layout::{
+    errata_notes_ui, labelled, preset_buttons_ui, reasoning_ui, section_title,
+};
 use crate::app::widgets::matrix::{cell_text, matrix_edit_ui, matrix_ui};
 use crate::canvas::affine::AffineCanvas;
 use crate::canvas::palette::Palette;
@@ -287,7 +289,7 @@ impl TransformsUi {
                 }
             }
         });
-        egui::CollapsingHeader::new("Each step's matrix")
+        egui::CollapsingHeader::new(section_title(ui, "Each step's matrix"))
             .id_salt("step-matrices")
             .show(ui, |ui| {
                 for step in &self.lesson.steps {
@@ -476,7 +478,7 @@ impl TransformsUi {
             "A translation adds its column times w: points (w = 1) move, vectors (w = 0) do not. \
              Rotations and scales act on both.",
         );
-        egui::CollapsingHeader::new("p traced through the factors")
+        egui::CollapsingHeader::new(section_title(ui, "p traced through the factors"))
             .id_salt("point-trace")
             .default_open(self.lesson.compare_reversed)
             .show(ui, |ui| {
@@ -848,13 +850,16 @@ impl Lesson for TransformsUi {
                 ui.separator();
                 self.product_ui(ui);
                 ui.separator();
-                egui::CollapsingHeader::new("Inverse of the product")
+                egui::CollapsingHeader::new(section_title(ui, "Inverse of the product"))
                     .id_salt("inverse")
                     .show(ui, |ui| self.inverse_ui(ui));
-                egui::CollapsingHeader::new("Numerical drift of composed rotations")
-                    .id_salt("drift")
-                    .show(ui, |ui| self.drift_ui(ui));
-                egui::CollapsingHeader::new("Points versus vectors")
+                egui::CollapsingHeader::new(section_title(
+                    ui,
+                    "Numerical drift of composed rotations",
+                ))
+                .id_salt("drift")
+                .show(ui, |ui| self.drift_ui(ui));
+                egui::CollapsingHeader::new(section_title(ui, "Points versus vectors"))
                     .id_salt("points-vectors")
                     .default_open(true)
                     .show(ui, |ui| self.point_vector_ui(ui));

@@ -76,9 +76,24 @@ pub fn view_toolbar_ui(
     request
 }
 
+/// A collapsing section's `text`, laid out to wrap at the width left in `ui`. egui lays a
+/// section's title out on one line, and a title wider than the panel widens the panel's layout
+/// for everything after it: every later label then wraps past the panel's edge.
+pub fn section_title(ui: &egui::Ui, text: impl Into<egui::WidgetText>) -> egui::WidgetText {
+    let spacing = ui.spacing();
+    let width = ui.available_width() - spacing.indent - spacing.button_padding.x;
+    let galley = text.into().into_galley(
+        ui,
+        Some(egui::TextWrapMode::Wrap),
+        width,
+        egui::TextStyle::Button,
+    );
+    egui::WidgetText::from(galley)
+}
+
 /// The lesson's errata: each claim of the notes with what is right instead.
 pub fn errata_ui(ui: &mut egui::Ui, id: &str, title: &str, errata: &[(&str, &str)]) {
-    egui::CollapsingHeader::new(title)
+    egui::CollapsingHeader::new(section_title(ui, title))
         .id_salt(id)
         .show(ui, |ui| {
             for (claim, correction) in errata {
@@ -92,7 +107,7 @@ pub fn errata_ui(ui: &mut egui::Ui, id: &str, title: &str, errata: &[(&str, &str
 /// A piece of the notes' reasoning, collapsed under its title beside the control it explains;
 /// `below` adds to the open body (a button that loads a scene, say).
 pub fn reasoning_ui(ui: &mut egui::Ui, reasoning: &Reasoning, below: impl FnOnce(&mut egui::Ui)) {
-    egui::CollapsingHeader::new(reasoning.title)
+    egui::CollapsingHeader::new(section_title(ui, reasoning.title))
         .id_salt(reasoning.title)
         .show(ui, |ui| {
             ui.label(reasoning.body);
@@ -102,7 +117,7 @@ pub fn reasoning_ui(ui: &mut egui::Ui, reasoning: &Reasoning, below: impl FnOnce
 
 /// The lesson's errata as paragraphs, each naming the notes' claim and the correction.
 pub fn errata_notes_ui(ui: &mut egui::Ui, id: &str, title: &str, errata: &[&str]) {
-    egui::CollapsingHeader::new(title)
+    egui::CollapsingHeader::new(section_title(ui, title))
         .id_salt(id)
         .show(ui, |ui| {
             for erratum in errata {

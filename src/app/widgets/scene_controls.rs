@@ -7,7 +7,7 @@ use egui::RichText;
 
 use crate::app::files::{self, Inbox, OpenField};
 use crate::app::widgets::field;
-use crate::app::widgets::layout::labelled;
+use crate::app::widgets::layout::{labelled, section_title};
 use crate::lessons::illumination::material_presets;
 use crate::num;
 use crate::scene::{
@@ -22,7 +22,7 @@ use crate::space::COORDINATE_RANGE;
 /// The prepared scenes as buttons; returns the description of the one clicked.
 pub fn presets_ui(ui: &mut egui::Ui, id: &str, scene: &mut Scene) -> Option<String> {
     let mut chosen = None;
-    egui::CollapsingHeader::new("Prepared scenes")
+    egui::CollapsingHeader::new(section_title(ui, "Prepared scenes"))
         .id_salt(id)
         .default_open(true)
         .show(ui, |ui| {
@@ -185,9 +185,11 @@ pub fn material_ui(ui: &mut egui::Ui, technique: Technique, material: &mut Mater
     reads(ui, MaterialInput::Shininess, &mut |ui| {
         ui.horizontal_wrapped(|ui| {
             let label = ui.label("Shininess σ (n)");
-            // Four decades (1 to 10⁴, and 0 at the far left) on a long track: about 55 points
-            // per decade, so a drag moves σ smoothly instead of jumping to 0.
-            ui.spacing_mut().slider_width = 220.0;
+            // Four decades (1 to 10⁴, and 0 at the far left) on a long track, up to 55 points
+            // per decade, so a drag moves σ smoothly instead of jumping to 0; as long as the
+            // row has room for it beside its value (a wider row would widen the panel's layout).
+            let room = ui.available_width() - 4.0 * ui.spacing().interact_size.x;
+            ui.spacing_mut().slider_width = room.clamp(100.0, 220.0);
             ui.add(
                 field::slider(&mut material.shininess, 0.0..=MAX_EXPONENT.min(10_000.0))
                     .logarithmic(1.0)
