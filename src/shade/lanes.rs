@@ -397,14 +397,14 @@ fn unit(v: &[L; 3]) -> ([L; 3], L) {
         len[i] = if ok { l } else { 0.0 };
         inv[i] = if ok { 1.0 / l } else { 0.0 };
     }
-    let u = std::array::from_fn(|k| {
-        let mut u = [0.0; LANES];
+    let mut u = [[0.0; LANES]; 3];
+    for (u, v) in u.iter_mut().zip(v) {
         for i in 0..LANES {
             // Selected, not multiplied by 0: a NaN component times 0 is still NaN.
-            u[i] = if len[i] > 0.0 { v[k][i] * inv[i] } else { 0.0 };
+            let x = v[i] * inv[i];
+            u[i] = if len[i] > 0.0 { x } else { 0.0 };
         }
-        u
-    });
+    }
     (u, len)
 }
 

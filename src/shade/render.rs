@@ -258,6 +258,17 @@ struct ObjectGeometry {
 }
 
 impl ObjectGeometry {
+    /// The eye-space point and the interpolated (not yet unit) normal at barycentrics `beta`
+    /// of triangle `tri`: one expression for the lanes, the reference and the probe, so all
+    /// three get the same bits.
+    #[inline]
+    fn at(&self, [i, j, k]: [u32; 3], beta: &[f64; 3]) -> (DVec3, DVec3) {
+        let mix = |v: &[DVec3]| {
+            v[i as usize] * beta[0] + v[j as usize] * beta[1] + v[k as usize] * beta[2]
+        };
+        (mix(&self.p_eye), mix(&self.n_eye))
+    }
+
     fn face(&self, t: [u32; 3]) -> (DVec3, DVec3) {
         let [a, b, c] = t.map(|i| self.p_eye[i as usize]);
         let n = (b - a).cross(c - a).normalize_or_zero();
@@ -642,7 +653,7 @@ impl Lighting {
             return;
         }
         let mut counts = TermCounts::default();
-        let c = &mut self.counters;
+        let mut c = Counters::default();
         match self.shading {
             Shading::Flat => {
                 // The pieces of one clipped triangle are consecutive and share its colour.
@@ -672,26 +683,24 @@ impl Lighting {
                     .iter()
                     .map(|o| vec![None; o.p_eye.len()])
                     .collect();
+                let mut corners = Vec::with_capacity(geometry.prepared.len());
                 for prep in &geometry.prepared {
                     let object = &geometry.objects[prep.object];
                     let tri = object.mesh.triangles[prep.triangle];
                     let mut corner = |i: u32| {
                         *lit[prep.object][i as usize].get_or_insert_with(|| {
-                            let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
                             c.vertex_lightings += 1;
-                            let sum = self.shaders[prep.object].shade(p, n, &mut counts);
-                            c.overflow_rule += 1;
-                            let (after, _) = apply_overflow(sum, self.overflow);
-                            (after, sane_max(sum))
+                            self.vertex_colour(prep.object, object, i, &mut c, &mut counts)
                         })
                     };
-                    let corners = [corner(tri[0]), corner(tri[1]), corner(tri[2])];
-                    self.corners.push(corners);
+                    corners.push([corner(tri[0]), corner(tri[1]), corner(tri[2])]);
                 }
+                self.corners = corners;
             }
             Shading::Phong => {}
         }
         c.terms.add(&counts);
+        self.counters.add(&c);
     }
 
     /// Shades rows `y0..` (as many as `seen` holds) from what each pixel shows, then
@@ -722,28 +731,31 @@ impl Lighting {
         for (row, ((seen, overflow), rgba)) in rows.enumerate() {
             let y = y0 + row;
             let colour = &mut colour[..seen.len()];
+            // The background everywhere first; the row's shading writes its covered pixels.
+            colour.fill(self.background);
+            overflow.fill(false);
+            let n = covered(seen).count() as u64;
+            shaded += n;
             let factors = row * per_row..(row + 1) * per_row;
-            shaded += match (self.shading, self.all_stages, &mut relit) {
+            match (self.shading, self.all_stages, &mut relit) {
                 (Shading::Phong, false, Relit::Relight(f)) if in_lanes => {
-                    let n = self.relight_row(geometry, seen, colour, overflow, &f[factors]);
+                    self.relight_row(geometry, seen, colour, overflow, &f[factors]);
                     c.pixels_relit += n;
                     c.overflow_rule += n;
-                    n
                 }
                 (Shading::Phong, false, Relit::Record(f)) if in_lanes => {
                     let record = Some(&mut f[factors]);
-                    self.phong_row(geometry, y, seen, colour, overflow, record, c, &mut counts)
+                    self.phong_row(geometry, y, seen, colour, overflow, record, c, &mut counts);
                 }
                 (Shading::Phong, false, _) if in_lanes => {
-                    self.phong_row(geometry, y, seen, colour, overflow, None, c, &mut counts)
+                    self.phong_row(geometry, y, seen, colour, overflow, None, c, &mut counts);
                 }
                 (Shading::Gouraud, false, _) => {
-                    let n = self.gouraud_row(geometry, y, seen, colour, overflow);
+                    self.gouraud_row(geometry, y, seen, colour, overflow);
                     c.colour_interpolations += n;
-                    n
                 }
                 _ => self.fragment_row(geometry, y, seen, colour, overflow, c, &mut counts),
-            };
+            }
             self.post_process(y as i32, w, colour, rgba, c);
         }
         c.pixels_shaded += shaded;
@@ -751,7 +763,7 @@ impl Lighting {
     }
 
     /// Row `y` a fragment at a time: flat shading's face colours, and the f64 reference and
-    /// all-stages paths. Returns the pixels shaded.
+    /// all-stages paths.
     #[allow(clippy::too_many_arguments)]
     fn fragment_row(
         &self,
@@ -762,36 +774,23 @@ impl Lighting {
         overflow: &mut [bool],
         c: &mut Counters,
         counts: &mut TermCounts,
-    ) -> u64 {
+    ) {
         // Flat shading's fast path needs no attribute, only the face's colour.
         let flat_fast = self.shading == Shading::Flat && !self.all_stages;
-        let mut shaded = 0;
-        for (x, (&s, (col, over))) in seen
-            .iter()
-            .zip(colour.iter_mut().zip(overflow.iter_mut()))
-            .enumerate()
-        {
-            let Some(index) = s.checked_sub(1) else {
-                (*col, *over) = (self.background, false);
-                continue;
+        for (x, index) in covered(seen) {
+            (colour[x], overflow[x]) = if flat_fast {
+                self.flat[index]
+            } else {
+                let prep = &geometry.prepared[index];
+                let object = &geometry.objects[prep.object];
+                let tri = object.mesh.triangles[prep.triangle];
+                let beta = prep.beta(IVec2::new(x as i32, y as i32));
+                self.shade_fragment(object, tri, prep, &beta, c, counts)
             };
-            shaded += 1;
-            let index = index as usize;
-            if flat_fast {
-                (*col, *over) = self.flat[index];
-                continue;
-            }
-            let prep = &geometry.prepared[index];
-            let object = &geometry.objects[prep.object];
-            let tri = object.mesh.triangles[prep.triangle];
-            let beta = prep.beta(IVec2::new(x as i32, y as i32));
-            (*col, *over) = self.shade_fragment(object, tri, prep, &beta, c, counts);
         }
-        shaded
     }
 
-    /// Gouraud shading of row `y`: each pixel mixes its triangle's corner colours. Returns
-    /// the pixels shaded.
+    /// Gouraud shading of row `y`: each pixel mixes its triangle's corner colours.
     fn gouraud_row(
         &self,
         geometry: &Geometry,
@@ -799,26 +798,33 @@ impl Lighting {
         seen: &[u32],
         colour: &mut [DVec3],
         overflow: &mut [bool],
-    ) -> u64 {
-        let mut shaded = 0;
-        for (x, &s) in seen.iter().enumerate() {
-            let Some(index) = s.checked_sub(1) else {
-                (colour[x], overflow[x]) = (self.background, false);
-                continue;
-            };
-            shaded += 1;
-            let index = index as usize;
+    ) {
+        for (x, index) in covered(seen) {
             let beta = geometry.prepared[index].beta(IVec2::new(x as i32, y as i32));
             let [a, b, d] = &self.corners[index];
             colour[x] = a.0 * beta[0] + b.0 * beta[1] + d.0 * beta[2];
             overflow[x] = a.1 * beta[0] + b.1 * beta[1] + d.1 * beta[2] > 1.0;
         }
-        shaded
+    }
+
+    /// Gouraud's colour at vertex `i` of object `o` (after the overflow rule) and its sum's
+    /// largest component, which the pixels between vertices interpolate.
+    fn vertex_colour(
+        &self,
+        o: usize,
+        object: &ObjectGeometry,
+        i: u32,
+        c: &mut Counters,
+        counts: &mut TermCounts,
+    ) -> (DVec3, f64) {
+        let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
+        let sum = self.shaders[o].shade(p, n, counts);
+        c.overflow_rule += 1;
+        (apply_overflow(sum, self.overflow).0, sane_max(sum))
     }
 
     /// Phong shading of row `y` in f32 lanes: the points of one object gathered eight at a
     /// time (position and normal interpolated in f64, as the reference does), lit together.
-    /// Returns the pixels shaded.
     #[allow(clippy::too_many_arguments)]
     fn phong_row(
         &self,
@@ -830,16 +836,10 @@ impl Lighting {
         mut record: Option<&mut [Factors]>,
         c: &mut Counters,
         counts: &mut TermCounts,
-    ) -> u64 {
+    ) {
         let mut batch = Batch::default();
-        let mut shaded = 0;
-        for (x, &s) in seen.iter().enumerate() {
-            let Some(index) = s.checked_sub(1) else {
-                (colour[x], overflow[x]) = (self.background, false);
-                continue;
-            };
-            shaded += 1;
-            let prep = &geometry.prepared[index as usize];
+        for (x, index) in covered(seen) {
+            let prep = &geometry.prepared[index];
             if batch.count > 0 && batch.object != prep.object {
                 self.flush(
                     &mut batch,
@@ -851,13 +851,8 @@ impl Lighting {
                 );
             }
             let object = &geometry.objects[prep.object];
-            let tri = object.mesh.triangles[prep.triangle];
             let beta = prep.beta(IVec2::new(x as i32, y as i32));
-            let [i, j, k] = [tri[0] as usize, tri[1] as usize, tri[2] as usize];
-            let p =
-                object.p_eye[i] * beta[0] + object.p_eye[j] * beta[1] + object.p_eye[k] * beta[2];
-            let n =
-                object.n_eye[i] * beta[0] + object.n_eye[j] * beta[1] + object.n_eye[k] * beta[2];
+            let (p, n) = object.at(object.mesh.triangles[prep.triangle], &beta);
             let lane = batch.count;
             for (axis, (pv, nv)) in [(p.x, n.x), (p.y, n.y), (p.z, n.z)].into_iter().enumerate() {
                 batch.points.p[axis][lane] = pv as f32;
@@ -880,11 +875,10 @@ impl Lighting {
         if batch.count > 0 {
             self.flush(&mut batch, colour, overflow, record, c, counts);
         }
-        shaded
     }
 
     /// Phong shading of one row from the light factors a re-shade kept: only colours or the
-    /// shininess changed since. Returns the pixels re-lit.
+    /// shininess changed since.
     fn relight_row(
         &self,
         geometry: &Geometry,
@@ -892,19 +886,13 @@ impl Lighting {
         colour: &mut [DVec3],
         overflow: &mut [bool],
         factors: &[Factors],
-    ) -> u64 {
+    ) {
         let l = self.factor_count;
         // Up to eight points of one object, re-lit together as `phong_row` batches them.
         let mut kept = [Factors::default(); LANES * crate::scene::MAX_LIGHTS];
         let (mut xs, mut count, mut object) = ([0usize; LANES], 0, 0);
-        let mut relit = 0;
-        for (x, &s) in seen.iter().enumerate() {
-            let Some(index) = s.checked_sub(1) else {
-                (colour[x], overflow[x]) = (self.background, false);
-                continue;
-            };
-            relit += 1;
-            let o = geometry.prepared[index as usize].object;
+        for (x, index) in covered(seen) {
+            let o = geometry.prepared[index].object;
             if count == LANES || (count > 0 && o != object) {
                 self.relight_batch(&xs[..count], object, &kept, colour, overflow);
                 count = 0;
@@ -916,7 +904,6 @@ impl Lighting {
         if count > 0 {
             self.relight_batch(&xs[..count], object, &kept, colour, overflow);
         }
-        relit
     }
 
     /// Re-lights the points at columns `xs` of `object` from their `kept` factors.
@@ -988,10 +975,6 @@ impl Lighting {
         counts: &mut TermCounts,
     ) -> (DVec3, bool) {
         let shader = &self.shaders[prep.object];
-        // Indexing written out: array maps are not always inlined in this hot loop.
-        let mix = |v: &[DVec3], [i, j, k]: [u32; 3]| {
-            v[i as usize] * beta[0] + v[j as usize] * beta[1] + v[k as usize] * beta[2]
-        };
         match self.shading {
             Shading::Flat => {
                 c.pixel_lightings += 1;
@@ -1002,12 +985,7 @@ impl Lighting {
             }
             Shading::Gouraud => {
                 c.pixel_lightings += 1;
-                let mut vertex = |i: u32| {
-                    let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
-                    let sum = shader.shade(p, n, counts);
-                    c.overflow_rule += 1;
-                    (apply_overflow(sum, self.overflow).0, sane_max(sum))
-                };
+                let mut vertex = |i| self.vertex_colour(prep.object, object, i, c, counts);
                 let v = [vertex(tri[0]), vertex(tri[1]), vertex(tri[2])];
                 c.colour_interpolations += 1;
                 let colour = v[0].0 * beta[0] + v[1].0 * beta[1] + v[2].0 * beta[2];
@@ -1016,8 +994,8 @@ impl Lighting {
             }
             Shading::Phong => {
                 c.normal_interpolations += 1;
-                let p = mix(&object.p_eye, tri);
-                let n = mix(&object.n_eye, tri).normalize_or_zero();
+                let (p, n) = object.at(tri, beta);
+                let n = n.normalize_or_zero();
                 c.pixel_lightings += 1;
                 let sum = shader.shade(p, n, counts);
                 c.overflow_rule += 1;
@@ -1072,6 +1050,13 @@ impl Lighting {
             px.copy_from_slice(&[encoder.code(v.x), encoder.code(v.y), encoder.code(v.z), 255]);
         }
     }
+}
+
+/// The covered pixels of a row of the visibility buffer: (column, prepared triangle).
+fn covered(seen: &[u32]) -> impl Iterator<Item = (usize, usize)> + '_ {
+    seen.iter()
+        .enumerate()
+        .filter_map(|(x, &s)| s.checked_sub(1).map(|i| (x, i as usize)))
 }
 
 /// Points of one object waiting to be lit together.
@@ -1847,26 +1832,26 @@ fn probe_seen(
     let tri = object.mesh.triangles[prep.triangle];
     let beta = prep.beta(pixel);
     let (width, height) = (geometry.width, geometry.height);
-    let mix = |v: [DVec3; 3]| v[0] * beta[0] + v[1] * beta[1] + v[2] * beta[2];
-    let point = mix(tri.map(|i| object.p_eye[i as usize]));
+    let (point, normal) = object.at(tri, &beta);
+    let normal = normal.normalize_or_zero();
     let (eval_p, n, breakdown) = match scene.shading {
         Shading::Flat => {
             let (p, n) = object.face(tri);
             (p, n, shader.breakdown(p, n, scene.overflow))
         }
-        Shading::Phong => {
-            let n = mix(tri.map(|i| object.n_eye[i as usize])).normalize_or_zero();
-            (point, n, shader.breakdown(point, n, scene.overflow))
-        }
+        Shading::Phong => (
+            point,
+            normal,
+            shader.breakdown(point, normal, scene.overflow),
+        ),
         Shading::Gouraud => {
             let parts = tri.map(|i| {
                 let (p, n) = (object.p_eye[i as usize], object.n_eye[i as usize]);
                 shader.breakdown(p, n, scene.overflow)
             });
-            let n = mix(tri.map(|i| object.n_eye[i as usize])).normalize_or_zero();
             (
                 point,
-                n,
+                normal,
                 Breakdown::interpolate([&parts[0], &parts[1], &parts[2]], beta),
             )
         }
