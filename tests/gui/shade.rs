@@ -42,7 +42,8 @@ fn technique_7() -> (
 ) {
     let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 1400.0));
     harness.get_by_label("Techniques").click();
-    harness.run();
+    // The scene renders in the background: run-until-settled would fail while it runs.
+    settle(&mut harness, illumination_busy);
     harness.get_by_label("Technique #7").click();
     settle(&mut harness, illumination_busy);
     let shown = harness
@@ -214,7 +215,7 @@ fn sliders_a_technique_does_not_read_are_disabled() {
     );
     assert!(!disabled(&harness, "Diffuse O_d"), "OpenGL reads O_d");
     harness.get_by_label("Technique #3").click();
-    harness.run();
+    settle(&mut harness, illumination_busy);
     assert!(!disabled(&harness, "k_d (diffuse)"));
     assert!(!disabled(&harness, "k_a (ambient)"));
     assert!(disabled(&harness, "k_s (specular)"));
