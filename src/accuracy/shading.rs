@@ -19,8 +19,9 @@
 //! another thread costs a scheduler wait on a busy machine, milliseconds that would swamp it.
 //!
 //! Variant names: `flat 8×16`, `gouraud 8×16`, `phong 8×16` ([`variant_name`]), and
-//! `phong 8×16 f64`: Phong with its per-pixel lighting in the f64 reference instead of the
-//! renderer's f32 lanes, so the table shows what the lanes save and what they cost.
+//! `gouraud 8×16 f64`, `phong 8×16 f64`: the pixels' interpolation (and Phong's lighting) in
+//! the f64 reference instead of the renderer's f32 lanes, so the table shows what the lanes
+//! save and what they cost.
 
 use glam::{DVec3, DVec4};
 
@@ -172,10 +173,12 @@ pub(super) fn offers(quick: bool) -> Vec<Offer> {
     } else {
         (256, &LEVELS)
     };
-    // Phong twice: in the renderer's f32 lanes, and in the f64 reference they replace.
+    // Gouraud and Phong twice: in the renderer's f32 lanes, and in the f64 reference they
+    // replace. (Flat shading's pixels copy a face's colour: no per-pixel arithmetic.)
     let modes = [
         (Shading::Flat, Precision::Lanes),
         (Shading::Gouraud, Precision::Lanes),
+        (Shading::Gouraud, Precision::Reference),
         (Shading::Phong, Precision::Lanes),
         (Shading::Phong, Precision::Reference),
     ];

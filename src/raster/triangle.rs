@@ -287,40 +287,97 @@ impl<const N: usize> TriangleSetup<N> {
         (self.min.y, self.max.y)
     }
 
+    /// Calls `f(y, first, last)` with the covered pixels `first..=last` of every row `y` in
+    /// `row_from..row_to` (exclusive) that has any, top to bottom: each row's span solved from
+    /// the three edge functions (exact integers, so the same pixels as testing each one of the
+    /// bounding box).
+    pub fn spans(&self, row_from: i32, row_to: i32, mut f: impl FnMut(i32, i32, i32)) {
+        self.scan_rows(row_from, row_to, |y, from, to, _| {
+            f(y, self.min.x + from as i32, self.min.x + to as i32);
+        });
+    }
+
     /// Calls `f` for every covered pixel in rows `row_from..row_to` (exclusive), left to right,
     /// top to bottom.
     pub fn scan(&self, row_from: i32, row_to: i32, mut f: impl FnMut(Fragment)) {
+        let step_x = self.steps().0;
+        self.scan_rows(row_from, row_to, |y, from, to, mut e| {
+            for k in from..=to {
+                f(self.fragment(IVec2::new(self.min.x + k as i32, y), e));
+                for k in 0..3 {
+                    e[k] += step_x[k];
+                }
+            }
+        });
+    }
+
+    /// Each edge function's step per pixel in x and in y.
+    fn steps(&self) -> ([i64; 3], [i64; 3]) {
+        let [v0, v1, v2] = self.fixed;
+        let edges = [(v1, v2), (v2, v0), (v0, v1)];
+        (
+            edges.map(|(a, b)| -(b[1] - a[1]) * ONE),
+            edges.map(|(a, b)| (b[0] - a[0]) * ONE),
+        )
+    }
+
+    /// The biased edge functions at `pixel`.
+    #[inline]
+    fn edges_at(&self, pixel: IVec2) -> [i64; 3] {
+        let [v0, v1, v2] = self.fixed;
+        let p = [
+            i64::from(pixel.x) * ONE + HALF,
+            i64::from(pixel.y) * ONE + HALF,
+        ];
+        [
+            edge(v1, v2, p) + self.bias[0],
+            edge(v2, v0, p) + self.bias[1],
+            edge(v0, v1, p) + self.bias[2],
+        ]
+    }
+
+    /// Calls `f(y, from, to, e)` for every row with covered pixels, `from..=to` counted from
+    /// the bounding box's left and `e` the edge functions at `from`.
+    #[inline(always)]
+    fn scan_rows(&self, row_from: i32, row_to: i32, mut f: impl FnMut(i32, i64, i64, [i64; 3])) {
         let (y0, y1) = (self.min.y.max(row_from), self.max.y.min(row_to - 1));
         if y0 > y1 {
             return;
         }
-        let [v0, v1, v2] = self.fixed;
-        let edges = [(v1, v2), (v2, v0), (v0, v1)];
-        // Steps of each edge function per pixel in x and in y.
-        let step_x = edges.map(|(a, b)| -(b[1] - a[1]) * ONE);
-        let step_y = edges.map(|(a, b)| (b[0] - a[0]) * ONE);
-        let start = [
-            i64::from(self.min.x) * ONE + HALF,
-            i64::from(y0) * ONE + HALF,
-        ];
-        let mut row = [0usize, 1, 2].map(|k| edge(edges[k].0, edges[k].1, start) + self.bias[k]);
+        let (step_x, step_y) = self.steps();
+        let mut row = self.edges_at(IVec2::new(self.min.x, y0));
         let last = i64::from(self.max.x - self.min.x);
         for y in y0..=y1 {
-            // The covered span of the row, solved from the three edge functions (exact
-            // integers, so the same pixels as testing each one of the bounding box).
             if let Some((from, to)) = span(row, step_x, last) {
-                let mut e = [0, 1, 2].map(|k| row[k] + from * step_x[k]);
-                for k in from..=to {
-                    f(self.fragment(IVec2::new(self.min.x + k as i32, y), e));
-                    for k in 0..3 {
-                        e[k] += step_x[k];
-                    }
-                }
+                f(y, from, to, [0, 1, 2].map(|k| row[k] + from * step_x[k]));
             }
             for k in 0..3 {
                 row[k] += step_y[k];
             }
         }
+    }
+
+    /// The planes of the attributes over `w`, which are affine on the screen (so is `1/w`, and
+    /// perspective-correct interpolation divides one by the other; when the attributes are
+    /// barycentrics, their sum is `1/w`): for each attribute, its value at the centre of the
+    /// bounding box's first pixel (returned too) and its steps per pixel in x and in y, from
+    /// the same edge functions as the scan.
+    pub fn planes(&self) -> (IVec2, [[f64; 3]; N]) {
+        let (step_x, step_y) = self.steps();
+        let e = self.edges_at(self.min);
+        let at = |k: usize| {
+            [
+                (e[k] - self.bias[k]) as f64 * self.inv_area,
+                step_x[k] as f64 * self.inv_area,
+                step_y[k] as f64 * self.inv_area,
+            ]
+        };
+        let b = [at(0), at(1), at(2)];
+        let attributes = std::array::from_fn(|j| {
+            let c = self.vertices.map(|v| v.inv_w * v.varyings[j]);
+            [0, 1, 2].map(|i| b[0][i] * c[0] + b[1][i] * c[1] + b[2][i] * c[2])
+        });
+        (self.min, attributes)
     }
 
     /// The fragment at `pixel` from its biased edge values `e`.
@@ -349,17 +406,7 @@ impl<const N: usize> TriangleSetup<N> {
     /// gets its barycentrics back from here.
     #[inline]
     pub fn fragment_at(&self, pixel: IVec2) -> Fragment {
-        let [v0, v1, v2] = self.fixed;
-        let p = [
-            i64::from(pixel.x) * ONE + HALF,
-            i64::from(pixel.y) * ONE + HALF,
-        ];
-        let e = [
-            edge(v1, v2, p) + self.bias[0],
-            edge(v2, v0, p) + self.bias[1],
-            edge(v0, v1, p) + self.bias[2],
-        ];
-        self.fragment(pixel, e)
+        self.fragment(pixel, self.edges_at(pixel))
     }
 
     /// The perspective-correct weights `(b_k / w_k) / Σ_j (b_j / w_j)` of a fragment's
@@ -839,6 +886,37 @@ mod tests {
             if let Some(setup) = TriangleSetup::new(screen_v, 32, 32, Cull::None) {
                 setup.scan(0, 32, |f| assert_eq!(setup.fragment_at(f.pixel), f));
             }
+        }
+
+        #[test]
+        fn the_planes_over_w_give_the_perspective_correct_attributes(
+            a in prop::array::uniform2(-8.0f64..40.0),
+            b in prop::array::uniform2(-8.0f64..40.0),
+            c in prop::array::uniform2(-8.0f64..40.0),
+            w in prop::array::uniform3(0.01f64..100.0),
+        ) {
+            // Barycentric varyings, so the planes' sum is 1/w and their ratios the weights.
+            let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+            let v = [DVec2::from(a), DVec2::from(b), DVec2::from(c)];
+            let screen_v = [0, 1, 2].map(|k| ScreenVertex {
+                position: v[k],
+                z: 0.0,
+                inv_w: 1.0 / w[k],
+                varyings: identity[k],
+            });
+            let Some(setup) = TriangleSetup::new(screen_v, 32, 32, Cull::None) else {
+                return Ok(());
+            };
+            let (origin, planes) = setup.planes();
+            setup.scan(0, 32, |f| {
+                let (dx, dy) = (f64::from(f.pixel.x - origin.x), f64::from(f.pixel.y - origin.y));
+                let q = planes.map(|[at, sx, sy]| at + dx * sx + dy * sy);
+                let sum = q[0] + q[1] + q[2];
+                let exact = setup.interpolate(&setup.weights(&f.b));
+                for j in 0..3 {
+                    assert!((q[j] / sum - exact[j]).abs() < 1e-9, "{q:?} {exact:?}");
+                }
+            });
         }
     }
 }

@@ -2,8 +2,10 @@
 //! decides what a scene needs computed, and the renderer.
 
 pub mod edit;
+pub mod encode;
 pub mod lanes;
 pub mod lighting;
 pub mod mesh;
 pub mod plan;
+pub mod planes;
 pub mod render;

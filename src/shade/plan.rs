@@ -97,7 +97,8 @@ pub struct LightPlan {
     pub terms: Terms,
 }
 
-/// The arithmetic of the lighting at every pixel (Phong shading).
+/// The arithmetic at every pixel: the perspective-correct barycentrics, Gouraud's colours
+/// and Phong's points, normals and lighting.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 pub enum Precision {
     /// f32, eight points at a time ([`crate::shade::lanes`]): at most one 8-bit level from
@@ -261,6 +262,9 @@ impl Plan {
         }
         if self.runs(Stage::LightPerPixel) {
             text += &format!("per-pixel lighting: {}\n", self.precision.name());
+        }
+        if self.runs(Stage::InterpolateColours) && !self.runs(Stage::LightPerPixel) {
+            text += &format!("colour interpolation: {}\n", self.precision.name());
         }
         if self.lights.is_empty() {
             text += "lights: none evaluated\n";

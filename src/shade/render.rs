@@ -26,18 +26,20 @@ use serde::Serialize;
 use tiny_skia::Pixmap;
 use web_time::Instant;
 
-use crate::colour::rgb::{linear_from_srgb8, srgb_decode};
+use crate::colour::rgb::linear_from_srgb8;
 use crate::error::Error;
 use crate::light::halftone::{clustered_order, level_boundary};
 use crate::raster::triangle::{ClipVertex, Cull, ScreenVertex, TriangleSetup, clip_polygon};
 use crate::scene::{Camera, Output, Overflow, Scene, Shading};
 use crate::shade::edit::{Redo, redo};
+use crate::shade::encode::{Encoder, encoder};
 use crate::shade::lanes::{Factors, LANES, Lanes, Points};
 use crate::shade::lighting::{
     Breakdown, EyeLight, Shader, TermCounts, apply_overflow, luminance, rgb, view_vector,
 };
 use crate::shade::mesh::{Mesh, MeshCache};
 use crate::shade::plan::{Plan, Precision, Stage};
+use crate::shade::planes::Planes;
 use crate::work::{Step, Task};
 
 /// Largest render, pixels per side.
@@ -286,6 +288,9 @@ struct Prepared {
     /// barycentrics are the weights themselves (`w·1 + 0 + 0 = w` exactly), in the setup's
     /// order.
     whole: bool,
+    /// The planes of its perspective-correct barycentrics in f32, for the fast path; `None`
+    /// for a sliver too steep for f32, which takes [`Prepared::beta`] instead.
+    planes: Option<Planes>,
 }
 
 impl Prepared {
@@ -300,6 +305,26 @@ impl Prepared {
             (true, true) => [w[0], w[2], w[1]],
             (true, false) => w,
             (false, _) => self.setup.interpolate(&w),
+        }
+    }
+
+    /// The barycentrics of pixels `(x + i, y)`, `i < LANES`, in f32: from the planes, or
+    /// from the f64 path for a sliver without them.
+    #[inline]
+    fn weights(&self, x: usize, y: usize) -> [[f32; LANES]; 3] {
+        let (x, y) = (x as i32, y as i32);
+        match &self.planes {
+            Some(planes) => planes.weights(x, y),
+            None => {
+                let mut w = [[0.0; LANES]; 3];
+                for i in 0..LANES {
+                    let beta = self.beta(IVec2::new(x + i as i32, y));
+                    for (w, beta) in w.iter_mut().zip(beta) {
+                        w[i] = beta as f32;
+                    }
+                }
+                w
+            }
         }
     }
 }
@@ -382,6 +407,9 @@ struct Lighting {
     /// Gouraud shading's vertex colours (after the overflow rule) and the sum's largest
     /// component, at the corners of each prepared triangle: one load per pixel.
     corners: Vec<[(DVec3, f64); 3]>,
+    /// Whether pixels are interpolated (and Phong's lit) in f32 lanes: [`Precision::Lanes`]
+    /// outside the all-stages path. Phong needs every object's [`Lighting::lanes`] too.
+    f32_lanes: bool,
     shading: Shading,
     overflow: Overflow,
     all_stages: bool,
@@ -391,6 +419,10 @@ struct Lighting {
     halftone: Option<Vec<f32>>,
     halftone_n: u32,
     background: DVec3,
+    background_code: [u8; 4],
+    /// Whether pixels are encoded as they are shaded: in f32 lanes, and none of grey, gamma
+    /// and halftone runs (which need the linear colour first).
+    encoded: bool,
     /// The lighting done once per face or vertex.
     counters: Counters,
 }
@@ -516,6 +548,7 @@ impl Geometry {
                     }
                     c.triangles_rasterized += 1;
                     self.prepared.push(Prepared {
+                        planes: Planes::new(&setup),
                         setup,
                         object: o,
                         triangle: t,
@@ -556,10 +589,12 @@ impl Geometry {
                 });
             } else {
                 // Nothing overlaps (the plan says so): the last fragment is the only one, and
-                // its depth is not needed (`Visibility::at` works it out from the pixel).
-                prep.setup.scan(r0, r1, |f| {
-                    fragments += 1;
-                    seen[(f.pixel.y - r0) as usize * w + f.pixel.x as usize] = id;
+                // its depth is not needed (`Visibility::at` works it out from the pixel), so a
+                // row's span is filled at once.
+                prep.setup.spans(r0, r1, |y, first, last| {
+                    let row = (y - r0) as usize * w;
+                    seen[row + first as usize..=row + last as usize].fill(id);
+                    fragments += (last - first + 1) as u64;
                 });
             }
         }
@@ -580,9 +615,9 @@ impl Lighting {
             _ => 0,
         };
         let shaders = shaders(scene, plan);
-        let in_lanes = scene.shading == Shading::Phong
-            && !plan.all_stages
-            && plan.precision == Precision::Lanes;
+        let background = apply_overflow(DVec3::from(scene.background), Overflow::Clamp).0;
+        let f32_lanes = !plan.all_stages && plan.precision == Precision::Lanes;
+        let in_lanes = scene.shading == Shading::Phong && f32_lanes;
         let lanes: Vec<Option<Lanes>> = shaders
             .iter()
             .zip(&geometry.objects)
@@ -601,6 +636,7 @@ impl Lighting {
             factor_count,
             flat: Vec::new(),
             corners: Vec::new(),
+            f32_lanes,
             shading: scene.shading,
             overflow: scene.overflow,
             all_stages: plan.all_stages,
@@ -611,9 +647,13 @@ impl Lighting {
                 .then(|| clustered_dot_thresholds(halftone_n))
                 .transpose()?,
             halftone_n,
-            background: apply_overflow(DVec3::from(scene.background), Overflow::Clamp).0,
+            background,
+            background_code: encoder().rgba(background),
+            encoded: false,
             counters: Counters::default(),
         };
+        light.encoded =
+            f32_lanes && !light.grey && light.gamma.is_none() && light.halftone.is_none();
         if light.shaders.len() != geometry.objects.len() {
             return Err(Error::Input(
                 "a re-shade needs the scene's objects of its last full render".into(),
@@ -717,9 +757,14 @@ impl Lighting {
         c: &mut Counters,
     ) {
         let w = geometry.width as usize;
-        // One row of colours at a time: a buffer that small is reused by the allocator, where
-        // a band's worth would be fresh pages (faults and clearing) every band of every frame.
-        let mut colour = vec![self.background; w];
+        // One row of colours at a time (none when they go straight to bytes): a buffer that
+        // small is reused by the allocator, where a band's worth would be fresh pages (faults
+        // and clearing) every band of every frame.
+        let mut colour = if self.encoded {
+            Vec::new()
+        } else {
+            vec![self.background; w]
+        };
         let mut counts = TermCounts::default();
         let mut shaded = 0u64;
         let rows = seen
@@ -730,33 +775,49 @@ impl Lighting {
         let per_row = w * self.factor_count;
         for (row, ((seen, overflow), rgba)) in rows.enumerate() {
             let y = y0 + row;
-            let colour = &mut colour[..seen.len()];
+            let colour = &mut colour[..if self.encoded { 0 } else { seen.len() }];
             // The background everywhere first; the row's shading writes its covered pixels.
-            colour.fill(self.background);
+            let mut out = if self.encoded {
+                for px in rgba.chunks_exact_mut(4) {
+                    px.copy_from_slice(&self.background_code);
+                }
+                c.encoded_pixels += w as u64;
+                Sink::Encoded(&mut *rgba, encoder())
+            } else {
+                colour.fill(self.background);
+                Sink::Linear(&mut *colour)
+            };
+            let out = &mut out;
             overflow.fill(false);
             let n = covered(seen).count() as u64;
             shaded += n;
             let factors = row * per_row..(row + 1) * per_row;
             match (self.shading, self.all_stages, &mut relit) {
                 (Shading::Phong, false, Relit::Relight(f)) if in_lanes => {
-                    self.relight_row(geometry, seen, colour, overflow, &f[factors]);
+                    self.relight_row(geometry, seen, out, overflow, &f[factors]);
                     c.pixels_relit += n;
                     c.overflow_rule += n;
                 }
                 (Shading::Phong, false, Relit::Record(f)) if in_lanes => {
                     let record = Some(&mut f[factors]);
-                    self.phong_row(geometry, y, seen, colour, overflow, record, c, &mut counts);
+                    self.phong_row(geometry, y, seen, out, overflow, record, c, &mut counts);
                 }
                 (Shading::Phong, false, _) if in_lanes => {
-                    self.phong_row(geometry, y, seen, colour, overflow, None, c, &mut counts);
+                    self.phong_row(geometry, y, seen, out, overflow, None, c, &mut counts);
                 }
-                (Shading::Gouraud, false, _) => {
-                    self.gouraud_row(geometry, y, seen, colour, overflow);
+                (Shading::Gouraud, false, _) if self.f32_lanes => {
+                    self.gouraud_lanes_row(geometry, y, seen, out, overflow);
                     c.colour_interpolations += n;
                 }
-                _ => self.fragment_row(geometry, y, seen, colour, overflow, c, &mut counts),
+                (Shading::Gouraud, false, _) => {
+                    self.gouraud_row(geometry, y, seen, out, overflow);
+                    c.colour_interpolations += n;
+                }
+                _ => self.fragment_row(geometry, y, seen, out, overflow, c, &mut counts),
             }
-            self.post_process(y as i32, w, colour, rgba, c);
+            if !self.encoded {
+                self.post_process(y as i32, w, colour, rgba, c);
+            }
         }
         c.pixels_shaded += shaded;
         c.terms.add(&counts);
@@ -770,39 +831,45 @@ impl Lighting {
         geometry: &Geometry,
         y: usize,
         seen: &[u32],
-        colour: &mut [DVec3],
+        out: &mut Sink,
         overflow: &mut [bool],
         c: &mut Counters,
         counts: &mut TermCounts,
     ) {
-        // Flat shading's fast path needs no attribute, only the face's colour.
-        let flat_fast = self.shading == Shading::Flat && !self.all_stages;
+        if self.shading == Shading::Flat && !self.all_stages {
+            // Flat shading's fast path needs no attribute, only the face's colour.
+            for (from, to, index) in runs(seen) {
+                let (colour, over) = self.flat[index];
+                out.fill(from, to, colour);
+                overflow[from..to].fill(over);
+            }
+            return;
+        }
         for (x, index) in covered(seen) {
-            (colour[x], overflow[x]) = if flat_fast {
-                self.flat[index]
-            } else {
-                let prep = &geometry.prepared[index];
-                let object = &geometry.objects[prep.object];
-                let tri = object.mesh.triangles[prep.triangle];
-                let beta = prep.beta(IVec2::new(x as i32, y as i32));
-                self.shade_fragment(object, tri, prep, &beta, c, counts)
-            };
+            let prep = &geometry.prepared[index];
+            let object = &geometry.objects[prep.object];
+            let tri = object.mesh.triangles[prep.triangle];
+            let beta = prep.beta(IVec2::new(x as i32, y as i32));
+            let (colour, over) = self.shade_fragment(object, tri, prep, &beta, c, counts);
+            out.put(x, colour);
+            overflow[x] = over;
         }
     }
 
-    /// Gouraud shading of row `y`: each pixel mixes its triangle's corner colours.
+    /// Gouraud shading of row `y` in f64, the reference: each pixel mixes its triangle's
+    /// corner colours.
     fn gouraud_row(
         &self,
         geometry: &Geometry,
         y: usize,
         seen: &[u32],
-        colour: &mut [DVec3],
+        out: &mut Sink,
         overflow: &mut [bool],
     ) {
         for (x, index) in covered(seen) {
             let beta = geometry.prepared[index].beta(IVec2::new(x as i32, y as i32));
             let [a, b, d] = &self.corners[index];
-            colour[x] = a.0 * beta[0] + b.0 * beta[1] + d.0 * beta[2];
+            out.put(x, a.0 * beta[0] + b.0 * beta[1] + d.0 * beta[2]);
             overflow[x] = a.1 * beta[0] + b.1 * beta[1] + d.1 * beta[2] > 1.0;
         }
     }
@@ -823,57 +890,91 @@ impl Lighting {
         (apply_overflow(sum, self.overflow).0, sane_max(sum))
     }
 
-    /// Phong shading of row `y` in f32 lanes: the points of one object gathered eight at a
-    /// time (position and normal interpolated in f64, as the reference does), lit together.
+    /// Gouraud shading of row `y` in f32 lanes: eight neighbouring pixels of a triangle mix
+    /// its corner colours at once.
+    fn gouraud_lanes_row(
+        &self,
+        geometry: &Geometry,
+        y: usize,
+        seen: &[u32],
+        out: &mut Sink,
+        overflow: &mut [bool],
+    ) {
+        for (from, to, index) in runs(seen) {
+            let prep = &geometry.prepared[index];
+            // The sum's largest component may be beyond f32: the largest f32 still overflows.
+            let corners = self.corners[index]
+                .map(|(c, m)| [c.x as f32, c.y as f32, c.z as f32, (m as f32).min(f32::MAX)]);
+            for x in (from..to).step_by(LANES) {
+                let w = prep.weights(x, y);
+                let mut mix = [[0.0f32; LANES]; 4];
+                for (k, m) in mix.iter_mut().enumerate() {
+                    for i in 0..LANES {
+                        m[i] = w[0][i] * corners[0][k]
+                            + w[1][i] * corners[1][k]
+                            + w[2][i] * corners[2][k];
+                    }
+                }
+                let count = (to - x).min(LANES);
+                out.put_lanes(x, count, &[mix[0], mix[1], mix[2]]);
+                for i in 0..count {
+                    overflow[x + i] = mix[3][i] > 1.0;
+                }
+            }
+        }
+    }
+
+    /// Phong shading of row `y` in f32 lanes: eight neighbouring pixels of a triangle, their
+    /// points and normals interpolated and lit at once; with `record`, their light factors
+    /// kept at their columns.
     #[allow(clippy::too_many_arguments)]
     fn phong_row(
         &self,
         geometry: &Geometry,
         y: usize,
         seen: &[u32],
-        colour: &mut [DVec3],
+        out: &mut Sink,
         overflow: &mut [bool],
         mut record: Option<&mut [Factors]>,
         c: &mut Counters,
         counts: &mut TermCounts,
     ) {
-        let mut batch = Batch::default();
-        for (x, index) in covered(seen) {
+        let l = self.factor_count;
+        for (from, to, index) in runs(seen) {
             let prep = &geometry.prepared[index];
-            if batch.count > 0 && batch.object != prep.object {
-                self.flush(
-                    &mut batch,
-                    colour,
-                    overflow,
-                    record.as_deref_mut(),
-                    c,
-                    counts,
-                );
-            }
+            let Some(lanes) = &self.lanes[prep.object] else {
+                continue;
+            };
             let object = &geometry.objects[prep.object];
-            let beta = prep.beta(IVec2::new(x as i32, y as i32));
-            let (p, n) = object.at(object.mesh.triangles[prep.triangle], &beta);
-            let lane = batch.count;
-            for (axis, (pv, nv)) in [(p.x, n.x), (p.y, n.y), (p.z, n.z)].into_iter().enumerate() {
-                batch.points.p[axis][lane] = pv as f32;
-                batch.points.n[axis][lane] = nv as f32;
+            let tri = object.mesh.triangles[prep.triangle];
+            let corners = |v: &[DVec3]| {
+                tri.map(|i| {
+                    let p = v[i as usize];
+                    [p.x as f32, p.y as f32, p.z as f32]
+                })
+            };
+            let (p, n) = (corners(&object.p_eye), corners(&object.n_eye));
+            for x in (from..to).step_by(LANES) {
+                let count = (to - x).min(LANES);
+                let w = prep.weights(x, y);
+                let mut points = Points::default();
+                for axis in 0..3 {
+                    let lanes = points.p[axis].iter_mut().zip(&mut points.n[axis]);
+                    for (i, (pv, nv)) in lanes.enumerate() {
+                        *pv = w[0][i] * p[0][axis] + w[1][i] * p[1][axis] + w[2][i] * p[2][axis];
+                        *nv = w[0][i] * n[0][axis] + w[1][i] * n[1][axis] + w[2][i] * n[2][axis];
+                    }
+                }
+                let kept = record
+                    .as_deref_mut()
+                    .map(|r| &mut r[x * l..(x + count) * l]);
+                let sums = lanes.shade(&points, count, counts, kept);
+                self.put_sums(&sums, x, count, out, overflow);
             }
-            batch.x[lane] = x;
-            batch.object = prep.object;
-            batch.count += 1;
-            if batch.count == LANES {
-                self.flush(
-                    &mut batch,
-                    colour,
-                    overflow,
-                    record.as_deref_mut(),
-                    c,
-                    counts,
-                );
-            }
-        }
-        if batch.count > 0 {
-            self.flush(&mut batch, colour, overflow, record, c, counts);
+            let n = (to - from) as u64;
+            c.normal_interpolations += n;
+            c.pixel_lightings += n;
+            c.overflow_rule += n;
         }
     }
 
@@ -883,82 +984,43 @@ impl Lighting {
         &self,
         geometry: &Geometry,
         seen: &[u32],
-        colour: &mut [DVec3],
+        out: &mut Sink,
         overflow: &mut [bool],
         factors: &[Factors],
     ) {
         let l = self.factor_count;
-        // Up to eight points of one object, re-lit together as `phong_row` batches them.
-        let mut kept = [Factors::default(); LANES * crate::scene::MAX_LIGHTS];
-        let (mut xs, mut count, mut object) = ([0usize; LANES], 0, 0);
-        for (x, index) in covered(seen) {
-            let o = geometry.prepared[index].object;
-            if count == LANES || (count > 0 && o != object) {
-                self.relight_batch(&xs[..count], object, &kept, colour, overflow);
-                count = 0;
-            }
-            kept[count * l..(count + 1) * l].copy_from_slice(&factors[x * l..(x + 1) * l]);
-            (xs[count], object) = (x, o);
-            count += 1;
-        }
-        if count > 0 {
-            self.relight_batch(&xs[..count], object, &kept, colour, overflow);
-        }
-    }
-
-    /// Re-lights the points at columns `xs` of `object` from their `kept` factors.
-    fn relight_batch(
-        &self,
-        xs: &[usize],
-        object: usize,
-        kept: &[Factors],
-        colour: &mut [DVec3],
-        overflow: &mut [bool],
-    ) {
-        if let Some(lanes) = &self.lanes[object] {
-            let sums = lanes.relight(kept, xs.len());
-            for (&x, &sum) in xs.iter().zip(&sums) {
-                (colour[x], overflow[x]) = apply_overflow(sum, self.overflow);
+        // Eight neighbouring pixels of a triangle at a time, as `phong_row` lit them.
+        for (from, to, index) in runs(seen) {
+            let Some(lanes) = &self.lanes[geometry.prepared[index].object] else {
+                continue;
+            };
+            for x in (from..to).step_by(LANES) {
+                let count = (to - x).min(LANES);
+                let sums = lanes.relight(&factors[x * l..(x + count) * l], count);
+                self.put_sums(&sums, x, count, out, overflow);
             }
         }
     }
 
-    /// Lights a batch's points and writes their colours (and with `record` their factors, at
-    /// their columns); empties the batch.
-    fn flush(
+    /// The first `count` of the lanes' `sums` after the overflow rule, at pixels `x..`.
+    fn put_sums(
         &self,
-        batch: &mut Batch,
-        colour: &mut [DVec3],
+        sums: &[DVec3; LANES],
+        x: usize,
+        count: usize,
+        out: &mut Sink,
         overflow: &mut [bool],
-        record: Option<&mut [Factors]>,
-        c: &mut Counters,
-        counts: &mut TermCounts,
     ) {
-        let n = batch.count;
-        batch.count = 0;
-        let Some(lanes) = &self.lanes[batch.object] else {
-            return;
-        };
-        let l = self.factor_count;
-        let mut kept = [Factors::default(); LANES * crate::scene::MAX_LIGHTS];
-        let sums = lanes.shade(
-            &batch.points,
-            n,
-            counts,
-            record.is_some().then_some(&mut kept[..n * l]),
-        );
-        for (&x, &sum) in batch.x[..n].iter().zip(&sums) {
-            (colour[x], overflow[x]) = apply_overflow(sum, self.overflow);
-        }
-        if let Some(record) = record {
-            for (i, &x) in batch.x[..n].iter().enumerate() {
-                record[x * l..(x + 1) * l].copy_from_slice(&kept[i * l..(i + 1) * l]);
+        let mut colour = [[0.0f32; LANES]; 3];
+        for (i, &sum) in sums[..count].iter().enumerate() {
+            let c;
+            (c, overflow[x + i]) = apply_overflow(sum, self.overflow);
+            // Back to the lanes' f32: the rule only clamps or divides by the largest.
+            for (k, c) in c.to_array().into_iter().enumerate() {
+                colour[k][i] = c as f32;
             }
         }
-        let n = n as u64;
-        c.normal_interpolations += n;
-        c.pixel_lightings += n;
-        c.overflow_rule += n;
+        out.put_lanes(x, count, &colour);
     }
 
     /// The colour of one visible fragment (after the overflow rule) and whether its sum
@@ -1012,15 +1074,7 @@ impl Lighting {
             let mut last = (DVec3::NAN, [0u8; 4]);
             for (col, px) in colour.iter().zip(rgba.chunks_exact_mut(4)) {
                 if *col != last.0 {
-                    last = (
-                        *col,
-                        [
-                            encoder.code(col.x),
-                            encoder.code(col.y),
-                            encoder.code(col.z),
-                            255,
-                        ],
-                    );
+                    last = (*col, encoder.rgba(*col));
                 }
                 px.copy_from_slice(&last.1);
             }
@@ -1047,7 +1101,7 @@ impl Lighting {
                 v = DVec3::splat(if white { 1.0 } else { 0.0 });
             }
             c.encoded_pixels += 1;
-            px.copy_from_slice(&[encoder.code(v.x), encoder.code(v.y), encoder.code(v.z), 255]);
+            px.copy_from_slice(&encoder.rgba(v));
         }
     }
 }
@@ -1059,14 +1113,71 @@ fn covered(seen: &[u32]) -> impl Iterator<Item = (usize, usize)> + '_ {
         .filter_map(|(x, &s)| s.checked_sub(1).map(|i| (x, i as usize)))
 }
 
-/// Points of one object waiting to be lit together.
-#[derive(Default)]
-struct Batch {
-    points: Points,
-    /// The pixel column of each.
-    x: [usize; LANES],
-    object: usize,
-    count: usize,
+/// The runs of neighbouring pixels of a row of the visibility buffer that show one triangle:
+/// (first column, column after the last, prepared triangle).
+fn runs(seen: &[u32]) -> impl Iterator<Item = (usize, usize, usize)> + '_ {
+    let mut x = 0;
+    std::iter::from_fn(move || {
+        while x < seen.len() {
+            let (from, id) = (x, seen[x]);
+            x += seen[x..].iter().take_while(|&&s| s == id).count();
+            if let Some(index) = id.checked_sub(1) {
+                return Some((from, x, index as usize));
+            }
+        }
+        None
+    })
+}
+
+/// Where a row's shading writes its pixels: linear colours for grey, gamma and halftone to
+/// follow, or, when none of them runs, sRGB bytes at once (no row of colours to write and
+/// read back).
+enum Sink<'a> {
+    Linear(&'a mut [DVec3]),
+    Encoded(&'a mut [u8], &'static Encoder),
+}
+
+impl Sink<'_> {
+    /// Pixel `x` is `colour`.
+    #[inline]
+    fn put(&mut self, x: usize, colour: DVec3) {
+        match self {
+            Sink::Linear(row) => row[x] = colour,
+            Sink::Encoded(rgba, encoder) => {
+                rgba[x * 4..x * 4 + 4].copy_from_slice(&encoder.rgba(colour));
+            }
+        }
+    }
+
+    /// Pixels `x..x + count` are the first `count` lanes of `colour` (channel by channel).
+    #[inline]
+    fn put_lanes(&mut self, x: usize, count: usize, colour: &[[f32; LANES]; 3]) {
+        match self {
+            Sink::Linear(row) => {
+                for i in 0..count {
+                    row[x + i] = DVec3::new(
+                        f64::from(colour[0][i]),
+                        f64::from(colour[1][i]),
+                        f64::from(colour[2][i]),
+                    );
+                }
+            }
+            Sink::Encoded(rgba, encoder) => encoder.encode_lanes(colour, count, &mut rgba[x * 4..]),
+        }
+    }
+
+    /// Pixels `from..to` are `colour`.
+    fn fill(&mut self, from: usize, to: usize, colour: DVec3) {
+        match self {
+            Sink::Linear(row) => row[from..to].fill(colour),
+            Sink::Encoded(rgba, encoder) => {
+                let code = encoder.rgba(colour);
+                for px in rgba[from * 4..to * 4].chunks_exact_mut(4) {
+                    px.copy_from_slice(&code);
+                }
+            }
+        }
+    }
 }
 
 /// One band of rows: its first row, its RGBA bytes, its overflow flags and what its pixels
@@ -1700,52 +1811,6 @@ fn sane_max(c: DVec3) -> f64 {
     if m.is_nan() { 0.0 } else { m }
 }
 
-/// The sRGB encoder of the last stage: the same rounding as
-/// [`crate::colour::rgb::srgb8_from_linear`] without a power per pixel.
-///
-/// `thresholds[k]` is the linear intensity at which the code steps from `k` to `k + 1`, so the
-/// code of `x` is the number of thresholds ≤ `x`; `start[i]` is that count at `i/4096`. The
-/// steepest step of the sRGB curve (12.92 at 0) puts thresholds at least 1/3295 apart, wider
-/// than a bucket, so one comparison (no loop, no branch) finishes the count inside it.
-struct Encoder {
-    /// With `+∞` after the last, so that the comparison needs no bound check of its own.
-    thresholds: [f64; 256],
-    start: Vec<u8>,
-}
-
-const ENCODER_BUCKETS: usize = 4096;
-
-impl Encoder {
-    #[inline]
-    fn code(&self, x: f64) -> u8 {
-        // NaN stays NaN, which `as` turns into bucket 0 and the comparison into code 0: no
-        // branch for it.
-        let x = x.clamp(0.0, 1.0);
-        let code = self.start[(x * ENCODER_BUCKETS as f64) as usize];
-        code + u8::from(x >= self.thresholds[code as usize])
-    }
-}
-
-fn encoder() -> &'static Encoder {
-    static ENCODER: OnceLock<Encoder> = OnceLock::new();
-    ENCODER.get_or_init(|| {
-        let thresholds: [f64; 256] = std::array::from_fn(|k| {
-            if k < 255 {
-                srgb_decode((k as f64 + 0.5) / 255.0)
-            } else {
-                f64::INFINITY
-            }
-        });
-        let start = (0..=ENCODER_BUCKETS)
-            .map(|i| {
-                let x = i as f64 / ENCODER_BUCKETS as f64;
-                thresholds.partition_point(|&t| t <= x) as u8
-            })
-            .collect();
-        Encoder { thresholds, start }
-    })
-}
-
 /// The clustered-dot thresholds of the Halftoning lesson for an `n × n` cell (row-major): a
 /// pixel is white where its intensity reaches its cell's threshold, so ties take the lighter
 /// level, exactly as [`crate::light::halftone::halftone`] draws `Method::ClusteredDot`.
@@ -2001,26 +2066,6 @@ mod tests {
             outcome.map(|_| ()).unwrap_err().to_string(),
             render(&scene, 8, 8).map(|_| ()).unwrap_err().to_string()
         );
-    }
-
-    #[test]
-    fn the_encoder_is_srgb8_from_linear() {
-        let e = encoder();
-        for k in 0..=100_000 {
-            let x = k as f64 / 100_000.0;
-            assert_eq!(e.code(x), srgb8_from_linear(x), "{x}");
-        }
-        for code in 0..=255u8 {
-            assert_eq!(e.code(linear_from_srgb8(code)), code);
-        }
-        // Either side of every step one comparison must count the thresholds ≤ x.
-        for &t in &e.thresholds[..255] {
-            for x in [t, t.next_down(), t.next_up()] {
-                let count = e.thresholds.partition_point(|&t| t <= x);
-                assert_eq!(usize::from(e.code(x)), count, "{x}");
-            }
-        }
-        assert_eq!((e.code(-1.0), e.code(2.0), e.code(f64::NAN)), (0, 255, 0));
     }
 
     #[test]

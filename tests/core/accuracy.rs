@@ -231,15 +231,18 @@ fn phong_beats_flat_on_a_coarse_sphere() {
 #[test]
 fn shading_rows_cover_every_mode_and_level() {
     let rows = rows(Topic::Shading);
-    // Three modes and Phong's f64 reference, at three levels.
-    assert_eq!(rows.len(), 12);
+    // Three modes and the f64 references of Gouraud and Phong, at three levels.
+    assert_eq!(rows.len(), 15);
     assert!(
         metric(&rows, &variant_name(Shading::Phong, 16), "rmse")
             < metric(&rows, &variant_name(Shading::Flat, 4), "rmse")
     );
     // The f32 lanes cost no visible accuracy: their error is the reference's, to a level.
-    for level in [4, 8, 16] {
-        let lanes = variant_name(Shading::Phong, level);
+    for (level, shading) in [4, 8, 16]
+        .into_iter()
+        .flat_map(|l| [(l, Shading::Gouraud), (l, Shading::Phong)])
+    {
+        let lanes = variant_name(shading, level);
         let reference = format!("{lanes} f64");
         for m in ["rmse", "max_error"] {
             let (a, b) = (metric(&rows, &lanes, m), metric(&rows, &reference, m));

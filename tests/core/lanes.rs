@@ -22,27 +22,34 @@ fn levels_apart(a: &[u8], b: &[u8]) -> u8 {
 
 #[test]
 fn every_preset_in_lanes_is_within_one_level_of_the_reference() {
-    let mut phong_pixels = 0;
+    let (mut interpolated, mut phong_pixels) = (0, 0);
     for (name, _, preset) in presets() {
-        for technique in Technique::ALL {
-            for model in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
-                let mut scene = preset.clone();
-                scene.shading = Shading::Phong;
-                scene.technique = technique;
-                scene.specular_model = model;
-                let lanes = render(&scene, 64, 48).unwrap();
-                let reference = render_reference(&scene, 64, 48).unwrap();
-                let apart = levels_apart(lanes.pixmap.data(), reference.pixmap.data());
-                assert!(
-                    apart <= 1,
-                    "{name}, {technique:?}, {model:?}: {apart} levels apart"
-                );
-                phong_pixels += lanes.counters.pixel_lightings;
+        for shading in [Shading::Flat, Shading::Gouraud, Shading::Phong] {
+            for technique in Technique::ALL {
+                for model in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
+                    let mut scene = preset.clone();
+                    scene.shading = shading;
+                    scene.technique = technique;
+                    scene.specular_model = model;
+                    let lanes = render(&scene, 64, 48).unwrap();
+                    let reference = render_reference(&scene, 64, 48).unwrap();
+                    let apart = levels_apart(lanes.pixmap.data(), reference.pixmap.data());
+                    // Flat shading copies a face's colour: nothing per pixel to round.
+                    let most = if shading == Shading::Flat { 0 } else { 1 };
+                    assert!(
+                        apart <= most,
+                        "{name}, {shading:?}, {technique:?}, {model:?}: {apart} levels apart"
+                    );
+                    assert_eq!(lanes.overflow.len(), reference.overflow.len());
+                    interpolated += lanes.counters.colour_interpolations;
+                    phong_pixels += lanes.counters.pixel_lightings;
+                }
             }
         }
     }
-    // The test compares something: the presets light many pixels in lanes.
+    // The test compares something: the presets interpolate and light many pixels in lanes.
     assert!(phong_pixels > 100_000, "{phong_pixels} pixels lit");
+    assert!(interpolated > 100_000, "{interpolated} pixels interpolated");
 }
 
 #[test]
@@ -58,6 +65,14 @@ fn the_plan_says_which_arithmetic_lights_the_pixels() {
             .to_table()
             .contains("per-pixel lighting: f32, 8 lanes")
     );
+    scene.shading = Shading::Gouraud;
+    let gouraud = render(&scene, 16, 16).unwrap().plan.to_table();
+    assert!(
+        gouraud.contains("colour interpolation: f32, 8 lanes"),
+        "{gouraud}"
+    );
+    assert!(!gouraud.contains("per-pixel lighting"), "{gouraud}");
+    scene.shading = Shading::Phong;
     assert!(
         reference
             .plan

@@ -334,6 +334,14 @@ pub fn plan_ui(ui: &mut egui::Ui, render: &Render, timings: bool) {
             }
             Precision::Reference => "Per-pixel lighting: f64, the reference.",
         });
+    } else if render.plan.runs(Stage::InterpolateColours) {
+        ui.label(match render.plan.precision {
+            Precision::Lanes => {
+                "Colour interpolation: f32, 8 pixels at a time (within one 8-bit level of the \
+                 f64 reference; Cost of accuracy times both)."
+            }
+            Precision::Reference => "Colour interpolation: f64, the reference.",
+        });
     }
     let c = &render.counters;
     ui.label(format!("Last frame: {}.", render.summary()));
