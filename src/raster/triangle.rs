@@ -59,6 +59,23 @@ impl<const N: usize> ClippedPolygon<N> {
     }
 }
 
+/// Signed distances of a clip-space point to each plane [`clip_polygon`] clips by: inside
+/// where ≥ 0.
+const CLIP_PLANES: [fn(DVec4) -> f64; 6] = [
+    |c| c.z + c.w,
+    |c| c.w - c.z,
+    |c| GUARD * c.w - c.x,
+    |c| GUARD * c.w + c.x,
+    |c| GUARD * c.w - c.y,
+    |c| GUARD * c.w + c.y,
+];
+
+/// Whether a clip-space point is inside every plane [`clip_polygon`] clips by: a triangle of
+/// three such points comes out of it whole.
+pub fn inside_clip_volume(clip: DVec4) -> bool {
+    CLIP_PLANES.iter().all(|plane| plane(clip) >= 0.0)
+}
+
 /// The triangle clipped to the near and far planes (`−w ≤ z ≤ w`) and the guard band, in clip
 /// space; empty when nothing is left. Attributes are interpolated linearly in clip space,
 /// which is correct before the divide.
@@ -68,23 +85,11 @@ pub fn clip_polygon<const N: usize>(triangle: [ClipVertex<N>; 3]) -> ClippedPoly
         len: 3,
     };
     poly.vertices[..3].copy_from_slice(&triangle);
-    // Signed distances to each plane: inside where ≥ 0.
-    let planes: [fn(DVec4) -> f64; 6] = [
-        |c| c.z + c.w,
-        |c| c.w - c.z,
-        |c| GUARD * c.w - c.x,
-        |c| GUARD * c.w + c.x,
-        |c| GUARD * c.w - c.y,
-        |c| GUARD * c.w + c.y,
-    ];
     // Most triangles lie inside every plane: nothing to clip.
-    if triangle
-        .iter()
-        .all(|v| planes.iter().all(|plane| plane(v.clip) >= 0.0))
-    {
+    if triangle.iter().all(|v| inside_clip_volume(v.clip)) {
         return poly;
     }
-    for plane in planes {
+    for plane in CLIP_PLANES {
         if poly.len == 0 {
             break;
         }

@@ -21,7 +21,7 @@
 use std::sync::{Arc, OnceLock};
 use std::time::Duration;
 
-use glam::{DMat3, DMat4, DVec2, DVec3, DVec4, IVec2};
+use glam::{DMat3, DMat4, DVec2, DVec3, IVec2};
 use serde::Serialize;
 use tiny_skia::Pixmap;
 use web_time::Instant;
@@ -29,7 +29,9 @@ use web_time::Instant;
 use crate::colour::rgb::linear_from_srgb8;
 use crate::error::Error;
 use crate::light::halftone::{clustered_order, level_boundary};
-use crate::raster::triangle::{ClipVertex, Cull, ScreenVertex, TriangleSetup, clip_polygon};
+use crate::raster::triangle::{
+    ClipVertex, Cull, ScreenVertex, TriangleSetup, clip_polygon, inside_clip_volume,
+};
 use crate::scene::{Camera, Output, Overflow, Scene, Shading};
 use crate::shade::edit::{Redo, redo};
 use crate::shade::encode::{Encoder, encoder};
@@ -334,11 +336,67 @@ impl Prepared {
 struct Geometry {
     objects: Vec<ObjectGeometry>,
     prepared: Vec<Prepared>,
+    strips: Strips,
     width: u32,
     height: u32,
     depth_test: bool,
     /// The vertices transformed and triangles clipped, culled and set up.
     counters: Counters,
+}
+
+/// Rows in a strip of [`Strips`].
+const STRIP: usize = 16;
+
+/// The prepared triangles by strip of [`STRIP`] rows, in draw order within each: a band of
+/// rows scans only the triangles that reach it, each over its strips' rows, instead of
+/// looking at every triangle of the picture.
+#[derive(Default)]
+struct Strips {
+    /// Strip `k`'s triangles are `triangles[start[k]..start[k + 1]]`.
+    start: Vec<u32>,
+    triangles: Vec<u32>,
+}
+
+impl Strips {
+    fn new(prepared: &[Prepared], height: u32) -> Strips {
+        let count = (height as usize).div_ceil(STRIP);
+        let strips = |p: &Prepared| {
+            let (top, bottom) = p.setup.rows();
+            top as usize / STRIP..=bottom as usize / STRIP
+        };
+        let mut start = vec![0u32; count + 1];
+        for p in prepared {
+            for k in strips(p) {
+                start[k + 1] += 1;
+            }
+        }
+        for k in 0..count {
+            start[k + 1] += start[k];
+        }
+        let mut next = start.clone();
+        let mut triangles = vec![0; start[count] as usize];
+        for (index, p) in prepared.iter().enumerate() {
+            for k in strips(p) {
+                triangles[next[k] as usize] = index as u32;
+                next[k] += 1;
+            }
+        }
+        Strips { start, triangles }
+    }
+
+    /// The triangles reaching rows `r0..r1`, strip by strip: (the strip's rows within
+    /// `r0..r1`, first and after the last, the prepared triangle).
+    fn triangles(&self, r0: i32, r1: i32) -> impl Iterator<Item = (i32, i32, usize)> + '_ {
+        let strips = r0 as usize / STRIP..(r1 as usize).div_ceil(STRIP);
+        strips.flat_map(move |k| {
+            let rows = (k * STRIP) as i32;
+            let (from, to) = (rows.max(r0), (rows + STRIP as i32).min(r1));
+            let range = self.start[k] as usize..self.start[k + 1] as usize;
+            self.triangles[range]
+                .iter()
+                .map(move |&t| (from, to, t as usize))
+        })
+    }
 }
 
 /// What a full render saw at every pixel: the triangle (hence object), and its depth. The
@@ -498,6 +556,7 @@ impl Geometry {
         let mut geometry = Geometry {
             objects,
             prepared: Vec::new(),
+            strips: Strips::default(),
             width,
             height,
             depth_test: plan.runs(Stage::DepthTest),
@@ -507,24 +566,68 @@ impl Geometry {
             &clip_from_view(&scene.camera, width, height),
             scene.cull_back_faces,
         );
+        geometry.strips = Strips::new(&geometry.prepared, height);
         Ok(geometry)
     }
 
     /// Clips, sets up and culls every triangle.
     fn prepare(&mut self, clip_from_view: &DMat4, cull: bool) {
         let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let (width, height) = (self.width, self.height);
         let c = &mut self.counters;
+        let prepared = &mut self.prepared;
+        prepared.reserve(self.objects.iter().map(|o| o.mesh.triangles.len()).sum());
+        let mut add = |screen, object: usize, triangle: usize, whole: bool, mirrored: bool| {
+            let Some(setup) = TriangleSetup::new(screen, width, height, Cull::None) else {
+                return;
+            };
+            if cull {
+                c.cull_tests += 1;
+                // A mirroring transform reverses every winding, so its outside faces arrive
+                // clockwise.
+                if setup.front_facing == mirrored {
+                    return;
+                }
+            }
+            c.triangles_rasterized += 1;
+            prepared.push(Prepared {
+                planes: Planes::new(&setup),
+                setup,
+                object,
+                triangle,
+                whole,
+            });
+        };
         for (o, object) in self.objects.iter().enumerate() {
-            let clip: Vec<DVec4> = object
+            let clip: Vec<ClipVertex<3>> = object
                 .p_eye
                 .iter()
-                .map(|p| *clip_from_view * p.extend(1.0))
+                .map(|p| ClipVertex {
+                    clip: *clip_from_view * p.extend(1.0),
+                    varyings: [0.0; 3],
+                })
+                .collect();
+            // Each vertex divided once (a mesh vertex is shared by about six triangles) for
+            // the triangles that need no clipping: the values `from_clip` gives them anyway.
+            let screen: Vec<Option<ScreenVertex<3>>> = clip
+                .iter()
+                .map(|v| {
+                    inside_clip_volume(v.clip).then(|| ScreenVertex::from_clip(v, width, height))
+                })
                 .collect();
             for (t, &tri) in object.mesh.triangles.iter().enumerate() {
                 c.triangles_clipped += 1;
+                if let [Some(a), Some(b), Some(d)] = tri.map(|i| screen[i as usize]) {
+                    let mut whole = [a, b, d];
+                    for (v, varyings) in whole.iter_mut().zip(identity) {
+                        v.varyings = varyings;
+                    }
+                    add(whole, o, t, true, object.mirrored);
+                    continue;
+                }
                 let vertices = [0, 1, 2].map(|k| ClipVertex {
-                    clip: clip[tri[k] as usize],
                     varyings: identity[k],
+                    ..clip[tri[k] as usize]
                 });
                 let poly = clip_polygon(vertices);
                 let pieces = poly.vertices();
@@ -532,28 +635,8 @@ impl Geometry {
                     pieces.len() == 3 && pieces.iter().zip(identity).all(|(v, i)| v.varyings == i);
                 for k in 1..pieces.len().saturating_sub(1) {
                     let screen = [pieces[0], pieces[k], pieces[k + 1]]
-                        .map(|v| ScreenVertex::from_clip(&v, self.width, self.height));
-                    let Some(setup) =
-                        TriangleSetup::new(screen, self.width, self.height, Cull::None)
-                    else {
-                        continue;
-                    };
-                    if cull {
-                        c.cull_tests += 1;
-                        // A mirroring transform reverses every winding, so its outside faces
-                        // arrive clockwise.
-                        if setup.front_facing == object.mirrored {
-                            continue;
-                        }
-                    }
-                    c.triangles_rasterized += 1;
-                    self.prepared.push(Prepared {
-                        planes: Planes::new(&setup),
-                        setup,
-                        object: o,
-                        triangle: t,
-                        whole,
-                    });
+                        .map(|v| ScreenVertex::from_clip(&v, width, height));
+                    add(screen, o, t, whole, object.mirrored);
                 }
             }
         }
@@ -570,16 +653,13 @@ impl Geometry {
             depth.fill(f32::INFINITY);
         }
         let mut fragments = 0u64;
-        for (index, prep) in self.prepared.iter().enumerate() {
-            let (top, bottom) = prep.setup.rows();
-            if bottom < r0 || top >= r1 {
-                continue;
-            }
+        for (r0, r1, index) in self.strips.triangles(r0, r1) {
+            let prep = &self.prepared[index];
             let id = index as u32 + 1;
             if self.depth_test {
                 prep.setup.scan(r0, r1, |f| {
                     fragments += 1;
-                    let i = (f.pixel.y - r0) as usize * w + f.pixel.x as usize;
+                    let i = (f.pixel.y - y0 as i32) as usize * w + f.pixel.x as usize;
                     let z = f.z as f32;
                     if z >= depth[i] {
                         return;
@@ -592,7 +672,7 @@ impl Geometry {
                 // its depth is not needed (`Visibility::at` works it out from the pixel), so a
                 // row's span is filled at once.
                 prep.setup.spans(r0, r1, |y, first, last| {
-                    let row = (y - r0) as usize * w;
+                    let row = (y - y0 as i32) as usize * w;
                     seen[row + first as usize..=row + last as usize].fill(id);
                     fragments += (last - first + 1) as u64;
                 });
