@@ -10,7 +10,7 @@
 use glam::DVec3;
 
 use super::lighting::{Shader, TermCounts};
-use crate::scene::SpecularModel;
+use crate::scene::{Overflow, SpecularModel};
 
 /// Points lit at once.
 pub const LANES: usize = 8;
@@ -144,7 +144,7 @@ impl Lanes {
         count: usize,
         counts: &mut TermCounts,
         mut record: Option<&mut [Factors]>,
-    ) -> [DVec3; LANES] {
+    ) -> [L; 3] {
         counts.evaluations += count as u64;
         for light in &self.lights {
             for (k, &on) in light.terms.iter().enumerate() {
@@ -166,19 +166,16 @@ impl Lanes {
         let mut sum = self.base.map(|b| [b; LANES]);
         let lights = self.factor_count();
         for (j, light) in self.lights.iter().filter(|l| l.enabled).enumerate() {
-            let (c, factors) = self.light(light, p, &n, &v);
-            for (s, c) in sum.iter_mut().zip(&c) {
-                for i in 0..LANES {
-                    s[i] += c[i];
-                }
-            }
+            let factors = self.light(light, p, &n, &v);
+            let power = self.power(&factors[1]);
+            colour(light, &factors, &power, &mut sum);
             if let Some(record) = record.as_deref_mut() {
                 for i in 0..count {
                     record[i * lights + j] = Factors([factors[0][i], factors[1][i], factors[2][i]]);
                 }
             }
         }
-        widen(&sum)
+        sum
     }
 
     /// The [`Factors`] each point records: one per enabled light.
@@ -215,11 +212,10 @@ impl Lanes {
     /// The colours at the first `count` points from their recorded `factors` (point after
     /// point, as [`Lanes::shade`] records them; see [`Lanes::same_factors`]): the very
     /// operations of [`Lanes::shade`] after the geometry, so the same bits.
-    pub fn relight(&self, factors: &[Factors], count: usize) -> [DVec3; LANES] {
+    pub fn relight(&self, factors: &[Factors], count: usize) -> [L; 3] {
         let lights = self.factor_count();
         let mut sum = self.base.map(|b| [b; LANES]);
         for (j, light) in self.lights.iter().filter(|l| l.enabled).enumerate() {
-            let [ambient, diffuse, specular, _, _] = light.terms;
             let mut f = [[0.0f32; LANES]; 3];
             for i in 0..count {
                 let Factors(point) = factors[i * lights + j];
@@ -227,28 +223,17 @@ impl Lanes {
                     f[i] = v;
                 }
             }
-            let [positive, dot, factor] = f;
-            let power = self.power(&dot);
-            for (k, s) in sum.iter_mut().enumerate() {
-                let a = if ambient { light.ambient[k] } else { 0.0 };
-                let d = if diffuse { light.diffuse[k] } else { 0.0 };
-                for i in 0..LANES {
-                    let mut c = a + d * positive[i];
-                    if specular {
-                        let lit = if positive[i] > 0.0 { power[i] } else { 0.0 };
-                        c += light.specular[k] * lit;
-                    }
-                    s[i] += c * factor[i];
-                }
-            }
+            let power = self.power(&f[1]);
+            colour(light, &f, &power, &mut sum);
         }
-        widen(&sum)
+        sum
     }
 
-    /// One light's contribution at every lane, and its factors: `max(N·L, 0)`, the specular
-    /// dot (clamped to 0–1) and attenuation × spot.
-    fn light(&self, light: &Light, p: &[L; 3], n: &[L; 3], v: &[L; 3]) -> ([L; 3], [L; 3]) {
-        let [ambient, diffuse, specular, attenuation, _] = light.terms;
+    /// One light's factors at every lane: `max(N·L, 0)`, the specular dot (clamped to 0–1)
+    /// and attenuation × spot.
+    #[inline(always)]
+    fn light(&self, light: &Light, p: &[L; 3], n: &[L; 3], v: &[L; 3]) -> [L; 3] {
+        let attenuation = light.terms[3];
         let (l, distance) = if light.positional {
             let d: [L; 3] = std::array::from_fn(|k| {
                 let mut d = [0.0; LANES];
@@ -268,24 +253,15 @@ impl Lanes {
         for i in 0..LANES {
             positive[i] = n_dot_l[i].max(0.0);
         }
-        let mut c = [[0.0f32; LANES]; 3];
-        for (k, c) in c.iter_mut().enumerate() {
-            let a = if ambient { light.ambient[k] } else { 0.0 };
-            let d = if diffuse { light.diffuse[k] } else { 0.0 };
-            for i in 0..LANES {
-                c[i] = a + d * positive[i];
-            }
-        }
         let mut specular_dot = [0.0f32; LANES];
-        if specular {
+        if light.terms[2] {
             let mut s = if self.blinn {
-                let h: [L; 3] = std::array::from_fn(|k| {
-                    let mut h = [0.0; LANES];
+                let mut h = [[0.0; LANES]; 3];
+                for k in 0..3 {
                     for i in 0..LANES {
-                        h[i] = l[k][i] + v[k][i];
+                        h[k][i] = l[k][i] + v[k][i];
                     }
-                    h
-                });
+                }
                 dot(n, &normalize(&h))
             } else {
                 let r: [L; 3] = std::array::from_fn(|k| {
@@ -302,13 +278,6 @@ impl Lanes {
                 *x = if *x > 0.0 { x.min(1.0) } else { 0.0 };
             }
             specular_dot = s;
-            let s = self.power(&s);
-            for (k, c) in c.iter_mut().enumerate() {
-                for i in 0..LANES {
-                    let lit = if n_dot_l[i] > 0.0 { s[i] } else { 0.0 };
-                    c[i] += light.specular[k] * lit;
-                }
-            }
         }
         let mut factor = [1.0f32; LANES];
         if attenuation && light.positional {
@@ -338,12 +307,7 @@ impl Lanes {
                 factor[i] *= spot;
             }
         }
-        for c in &mut c {
-            for i in 0..LANES {
-                c[i] *= factor[i];
-            }
-        }
-        (c, [positive, specular_dot, factor])
+        [positive, specular_dot, factor]
     }
 
     /// `x^σ` at every lane, by squaring when σ is whole (as the reference's `powi`).
@@ -367,17 +331,53 @@ impl Lanes {
     }
 }
 
-/// The lanes' colours in f64.
-fn widen(sum: &[L; 3]) -> [DVec3; LANES] {
-    std::array::from_fn(|i| {
-        DVec3::new(
-            f64::from(sum[0][i]),
-            f64::from(sum[1][i]),
-            f64::from(sum[2][i]),
-        )
-    })
+/// Adds one light's colour at every lane to `sum`, from its factors (see [`Lanes::light`])
+/// and the specular dot's power: the same operations whether the factors were just worked
+/// out or kept from the last frame, so the same bits.
+#[inline(always)]
+fn colour(light: &Light, factors: &[L; 3], power: &L, sum: &mut [L; 3]) {
+    let [ambient, diffuse, specular, _, _] = light.terms;
+    let [positive, _, factor] = factors;
+    for (k, s) in sum.iter_mut().enumerate() {
+        let a = if ambient { light.ambient[k] } else { 0.0 };
+        let d = if diffuse { light.diffuse[k] } else { 0.0 };
+        let sp = if specular { light.specular[k] } else { 0.0 };
+        for i in 0..LANES {
+            // No highlight where the light is behind the surface (NaN fails and gets none).
+            let lit = if positive[i] > 0.0 { power[i] } else { 0.0 };
+            s[i] += (a + d * positive[i] + sp * lit) * factor[i];
+        }
+    }
 }
 
+/// [`crate::shade::lighting::apply_overflow`] at every lane, in f32: the colours within 0–1
+/// by `rule` (NaN as 0), and whether each sum overflowed.
+pub fn apply_overflow(sum: &[L; 3], rule: Overflow) -> ([L; 3], [bool; LANES]) {
+    let mut c = [[0.0f32; LANES]; 3];
+    for (c, s) in c.iter_mut().zip(sum) {
+        for i in 0..LANES {
+            c[i] = if s[i] > 0.0 { s[i].min(f32::MAX) } else { 0.0 };
+        }
+    }
+    let mut max = [0.0f32; LANES];
+    let mut over = [false; LANES];
+    for i in 0..LANES {
+        max[i] = c[0][i].max(c[1][i]).max(c[2][i]);
+        over[i] = max[i] > 1.0;
+    }
+    for c in &mut c {
+        for i in 0..LANES {
+            c[i] = match rule {
+                Overflow::Clamp => c[i].min(1.0),
+                Overflow::ScaleToMax if over[i] => c[i] / max[i],
+                Overflow::ScaleToMax => c[i],
+            };
+        }
+    }
+    (c, over)
+}
+
+#[inline(always)]
 fn dot(a: &[L; 3], b: &[L; 3]) -> L {
     let mut d = [0.0; LANES];
     for i in 0..LANES {
@@ -387,6 +387,7 @@ fn dot(a: &[L; 3], b: &[L; 3]) -> L {
 }
 
 /// The unit vectors and lengths; zero (and length 0) where a vector is zero or not finite.
+#[inline(always)]
 fn unit(v: &[L; 3]) -> ([L; 3], L) {
     let len2 = dot(v, v);
     let mut len = [0.0; LANES];
@@ -408,11 +409,13 @@ fn unit(v: &[L; 3]) -> ([L; 3], L) {
     (u, len)
 }
 
+#[inline(always)]
 fn normalize(v: &[L; 3]) -> [L; 3] {
     unit(v).0
 }
 
 /// `a` where `len > 0`, else `b`.
+#[inline(always)]
 fn select3(len: &L, a: &[L; 3], b: &[L; 3]) -> [L; 3] {
     std::array::from_fn(|k| {
         let mut out = [0.0; LANES];

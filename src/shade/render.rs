@@ -35,7 +35,7 @@ use crate::raster::triangle::{
 use crate::scene::{Camera, Output, Overflow, Scene, Shading};
 use crate::shade::edit::{Redo, redo};
 use crate::shade::encode::{Encoder, encoder};
-use crate::shade::lanes::{Factors, LANES, Lanes, Points};
+use crate::shade::lanes::{self, Factors, LANES, Lanes, Points};
 use crate::shade::lighting::{
     Breakdown, EyeLight, Shader, TermCounts, apply_overflow, luminance, rgb, view_vector,
 };
@@ -1085,21 +1085,14 @@ impl Lighting {
     /// The first `count` of the lanes' `sums` after the overflow rule, at pixels `x..`.
     fn put_sums(
         &self,
-        sums: &[DVec3; LANES],
+        sums: &[[f32; LANES]; 3],
         x: usize,
         count: usize,
         out: &mut Sink,
         overflow: &mut [bool],
     ) {
-        let mut colour = [[0.0f32; LANES]; 3];
-        for (i, &sum) in sums[..count].iter().enumerate() {
-            let c;
-            (c, overflow[x + i]) = apply_overflow(sum, self.overflow);
-            // Back to the lanes' f32: the rule only clamps or divides by the largest.
-            for (k, c) in c.to_array().into_iter().enumerate() {
-                colour[k][i] = c as f32;
-            }
-        }
+        let (colour, over) = lanes::apply_overflow(sums, self.overflow);
+        overflow[x..x + count].copy_from_slice(&over[..count]);
         out.put_lanes(x, count, &colour);
     }
 

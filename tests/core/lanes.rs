@@ -191,10 +191,11 @@ proptest! {
             let p = DVec3::from(batch.p.map(|c| f64::from(c[i])));
             let n = DVec3::from(batch.n.map(|c| f64::from(c[i]))).normalize_or_zero();
             let want = shader.shade(p, n, &mut TermCounts::default());
+            let got = DVec3::from(got.map(|c| f64::from(c[i])));
             let tolerance = 1e-4 * want.abs().max_element().max(1.0);
             prop_assert!(
-                (got[i] - want).abs().max_element() <= tolerance,
-                "lane {i}: {:?} against {:?}", got[i], want
+                (got - want).abs().max_element() <= tolerance,
+                "lane {i}: {:?} against {:?}", got, want
             );
         }
     }
