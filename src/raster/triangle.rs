@@ -164,6 +164,9 @@ pub enum Cull {
     None,
     /// Only counter-clockwise triangles (seen on the screen with y up), OpenGL's front faces.
     BackFaces,
+    /// Only clockwise triangles: the outside of a mirrored object, whose transform reverses
+    /// every winding.
+    FrontFaces,
 }
 
 /// A triangle ready to scan: snapped, ordered, bounded.
@@ -247,8 +250,10 @@ impl<const N: usize> TriangleSetup<N> {
         }
         // In y-down coordinates a counter-clockwise (y-up) triangle has negative area.
         let front_facing = area2 < 0;
-        if cull == Cull::BackFaces && !front_facing {
-            return None;
+        match cull {
+            Cull::BackFaces if !front_facing => return None,
+            Cull::FrontFaces if front_facing => return None,
+            _ => {}
         }
         if area2 < 0 {
             fixed.swap(1, 2);
@@ -709,6 +714,8 @@ mod tests {
         let back = [ccw_y_up[0], ccw_y_up[2], ccw_y_up[1]];
         assert!(TriangleSetup::new(back.map(screen), 10, 10, Cull::BackFaces).is_none());
         assert!(TriangleSetup::new(back.map(screen), 10, 10, Cull::None).is_some());
+        assert!(TriangleSetup::new(back.map(screen), 10, 10, Cull::FrontFaces).is_some());
+        assert!(TriangleSetup::new(ccw_y_up.map(screen), 10, 10, Cull::FrontFaces).is_none());
     }
 
     #[test]

@@ -578,17 +578,19 @@ impl Geometry {
         let prepared = &mut self.prepared;
         prepared.reserve(self.objects.iter().map(|o| o.mesh.triangles.len()).sum());
         let mut add = |screen, object: usize, triangle: usize, whole: bool, mirrored: bool| {
-            let Some(setup) = TriangleSetup::new(screen, width, height, Cull::None) else {
-                return;
+            // Culled as soon as the winding is known, before the rest of the setup. A mirroring
+            // transform reverses every winding, so its outside faces arrive clockwise.
+            let faces = match (cull, mirrored) {
+                (false, _) => Cull::None,
+                (true, false) => Cull::BackFaces,
+                (true, true) => Cull::FrontFaces,
             };
             if cull {
                 c.cull_tests += 1;
-                // A mirroring transform reverses every winding, so its outside faces arrive
-                // clockwise.
-                if setup.front_facing == mirrored {
-                    return;
-                }
             }
+            let Some(setup) = TriangleSetup::new(screen, width, height, faces) else {
+                return;
+            };
             c.triangles_rasterized += 1;
             prepared.push(Prepared {
                 planes: Planes::new(&setup),
