@@ -41,7 +41,7 @@ use crate::shade::lighting::{
 };
 use crate::shade::mesh::{Mesh, MeshCache};
 use crate::shade::plan::{Plan, Precision, Stage};
-use crate::shade::planes::Planes;
+use crate::shade::planes::{self, Planes};
 use crate::work::{Step, Task};
 
 /// Largest render, pixels per side.
@@ -292,7 +292,7 @@ struct Prepared {
     whole: bool,
     /// The planes of its perspective-correct barycentrics in f32, for the fast path; `None`
     /// for a sliver too steep for f32, which takes [`Prepared::beta`] instead.
-    planes: Option<Planes>,
+    planes: Option<Planes<3>>,
 }
 
 impl Prepared {
@@ -465,6 +465,9 @@ struct Lighting {
     /// Gouraud shading's vertex colours (after the overflow rule) and the sum's largest
     /// component, at the corners of each prepared triangle: one load per pixel.
     corners: Vec<[(DVec3, f64); 3]>,
+    /// In f32 lanes, the planes of those over `w`, and of `1/w`, per prepared triangle
+    /// (`None` where they do not fit f32).
+    colour_planes: Vec<Option<Planes<5>>>,
     /// Whether pixels are interpolated (and Phong's lit) in f32 lanes: [`Precision::Lanes`]
     /// outside the all-stages path. Phong needs every object's [`Lighting::lanes`] too.
     f32_lanes: bool,
@@ -593,7 +596,7 @@ impl Geometry {
             };
             c.triangles_rasterized += 1;
             prepared.push(Prepared {
-                planes: Planes::new(&setup),
+                planes: planes::barycentric(&setup),
                 setup,
                 object,
                 triangle,
@@ -718,6 +721,7 @@ impl Lighting {
             factor_count,
             flat: Vec::new(),
             corners: Vec::new(),
+            colour_planes: Vec::new(),
             f32_lanes,
             shading: scene.shading,
             overflow: scene.overflow,
@@ -816,6 +820,17 @@ impl Lighting {
                         })
                     };
                     corners.push([corner(tri[0]), corner(tri[1]), corner(tri[2])]);
+                }
+                if self.f32_lanes {
+                    self.colour_planes = geometry
+                        .prepared
+                        .iter()
+                        .zip(&corners)
+                        .map(|(prep, corners)| {
+                            let at = corners.map(|(c, m)| [c.x, c.y, c.z, m, 1.0]);
+                            planes::attributes(&prep.setup, &at)
+                        })
+                        .collect();
                 }
                 self.corners = corners;
             }
@@ -983,6 +998,18 @@ impl Lighting {
         overflow: &mut [bool],
     ) {
         for (from, to, index) in runs(seen) {
+            if let Some(planes) = &self.colour_planes[index] {
+                for x in (from..to).step_by(LANES) {
+                    let [r, g, b, max, _] = planes.ratios(x as i32, y as i32);
+                    let count = (to - x).min(LANES);
+                    out.put_lanes(x, count, &[r, g, b]);
+                    for i in 0..count {
+                        overflow[x + i] = max[i] > 1.0;
+                    }
+                }
+                continue;
+            }
+            // A sliver, or a sum beyond f32: mix the corners at the barycentrics.
             let prep = &geometry.prepared[index];
             // The sum's largest component may be beyond f32: the largest f32 still overflows.
             let corners = self.corners[index]
