@@ -18,7 +18,7 @@
 //! The camera is `view_from_world = look_at(eye, target, up)` and the OpenGL perspective
 //! `clip_from_view` with the scene's vertical field of view and the pixmap's aspect ratio.
 
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 use std::time::Duration;
 
 use glam::{DMat3, DMat4, DVec2, DVec3, IVec2};
@@ -1794,7 +1794,7 @@ impl Bands {
 #[cfg(not(target_arch = "wasm32"))]
 fn band_rows(height: usize) -> (usize, usize) {
     // Asking the system reads cgroup files on Linux, which costs more than a small frame.
-    static THREADS: OnceLock<usize> = OnceLock::new();
+    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
     let threads = *THREADS.get_or_init(|| {
         std::thread::available_parallelism()
             .map(|n| n.get())
