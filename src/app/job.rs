@@ -59,6 +59,18 @@ impl<T: Send + 'static> Job<T> {
         self.engine.poll()
     }
 
+    /// [`Job::poll`], waiting up to `wait` for the job to finish natively (in the browser the
+    /// steps run on the UI's thread anyway, within the frame's budget).
+    pub fn poll_within(&mut self, wait: std::time::Duration) -> Poll<T> {
+        #[cfg(not(target_arch = "wasm32"))]
+        return self.engine.poll_within(wait);
+        #[cfg(target_arch = "wasm32")]
+        {
+            let _ = wait;
+            self.engine.poll()
+        }
+    }
+
     /// The fraction done (0–1) last reported.
     pub fn fraction(&self) -> f32 {
         self.engine.fraction()
@@ -74,7 +86,8 @@ impl<T: Send + 'static> Job<T> {
 mod threaded {
     use std::sync::Arc;
     use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
-    use std::sync::mpsc::{self, Receiver, TryRecvError};
+    use std::sync::mpsc::{self, Receiver, RecvTimeoutError, TryRecvError};
+    use std::time::Duration;
 
     use super::Poll;
     use crate::work::{Task, run};
@@ -121,6 +134,14 @@ mod threaded {
                 Ok(Some(value)) => Poll::Done(value),
                 Ok(None) | Err(TryRecvError::Disconnected) => Poll::Stopped,
                 Err(TryRecvError::Empty) => Poll::Running(self.fraction()),
+            }
+        }
+
+        pub fn poll_within(&mut self, wait: Duration) -> Poll<T> {
+            match self.result.recv_timeout(wait) {
+                Ok(Some(value)) => Poll::Done(value),
+                Ok(None) | Err(RecvTimeoutError::Disconnected) => Poll::Stopped,
+                Err(RecvTimeoutError::Timeout) => Poll::Running(self.fraction()),
             }
         }
 

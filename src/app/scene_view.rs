@@ -8,6 +8,8 @@
 //! visibility buffer instead of rendering in full, and every render takes its meshes from the
 //! view's [`MeshCache`], so a mesh is built once per shape and tessellation, not per frame.
 
+use std::time::Duration;
+
 use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
 
 use crate::app::job::{Job, Poll};
@@ -15,6 +17,10 @@ use crate::scene::Scene;
 use crate::shade::mesh::MeshCache;
 use crate::shade::render::{Render, Rendering};
 use crate::work::map;
+
+/// How long a render must have taken for the next to be waited for, and the wait: a third of
+/// a frame at 30 frames a second.
+const QUICK: Duration = Duration::from_millis(10);
 
 /// What one render is made from.
 type Request = (Scene, u32, u32);
@@ -71,10 +77,51 @@ impl SceneView {
 
     /// Asks for `scene` at `width × height`; call every frame. Collects a finished render and
     /// starts the next one if the request changed.
+    ///
+    /// When the last render took at most [`QUICK`], the next is waited for that long: a
+    /// re-shade during a drag then lands in the frame of the input that asked for it, instead
+    /// of one frame later. A slower render finishes in the background as before.
     pub fn request(&mut self, ctx: &egui::Context, scene: &Scene, width: u32, height: u32) {
         let wanted = (scene.clone(), width, height);
+        self.collect(ctx, Duration::ZERO);
+        let current = self.shown.as_ref().is_some_and(|s| s.request == wanted)
+            || self.failed.as_ref() == Some(&wanted);
+        if current {
+            // Nothing to render: the spare frame's buffers are only worth their memory while
+            // renders follow one another (a drag).
+            self.spare = None;
+        }
+        if current || self.job.is_some() {
+            return;
+        }
+        let request = wanted;
+        let (scene, w, h) = request.clone();
+        let mut rendering = Rendering::new(scene, w, h).with_meshes(&self.meshes);
+        let mut quick = false;
+        if let Some(shown) = &self.shown {
+            rendering = rendering.reusing(&shown.render);
+            quick = shown.render.elapsed <= QUICK;
+        }
+        if let Some(spare) = self.spare.take() {
+            rendering = rendering.recycling(spare);
+        }
+        let rendering = map(rendering, |r| r.map_err(|e| e.to_string()));
+        let job = Job::start(ctx, "Rendering…", rendering);
+        self.job = Some((job, request, web_time::SystemTime::now()));
+        if quick {
+            self.collect(ctx, QUICK);
+        }
+    }
+
+    /// Takes the render under way if it has finished, waiting up to `wait` for it.
+    fn collect(&mut self, ctx: &egui::Context, wait: Duration) {
         if let Some((job, request, asked)) = &mut self.job {
-            match job.poll() {
+            let poll = if wait.is_zero() {
+                job.poll()
+            } else {
+                job.poll_within(wait)
+            };
+            match poll {
                 Poll::Running(_) => {}
                 Poll::Done(Ok(render)) => {
                     super::trace::rendered(self.name, &render, *asked);
@@ -97,28 +144,6 @@ impl SceneView {
                 Poll::Stopped => self.job = None,
             }
         }
-        let current = self.shown.as_ref().is_some_and(|s| s.request == wanted)
-            || self.failed.as_ref() == Some(&wanted);
-        if current {
-            // Nothing to render: the spare frame's buffers are only worth their memory while
-            // renders follow one another (a drag).
-            self.spare = None;
-        }
-        if current || self.job.is_some() {
-            return;
-        }
-        let request = wanted;
-        let (scene, w, h) = request.clone();
-        let mut rendering = Rendering::new(scene, w, h).with_meshes(&self.meshes);
-        if let Some(shown) = &self.shown {
-            rendering = rendering.reusing(&shown.render);
-        }
-        if let Some(spare) = self.spare.take() {
-            rendering = rendering.recycling(spare);
-        }
-        let rendering = map(rendering, |r| r.map_err(|e| e.to_string()));
-        let job = Job::start(ctx, "Rendering…", rendering);
-        self.job = Some((job, request, web_time::SystemTime::now()));
     }
 
     /// Whether a render is under way.
