@@ -987,8 +987,8 @@ impl Lighting {
         (apply_overflow(sum, self.overflow).0, sane_max(sum))
     }
 
-    /// Gouraud shading of row `y` in f32 lanes: eight neighbouring pixels of a triangle mix
-    /// its corner colours at once.
+    /// Gouraud shading of row `y` in f32 lanes: eight neighbouring pixels of a triangle at
+    /// once, their colours the triangle's colour planes over `1/w`.
     fn gouraud_lanes_row(
         &self,
         geometry: &Geometry,
@@ -2147,6 +2147,29 @@ mod tests {
             proptest::prop_assert_eq!(&banded.overflow, &whole.overflow);
             proptest::prop_assert_eq!(banded.counters, whole.counters);
             proptest::prop_assert_eq!(steps, (height as usize).div_ceil(rows));
+        }
+    }
+
+    proptest::proptest! {
+        #[test]
+        fn runs_are_the_row_s_groups_of_one_triangle(
+            row in proptest::collection::vec((0u32..3, 1usize..20), 0..12),
+        ) {
+            let seen: Vec<u32> = row.iter().flat_map(|&(id, n)| std::iter::repeat_n(id, n)).collect();
+            // One pixel at a time: a run ends where the value changes.
+            let mut naive = Vec::new();
+            for (x, &id) in seen.iter().enumerate() {
+                match naive.last_mut() {
+                    Some((_, to, last)) if *last == id && *to == x => *to = x + 1,
+                    _ => naive.push((x, x + 1, id)),
+                }
+            }
+            let naive: Vec<_> = naive
+                .into_iter()
+                .filter(|&(_, _, id)| id > 0)
+                .map(|(from, to, id)| (from, to, id as usize - 1))
+                .collect();
+            proptest::prop_assert_eq!(runs(&seen).collect::<Vec<_>>(), naive);
         }
     }
 
