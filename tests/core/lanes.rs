@@ -217,3 +217,47 @@ fn a_scene_beyond_f32_is_lit_by_the_reference_and_its_plan_says_so() {
             .contains("per-pixel lighting: f64 (reference)")
     );
 }
+
+/// A scale factor: none, or up to a thousandfold either way.
+fn stretch() -> impl Strategy<Value = f64> {
+    prop_oneof![Just(1.0), 1e-3..1e3f64]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(48))]
+
+    /// The lanes on hard geometry: a sphere or cube stretched to slivers, far away or through
+    /// the near plane, seen at a grazing angle. Nothing panics, every pixel is opaque, and the
+    /// lanes stay within one level of the reference but for the odd pixel of a sliver steep
+    /// enough for f32's 24 bits to show.
+    #[test]
+    fn hard_geometry_in_lanes_stays_near_the_reference(
+        shading in prop::sample::select(vec![Shading::Flat, Shading::Gouraud, Shading::Phong]),
+        cube in any::<bool>(),
+        scale in [stretch(), stretch(), stretch()],
+        rotate in [-90.0..90.0f64, -90.0..90.0f64, -90.0..90.0f64],
+        distance in prop_oneof![Just(0.0), -2.9..-2.0f64, -1e4..-10.0f64],
+    ) {
+        let mut scene = rasterlab::scene::preset("phong_sphere").unwrap();
+        scene.shading = shading;
+        scene.objects.truncate(1);
+        let object = &mut scene.objects[0];
+        if cube {
+            object.shape = rasterlab::scene::Shape::Cube;
+        }
+        object.transform.scale = scale;
+        object.transform.rotate_deg = rotate;
+        object.transform.translate = [0.0, 0.0, distance];
+        let (Ok(lanes), Ok(reference)) = (render(&scene, 48, 36), render_reference(&scene, 48, 36)) else {
+            return Err(TestCaseError::fail("the scene renders"));
+        };
+        let (a, b) = (lanes.pixmap.data(), reference.pixmap.data());
+        prop_assert!(a.chunks_exact(4).all(|px| px[3] == 255));
+        let far = a
+            .chunks_exact(4)
+            .zip(b.chunks_exact(4))
+            .filter(|(p, q)| p.iter().zip(q.iter()).any(|(x, y)| x.abs_diff(*y) > 1))
+            .count();
+        prop_assert!(far <= 4, "{far} pixels more than a level apart");
+    }
+}
