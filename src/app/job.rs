@@ -1,5 +1,6 @@
 //! Work that may take longer than a frame runs as a [`Task`] beside the UI, so dragging a slider
 //! never waits for it: the lesson shows the last finished result and a progress bar with Cancel.
+//! (A caller that expects a quick result may wait a bounded time for it: [`Job::poll_within`].)
 //!
 //! Two engines give the same behaviour (progress, cancel, one result):
 //!

@@ -351,7 +351,7 @@ pub fn plan_ui(ui: &mut egui::Ui, render: &Render, timings: bool) {
     ));
     if timings {
         ui.label(format!(
-            "Rendered in {} ms (in the background; the panel never waits for it).",
+            "Rendered in {} ms (in the background; the panel waits at most 10 ms for it).",
             num::kept(render.elapsed.as_secs_f64() * 1e3, 1)
         ));
     }
