@@ -352,6 +352,7 @@ fn colour(light: &Light, factors: &[L; 3], power: &L, sum: &mut [L; 3]) {
 
 /// [`crate::shade::lighting::apply_overflow`] at every lane, in f32: the colours within 0–1
 /// by `rule` (NaN as 0), and whether each sum overflowed.
+#[inline]
 pub fn apply_overflow(sum: &[L; 3], rule: Overflow) -> ([L; 3], [bool; LANES]) {
     let mut c = [[0.0f32; LANES]; 3];
     for (c, s) in c.iter_mut().zip(sum) {
@@ -365,13 +366,21 @@ pub fn apply_overflow(sum: &[L; 3], rule: Overflow) -> ([L; 3], [bool; LANES]) {
         max[i] = c[0][i].max(c[1][i]).max(c[2][i]);
         over[i] = max[i] > 1.0;
     }
-    for c in &mut c {
-        for i in 0..LANES {
-            c[i] = match rule {
-                Overflow::Clamp => c[i].min(1.0),
-                Overflow::ScaleToMax if over[i] => c[i] / max[i],
-                Overflow::ScaleToMax => c[i],
-            };
+    // The rule chosen once, so that each arm is one loop over the lanes.
+    match rule {
+        Overflow::Clamp => {
+            for c in &mut c {
+                for x in c.iter_mut() {
+                    *x = x.min(1.0);
+                }
+            }
+        }
+        Overflow::ScaleToMax => {
+            for c in &mut c {
+                for i in 0..LANES {
+                    c[i] = if over[i] { c[i] / max[i] } else { c[i] };
+                }
+            }
         }
     }
     (c, over)
