@@ -281,6 +281,36 @@ impl ObjectGeometry {
     }
 }
 
+/// An object's vertices through the projection: in clip space, and on the screen where no
+/// clipping can touch them.
+struct ObjectVertices {
+    clip: Vec<ClipVertex<3>>,
+    screen: Vec<Option<ScreenVertex<3>>>,
+}
+
+/// Below this many items, a second thread costs more than it saves.
+#[cfg(not(target_arch = "wasm32"))]
+const PARALLEL_ITEMS: usize = 2048;
+
+/// `work(0, mid)` and `work(mid, n)`: natively on two threads when `n` is large, else one
+/// after the other on this one (a browser tab has no threads). Either way the same results.
+fn halves<T: Send>(n: usize, work: impl Fn(usize, usize) -> T + Sync) -> (T, T) {
+    let mid = n / 2;
+    #[cfg(not(target_arch = "wasm32"))]
+    if n >= PARALLEL_ITEMS {
+        return std::thread::scope(|scope| {
+            let second = scope.spawn(|| work(mid, n));
+            let first = work(0, mid);
+            // A panic on the other thread would be a bug here: it is the caller's panic too.
+            let second = second
+                .join()
+                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
+            (first, second)
+        });
+    }
+    (work(0, mid), work(mid, n))
+}
+
 /// A triangle (or piece of one, after clipping) ready to scan.
 struct Prepared {
     setup: TriangleSetup<3>,
@@ -573,13 +603,59 @@ impl Geometry {
         Ok(geometry)
     }
 
-    /// Clips, sets up and culls every triangle.
+    /// Clips, sets up and culls every triangle: natively in two halves on two threads when
+    /// there are many (the halves' lists joined in draw order, so the same list).
     fn prepare(&mut self, clip_from_view: &DMat4, cull: bool) {
+        let vertices = self.vertices(clip_from_view);
+        let total: usize = self.objects.iter().map(|o| o.mesh.triangles.len()).sum();
+        let range = |from: usize, to: usize| self.prepare_range(&vertices, from, to, cull);
+        let ((mut prepared, mut c), (rest, c_rest)) = halves(total, range);
+        prepared.extend(rest);
+        c.add(&c_rest);
+        self.counters.add(&c);
+        self.prepared = prepared;
+    }
+
+    /// Every object's vertices through the projection.
+    fn vertices(&self, clip_from_view: &DMat4) -> Vec<ObjectVertices> {
+        let (width, height) = (self.width, self.height);
+        self.objects
+            .iter()
+            .map(|object| {
+                let clip: Vec<ClipVertex<3>> = object
+                    .p_eye
+                    .iter()
+                    .map(|p| ClipVertex {
+                        clip: *clip_from_view * p.extend(1.0),
+                        varyings: [0.0; 3],
+                    })
+                    .collect();
+                // Each vertex divided once (a mesh vertex is shared by about six triangles)
+                // for the triangles that need no clipping: the values `from_clip` gives them.
+                let screen = clip
+                    .iter()
+                    .map(|v| {
+                        inside_clip_volume(v.clip)
+                            .then(|| ScreenVertex::from_clip(v, width, height))
+                    })
+                    .collect();
+                ObjectVertices { clip, screen }
+            })
+            .collect()
+    }
+
+    /// Prepares the triangles `from..to` of the scene (counted across its objects in order).
+    fn prepare_range(
+        &self,
+        vertices: &[ObjectVertices],
+        from: usize,
+        to: usize,
+        cull: bool,
+    ) -> (Vec<Prepared>, Counters) {
         let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         let (width, height) = (self.width, self.height);
-        let c = &mut self.counters;
-        let prepared = &mut self.prepared;
-        prepared.reserve(self.objects.iter().map(|o| o.mesh.triangles.len()).sum());
+        let mut c = Counters::default();
+        let mut prepared = Vec::with_capacity(to - from);
         let mut add = |screen, object: usize, triangle: usize, whole: bool, mirrored: bool| {
             // Culled as soon as the winding is known, before the rest of the setup. A mirroring
             // transform reverses every winding, so its outside faces arrive clockwise.
@@ -603,24 +679,15 @@ impl Geometry {
                 whole,
             });
         };
-        for (o, object) in self.objects.iter().enumerate() {
-            let clip: Vec<ClipVertex<3>> = object
-                .p_eye
-                .iter()
-                .map(|p| ClipVertex {
-                    clip: *clip_from_view * p.extend(1.0),
-                    varyings: [0.0; 3],
-                })
-                .collect();
-            // Each vertex divided once (a mesh vertex is shared by about six triangles) for
-            // the triangles that need no clipping: the values `from_clip` gives them anyway.
-            let screen: Vec<Option<ScreenVertex<3>>> = clip
-                .iter()
-                .map(|v| {
-                    inside_clip_volume(v.clip).then(|| ScreenVertex::from_clip(v, width, height))
-                })
-                .collect();
-            for (t, &tri) in object.mesh.triangles.iter().enumerate() {
+        let mut first = 0;
+        for (o, (object, ObjectVertices { clip, screen })) in
+            self.objects.iter().zip(vertices).enumerate()
+        {
+            let triangles = &object.mesh.triangles;
+            let (lo, hi) = (from.max(first) - first, to.min(first + triangles.len()));
+            let hi = hi.saturating_sub(first);
+            first += triangles.len();
+            for (t, &tri) in triangles.iter().enumerate().take(hi).skip(lo) {
                 c.triangles_clipped += 1;
                 if let [Some(a), Some(b), Some(d)] = tri.map(|i| screen[i as usize]) {
                     let mut whole = [a, b, d];
@@ -645,6 +712,7 @@ impl Geometry {
                 }
             }
         }
+        (prepared, c)
     }
 
     /// Scans every triangle over rows `y0..` (as many as `seen` holds), depth-testing when
@@ -782,24 +850,15 @@ impl Lighting {
         let mut c = Counters::default();
         match self.shading {
             Shading::Flat => {
-                // The pieces of one clipped triangle are consecutive and share its colour.
-                let mut last = None;
-                for prep in &geometry.prepared {
-                    let key = (prep.object, prep.triangle);
-                    if let Some((k, colour)) = last
-                        && k == key
-                    {
-                        self.flat.push(colour);
-                        continue;
-                    }
-                    let object = &geometry.objects[prep.object];
-                    let (p, n) = object.face(object.mesh.triangles[prep.triangle]);
-                    c.face_lightings += 1;
-                    let sum = self.shaders[prep.object].shade(p, n, &mut counts);
-                    c.overflow_rule += 1;
-                    let colour = apply_overflow(sum, self.overflow);
-                    self.flat.push(colour);
-                    last = Some((key, colour));
+                let prepared = &geometry.prepared;
+                let ((mut flat, c0, t0), (rest, c1, t1)) = halves(prepared.len(), |from, to| {
+                    self.light_faces(geometry, &prepared[from..to])
+                });
+                flat.extend(rest);
+                self.flat = flat;
+                for (ci, ti) in [(c0, t0), (c1, t1)] {
+                    c.add(&ci);
+                    counts.add(&ti);
                 }
             }
             Shading::Gouraud => {
@@ -822,15 +881,16 @@ impl Lighting {
                     corners.push([corner(tri[0]), corner(tri[1]), corner(tri[2])]);
                 }
                 if self.f32_lanes {
-                    self.colour_planes = geometry
-                        .prepared
-                        .iter()
-                        .zip(&corners)
-                        .map(|(prep, corners)| {
+                    let (mut planes, rest) = halves(corners.len(), |from, to| {
+                        let prepared = &geometry.prepared[from..to];
+                        let planes = prepared.iter().zip(&corners[from..to]).map(|(p, corners)| {
                             let at = corners.map(|(c, m)| [c.x, c.y, c.z, m, 1.0]);
-                            planes::attributes(&prep.setup, &at)
-                        })
-                        .collect();
+                            planes::attributes(&p.setup, &at)
+                        });
+                        planes.collect::<Vec<_>>()
+                    });
+                    planes.extend(rest);
+                    self.colour_planes = planes;
                 }
                 self.corners = corners;
             }
@@ -838,6 +898,37 @@ impl Lighting {
         }
         c.terms.add(&counts);
         self.counters.add(&c);
+    }
+
+    /// Flat shading's colour of each of `prepared`, lit at the face's centroid, and whether its
+    /// sum overflowed; the counters and terms of the lighting.
+    fn light_faces(
+        &self,
+        geometry: &Geometry,
+        prepared: &[Prepared],
+    ) -> (Vec<(DVec3, bool)>, Counters, TermCounts) {
+        let (mut c, mut counts) = (Counters::default(), TermCounts::default());
+        let mut flat = Vec::with_capacity(prepared.len());
+        // The pieces of one clipped triangle are consecutive and share its colour.
+        let mut last = None;
+        for prep in prepared {
+            let key = (prep.object, prep.triangle);
+            if let Some((k, colour)) = last
+                && k == key
+            {
+                flat.push(colour);
+                continue;
+            }
+            let object = &geometry.objects[prep.object];
+            let (p, n) = object.face(object.mesh.triangles[prep.triangle]);
+            c.face_lightings += 1;
+            let sum = self.shaders[prep.object].shade(p, n, &mut counts);
+            c.overflow_rule += 1;
+            let colour = apply_overflow(sum, self.overflow);
+            flat.push(colour);
+            last = Some((key, colour));
+        }
+        (flat, c, counts)
     }
 
     /// Shades rows `y0..` (as many as `seen` holds) from what each pixel shows, then
@@ -2171,6 +2262,41 @@ mod tests {
                 .collect();
             proptest::prop_assert_eq!(runs(&seen).collect::<Vec<_>>(), naive);
         }
+    }
+
+    #[test]
+    fn preparing_and_lighting_in_halves_is_doing_it_in_one_go() {
+        let mut scene = preset("phong_sphere").unwrap();
+        scene.objects.truncate(1);
+        scene.objects[0].shape = crate::scene::Shape::Sphere {
+            stacks: 50,
+            slices: 100,
+        };
+        scene.shading = Shading::Flat;
+        let plan = Plan::compile(&scene);
+        let geometry = Geometry::new(&scene, 200, 160, &plan, &MeshCache::default()).unwrap();
+        let lighting = Lighting::new(&scene, &geometry, &plan).unwrap();
+        // Enough triangles that the halves ran on two threads.
+        let total = 2 * 50 * 100;
+        assert!(total >= PARALLEL_ITEMS && geometry.prepared.len() >= PARALLEL_ITEMS);
+        let clip_from_view = clip_from_view(&scene.camera, 200, 160);
+        let vertices = geometry.vertices(&clip_from_view);
+        let (one_go, _) = geometry.prepare_range(&vertices, 0, total, scene.cull_back_faces);
+        let key = |p: &Prepared| {
+            (
+                p.object,
+                p.triangle,
+                p.whole,
+                p.setup.rows(),
+                p.planes.is_some(),
+            )
+        };
+        assert_eq!(
+            geometry.prepared.iter().map(key).collect::<Vec<_>>(),
+            one_go.iter().map(key).collect::<Vec<_>>()
+        );
+        let (flat, _, _) = lighting.light_faces(&geometry, &geometry.prepared);
+        assert_eq!(lighting.flat, flat);
     }
 
     #[test]
