@@ -12,6 +12,9 @@ use glam::DVec3;
 use super::lighting::{Shader, TermCounts};
 use crate::scene::{Overflow, SpecularModel};
 
+/// [`super::lighting::HALF_VECTOR_MIN`] in f32.
+const HALF_VECTOR_MIN: f32 = super::lighting::HALF_VECTOR_MIN as f32;
+
 /// Points lit at once.
 pub const LANES: usize = 8;
 
@@ -262,7 +265,15 @@ impl Lanes {
                         h[k][i] = l[k][i] + v[k][i];
                     }
                 }
-                dot(n, &normalize(&h))
+                // Opposite L and V (to within rounding) have no half vector, as the
+                // reference has it (`lighting::half_vector`).
+                let (h, len) = unit(&h);
+                let d = dot(n, &h);
+                let mut s = [0.0; LANES];
+                for i in 0..LANES {
+                    s[i] = if len[i] >= HALF_VECTOR_MIN { d[i] } else { 0.0 };
+                }
+                s
             } else {
                 let r: [L; 3] = std::array::from_fn(|k| {
                     let mut r = [0.0; LANES];

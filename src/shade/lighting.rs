@@ -34,7 +34,10 @@
 //!   never NaN, since `dot` is clamped to 0–1 first.
 //! - **A local viewer at the point**: `V` has no direction; rasterlab takes `V = N`.
 //! - **A zero normal** (an interpolated or given normal that cancelled): `N·L = 0`, so only
-//!   emission and ambient remain. **`L + V = 0`**: `H = 0`, so `N·H = 0`.
+//!   emission and ambient remain. **`L + V ≈ 0`** (`|L + V| <` [`HALF_VECTOR_MIN`]: the light
+//!   straight behind the point as the eye sees it, which only a back face can show): `H = 0`,
+//!   so `N·H = 0`. The sum of two opposite unit vectors has no direction but its rounding
+//!   error, and f32 and f64 round it differently; below the threshold both say 0.
 //! - Finally the sum passes the overflow rule, which maps NaN to 0 and clamps to 0–1.
 
 use glam::{DMat4, DVec3};
@@ -428,6 +431,21 @@ impl Breakdown {
     }
 }
 
+/// The shortest `L + V` whose direction the half vector takes: shorter sums are opposite unit
+/// vectors to within rounding (an f32 unit vector is off by about 10⁻⁷), and `H = 0`.
+pub const HALF_VECTOR_MIN: f64 = 1e-5;
+
+/// `H = normalize(L + V)` for unit `l` and `v`; zero when they are opposite (to within
+/// [`HALF_VECTOR_MIN`]).
+pub fn half_vector(l: DVec3, v: DVec3) -> DVec3 {
+    let h = l + v;
+    if h.length() < HALF_VECTOR_MIN {
+        DVec3::ZERO
+    } else {
+        h.normalize_or_zero()
+    }
+}
+
 /// `V` at `p` with normal `n`.
 pub fn view_vector(local_viewer: bool, p: DVec3, n: DVec3) -> DVec3 {
     if local_viewer {
@@ -606,7 +624,7 @@ impl Shader {
                 DVec3::ZERO
             };
             let h = if RECORD || blinn {
-                (l + v).normalize_or_zero()
+                half_vector(l, v)
             } else {
                 DVec3::ZERO
             };

@@ -122,6 +122,26 @@ fn shader_at(position: [f64; 3]) -> Shader {
     )
 }
 
+/// Whether `L` and `V` at `p` are so nearly opposite that the half vector's direction is
+/// the rounding of their sum (`|L + V|` below 10⁻²: an f32 unit vector is off by 10⁻⁷, which
+/// turns `H` by 10⁻⁵ there). Both arithmetics are right to their precision and may tell
+/// different highlights; only a back face shows such a point. (Exactly opposite, both say
+/// `H = 0`: `lighting::half_vector`.)
+fn nearly_opposite(light: &Light, p: DVec3, n: DVec3, local_viewer: bool) -> bool {
+    let position = DVec3::from(light.position);
+    let l = match light.kind {
+        LightKind::Positional => (position - p).try_normalize().unwrap_or(n),
+        _ => position.normalize_or_zero(),
+    };
+    let v = if local_viewer {
+        (-p).try_normalize().unwrap_or(n)
+    } else {
+        DVec3::Z
+    };
+    let h = (l + v).length();
+    h > 0.0 && h < 1e-2
+}
+
 fn coordinate() -> impl Strategy<Value = f64> {
     prop_oneof![
         -10.0..10.0f64,
@@ -190,6 +210,9 @@ proptest! {
             // The reference at the very f32 inputs the lanes saw.
             let p = DVec3::from(batch.p.map(|c| f64::from(c[i])));
             let n = DVec3::from(batch.n.map(|c| f64::from(c[i]))).normalize_or_zero();
+            if blinn && nearly_opposite(&scene_light, p, n, local_viewer) {
+                continue;
+            }
             let want = shader.shade(p, n, &mut TermCounts::default());
             let got = DVec3::from(got.map(|c| f64::from(c[i])));
             let tolerance = 1e-4 * want.abs().max_element().max(1.0);
