@@ -245,7 +245,10 @@ impl ShadingUi {
         ui.horizontal_top(|ui| {
             for (i, (mode, caption)) in MODES.into_iter().enumerate() {
                 ui.vertical(|ui| {
-                    ui.label(RichText::new(caption).strong());
+                    // The caption wraps at the preview's width: a wider one would push the
+                    // next preview out of the row.
+                    ui.set_width(size.x);
+                    ui.add(egui::Label::new(RichText::new(caption).strong()).wrap());
                     let mut scene = self.lesson.scene.clone();
                     scene.shading = mode;
                     let area = CanvasArea::allocate(ui, size);

@@ -4,7 +4,8 @@
 //!   is never applied as 1, then 12: a widget above the field that changes with the value
 //!   cannot steal the rest of the keys.
 //! - The value is shown by [`crate::num`] within its fixed width, and the field keeps its width
-//!   while typing, so no value widens a panel.
+//!   while typing, so no value widens a panel; nor does a slider, whose track takes only the
+//!   room its row has beside the value (down to 60 points).
 //! - Text that is not a finite number in the field's range (`NaN`, `1e308`, letters, a pasted
 //!   page) is refused: the value stays as it was and [`take_refusal`] gives a one-line notice.
 //!   Dragging is clamped to the range.
@@ -18,6 +19,9 @@ use egui::{DragValue, Response, Slider, Ui, Widget};
 use crate::num;
 
 const REFUSAL: &str = "rasterlab-field-refusal";
+
+/// The shortest slider track, in points, however narrow its row.
+const MIN_TRACK: f32 = 60.0;
 
 /// A typed number field over `value`, limited to `range`.
 pub fn drag<N: Numeric>(value: &mut N, range: RangeInclusive<N>) -> Field<'_, N> {
@@ -125,19 +129,29 @@ impl<N: Numeric> Widget for Field<'_, N> {
                 .custom_parser(parser)
                 .ui(ui),
             Some(kind) => {
+                // The track takes the room the row has beside the value box, up to the width
+                // asked for: a slider wider than its row would widen the panel's layout, and
+                // every label after it would run past the panel's edge.
+                let asked = ui.spacing().slider_width;
+                let room = ui.available_size_before_wrap().x
+                    - 2.0 * ui.spacing().interact_size.x
+                    - ui.spacing().item_spacing.x;
+                ui.spacing_mut().slider_width = asked.min(room).max(MIN_TRACK);
                 let slider = Slider::new(self.value, self.range)
                     .prefix(self.prefix.clone())
                     .suffix(self.suffix)
                     .update_while_editing(false)
                     .custom_formatter(formatter)
                     .custom_parser(parser);
-                match kind {
+                let response = match kind {
                     SliderKind::Linear => slider,
                     SliderKind::Logarithmic(smallest) => {
                         slider.logarithmic(true).smallest_positive(smallest)
                     }
                 }
-                .ui(ui)
+                .ui(ui);
+                ui.spacing_mut().slider_width = asked;
+                response
             }
         };
         // The shown text is rounded to fit; the hover gives the value itself.

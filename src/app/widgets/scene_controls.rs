@@ -186,10 +186,9 @@ pub fn material_ui(ui: &mut egui::Ui, technique: Technique, material: &mut Mater
         ui.horizontal_wrapped(|ui| {
             let label = ui.label("Shininess σ (n)");
             // Four decades (1 to 10⁴, and 0 at the far left) on a long track, up to 55 points
-            // per decade, so a drag moves σ smoothly instead of jumping to 0; as long as the
-            // row has room for it beside its value (a wider row would widen the panel's layout).
-            let room = ui.available_width() - 4.0 * ui.spacing().interact_size.x;
-            ui.spacing_mut().slider_width = room.clamp(100.0, 220.0);
+            // per decade, so a drag moves σ smoothly instead of jumping to 0 (as much of it as
+            // the row has room for).
+            ui.spacing_mut().slider_width = 220.0;
             ui.add(
                 field::slider(&mut material.shininess, 0.0..=MAX_EXPONENT.min(10_000.0))
                     .logarithmic(1.0)
