@@ -116,12 +116,7 @@ impl SceneView {
     /// Takes the render under way if it has finished, waiting up to `wait` for it.
     fn collect(&mut self, ctx: &egui::Context, wait: Duration) {
         if let Some((job, request, asked)) = &mut self.job {
-            let poll = if wait.is_zero() {
-                job.poll()
-            } else {
-                job.poll_within(wait)
-            };
-            match poll {
+            match job.poll_within(wait) {
                 Poll::Running(_) => {}
                 Poll::Done(Ok(render)) => {
                     super::trace::rendered(self.name, &render, *asked);

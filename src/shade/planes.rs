@@ -63,7 +63,7 @@ impl<const K: usize> Planes<K> {
 
     /// The planes' values at pixels `(x + i, y)`, `i < LANES`.
     #[inline]
-    pub fn at(&self, x: i32, y: i32) -> [L; K] {
+    fn at(&self, x: i32, y: i32) -> [L; K] {
         let dy = (y - self.origin.y) as f32;
         let dx = (x - self.origin.x) as f32;
         let mut q = [[0.0; LANES]; K];

@@ -1100,9 +1100,9 @@ impl Lighting {
                 }
                 continue;
             }
-            // A sliver, or a sum beyond f32: mix the corners at the barycentrics.
+            // A sliver, or a sum beyond f32: mix the corners at the barycentrics (a sum's
+            // largest component beyond f32 is the largest f32, which still overflows).
             let prep = &geometry.prepared[index];
-            // The sum's largest component may be beyond f32: the largest f32 still overflows.
             let corners = self.corners[index]
                 .map(|(c, m)| [c.x as f32, c.y as f32, c.z as f32, (m as f32).min(f32::MAX)]);
             for x in (from..to).step_by(LANES) {

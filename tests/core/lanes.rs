@@ -6,9 +6,11 @@
 
 use glam::DVec3;
 use proptest::prelude::*;
-use rasterlab::scene::{Light, LightKind, Material, Shading, SpecularModel, Technique, presets};
-use rasterlab::shade::lanes::{LANES, Lanes, Points};
-use rasterlab::shade::lighting::{EyeLight, Shader, TermCounts, Terms};
+use rasterlab::scene::{
+    Light, LightKind, Material, Overflow, Shading, SpecularModel, Technique, presets,
+};
+use rasterlab::shade::lanes::{self, LANES, Lanes, Points};
+use rasterlab::shade::lighting::{EyeLight, Shader, TermCounts, Terms, apply_overflow};
 use rasterlab::shade::render::{render, render_reference};
 
 /// The largest difference of any channel of any pixel, in 8-bit levels.
@@ -282,5 +284,37 @@ proptest! {
             .filter(|(p, q)| p.iter().zip(q.iter()).any(|(x, y)| x.abs_diff(*y) > 1))
             .count();
         prop_assert!(far <= 4, "{far} pixels more than a level apart");
+    }
+}
+
+/// A sum of light, the hard ones among them.
+fn sum() -> impl Strategy<Value = f32> {
+    prop_oneof![
+        -1.0..3.0f32,
+        Just(f32::NAN),
+        Just(f32::INFINITY),
+        Just(-0.0)
+    ]
+}
+
+proptest! {
+    /// The lanes' overflow rule is the reference's (`lighting::apply_overflow`), NaN, ∞ and
+    /// negative sums among the inputs.
+    #[test]
+    fn the_lanes_overflow_rule_is_the_reference_s(
+        sums in prop::collection::vec([sum(), sum(), sum()], LANES),
+        scale in any::<bool>(),
+    ) {
+        let rule = if scale { Overflow::ScaleToMax } else { Overflow::Clamp };
+        let lanes_sums: [[f32; LANES]; 3] = std::array::from_fn(|k| std::array::from_fn(|i| sums[i][k]));
+        let (colours, over) = lanes::apply_overflow(&lanes_sums, rule);
+        for (i, s) in sums.iter().enumerate() {
+            let (want, want_over) = apply_overflow(DVec3::from(s.map(f64::from)), rule);
+            prop_assert_eq!(over[i], want_over, "lane {}", i);
+            for k in 0..3 {
+                let got = f64::from(colours[k][i]);
+                prop_assert!((got - want[k]).abs() <= 1e-6, "lane {} channel {}: {} against {}", i, k, got, want[k]);
+            }
+        }
     }
 }
