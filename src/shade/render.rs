@@ -192,13 +192,14 @@ impl Render {
     /// Probes pixel `pixel` of this render from its visibility buffer: what [`probe`] finds
     /// there for the same scene and size, without rendering anything.
     pub fn probe(&self, pixel: IVec2) -> Option<Probe> {
-        let geometry = &self.visibility.geometry;
-        let (w, h) = (geometry.width, geometry.height);
-        if pixel.x < 0 || pixel.y < 0 || pixel.x as u32 >= w || pixel.y as u32 >= h {
-            return None;
-        }
-        let seen = self.visibility.seen[pixel.y as usize * w as usize + pixel.x as usize];
-        probe_seen(&self.scene, geometry, &self.plan, seen, pixel)
+        let index = self.visibility.shown(pixel)?;
+        probe_seen(
+            &self.scene,
+            &self.visibility.geometry,
+            &self.plan,
+            index,
+            pixel,
+        )
     }
 }
 
@@ -429,15 +430,19 @@ impl Strips {
     }
 }
 
-/// What a full render saw at every pixel: the triangle (hence object), and its depth. The
-/// barycentrics are not stored: [`TriangleSetup::fragment_at`] gives them back bit for bit
-/// from the pixel, so a lighting-only edit re-shades from here with no transform, clip,
-/// rasterization or depth test, and gets the pixels a full render would (8 bytes a pixel).
+/// What a full render saw at every pixel: the triangle (hence object), as each row's runs of
+/// pixels that show one triangle. The barycentrics and depth are not stored:
+/// [`TriangleSetup::fragment_at`] gives them back bit for bit from the pixel, so a
+/// lighting-only edit re-shades from here with no transform, clip, rasterization or depth
+/// test, and gets the pixels a full render would (8 bytes a run).
 pub struct Visibility {
     geometry: Geometry,
-    /// Row-major: 1 + the index of the prepared triangle seen, 0 where the background shows.
+    /// Each row's runs, in the order the scan found them.
+    runs: Vec<Vec<Run>>,
+    /// Row-major, the depth-tested scan's (empty without one): 1 + the index of the prepared
+    /// triangle seen, 0 where the background shows, and the z-buffer. Kept for the next
+    /// frame to fill again.
     seen: Vec<u32>,
-    /// Row-major: the z-buffer of the scan, written only when the plan runs the depth test.
     depth: Vec<f32>,
 }
 
@@ -462,18 +467,22 @@ impl Visibility {
 
     /// How many pixels show an object.
     pub fn covered(&self) -> usize {
-        self.seen.iter().filter(|&&s| s != 0).count()
+        let runs = self.runs.iter().flatten();
+        runs.map(|r| usize::from(r.to - r.from)).sum()
     }
 
-    /// The object and NDC depth seen at `pixel`, `None` for the background or outside.
-    pub fn at(&self, pixel: IVec2) -> Option<(usize, f32)> {
+    /// The prepared triangle seen at `pixel`, `None` for the background or outside.
+    fn shown(&self, pixel: IVec2) -> Option<usize> {
         let (w, h) = self.size();
         if pixel.x < 0 || pixel.y < 0 || pixel.x as u32 >= w || pixel.y as u32 >= h {
             return None;
         }
-        let i = pixel.y as usize * w as usize + pixel.x as usize;
-        let seen = self.seen[i].checked_sub(1)?;
-        let prep = &self.geometry.prepared[seen as usize];
+        shown(&self.runs[pixel.y as usize], pixel.x as usize)
+    }
+
+    /// The object and NDC depth seen at `pixel`, `None` for the background or outside.
+    pub fn at(&self, pixel: IVec2) -> Option<(usize, f32)> {
+        let prep = &self.geometry.prepared[self.shown(pixel)?];
         // The depth the scan had, bit for bit (the buffer holds it only under a z-buffer).
         Some((prep.object, prep.setup.fragment_at(pixel).z as f32))
     }
@@ -715,22 +724,29 @@ impl Geometry {
         (prepared, c)
     }
 
-    /// Scans every triangle over rows `y0..` (as many as `seen` holds), depth-testing when
-    /// the plan says so, and records the triangle each pixel shows and its depth.
-    fn rasterize(&self, y0: usize, seen: &mut [u32], depth: &mut [f32], c: &mut Counters) {
+    /// Scans the triangles over rows `y0..` (as many as `runs` holds) into each row's runs,
+    /// depth-testing when the plan says so in `scratch` (the triangle seen and the depth of
+    /// each pixel of the rows).
+    fn rasterize(
+        &self,
+        y0: usize,
+        runs: &mut [Vec<Run>],
+        scratch: (&mut [u32], &mut [f32]),
+        c: &mut Counters,
+    ) {
         let w = self.width as usize;
-        let rows = seen.len() / w;
-        let (r0, r1) = (y0 as i32, (y0 + rows) as i32);
-        seen.fill(0);
-        if self.depth_test {
-            depth.fill(f32::INFINITY);
+        let (r0, r1) = (y0 as i32, (y0 + runs.len()) as i32);
+        for row in runs.iter_mut() {
+            row.clear();
         }
         let mut fragments = 0u64;
-        for (r0, r1, index) in self.strips.triangles(r0, r1) {
-            let prep = &self.prepared[index];
-            let id = index as u32 + 1;
-            if self.depth_test {
-                prep.setup.scan(r0, r1, |f| {
+        if self.depth_test {
+            let (seen, depth) = scratch;
+            seen.fill(0);
+            depth.fill(f32::INFINITY);
+            for (r0, r1, index) in self.strips.triangles(r0, r1) {
+                let id = index as u32 + 1;
+                self.prepared[index].setup.scan(r0, r1, |f| {
                     fragments += 1;
                     let i = (f.pixel.y - y0 as i32) as usize * w + f.pixel.x as usize;
                     let z = f.z as f32;
@@ -740,21 +756,23 @@ impl Geometry {
                     depth[i] = z;
                     seen[i] = id;
                 });
-            } else {
-                // Nothing overlaps (the plan says so): the last fragment is the only one, and
-                // its depth is not needed (`Visibility::at` works it out from the pixel), so a
-                // row's span is filled at once.
-                prep.setup.spans(r0, r1, |y, first, last| {
-                    let row = (y - y0 as i32) as usize * w;
-                    seen[row + first as usize..=row + last as usize].fill(id);
+            }
+            for (row, seen) in runs.iter_mut().zip(seen.chunks(w)) {
+                row.extend(runs_of(seen).map(|(from, to, index)| Run::new(from, to, index)));
+            }
+            c.depth_tests += fragments;
+        } else {
+            // Nothing overlaps (the plan says so): a triangle's span of a row is a run, and
+            // its depth is not needed (`Visibility::at` works it out from the pixel).
+            for (r0, r1, index) in self.strips.triangles(r0, r1) {
+                self.prepared[index].setup.spans(r0, r1, |y, first, last| {
+                    let row = &mut runs[(y - y0 as i32) as usize];
+                    row.push(Run::new(first as usize, last as usize + 1, index));
                     fragments += (last - first + 1) as u64;
                 });
             }
         }
         c.fragments += fragments;
-        if self.depth_test {
-            c.depth_tests += fragments;
-        }
     }
 }
 
@@ -931,14 +949,14 @@ impl Lighting {
         (flat, c, counts)
     }
 
-    /// Shades rows `y0..` (as many as `seen` holds) from what each pixel shows, then
+    /// Shades rows `y0..` (as many as `runs` holds) from what each pixel shows, then
     /// post-processes and encodes them into `rgba`.
     #[allow(clippy::too_many_arguments)]
     fn shade(
         &self,
         geometry: &Geometry,
         y0: usize,
-        seen: &[u32],
+        runs: &[Vec<Run>],
         mut relit: Relit,
         rgba: &mut [u8],
         overflow: &mut [bool],
@@ -955,15 +973,15 @@ impl Lighting {
         };
         let mut counts = TermCounts::default();
         let mut shaded = 0u64;
-        let rows = seen
-            .chunks(w)
+        let rows = runs
+            .iter()
             .zip(overflow.chunks_mut(w))
             .zip(rgba.chunks_mut(w * 4));
         let in_lanes = self.in_lanes();
         let per_row = w * self.factor_count;
-        for (row, ((seen, overflow), rgba)) in rows.enumerate() {
+        for (row, ((runs, overflow), rgba)) in rows.enumerate() {
             let y = y0 + row;
-            let colour = &mut colour[..if self.encoded { 0 } else { seen.len() }];
+            let colour = &mut colour[..if self.encoded { 0 } else { w }];
             // The background everywhere first; the row's shading writes its covered pixels.
             let mut out = if self.encoded {
                 for px in rgba.chunks_exact_mut(4) {
@@ -977,31 +995,31 @@ impl Lighting {
             };
             let out = &mut out;
             overflow.fill(false);
-            let n = covered(seen).count() as u64;
+            let n: u64 = runs.iter().map(|r| u64::from(r.to - r.from)).sum();
             shaded += n;
             let factors = row * per_row..(row + 1) * per_row;
             match (self.shading, self.all_stages, &mut relit) {
                 (Shading::Phong, false, Relit::Relight(f)) if in_lanes => {
-                    self.relight_row(geometry, seen, out, overflow, &f[factors]);
+                    self.relight_row(geometry, runs, out, overflow, &f[factors]);
                     c.pixels_relit += n;
                     c.overflow_rule += n;
                 }
                 (Shading::Phong, false, Relit::Record(f)) if in_lanes => {
                     let record = Some(&mut f[factors]);
-                    self.phong_row(geometry, y, seen, out, overflow, record, c, &mut counts);
+                    self.phong_row(geometry, y, runs, out, overflow, record, c, &mut counts);
                 }
                 (Shading::Phong, false, _) if in_lanes => {
-                    self.phong_row(geometry, y, seen, out, overflow, None, c, &mut counts);
+                    self.phong_row(geometry, y, runs, out, overflow, None, c, &mut counts);
                 }
                 (Shading::Gouraud, false, _) if self.f32_lanes => {
-                    self.gouraud_lanes_row(geometry, y, seen, out, overflow);
+                    self.gouraud_lanes_row(geometry, y, runs, out, overflow);
                     c.colour_interpolations += n;
                 }
                 (Shading::Gouraud, false, _) => {
-                    self.gouraud_row(geometry, y, seen, out, overflow);
+                    self.gouraud_row(geometry, y, runs, out, overflow);
                     c.colour_interpolations += n;
                 }
-                _ => self.fragment_row(geometry, y, seen, out, overflow, c, &mut counts),
+                _ => self.fragment_row(geometry, y, runs, out, overflow, c, &mut counts),
             }
             if !self.encoded {
                 self.post_process(y as i32, w, colour, rgba, c);
@@ -1018,7 +1036,7 @@ impl Lighting {
         &self,
         geometry: &Geometry,
         y: usize,
-        seen: &[u32],
+        runs: &[Run],
         out: &mut Sink,
         overflow: &mut [bool],
         c: &mut Counters,
@@ -1026,14 +1044,15 @@ impl Lighting {
     ) {
         if self.shading == Shading::Flat && !self.all_stages {
             // Flat shading's fast path needs no attribute, only the face's colour.
-            for (from, to, index) in runs(seen) {
+            for &Run { from, to, index } in runs {
+                let (from, to, index) = (from as usize, to as usize, index as usize);
                 let (colour, over) = self.flat[index];
                 out.fill(from, to, colour);
                 overflow[from..to].fill(over);
             }
             return;
         }
-        for (x, index) in covered(seen) {
+        for (x, index) in covered(runs) {
             let prep = &geometry.prepared[index];
             let object = &geometry.objects[prep.object];
             let tri = object.mesh.triangles[prep.triangle];
@@ -1050,11 +1069,11 @@ impl Lighting {
         &self,
         geometry: &Geometry,
         y: usize,
-        seen: &[u32],
+        runs: &[Run],
         out: &mut Sink,
         overflow: &mut [bool],
     ) {
-        for (x, index) in covered(seen) {
+        for (x, index) in covered(runs) {
             let beta = geometry.prepared[index].beta(IVec2::new(x as i32, y as i32));
             let [a, b, d] = &self.corners[index];
             out.put(x, a.0 * beta[0] + b.0 * beta[1] + d.0 * beta[2]);
@@ -1084,11 +1103,12 @@ impl Lighting {
         &self,
         geometry: &Geometry,
         y: usize,
-        seen: &[u32],
+        runs: &[Run],
         out: &mut Sink,
         overflow: &mut [bool],
     ) {
-        for (from, to, index) in runs(seen) {
+        for &Run { from, to, index } in runs {
+            let (from, to, index) = (from as usize, to as usize, index as usize);
             if let Some(planes) = &self.colour_planes[index] {
                 for x in (from..to).step_by(LANES) {
                     let [r, g, b, max, _] = planes.ratios(x as i32, y as i32);
@@ -1132,7 +1152,7 @@ impl Lighting {
         &self,
         geometry: &Geometry,
         y: usize,
-        seen: &[u32],
+        runs: &[Run],
         out: &mut Sink,
         overflow: &mut [bool],
         mut record: Option<&mut [Factors]>,
@@ -1140,7 +1160,8 @@ impl Lighting {
         counts: &mut TermCounts,
     ) {
         let l = self.factor_count;
-        for (from, to, index) in runs(seen) {
+        for &Run { from, to, index } in runs {
+            let (from, to, index) = (from as usize, to as usize, index as usize);
             let prep = &geometry.prepared[index];
             let Some(lanes) = &self.lanes[prep.object] else {
                 continue;
@@ -1183,14 +1204,15 @@ impl Lighting {
     fn relight_row(
         &self,
         geometry: &Geometry,
-        seen: &[u32],
+        runs: &[Run],
         out: &mut Sink,
         overflow: &mut [bool],
         factors: &[Factors],
     ) {
         let l = self.factor_count;
         // Eight neighbouring pixels of a triangle at a time, as `phong_row` lit them.
-        for (from, to, index) in runs(seen) {
+        for &Run { from, to, index } in runs {
+            let (from, to, index) = (from as usize, to as usize, index as usize);
             let Some(lanes) = &self.lanes[geometry.prepared[index].object] else {
                 continue;
             };
@@ -1299,16 +1321,44 @@ impl Lighting {
     }
 }
 
-/// The covered pixels of a row of the visibility buffer: (column, prepared triangle).
-fn covered(seen: &[u32]) -> impl Iterator<Item = (usize, usize)> + '_ {
-    seen.iter()
-        .enumerate()
-        .filter_map(|(x, &s)| s.checked_sub(1).map(|i| (x, i as usize)))
+/// The covered pixels of a row's runs: (column, prepared triangle).
+fn covered(runs: &[Run]) -> impl Iterator<Item = (usize, usize)> + '_ {
+    runs.iter()
+        .flat_map(|r| (r.from as usize..r.to as usize).map(move |x| (x, r.index as usize)))
 }
 
-/// The runs of neighbouring pixels of a row of the visibility buffer that show one triangle:
+/// Pixels `from..to` of a row, neighbours that show prepared triangle `index`: what shading
+/// walks, found once by the rasterizer and kept in the visibility buffer, so that neither a
+/// frame nor a re-shade looks at each pixel to find which triangle it shows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Run {
+    from: u16,
+    to: u16,
+    index: u32,
+}
+
+impl Run {
+    /// The columns fit, a row being at most [`MAX_SIZE`] pixels, and so does the index: a
+    /// scene's triangles are far fewer than 2³² (tessellation and OBJ files are bounded).
+    fn new(from: usize, to: usize, index: usize) -> Run {
+        Run {
+            from: from as u16,
+            to: to as u16,
+            index: index as u32,
+        }
+    }
+}
+
+/// The triangle `row`'s runs show at column `x`.
+fn shown(row: &[Run], x: usize) -> Option<usize> {
+    row.iter()
+        .find(|r| (r.from as usize..r.to as usize).contains(&x))
+        .map(|r| r.index as usize)
+}
+
+/// The runs of neighbouring pixels of a row of a depth-tested scan that show one triangle:
 /// (first column, column after the last, prepared triangle).
-fn runs(seen: &[u32]) -> impl Iterator<Item = (usize, usize, usize)> + '_ {
+fn runs_of(seen: &[u32]) -> impl Iterator<Item = (usize, usize, usize)> + '_ {
     let mut x = 0;
     std::iter::from_fn(move || {
         while x < seen.len() {
@@ -1380,10 +1430,11 @@ type Band<'a> = (usize, &'a mut [u8], &'a mut [bool], Seen<'a>);
 
 /// A band's share of the visibility buffer.
 enum Seen<'a> {
-    /// A full render: rasterize into these (triangle seen, depth), then shade.
-    Fresh(&'a mut [u32], &'a mut [f32]),
-    /// A re-shade: shade from what an earlier render saw, and its light factors.
-    Cached(&'a [u32], Relit<'a>),
+    /// A full render: rasterize into these rows' runs (through the depth-tested scan's
+    /// triangle seen and depth of each pixel, empty without one), then shade.
+    Fresh(&'a mut [Vec<Run>], &'a mut [u32], &'a mut [f32]),
+    /// A re-shade: shade from the runs an earlier render found, and its light factors.
+    Cached(&'a [Vec<Run>], Relit<'a>),
 }
 
 /// A re-shade's use of the light factors ([`Factors`]), [`Lighting::factor_count`] a pixel.
@@ -1523,21 +1574,28 @@ struct Request {
     factors: Option<Arc<LightFactors>>,
 }
 
-/// The per-pixel buffers of a render: the pixmap, the overflow flags, and the visibility
-/// buffer's triangle and depth. A frame fills every element of each, so a finished render's
-/// buffers of the same size are reused as they are: fresh ones cost a page fault and a cleared
-/// page every 4 KiB, about a quarter of a flat frame.
+/// The buffers of a render: the pixmap, the overflow flags, and the visibility buffer's runs
+/// and depth-tested scan. A frame fills every element of each, so a finished render's buffers
+/// of the same size are reused as they are: fresh ones cost a page fault and a cleared page
+/// every 4 KiB, about a quarter of a flat frame.
 struct Buffers {
     pixmap: Pixmap,
     overflow: Vec<bool>,
+    runs: Vec<Vec<Run>>,
     seen: Vec<u32>,
     depth: Vec<f32>,
 }
 
 impl Buffers {
     /// `spare`'s buffers when it is `width × height`, new ones otherwise; the visibility
-    /// buffer only when no other render shares it (`fresh`: when this frame rasterizes).
-    fn new(width: u32, height: u32, spare: Option<Render>, fresh: bool) -> Result<Buffers, Error> {
+    /// buffer only when no other render shares it and this frame rasterizes (`scan`: whether
+    /// its scan is depth-tested, which needs a triangle and a depth per pixel).
+    fn new(
+        width: u32,
+        height: u32,
+        spare: Option<Render>,
+        scan: Option<bool>,
+    ) -> Result<Buffers, Error> {
         let pixels = (width as usize) * (height as usize);
         let spare = spare.filter(|r| r.pixmap.width() == width && r.pixmap.height() == height);
         let (pixmap, overflow, visibility) = match spare {
@@ -1553,9 +1611,15 @@ impl Buffers {
             None => Pixmap::new(width, height)
                 .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?,
         };
-        let (seen, depth) = match visibility {
-            Some(v) if fresh && v.seen.len() == pixels => (v.seen, v.depth),
-            _ if fresh => (vec![0; pixels], vec![f32::INFINITY; pixels]),
+        let (mut runs, seen, depth) = match visibility {
+            Some(v) if scan.is_some() => (v.runs, v.seen, v.depth),
+            _ => (Vec::new(), Vec::new(), Vec::new()),
+        };
+        // Each row's runs keep their room from the last frame.
+        runs.resize_with(if scan.is_some() { height as usize } else { 0 }, Vec::new);
+        let (seen, depth) = match scan {
+            Some(true) if seen.len() == pixels && depth.len() == pixels => (seen, depth),
+            Some(true) => (vec![0; pixels], vec![f32::INFINITY; pixels]),
             _ => (Vec::new(), Vec::new()),
         };
         Ok(Buffers {
@@ -1563,6 +1627,7 @@ impl Buffers {
             overflow: overflow
                 .filter(|o| o.len() == pixels)
                 .unwrap_or_else(|| vec![false; pixels]),
+            runs,
             seen,
             depth,
         })
@@ -1743,9 +1808,10 @@ impl Bands {
         let plan = lighting.honest(plan);
         let mut counters = geometry.counters;
         counters.add(&lighting.counters);
-        let buffers = Buffers::new(width, height, spare, true)?;
+        let buffers = Buffers::new(width, height, spare, Some(geometry.depth_test))?;
         let visibility = Visibility {
             geometry,
+            runs: buffers.runs,
             seen: buffers.seen,
             depth: buffers.depth,
         };
@@ -1783,7 +1849,7 @@ impl Bands {
             .and_then(|f| Arc::try_unwrap(f).ok())
             .map(|f| f.factors)
             .filter(|f| f.len() == count);
-        let buffers = Buffers::new(width, height, spare, false)?;
+        let buffers = Buffers::new(width, height, spare, None)?;
         let factors = match last {
             _ if !lighting.in_lanes() || count == 0 || count > MAX_FACTORS => FactorSource::Unused,
             Some(last) if last.factors.len() == count && lighting.same_factors(&last.lanes) => {
@@ -1821,10 +1887,15 @@ impl Bands {
             Source::Fresh(v) => {
                 let Visibility {
                     geometry,
+                    runs,
                     seen,
                     depth,
                 } = &mut **v;
-                let seen = Seen::Fresh(&mut seen[range.clone()], &mut depth[range]);
+                let seen = Seen::Fresh(
+                    &mut runs[y0..y1],
+                    seen.get_mut(range.clone()).unwrap_or_default(),
+                    depth.get_mut(range).unwrap_or_default(),
+                );
                 run_bands(
                     geometry,
                     &self.lighting,
@@ -1837,7 +1908,7 @@ impl Bands {
             }
             Source::Cached(v) => {
                 let relit = Relit::of(&mut self.factors, w * self.lighting.factor_count, y0, y1);
-                let seen = Seen::Cached(&v.seen[range], relit);
+                let seen = Seen::Cached(&v.runs[y0..y1], relit);
                 run_bands(
                     &v.geometry,
                     &self.lighting,
@@ -1907,14 +1978,14 @@ fn band(
     seen: Seen,
     c: &mut Counters,
 ) {
-    let (seen, relit): (&[u32], Relit) = match seen {
-        Seen::Fresh(seen, depth) => {
-            geometry.rasterize(y0, seen, depth, c);
-            (seen, Relit::Unused)
+    let (runs, relit): (&[Vec<Run>], Relit) = match seen {
+        Seen::Fresh(runs, seen, depth) => {
+            geometry.rasterize(y0, runs, (seen, depth), c);
+            (runs, Relit::Unused)
         }
-        Seen::Cached(seen, relit) => (seen, relit),
+        Seen::Cached(runs, relit) => (runs, relit),
     };
-    lighting.shade(geometry, y0, seen, relit, rgba, overflow, c);
+    lighting.shade(geometry, y0, runs, relit, rgba, overflow, c);
 }
 
 /// Renders rows `y0..` (as many as `overflow` holds) into `rgba` and `overflow`, in parallel
@@ -1934,16 +2005,25 @@ fn run_bands(
     let threads = if parallel { threads } else { 1 };
     let n = band_height * w;
     let seen_bands: Vec<Seen> = match seen {
-        Seen::Fresh(s, d) => s
-            .chunks_mut(n)
-            .zip(d.chunks_mut(n))
-            .map(|(s, d)| Seen::Fresh(s, d))
-            .collect(),
-        Seen::Cached(s, relit) => {
-            let count = s.len().div_ceil(n);
-            s.chunks(n)
+        Seen::Fresh(runs, seen, depth) => {
+            // Without a depth test there is no per-pixel scratch: every band gets none.
+            let (mut seen, mut depth) = (seen.chunks_mut(n), depth.chunks_mut(n));
+            runs.chunks_mut(band_height)
+                .map(|r| {
+                    let scratch = (seen.next(), depth.next());
+                    Seen::Fresh(
+                        r,
+                        scratch.0.unwrap_or_default(),
+                        scratch.1.unwrap_or_default(),
+                    )
+                })
+                .collect()
+        }
+        Seen::Cached(runs, relit) => {
+            let count = runs.len().div_ceil(band_height);
+            runs.chunks(band_height)
                 .zip(relit.bands(n * lighting.factor_count, count))
-                .map(|(s, r)| Seen::Cached(s, r))
+                .map(|(r, f)| Seen::Cached(r, f))
                 .collect()
         }
     };
@@ -2069,22 +2149,32 @@ pub fn probe(scene: &Scene, width: u32, height: u32, pixel: IVec2) -> Option<Pro
     }
     let plan = Plan::compile(scene);
     let geometry = Geometry::new(scene, width, height, &plan, &MeshCache::default()).ok()?;
-    let w = width as usize;
+    let w = if geometry.depth_test {
+        width as usize
+    } else {
+        0
+    };
     let (mut seen, mut depth) = (vec![0; w], vec![f32::INFINITY; w]);
-    let mut c = Counters::default();
-    geometry.rasterize(pixel.y as usize, &mut seen, &mut depth, &mut c);
-    probe_seen(scene, &geometry, &plan, seen[pixel.x as usize], pixel)
+    let mut runs = [Vec::new()];
+    geometry.rasterize(
+        pixel.y as usize,
+        &mut runs,
+        (&mut seen, &mut depth),
+        &mut Counters::default(),
+    );
+    let index = shown(&runs[0], pixel.x as usize)?;
+    probe_seen(scene, &geometry, &plan, index, pixel)
 }
 
-/// The probe at `pixel`, which shows prepared triangle `seen − 1` (nothing when 0).
+/// The probe at `pixel`, which shows prepared triangle `index`.
 fn probe_seen(
     scene: &Scene,
     geometry: &Geometry,
     plan: &Plan,
-    seen: u32,
+    index: usize,
     pixel: IVec2,
 ) -> Option<Probe> {
-    let prep = geometry.prepared.get(seen.checked_sub(1)? as usize)?;
+    let prep = geometry.prepared.get(index)?;
     let object = &geometry.objects[prep.object];
     let shader = shaders(scene, plan).into_iter().nth(prep.object)?;
     let tri = object.mesh.triangles[prep.triangle];
@@ -2260,7 +2350,7 @@ mod tests {
                 .filter(|&(_, _, id)| id > 0)
                 .map(|(from, to, id)| (from, to, id as usize - 1))
                 .collect();
-            proptest::prop_assert_eq!(runs(&seen).collect::<Vec<_>>(), naive);
+            proptest::prop_assert_eq!(runs_of(&seen).collect::<Vec<_>>(), naive);
         }
     }
 
