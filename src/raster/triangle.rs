@@ -213,17 +213,63 @@ fn is_top_left(a: [i64; 2], b: [i64; 2]) -> bool {
     (dy == 0 && dx > 0) || dy < 0
 }
 
-/// The steps `k` in `0..=last` at which all three edge functions `e + k·step` are ≥ 0, as
-/// one range, or `None`. (Each is linear in `k`, so where it is ≥ 0 is a half-line.)
-fn span(e: [i64; 3], step: [i64; 3], last: i64) -> Option<(i64, i64)> {
+/// One edge function `e + k·s` along a scan's rows, `k` the column from the bounding box's
+/// left: where on a row it is ≥ 0 is a half-line of columns, bounded by `⌊e/|s|⌋` (columns
+/// from `−⌊e/s⌋ = ⌈−e/s⌉` on when `s > 0`, up to `⌊e/|s|⌋` when `s < 0`). The quotient and its
+/// remainder step with the row's own (the classic DDA), so a row costs additions and only the
+/// setting up divides.
+#[derive(Clone, Copy)]
+struct EdgeWalk {
+    /// The edge function at the row's first column.
+    e: i64,
+    step_y: i64,
+    sign: std::cmp::Ordering,
+    /// `|s|` (1 when `s = 0`, where only the sign of `e` counts).
+    d: i64,
+    /// `⌊e/d⌋` and its remainder; the row step's.
+    q: i64,
+    r: i64,
+    dq: i64,
+    dr: i64,
+}
+
+impl EdgeWalk {
+    fn new(e: i64, step_x: i64, step_y: i64) -> EdgeWalk {
+        let d = step_x.abs().max(1);
+        EdgeWalk {
+            e,
+            step_y,
+            sign: step_x.cmp(&0),
+            d,
+            q: e.div_euclid(d),
+            r: e.rem_euclid(d),
+            dq: step_y.div_euclid(d),
+            dr: step_y.rem_euclid(d),
+        }
+    }
+
+    #[inline]
+    fn next_row(&mut self) {
+        self.e += self.step_y;
+        self.q += self.dq;
+        self.r += self.dr;
+        if self.r >= self.d {
+            self.r -= self.d;
+            self.q += 1;
+        }
+    }
+}
+
+/// The columns `k` in `0..=last` at which all three edge functions are ≥ 0 on the edges'
+/// current row, as one range, or `None`.
+#[inline]
+fn span(edges: &[EdgeWalk; 3], last: i64) -> Option<(i64, i64)> {
     let (mut from, mut to) = (0, last);
-    for k in 0..3 {
-        match step[k].cmp(&0) {
-            // ≥ 0 from ⌈−e/s⌉ on.
-            std::cmp::Ordering::Greater => from = from.max(-e[k].div_euclid(step[k])),
-            // ≥ 0 up to ⌊e/t⌋, t = −s.
-            std::cmp::Ordering::Less => to = to.min(e[k].div_euclid(-step[k])),
-            std::cmp::Ordering::Equal if e[k] < 0 => return None,
+    for edge in edges {
+        match edge.sign {
+            std::cmp::Ordering::Greater => from = from.max(-edge.q),
+            std::cmp::Ordering::Less => to = to.min(edge.q),
+            std::cmp::Ordering::Equal if edge.e < 0 => return None,
             std::cmp::Ordering::Equal => {}
         }
     }
@@ -355,14 +401,20 @@ impl<const N: usize> TriangleSetup<N> {
             return;
         }
         let (step_x, step_y) = self.steps();
-        let mut row = self.edges_at(IVec2::new(self.min.x, y0));
+        let row = self.edges_at(IVec2::new(self.min.x, y0));
+        let mut edges = [0, 1, 2].map(|k| EdgeWalk::new(row[k], step_x[k], step_y[k]));
         let last = i64::from(self.max.x - self.min.x);
         for y in y0..=y1 {
-            if let Some((from, to)) = span(row, step_x, last) {
-                f(y, from, to, [0, 1, 2].map(|k| row[k] + from * step_x[k]));
+            if let Some((from, to)) = span(&edges, last) {
+                f(
+                    y,
+                    from,
+                    to,
+                    [0, 1, 2].map(|k| edges[k].e + from * step_x[k]),
+                );
             }
-            for k in 0..3 {
-                row[k] += step_y[k];
+            for edge in &mut edges {
+                edge.next_row();
             }
         }
     }
@@ -856,20 +908,23 @@ mod tests {
     }
 
     proptest! {
-        /// The spans solved per row cover exactly the pixels of the bounding box whose three
-        /// biased edge functions are ≥ 0, slivers and huge triangles among them.
+        /// The spans stepped row to row cover exactly the pixels of the bounding box whose
+        /// three biased edge functions are ≥ 0, slivers and huge triangles among them, whichever
+        /// row a scan starts on (a band's, or a strip's, first).
         #[test]
         fn a_row_s_span_is_the_pixels_the_edge_functions_accept(
             a in prop::array::uniform2(prop_oneof![-8.0f64..40.0, -1e6f64..1e6]),
             b in prop::array::uniform2(prop_oneof![-8.0f64..40.0, -1e6f64..1e6]),
             c in prop::array::uniform2(-8.0f64..40.0),
+            split in 0i32..=32,
         ) {
             let v = [DVec2::from(a), DVec2::from(b), DVec2::from(c)];
             let Some(setup) = TriangleSetup::new(v.map(screen), 32, 32, Cull::None) else {
                 return Ok(());
             };
             let mut scanned = Vec::new();
-            setup.scan(0, 32, |f| scanned.push(f.pixel));
+            setup.scan(0, split, |f| scanned.push(f.pixel));
+            setup.scan(split, 32, |f| scanned.push(f.pixel));
             let [v0, v1, v2] = setup.fixed;
             let mut tested = Vec::new();
             for y in setup.min.y..=setup.max.y {
