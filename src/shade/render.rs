@@ -506,7 +506,7 @@ struct Lighting {
     corners: Vec<[(DVec3, f64); 3]>,
     /// In f32 lanes, the planes of those over `w`, and of `1/w`, per prepared triangle
     /// (`None` where they do not fit f32).
-    colour_planes: Vec<Option<Planes<5>>>,
+    colour_planes: Vec<Option<ColourPlanes>>,
     /// Whether pixels are interpolated (and Phong's lit) in f32 lanes: [`Precision::Lanes`]
     /// outside the all-stages path. Phong needs every object's [`Lighting::lanes`] too.
     f32_lanes: bool,
@@ -901,10 +901,10 @@ impl Lighting {
                 if self.f32_lanes {
                     let (mut planes, rest) = halves(corners.len(), |from, to| {
                         let prepared = &geometry.prepared[from..to];
-                        let planes = prepared.iter().zip(&corners[from..to]).map(|(p, corners)| {
-                            let at = corners.map(|(c, m)| [c.x, c.y, c.z, m, 1.0]);
-                            planes::attributes(&p.setup, &at)
-                        });
+                        let planes = prepared
+                            .iter()
+                            .zip(&corners[from..to])
+                            .map(|(p, corners)| ColourPlanes::new(&p.setup, corners));
                         planes.collect::<Vec<_>>()
                     });
                     planes.extend(rest);
@@ -1109,16 +1109,27 @@ impl Lighting {
     ) {
         for &Run { from, to, index } in runs {
             let (from, to, index) = (from as usize, to as usize, index as usize);
-            if let Some(planes) = &self.colour_planes[index] {
-                for x in (from..to).step_by(LANES) {
-                    let [r, g, b, max, _] = planes.ratios(x as i32, y as i32);
-                    let count = (to - x).min(LANES);
-                    out.put_lanes(x, count, &[r, g, b]);
-                    for i in 0..count {
-                        overflow[x + i] = max[i] > 1.0;
+            match &self.colour_planes[index] {
+                // The row's overflow flags are already false.
+                Some(ColourPlanes::Within(planes)) => {
+                    for x in (from..to).step_by(LANES) {
+                        let [r, g, b, _] = planes.ratios(x as i32, y as i32);
+                        out.put_lanes(x, (to - x).min(LANES), &[r, g, b]);
                     }
+                    continue;
                 }
-                continue;
+                Some(ColourPlanes::Over(planes)) => {
+                    for x in (from..to).step_by(LANES) {
+                        let [r, g, b, max, _] = planes.ratios(x as i32, y as i32);
+                        let count = (to - x).min(LANES);
+                        out.put_lanes(x, count, &[r, g, b]);
+                        for i in 0..count {
+                            overflow[x + i] = max[i] > 1.0;
+                        }
+                    }
+                    continue;
+                }
+                None => {}
             }
             // A sliver, or a sum beyond f32: mix the corners at the barycentrics (a sum's
             // largest component beyond f32 is the largest f32, which still overflows).
@@ -1317,6 +1328,28 @@ impl Lighting {
             }
             c.encoded_pixels += 1;
             px.copy_from_slice(&encoder.rgba(v));
+        }
+    }
+}
+
+/// Gouraud's colour planes of a prepared triangle in f32 lanes: red, green and blue over `w`,
+/// and `1/w`; with the plane of the sum's largest component too when a corner's exceeds 1. A
+/// pixel's sum is a mix of the corners', so without such a corner none of its pixels
+/// overflows and the flags need no plane.
+enum ColourPlanes {
+    Within(Planes<4>),
+    Over(Planes<5>),
+}
+
+impl ColourPlanes {
+    /// `None` where a plane does not fit f32.
+    fn new(setup: &TriangleSetup<3>, corners: &[(DVec3, f64); 3]) -> Option<ColourPlanes> {
+        if corners.iter().all(|&(_, m)| m <= 1.0) {
+            let at = corners.map(|(c, _)| [c.x, c.y, c.z, 1.0]);
+            planes::attributes(setup, &at).map(ColourPlanes::Within)
+        } else {
+            let at = corners.map(|(c, m)| [c.x, c.y, c.z, m, 1.0]);
+            planes::attributes(setup, &at).map(ColourPlanes::Over)
         }
     }
 }

@@ -42,7 +42,12 @@ fn every_preset_in_lanes_is_within_one_level_of_the_reference() {
                         apart <= most,
                         "{name}, {shading:?}, {technique:?}, {model:?}: {apart} levels apart"
                     );
-                    assert_eq!(lanes.overflow.len(), reference.overflow.len());
+                    // The same pixels overflow (Gouraud's lanes leave out the plane of a
+                    // triangle whose corners do not).
+                    assert!(
+                        lanes.overflow == reference.overflow,
+                        "{name}, {shading:?}, {technique:?}, {model:?}: overflow map"
+                    );
                     interpolated += lanes.counters.colour_interpolations;
                     phong_pixels += lanes.counters.pixel_lightings;
                 }
