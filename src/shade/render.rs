@@ -293,23 +293,26 @@ struct ObjectVertices {
 #[cfg(not(target_arch = "wasm32"))]
 const PARALLEL_ITEMS: usize = 2048;
 
-/// `work(0, mid)` and `work(mid, n)`: natively on two threads when `n` is large, else one
-/// after the other on this one (a browser tab has no threads). Either way the same results.
+/// `work(0, mid)` and `work(mid, n)`: natively on two of the renderer's threads when `n` is
+/// large, else one after the other on this one (a browser tab has no threads). Either way the
+/// same results; a panic in either half is the caller's.
 fn halves<T: Send>(n: usize, work: impl Fn(usize, usize) -> T + Sync) -> (T, T) {
     let mid = n / 2;
     #[cfg(not(target_arch = "wasm32"))]
     if n >= PARALLEL_ITEMS {
-        return std::thread::scope(|scope| {
-            let second = scope.spawn(|| work(mid, n));
-            let first = work(0, mid);
-            // A panic on the other thread would be a bug here: it is the caller's panic too.
-            let second = second
-                .join()
-                .unwrap_or_else(|panic| std::panic::resume_unwind(panic));
-            (first, second)
-        });
+        return rayon::join(|| work(0, mid), || work(mid, n));
     }
     (work(0, mid), work(mid, n))
+}
+
+/// Runs `f` natively on one of the renderer's threads (rayon's pool, whose threads wait for
+/// the next frame instead of ending with this one): a frame's hand-offs between them then
+/// cost a few microseconds, where starting a thread costs about 45. In a browser tab, here.
+fn on_render_threads<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+    #[cfg(not(target_arch = "wasm32"))]
+    return rayon::scope(|_| f());
+    #[cfg(target_arch = "wasm32")]
+    f()
 }
 
 /// A triangle (or piece of one, after clipping) ready to scan.
@@ -1571,12 +1574,18 @@ fn render_with(
     plan: Plan,
     parallel: bool,
 ) -> Result<Render, Error> {
-    let start = Instant::now();
-    let meshes = MeshCache::default();
-    let mut bands = Bands::full(scene, width, height, plan, &meshes, None, parallel)?;
-    let rows = height as usize;
-    bands.rows(rows);
-    Ok(bands.finish(start.elapsed()))
+    let render = || {
+        let start = Instant::now();
+        let meshes = MeshCache::default();
+        let mut bands = Bands::full(scene, width, height, plan, &meshes, None, parallel)?;
+        bands.rows(height as usize);
+        Ok(bands.finish(start.elapsed()))
+    };
+    if parallel {
+        on_render_threads(render)
+    } else {
+        render()
+    }
 }
 
 /// [`render`] as a [`Task`]: the first step compiles the plan and prepares the triangles (or,
@@ -1749,6 +1758,13 @@ impl Task for Rendering {
     type Output = Result<Render, Error>;
 
     fn step(&mut self) -> Step<Result<Render, Error>> {
+        on_render_threads(|| self.advance())
+    }
+}
+
+impl Rendering {
+    /// [`Task::step`], on whichever thread it is called.
+    fn advance(&mut self) -> Step<Result<Render, Error>> {
         let start = Instant::now();
         if let Some(request) = self.request.take() {
             match Bands::new(request) {
@@ -1988,14 +2004,7 @@ impl Bands {
 /// Threads and rows per band for `height` rows.
 #[cfg(not(target_arch = "wasm32"))]
 fn band_rows(height: usize) -> (usize, usize) {
-    // Asking the system reads cgroup files on Linux, which costs more than a small frame.
-    static THREADS: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
-    let threads = *THREADS.get_or_init(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-            .clamp(1, 8)
-    });
+    let threads = rayon::current_num_threads().clamp(1, 8);
     // Eight bands a thread, so that the threads' shares even out as they take them.
     let band = height.div_ceil(threads * 8).max(8);
     (threads, band)
@@ -2079,19 +2088,26 @@ fn run_bands(
         }
         c
     };
-    let mut total = Counters::default();
-    std::thread::scope(|scope| {
-        let handles: Vec<_> = (1..threads).map(|_| scope.spawn(work)).collect();
-        total.add(&work());
-        for h in handles {
-            // A band panicking would be a bug in this module; its counters are then lost
-            // but the picture's other bands are still returned.
-            if let Ok(c) = h.join() {
-                total.add(&c);
-            }
+    if threads == 1 {
+        return work();
+    }
+    // A band panicking would be a bug in this module: it is the caller's panic too.
+    let shares = std::sync::Mutex::new(Counters::default());
+    rayon::scope(|scope| {
+        for _ in 1..threads {
+            scope.spawn(|_| {
+                let c = work();
+                if let Ok(mut total) = shares.lock() {
+                    total.add(&c);
+                }
+            });
+        }
+        let c = work();
+        if let Ok(mut total) = shares.lock() {
+            total.add(&c);
         }
     });
-    total
+    shares.into_inner().unwrap_or_default()
 }
 
 /// In a browser tab there are no threads: the rows are one band.
