@@ -440,7 +440,7 @@ impl Strips {
 /// test, and gets the pixels a full render would (8 bytes a run).
 pub struct Visibility {
     geometry: Geometry,
-    /// Each row's runs, in the order the scan found them.
+    /// Each row's runs, left to right.
     runs: Vec<Vec<Run>>,
     /// Row-major, the depth-tested scan's (empty without one): 1 + the index of the prepared
     /// triangle seen, 0 where the background shows, and the z-buffer. Kept for the next
@@ -773,6 +773,11 @@ impl Geometry {
                     row.push(Run::new(first as usize, last as usize + 1, index));
                     fragments += (last - first + 1) as u64;
                 });
+            }
+            // Left to right, as the depth-tested scan finds them: neighbouring runs of one
+            // object are then lit together.
+            for row in runs.iter_mut() {
+                row.sort_unstable_by_key(|r| r.from);
             }
         }
         c.fragments += fragments;
@@ -1158,9 +1163,10 @@ impl Lighting {
         }
     }
 
-    /// Phong shading of row `y` in f32 lanes: eight neighbouring pixels of a triangle, their
-    /// points and normals interpolated and lit at once; with `record`, their light factors
-    /// kept at their columns.
+    /// Phong shading of row `y` in f32 lanes: eight neighbouring pixels of one object at once,
+    /// whichever triangles they show (a triangle's run of a row is often shorter than eight),
+    /// their points and normals interpolated from their own triangle and lit together; with
+    /// `record`, their light factors kept at their columns.
     #[allow(clippy::too_many_arguments)]
     fn phong_row(
         &self,
@@ -1173,13 +1179,13 @@ impl Lighting {
         c: &mut Counters,
         counts: &mut TermCounts,
     ) {
-        let l = self.factor_count;
+        let mut batch = Batch::default();
         for &Run { from, to, index } in runs {
             let (from, to, index) = (from as usize, to as usize, index as usize);
             let prep = &geometry.prepared[index];
-            let Some(lanes) = &self.lanes[prep.object] else {
+            if self.lanes[prep.object].is_none() {
                 continue;
-            };
+            }
             let object = &geometry.objects[prep.object];
             let tri = object.mesh.triangles[prep.triangle];
             let corners = |v: &[DVec3]| {
@@ -1200,17 +1206,45 @@ impl Lighting {
                         *nv = w[0][i] * n[0][axis] + w[1][i] * n[1][axis] + w[2][i] * n[2][axis];
                     }
                 }
-                let kept = record
-                    .as_deref_mut()
-                    .map(|r| &mut r[x * l..(x + count) * l]);
-                let sums = lanes.shade(&points, count, counts, kept);
-                self.put_sums(&sums, x, count, out, overflow);
+                // Into the batch, which is lit whenever it is full or the next pixel does not
+                // continue it.
+                let mut taken = 0;
+                while taken < count {
+                    if !batch.continues(prep.object, x + taken) {
+                        self.light_batch(&mut batch, out, overflow, record.as_deref_mut(), counts);
+                        batch.start(prep.object, x + taken);
+                    }
+                    taken += batch.take(&points, taken, count);
+                    if batch.count == LANES {
+                        self.light_batch(&mut batch, out, overflow, record.as_deref_mut(), counts);
+                    }
+                }
             }
             let n = (to - from) as u64;
             c.normal_interpolations += n;
             c.pixel_lightings += n;
             c.overflow_rule += n;
         }
+        self.light_batch(&mut batch, out, overflow, record, counts);
+    }
+
+    /// Lights the batch's pixels (none when it is empty) and empties it.
+    fn light_batch(
+        &self,
+        batch: &mut Batch,
+        out: &mut Sink,
+        overflow: &mut [bool],
+        record: Option<&mut [Factors]>,
+        counts: &mut TermCounts,
+    ) {
+        let (x, count) = (batch.x, batch.count);
+        if let (Some(lanes), true) = (&self.lanes[batch.object], count > 0) {
+            let l = self.factor_count;
+            let kept = record.map(|r| &mut r[x * l..(x + count) * l]);
+            let sums = lanes.shade(&batch.points, count, counts, kept);
+            self.put_sums(&sums, x, count, out, overflow);
+        }
+        batch.count = 0;
     }
 
     /// Phong shading of one row from the light factors a re-shade kept: only colours or the
@@ -1224,17 +1258,34 @@ impl Lighting {
         factors: &[Factors],
     ) {
         let l = self.factor_count;
-        // Eight neighbouring pixels of a triangle at a time, as `phong_row` lit them.
-        for &Run { from, to, index } in runs {
-            let (from, to, index) = (from as usize, to as usize, index as usize);
-            let Some(lanes) = &self.lanes[geometry.prepared[index].object] else {
-                continue;
+        // Eight neighbouring pixels of one object at a time, whichever triangles they show:
+        // the neighbouring runs of an object are one stretch of columns.
+        let mut stretch: Option<(usize, usize, usize)> = None;
+        let relight =
+            |(object, from, to): (usize, usize, usize), out: &mut Sink, overflow: &mut [bool]| {
+                let Some(lanes) = &self.lanes[object] else {
+                    return;
+                };
+                for x in (from..to).step_by(LANES) {
+                    let count = (to - x).min(LANES);
+                    let sums = lanes.relight(&factors[x * l..(x + count) * l], count);
+                    self.put_sums(&sums, x, count, out, overflow);
+                }
             };
-            for x in (from..to).step_by(LANES) {
-                let count = (to - x).min(LANES);
-                let sums = lanes.relight(&factors[x * l..(x + count) * l], count);
-                self.put_sums(&sums, x, count, out, overflow);
+        for &Run { from, to, index } in runs {
+            let (from, to) = (from as usize, to as usize);
+            let object = geometry.prepared[index as usize].object;
+            match &mut stretch {
+                Some((o, _, end)) if *o == object && *end == from => *end = to,
+                _ => {
+                    if let Some(s) = stretch.replace((object, from, to)) {
+                        relight(s, out, overflow);
+                    }
+                }
             }
+        }
+        if let Some(s) = stretch {
+            relight(s, out, overflow);
         }
     }
 
@@ -1332,6 +1383,41 @@ impl Lighting {
             c.encoded_pixels += 1;
             px.copy_from_slice(&encoder.rgba(v));
         }
+    }
+}
+
+/// Up to [`LANES`] neighbouring pixels of one object, from column `x`, waiting to be lit
+/// together.
+#[derive(Default)]
+struct Batch {
+    object: usize,
+    x: usize,
+    count: usize,
+    points: Points,
+}
+
+impl Batch {
+    /// Whether column `x` of `object` continues the batch: it holds pixels of `object` up to
+    /// the one before.
+    fn continues(&self, object: usize, x: usize) -> bool {
+        self.count > 0 && self.object == object && self.x + self.count == x
+    }
+
+    /// Empty, to start at column `x` of `object`.
+    fn start(&mut self, object: usize, x: usize) {
+        (self.object, self.x, self.count) = (object, x, 0);
+    }
+
+    /// Takes lanes `from..to` of `points`, as many as there is room for; how many it took.
+    fn take(&mut self, points: &Points, from: usize, to: usize) -> usize {
+        let n = (to - from).min(LANES - self.count);
+        for axis in 0..3 {
+            let at = self.count..self.count + n;
+            self.points.p[axis][at.clone()].copy_from_slice(&points.p[axis][from..from + n]);
+            self.points.n[axis][at].copy_from_slice(&points.n[axis][from..from + n]);
+        }
+        self.count += n;
+        n
     }
 }
 
@@ -2436,6 +2522,26 @@ mod tests {
         );
         let (flat, _, _) = lighting.light_faces(&geometry, &geometry.prepared);
         assert_eq!(lighting.flat, flat);
+    }
+
+    #[test]
+    fn a_batch_takes_neighbouring_pixels_of_one_object_up_to_its_lanes() {
+        let mut points = Points::default();
+        for i in 0..LANES {
+            points.p[0][i] = i as f32;
+            points.n[2][i] = -(i as f32);
+        }
+        let mut batch = Batch::default();
+        assert!(!batch.continues(0, 0), "an empty batch is started, not continued");
+        batch.start(1, 10);
+        assert_eq!(batch.take(&points, 2, 5), 3);
+        assert!(batch.continues(1, 13));
+        assert!(!batch.continues(1, 14) && !batch.continues(0, 13));
+        // Only the room left: five more of the eight lanes.
+        assert_eq!(batch.take(&points, 0, LANES), LANES - 3);
+        assert_eq!(batch.count, LANES);
+        assert_eq!(&batch.points.p[0][..4], &[2.0, 3.0, 4.0, 0.0]);
+        assert_eq!(batch.points.n[2][LANES - 1], -((LANES - 4) as f32));
     }
 
     #[test]
