@@ -2532,7 +2532,10 @@ mod tests {
             points.n[2][i] = -(i as f32);
         }
         let mut batch = Batch::default();
-        assert!(!batch.continues(0, 0), "an empty batch is started, not continued");
+        assert!(
+            !batch.continues(0, 0),
+            "an empty batch is started, not continued"
+        );
         batch.start(1, 10);
         assert_eq!(batch.take(&points, 2, 5), 3);
         assert!(batch.continues(1, 13));
