@@ -374,6 +374,8 @@ struct Geometry {
     width: u32,
     height: u32,
     depth_test: bool,
+    /// Whether each row's runs are kept left to right (for Phong shading, see `rasterize`).
+    sort_runs: bool,
     /// The vertices transformed and triangles clipped, culled and set up.
     counters: Counters,
 }
@@ -440,7 +442,8 @@ impl Strips {
 /// test, and gets the pixels a full render would (8 bytes a run).
 pub struct Visibility {
     geometry: Geometry,
-    /// Each row's runs, left to right.
+    /// Each row's runs: left to right for Phong shading, in the order the scan found them
+    /// otherwise.
     runs: Vec<Vec<Run>>,
     /// Row-major, the depth-tested scan's (empty without one): 1 + the index of the prepared
     /// triangle seen, 0 where the background shows, and the z-buffer. Kept for the next
@@ -605,6 +608,7 @@ impl Geometry {
             width,
             height,
             depth_test: plan.runs(Stage::DepthTest),
+            sort_runs: scene.shading == Shading::Phong,
             counters,
         };
         geometry.prepare(
@@ -774,10 +778,13 @@ impl Geometry {
                     fragments += (last - first + 1) as u64;
                 });
             }
-            // Left to right, as the depth-tested scan finds them: neighbouring runs of one
-            // object are then lit together.
-            for row in runs.iter_mut() {
-                row.sort_unstable_by_key(|r| r.from);
+            // Left to right for Phong shading, as the depth-tested scan finds them, so that
+            // neighbouring runs of one object are lit together (flat and Gouraud shading
+            // take a run at a time, and the sorting would cost them about 5 % of a frame).
+            if self.sort_runs {
+                for row in runs.iter_mut() {
+                    row.sort_unstable_by_key(|r| r.from);
+                }
             }
         }
         c.fragments += fragments;
