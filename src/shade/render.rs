@@ -315,6 +315,55 @@ fn on_render_threads<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     f()
 }
 
+/// The prepared triangles in draw order, kept as the two halves [`Geometry::prepare`] made
+/// them and joined by index: copying the second half after the first took a twentieth of a
+/// 512² frame, on one thread.
+#[derive(Default)]
+struct PreparedList {
+    first: Vec<Prepared>,
+    second: Vec<Prepared>,
+}
+
+impl PreparedList {
+    fn len(&self) -> usize {
+        self.first.len() + self.second.len()
+    }
+
+    fn get(&self, index: usize) -> Option<&Prepared> {
+        match index.checked_sub(self.first.len()) {
+            None => self.first.get(index),
+            Some(i) => self.second.get(i),
+        }
+    }
+
+    fn iter(&self) -> impl Iterator<Item = &Prepared> {
+        self.first.iter().chain(&self.second)
+    }
+
+    /// `work(0, first half)` and `work(its length, second half)`: natively on two of the
+    /// renderer's threads when there are many, else one after the other (as [`halves`]).
+    fn in_halves<T: Send>(&self, work: impl Fn(usize, &[Prepared]) -> T + Sync) -> (T, T) {
+        let (first, second) = (&self.first[..], &self.second[..]);
+        #[cfg(not(target_arch = "wasm32"))]
+        if self.len() >= PARALLEL_ITEMS {
+            return rayon::join(|| work(0, first), || work(first.len(), second));
+        }
+        (work(0, first), work(first.len(), second))
+    }
+}
+
+impl std::ops::Index<usize> for PreparedList {
+    type Output = Prepared;
+
+    #[inline]
+    fn index(&self, index: usize) -> &Prepared {
+        match index.checked_sub(self.first.len()) {
+            None => &self.first[index],
+            Some(i) => &self.second[i],
+        }
+    }
+}
+
 /// A triangle (or piece of one, after clipping) ready to scan.
 struct Prepared {
     setup: TriangleSetup<3>,
@@ -369,7 +418,7 @@ impl Prepared {
 /// for scanning, in draw order.
 struct Geometry {
     objects: Vec<ObjectGeometry>,
-    prepared: Vec<Prepared>,
+    prepared: PreparedList,
     strips: Strips,
     width: u32,
     height: u32,
@@ -394,14 +443,14 @@ struct Strips {
 }
 
 impl Strips {
-    fn new(prepared: &[Prepared], height: u32) -> Strips {
+    fn new(prepared: &PreparedList, height: u32) -> Strips {
         let count = (height as usize).div_ceil(STRIP);
         let strips = |p: &Prepared| {
             let (top, bottom) = p.setup.rows();
             top as usize / STRIP..=bottom as usize / STRIP
         };
         let mut start = vec![0u32; count + 1];
-        for p in prepared {
+        for p in prepared.iter() {
             for k in strips(p) {
                 start[k + 1] += 1;
             }
@@ -603,7 +652,7 @@ impl Geometry {
         }
         let mut geometry = Geometry {
             objects,
-            prepared: Vec::new(),
+            prepared: PreparedList::default(),
             strips: Strips::default(),
             width,
             height,
@@ -625,11 +674,10 @@ impl Geometry {
         let vertices = self.vertices(clip_from_view);
         let total: usize = self.objects.iter().map(|o| o.mesh.triangles.len()).sum();
         let range = |from: usize, to: usize| self.prepare_range(&vertices, from, to, cull);
-        let ((mut prepared, mut c), (rest, c_rest)) = halves(total, range);
-        prepared.extend(rest);
+        let ((first, mut c), (second, c_rest)) = halves(total, range);
         c.add(&c_rest);
         self.counters.add(&c);
-        self.prepared = prepared;
+        self.prepared = PreparedList { first, second };
     }
 
     /// Every object's vertices through the projection.
@@ -883,10 +931,8 @@ impl Lighting {
         let mut c = Counters::default();
         match self.shading {
             Shading::Flat => {
-                let prepared = &geometry.prepared;
-                let ((mut flat, c0, t0), (rest, c1, t1)) = halves(prepared.len(), |from, to| {
-                    self.light_faces(geometry, &prepared[from..to])
-                });
+                let ((mut flat, c0, t0), (rest, c1, t1)) = (geometry.prepared)
+                    .in_halves(|_, prepared| self.light_faces(geometry, prepared));
                 flat.extend(rest);
                 self.flat = flat;
                 for (ci, ti) in [(c0, t0), (c1, t1)] {
@@ -902,7 +948,7 @@ impl Lighting {
                     .map(|o| vec![None; o.p_eye.len()])
                     .collect();
                 let mut corners = Vec::with_capacity(geometry.prepared.len());
-                for prep in &geometry.prepared {
+                for prep in geometry.prepared.iter() {
                     let object = &geometry.objects[prep.object];
                     let tri = object.mesh.triangles[prep.triangle];
                     let mut corner = |i: u32| {
@@ -914,11 +960,10 @@ impl Lighting {
                     corners.push([corner(tri[0]), corner(tri[1]), corner(tri[2])]);
                 }
                 if self.f32_lanes {
-                    let (mut planes, rest) = halves(corners.len(), |from, to| {
-                        let prepared = &geometry.prepared[from..to];
+                    let (mut planes, rest) = geometry.prepared.in_halves(|from, prepared| {
                         let planes = prepared
                             .iter()
-                            .zip(&corners[from..to])
+                            .zip(&corners[from..])
                             .map(|(p, corners)| ColourPlanes::new(&p.setup, corners));
                         planes.collect::<Vec<_>>()
                     });
@@ -2527,7 +2572,7 @@ mod tests {
             geometry.prepared.iter().map(key).collect::<Vec<_>>(),
             one_go.iter().map(key).collect::<Vec<_>>()
         );
-        let (flat, _, _) = lighting.light_faces(&geometry, &geometry.prepared);
+        let (flat, _, _) = lighting.light_faces(&geometry, &one_go);
         assert_eq!(lighting.flat, flat);
     }
 
