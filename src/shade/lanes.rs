@@ -146,7 +146,31 @@ impl Lanes {
         points: &Points,
         count: usize,
         counts: &mut TermCounts,
-        mut record: Option<&mut [Factors]>,
+        record: Option<&mut [Factors]>,
+    ) -> [L; 3] {
+        // Compiled twice, so that a frame's lighting carries none of the recording.
+        match record {
+            None => self.shade_keeping(points, count, counts, |_, _| {}),
+            Some(record) => {
+                let lights = self.factor_count();
+                self.shade_keeping(points, count, counts, |j, factors: &[L; 3]| {
+                    for i in 0..count {
+                        let f = Factors([factors[0][i], factors[1][i], factors[2][i]]);
+                        record[i * lights + j] = f;
+                    }
+                })
+            }
+        }
+    }
+
+    /// [`Lanes::shade`], handing `keep` each enabled light's index among them and factors.
+    #[inline(always)]
+    fn shade_keeping(
+        &self,
+        points: &Points,
+        count: usize,
+        counts: &mut TermCounts,
+        mut keep: impl FnMut(usize, &[L; 3]),
     ) -> [L; 3] {
         counts.evaluations += count as u64;
         for light in &self.lights {
@@ -167,16 +191,11 @@ impl Lanes {
             [[0.0; LANES], [0.0; LANES], [1.0; LANES]]
         };
         let mut sum = self.base.map(|b| [b; LANES]);
-        let lights = self.factor_count();
         for (j, light) in self.lights.iter().filter(|l| l.enabled).enumerate() {
             let factors = self.light(light, p, &n, &v);
             let power = self.power(&factors[1]);
             colour(light, &factors, &power, &mut sum);
-            if let Some(record) = record.as_deref_mut() {
-                for i in 0..count {
-                    record[i * lights + j] = Factors([factors[0][i], factors[1][i], factors[2][i]]);
-                }
-            }
+            keep(j, &factors);
         }
         sum
     }
