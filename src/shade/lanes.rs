@@ -346,18 +346,21 @@ impl Lanes {
             return x.map(|x| x.powf(self.shininess));
         };
         let (mut base, mut out) = (*x, [1.0f32; LANES]);
-        while e > 0 {
+        loop {
             if e & 1 == 1 {
                 for i in 0..LANES {
                     out[i] *= base[i];
                 }
             }
+            e >>= 1;
+            // No square after the last bit: a dependent multiplication whose result no lane uses.
+            if e == 0 {
+                return out;
+            }
             for b in &mut base {
                 *b *= *b;
             }
-            e >>= 1;
         }
-        out
     }
 }
 
