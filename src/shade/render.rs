@@ -37,7 +37,8 @@ use crate::shade::edit::{Redo, redo};
 use crate::shade::encode::{Encoder, encoder};
 use crate::shade::lanes::{self, Factors, LANES, Lanes, Points};
 use crate::shade::lighting::{
-    Breakdown, EyeLight, Shader, TermCounts, apply_overflow, luminance, rgb, view_vector,
+    Breakdown, EyeLight, Shader, TermCounts, apply_overflow, half_vector, luminance, rgb,
+    view_vector,
 };
 use crate::shade::mesh::{Mesh, MeshCache};
 use crate::shade::plan::{Plan, Precision, Stage};
@@ -290,19 +291,27 @@ struct ObjectVertices {
 }
 
 /// Below this many items, a second thread costs more than it saves.
-#[cfg(not(target_arch = "wasm32"))]
 const PARALLEL_ITEMS: usize = 2048;
 
-/// `work(0, mid)` and `work(mid, n)`: natively on two of the renderer's threads when `n` is
-/// large, else one after the other on this one (a browser tab has no threads). Either way the
-/// same results; a panic in either half is the caller's.
+/// `a()` and `b()`: natively on two of the renderer's threads when there are `n` items (at
+/// least [`PARALLEL_ITEMS`]), else one after the other on this one (a browser tab has no
+/// threads). Either way the same results; a panic in either is the caller's.
+fn both<A: Send, B: Send>(
+    n: usize,
+    a: impl FnOnce() -> A + Send,
+    b: impl FnOnce() -> B + Send,
+) -> (A, B) {
+    if n >= PARALLEL_ITEMS {
+        #[cfg(not(target_arch = "wasm32"))]
+        return rayon::join(a, b);
+    }
+    (a(), b())
+}
+
+/// `work(0, mid)` and `work(mid, n)`, as [`both`].
 fn halves<T: Send>(n: usize, work: impl Fn(usize, usize) -> T + Sync) -> (T, T) {
     let mid = n / 2;
-    #[cfg(not(target_arch = "wasm32"))]
-    if n >= PARALLEL_ITEMS {
-        return rayon::join(|| work(0, mid), || work(mid, n));
-    }
-    (work(0, mid), work(mid, n))
+    both(n, || work(0, mid), || work(mid, n))
 }
 
 /// Runs `f` natively on one of the renderer's threads (rayon's pool, whose threads wait for
@@ -340,15 +349,10 @@ impl PreparedList {
         self.first.iter().chain(&self.second)
     }
 
-    /// `work(0, first half)` and `work(its length, second half)`: natively on two of the
-    /// renderer's threads when there are many, else one after the other (as [`halves`]).
+    /// `work(0, first half)` and `work(its length, second half)`, as [`both`].
     fn in_halves<T: Send>(&self, work: impl Fn(usize, &[Prepared]) -> T + Sync) -> (T, T) {
         let (first, second) = (&self.first[..], &self.second[..]);
-        #[cfg(not(target_arch = "wasm32"))]
-        if self.len() >= PARALLEL_ITEMS {
-            return rayon::join(|| work(0, first), || work(first.len(), second));
-        }
-        (work(0, first), work(first.len(), second))
+        both(self.len(), || work(0, first), || work(first.len(), second))
     }
 }
 
@@ -357,10 +361,8 @@ impl std::ops::Index<usize> for PreparedList {
 
     #[inline]
     fn index(&self, index: usize) -> &Prepared {
-        match index.checked_sub(self.first.len()) {
-            None => &self.first[index],
-            Some(i) => &self.second[i],
-        }
+        self.get(index)
+            .unwrap_or_else(|| panic!("prepared triangle {index} of {}", self.len()))
     }
 }
 
@@ -523,7 +525,7 @@ impl Visibility {
     /// How many pixels show an object.
     pub fn covered(&self) -> usize {
         let runs = self.runs.iter().flatten();
-        runs.map(|r| usize::from(r.to - r.from)).sum()
+        runs.map(Run::len).sum()
     }
 
     /// The prepared triangle seen at `pixel`, `None` for the background or outside.
@@ -1055,7 +1057,7 @@ impl Lighting {
             };
             let out = &mut out;
             overflow.fill(false);
-            let n: u64 = runs.iter().map(|r| u64::from(r.to - r.from)).sum();
+            let n = runs.iter().map(Run::len).sum::<usize>() as u64;
             shaded += n;
             let factors = row * per_row..(row + 1) * per_row;
             match (self.shading, self.all_stages, &mut relit) {
@@ -1104,8 +1106,7 @@ impl Lighting {
     ) {
         if self.shading == Shading::Flat && !self.all_stages {
             // Flat shading's fast path needs no attribute, only the face's colour.
-            for &Run { from, to, index } in runs {
-                let (from, to, index) = (from as usize, to as usize, index as usize);
+            for (from, to, index) in runs.iter().map(Run::parts) {
                 let (colour, over) = self.flat[index];
                 out.fill(from, to, colour);
                 overflow[from..to].fill(over);
@@ -1167,8 +1168,7 @@ impl Lighting {
         out: &mut Sink,
         overflow: &mut [bool],
     ) {
-        for &Run { from, to, index } in runs {
-            let (from, to, index) = (from as usize, to as usize, index as usize);
+        for (from, to, index) in runs.iter().map(Run::parts) {
             match &self.colour_planes[index] {
                 // The row's overflow flags are already false.
                 Some(ColourPlanes::Within(planes)) => {
@@ -1232,8 +1232,7 @@ impl Lighting {
         counts: &mut TermCounts,
     ) {
         let mut batch = Batch::default();
-        for &Run { from, to, index } in runs {
-            let (from, to, index) = (from as usize, to as usize, index as usize);
+        for (from, to, index) in runs.iter().map(Run::parts) {
             let prep = &geometry.prepared[index];
             if self.lanes[prep.object].is_none() {
                 continue;
@@ -1324,9 +1323,8 @@ impl Lighting {
                     self.put_sums(&sums, x, count, out, overflow);
                 }
             };
-        for &Run { from, to, index } in runs {
-            let (from, to) = (from as usize, to as usize);
-            let object = geometry.prepared[index as usize].object;
+        for (from, to, index) in runs.iter().map(Run::parts) {
+            let object = geometry.prepared[index].object;
             match &mut stretch {
                 Some((o, _, end)) if *o == object && *end == from => *end = to,
                 _ => {
@@ -1497,8 +1495,10 @@ impl ColourPlanes {
 
 /// The covered pixels of a row's runs: (column, prepared triangle).
 fn covered(runs: &[Run]) -> impl Iterator<Item = (usize, usize)> + '_ {
-    runs.iter()
-        .flat_map(|r| (r.from as usize..r.to as usize).map(move |x| (x, r.index as usize)))
+    runs.iter().flat_map(|r| {
+        let (from, to, index) = r.parts();
+        (from..to).map(move |x| (x, index))
+    })
 }
 
 /// Pixels `from..to` of a row, neighbours that show prepared triangle `index`: what shading
@@ -1521,13 +1521,24 @@ impl Run {
             index: index as u32,
         }
     }
+
+    /// (first column, column after the last, prepared triangle).
+    #[inline]
+    fn parts(&self) -> (usize, usize, usize) {
+        (self.from.into(), self.to.into(), self.index as usize)
+    }
+
+    /// How many pixels.
+    fn len(&self) -> usize {
+        usize::from(self.to - self.from)
+    }
 }
 
 /// The triangle `row`'s runs show at column `x`.
 fn shown(row: &[Run], x: usize) -> Option<usize> {
-    row.iter()
-        .find(|r| (r.from as usize..r.to as usize).contains(&x))
-        .map(|r| r.index as usize)
+    let mut runs = row.iter().map(Run::parts);
+    runs.find(|&(from, to, _)| (from..to).contains(&x))
+        .map(|(_, _, index)| index)
 }
 
 /// The runs of neighbouring pixels of a row of a depth-tested scan that show one triangle:
@@ -2412,7 +2423,10 @@ fn probe_seen(
                 n * (2.0 * n.dot(t.geometry.l.normalize_or_zero()))
                     - t.geometry.l.normalize_or_zero(),
             ),
-            h: arrow(t.geometry.l.normalize_or_zero() + view_vector(scene.local_viewer, eval_p, n)),
+            h: arrow(half_vector(
+                t.geometry.l.normalize_or_zero(),
+                view_vector(scene.local_viewer, eval_p, n),
+            )),
         })
         .collect();
     Some(Probe {
