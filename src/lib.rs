@@ -23,6 +23,7 @@
 //! - Intensities in the core are linear light, 0 (black) to 1 (white); only a pixmap encodes.
 
 pub mod accuracy;
+pub mod budget;
 pub mod canvas;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

@@ -13,6 +13,7 @@
 //! - [`sig`]: `digits` significant digits (`4170`, `0.0123`, `1.23e7`): measured values.
 //! - [`ns`]: nanoseconds for the timing tables.
 //! - [`exact`]: the shortest text that reads back bit for bit.
+//! - [`count`]: a whole count with its digits grouped (`61,438`).
 //!
 //! None of them writes `-0`; NaN and the infinities are written `NaN`, `∞`, `-∞`.
 
@@ -73,6 +74,20 @@ pub fn ns(x: f64) -> String {
     } else {
         plain(x, 2, false)
     }
+}
+
+/// `n` with a comma between each group of three digits: `61,438`. A count is a `u64`, so at
+/// most 26 characters: counts are shown whole, as the numbers a user compares.
+pub fn count(n: u64) -> String {
+    let digits = n.to_string();
+    let mut out = String::with_capacity(digits.len() + digits.len() / 3);
+    for (i, d) in digits.chars().enumerate() {
+        if i > 0 && (digits.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(d);
+    }
+    out
 }
 
 /// A decimal text that reads back as `x` bit for bit, as short as is readable: the exponent
@@ -165,6 +180,15 @@ fn scientific(x: f64, digits: usize) -> String {
 mod tests {
     use super::*;
     use proptest::prelude::*;
+
+    #[test]
+    fn counts_are_grouped_by_thousands() {
+        let cases = [(0, "0"), (999, "999"), (1000, "1,000"), (61_438, "61,438")];
+        for (n, text) in cases.into_iter().chain([(1_234_567, "1,234,567")]) {
+            assert_eq!(count(n), text);
+        }
+        assert_eq!(count(u64::MAX), "18,446,744,073,709,551,615");
+    }
 
     #[test]
     fn the_forms() {

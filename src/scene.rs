@@ -18,7 +18,8 @@
 //!
 //! A scene that passed [`Scene::validate`] (every loaded scene has) renders without NaN or ∞:
 //! every number is in its documented range (the `*_RANGE` constants; docs/ranges.md), counts
-//! are in range, at most [`MAX_LIGHTS`] lights, the camera
+//! are in range, the whole is within the work budget ([`crate::budget`]), at most
+//! [`MAX_LIGHTS`] lights, the camera
 //! has a direction, and every OBJ file can be read and has faces. Relative OBJ paths in a
 //! scene file are relative to the file's folder ([`Scene::load`]).
 
@@ -617,20 +618,25 @@ impl Scene {
     /// and the file.
     pub fn validate(&self) -> Result<(), Error> {
         self.validate_values()?;
+        let mut triangles = crate::budget::scene_cost(self).triangles;
         for (i, object) in self.objects.iter().enumerate() {
             if let Shape::Obj { asset } = &object.shape
                 && !is_built_in_asset(asset)
             {
-                crate::shade::mesh::Mesh::for_shape(&object.shape, Normals::Mesh)
+                let mesh = crate::shade::mesh::Mesh::for_shape(&object.shape, Normals::Mesh)
                     .map_err(|e| Error::Input(format!("object {i}: OBJ file {e}")))?;
+                triangles = triangles.saturating_add(mesh.triangles.len() as u64);
+                crate::budget::check_triangles(triangles)?;
             }
         }
         Ok(())
     }
 
     /// [`Scene::validate`] without reading OBJ files, for the renderer, which builds every mesh
-    /// anyway and reports a bad file then.
+    /// anyway and reports a bad file then: the work budget ([`crate::budget`]) first, so that
+    /// a scene far too big is refused before anything is made from it.
     pub(crate) fn validate_values(&self) -> Result<(), Error> {
+        crate::budget::check_scene(self)?;
         if self.lights.len() > MAX_LIGHTS {
             return Err(Error::Input(format!(
                 "the scene has {} lights; at most {MAX_LIGHTS} are allowed (as in OpenGL)",

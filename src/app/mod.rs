@@ -221,25 +221,34 @@ impl Saved {
         (saved, dropped)
     }
 
-    /// Writes each part under its own key with `set`.
+    /// Writes each part under its own key with `set`: only a part that passes the checks a
+    /// start applies, so that no state written here can fail the next start.
     fn store(&self, mut set: impl FnMut(&str, String)) {
-        let mut part = |field: &str, text: Result<String, ron::Error>| {
-            // A part that cannot be written keeps what was saved before.
-            if let Ok(text) = text {
-                set(&part_key(field), text);
-            }
-        };
-        part("settings", ron::to_string(&self.settings));
-        part("current", ron::to_string(&self.current));
-        part("lines", ron::to_string(&self.lines));
-        part("circles", ron::to_string(&self.circles));
-        part("transforms", ron::to_string(&self.transforms));
-        part("viewing", ron::to_string(&self.viewing));
-        part("achromatic", ron::to_string(&self.achromatic));
-        part("colour", ron::to_string(&self.colour));
-        part("illumination", ron::to_string(&self.illumination));
-        part("shading", ron::to_string(&self.shading));
-        part("accuracy", ron::to_string(&self.accuracy));
+        let mut part =
+            |field: &str, check: Result<(), String>, text: Result<String, ron::Error>| {
+                // A part that fails or cannot be written keeps what was saved before.
+                if let (Ok(()), Ok(text)) = (check, text) {
+                    set(&part_key(field), text);
+                }
+            };
+        macro_rules! parts {
+            ($($field:ident),+ $(,)?) => {$(
+                part(stringify!($field), self.$field.check(), ron::to_string(&self.$field));
+            )+};
+        }
+        parts!(
+            settings,
+            lines,
+            circles,
+            transforms,
+            viewing,
+            achromatic,
+            colour,
+            illumination,
+            shading,
+            accuracy,
+        );
+        part("current", Ok(()), ron::to_string(&self.current));
         // The parts replace the old single value.
         set(STORAGE_KEY, String::new());
     }
@@ -913,6 +922,36 @@ mod tests {
             dropped[0].contains("p is 1e308; it must be between"),
             "{dropped:?}"
         );
+
+        // A scene valid field by field but far past the work budget, written by hand: the
+        // lesson starts fresh, says why, and the budget's refusal is never written back.
+        let mut heavy = lessons::illumination::IlluminationSaved::default();
+        let sphere = crate::scene::Object {
+            shape: crate::scene::Shape::Sphere {
+                stacks: 1024,
+                slices: 1024,
+            },
+            ..crate::scene::Object::default()
+        };
+        heavy.scene.objects = vec![sphere; 200];
+        store.insert(part_key("illumination"), ron::to_string(&heavy).unwrap());
+        let (saved, dropped) = Saved::load(|key| store.get(key).cloned());
+        assert!(
+            dropped
+                .iter()
+                .any(|d| d.contains("Illumination") && d.contains("419,020,800 triangles")),
+            "{dropped:?}"
+        );
+        assert_eq!(
+            saved.illumination.scene,
+            lessons::illumination::IlluminationSaved::default().scene
+        );
+        let mut written = Saved::default();
+        written.illumination = heavy;
+        let mut keys = Vec::new();
+        written.store(|key, _| keys.push(key.to_owned()));
+        assert!(!keys.contains(&part_key("illumination")), "{keys:?}");
+        assert!(keys.contains(&part_key("lines")), "{keys:?}");
 
         // State saved as one value before the parts had keys still opens.
         let old = ron::to_string(&good).unwrap();

@@ -697,6 +697,13 @@ impl super::Check for TransformLesson {
                 .iter()
                 .try_for_each(|&v| super::within(field, v, COORDINATE_RANGE))
         };
+        let most = crate::budget::MAX_TRANSFORM_STEPS;
+        if self.steps.len() > most {
+            return Err(format!(
+                "the product has {} steps; at most {most} (the work budget, docs/ranges.md)",
+                crate::num::count(self.steps.len() as u64)
+            ));
+        }
         for (i, step) in self.steps.iter().enumerate() {
             let field = format!("step {} {}", i + 1, step.kind.symbol());
             match &step.kind {

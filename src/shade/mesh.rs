@@ -30,6 +30,20 @@ pub const BUILT_IN_ASSETS: [(&str, &str); 3] = [
     ),
 ];
 
+/// The triangles of the built-in mesh `name`, or `None` if no built-in mesh has that name;
+/// each is parsed once, the first time it is asked for.
+pub fn built_in_triangles(name: &str) -> Option<u64> {
+    static COUNTS: std::sync::OnceLock<Vec<u64>> = std::sync::OnceLock::new();
+    let counts = COUNTS.get_or_init(|| {
+        BUILT_IN_ASSETS
+            .iter()
+            .map(|(_, text)| Mesh::from_obj(text).map_or(0, |m| m.triangles.len() as u64))
+            .collect()
+    });
+    let i = BUILT_IN_ASSETS.iter().position(|(n, _)| *n == name)?;
+    counts.get(i).copied()
+}
+
 /// An indexed triangle mesh with one normal per vertex.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Mesh {

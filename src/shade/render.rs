@@ -26,6 +26,7 @@ use serde::Serialize;
 use tiny_skia::Pixmap;
 use web_time::Instant;
 
+use crate::budget::{try_filled, try_vec};
 use crate::colour::rgb::linear_from_srgb8;
 use crate::error::Error;
 use crate::light::halftone::{clustered_order, level_boundary};
@@ -169,23 +170,23 @@ impl Render {
             format!(
                 "re-lit {} pixels from the cached visibility buffer and light factors (only \
                  colours or the shininess changed); rasterized {} triangles",
-                thousands(c.pixels_relit),
-                thousands(c.triangles_rasterized),
+                crate::num::count(c.pixels_relit),
+                crate::num::count(c.triangles_rasterized),
             )
         } else if self.reshaded {
             format!(
                 "re-shaded {} pixels from the cached visibility buffer; rasterized {} triangles",
-                thousands(c.pixels_shaded),
-                thousands(c.triangles_rasterized),
+                crate::num::count(c.pixels_shaded),
+                crate::num::count(c.triangles_rasterized),
             )
         } else {
             format!(
                 "rendered in full: transformed {} vertices, rasterized {} triangles into {} \
                  fragments, shaded {} pixels",
-                thousands(c.vertices_transformed),
-                thousands(c.triangles_rasterized),
-                thousands(c.fragments),
-                thousands(c.pixels_shaded),
+                crate::num::count(c.vertices_transformed),
+                crate::num::count(c.triangles_rasterized),
+                crate::num::count(c.fragments),
+                crate::num::count(c.pixels_shaded),
             )
         }
     }
@@ -202,19 +203,6 @@ impl Render {
             pixel,
         )
     }
-}
-
-/// `n` with a comma between each group of three digits: 61,438.
-fn thousands(n: u64) -> String {
-    let digits = n.to_string();
-    let mut out = String::new();
-    for (i, d) in digits.chars().enumerate() {
-        if i > 0 && (digits.len() - i).is_multiple_of(3) {
-            out.push(',');
-        }
-        out.push(d);
-    }
-    out
 }
 
 /// The camera's `view_from_world` (a right-handed look-at).
@@ -627,23 +615,30 @@ impl Geometry {
         let view = view_from_world(&scene.camera);
         let mut counters = Counters::default();
         let mut objects = Vec::new();
+        let mut triangles = 0u64;
         for (i, object) in scene.objects.iter().enumerate() {
             let mesh = meshes
                 .mesh(&object.shape, object.normals)
                 .map_err(|e| Error::Input(format!("object {i}: OBJ file {e}")))?;
+            // An OBJ file's faces are known only now (a file may have changed since the scene
+            // was checked).
+            triangles += mesh.triangles.len() as u64;
+            crate::budget::check_triangles(triangles)?;
             let view_from_object = view * object.transform.world_from_object();
             let linear = DMat3::from_mat4(view_from_object);
             let normal_matrix = linear.inverse().transpose();
-            let p_eye: Vec<DVec3> = mesh
-                .positions
-                .iter()
-                .map(|&p| view_from_object.transform_point3(p))
-                .collect();
-            let n_eye = mesh
-                .normals
-                .iter()
-                .map(|&n| (normal_matrix * n).normalize_or_zero())
-                .collect();
+            let mut p_eye = try_vec(mesh.positions.len(), "the eye-space vertices")?;
+            p_eye.extend(
+                mesh.positions
+                    .iter()
+                    .map(|&p| view_from_object.transform_point3(p)),
+            );
+            let mut n_eye = try_vec(mesh.normals.len(), "the eye-space normals")?;
+            n_eye.extend(
+                mesh.normals
+                    .iter()
+                    .map(|&n| (normal_matrix * n).normalize_or_zero()),
+            );
             counters.vertices_transformed += mesh.positions.len() as u64;
             objects.push(ObjectGeometry {
                 mesh,
@@ -665,47 +660,43 @@ impl Geometry {
         geometry.prepare(
             &clip_from_view(&scene.camera, width, height),
             scene.cull_back_faces,
-        );
+        )?;
         geometry.strips = Strips::new(&geometry.prepared, height);
         Ok(geometry)
     }
 
     /// Clips, sets up and culls every triangle: natively in two halves on two threads when
     /// there are many (the halves' lists joined in draw order, so the same list).
-    fn prepare(&mut self, clip_from_view: &DMat4, cull: bool) {
-        let vertices = self.vertices(clip_from_view);
+    fn prepare(&mut self, clip_from_view: &DMat4, cull: bool) -> Result<(), Error> {
+        let vertices = self.vertices(clip_from_view)?;
         let total: usize = self.objects.iter().map(|o| o.mesh.triangles.len()).sum();
         let range = |from: usize, to: usize| self.prepare_range(&vertices, from, to, cull);
-        let ((first, mut c), (second, c_rest)) = halves(total, range);
+        let (first, second) = halves(total, range);
+        let ((first, mut c), (second, c_rest)) = (first?, second?);
         c.add(&c_rest);
         self.counters.add(&c);
         self.prepared = PreparedList { first, second };
+        Ok(())
     }
 
     /// Every object's vertices through the projection.
-    fn vertices(&self, clip_from_view: &DMat4) -> Vec<ObjectVertices> {
+    fn vertices(&self, clip_from_view: &DMat4) -> Result<Vec<ObjectVertices>, Error> {
         let (width, height) = (self.width, self.height);
         self.objects
             .iter()
             .map(|object| {
-                let clip: Vec<ClipVertex<3>> = object
-                    .p_eye
-                    .iter()
-                    .map(|p| ClipVertex {
-                        clip: *clip_from_view * p.extend(1.0),
-                        varyings: [0.0; 3],
-                    })
-                    .collect();
+                let mut clip = try_vec(object.p_eye.len(), "the clip-space vertices")?;
+                clip.extend(object.p_eye.iter().map(|p| ClipVertex {
+                    clip: *clip_from_view * p.extend(1.0),
+                    varyings: [0.0; 3],
+                }));
                 // Each vertex divided once (a mesh vertex is shared by about six triangles)
                 // for the triangles that need no clipping: the values `from_clip` gives them.
-                let screen = clip
-                    .iter()
-                    .map(|v| {
-                        inside_clip_volume(v.clip)
-                            .then(|| ScreenVertex::from_clip(v, width, height))
-                    })
-                    .collect();
-                ObjectVertices { clip, screen }
+                let mut screen = try_vec(clip.len(), "the screen-space vertices")?;
+                screen.extend(clip.iter().map(|v: &ClipVertex<3>| {
+                    inside_clip_volume(v.clip).then(|| ScreenVertex::from_clip(v, width, height))
+                }));
+                Ok(ObjectVertices { clip, screen })
             })
             .collect()
     }
@@ -717,11 +708,11 @@ impl Geometry {
         from: usize,
         to: usize,
         cull: bool,
-    ) -> (Vec<Prepared>, Counters) {
+    ) -> Result<(Vec<Prepared>, Counters), Error> {
         let identity = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
         let (width, height) = (self.width, self.height);
         let mut c = Counters::default();
-        let mut prepared = Vec::with_capacity(to - from);
+        let mut prepared = try_vec(to - from, "the prepared triangles")?;
         let mut add = |screen, object: usize, triangle: usize, whole: bool, mirrored: bool| {
             // Culled as soon as the winding is known, before the rest of the setup. A mirroring
             // transform reverses every winding, so its outside faces arrive clockwise.
@@ -778,7 +769,7 @@ impl Geometry {
                 }
             }
         }
-        (prepared, c)
+        Ok((prepared, c))
     }
 
     /// Scans the triangles over rows `y0..` (as many as `runs` holds) into each row's runs,
@@ -1799,8 +1790,12 @@ impl Buffers {
         };
         let pixmap = match pixmap {
             Some(p) => p,
-            None => Pixmap::new(width, height)
-                .ok_or_else(|| Error::Input(format!("cannot make a {width}×{height} pixmap")))?,
+            None => {
+                let refused = || Error::Input(format!("cannot make a {width}×{height} pixmap"));
+                let size = tiny_skia::IntSize::from_wh(width, height).ok_or_else(refused)?;
+                let data = try_filled(0u8, 4 * pixels, "the picture")?;
+                Pixmap::from_vec(data, size).ok_or_else(refused)?
+            }
         };
         let (mut runs, seen, depth) = match visibility {
             Some(v) if scan.is_some() => (v.runs, v.seen, v.depth),
@@ -1810,14 +1805,18 @@ impl Buffers {
         runs.resize_with(if scan.is_some() { height as usize } else { 0 }, Vec::new);
         let (seen, depth) = match scan {
             Some(true) if seen.len() == pixels && depth.len() == pixels => (seen, depth),
-            Some(true) => (vec![0; pixels], vec![f32::INFINITY; pixels]),
+            Some(true) => (
+                try_filled(0, pixels, "the visibility buffer")?,
+                try_filled(f32::INFINITY, pixels, "the depth buffer")?,
+            ),
             _ => (Vec::new(), Vec::new()),
         };
         Ok(Buffers {
             pixmap,
-            overflow: overflow
-                .filter(|o| o.len() == pixels)
-                .unwrap_or_else(|| vec![false; pixels]),
+            overflow: match overflow.filter(|o| o.len() == pixels) {
+                Some(o) => o,
+                None => try_filled(false, pixels, "the overflow map")?,
+            },
             runs,
             seen,
             depth,
@@ -2571,8 +2570,10 @@ mod tests {
         let total = 2 * 50 * 100;
         assert!(total >= PARALLEL_ITEMS && geometry.prepared.len() >= PARALLEL_ITEMS);
         let clip_from_view = clip_from_view(&scene.camera, 200, 160);
-        let vertices = geometry.vertices(&clip_from_view);
-        let (one_go, _) = geometry.prepare_range(&vertices, 0, total, scene.cull_back_faces);
+        let vertices = geometry.vertices(&clip_from_view).unwrap();
+        let (one_go, _) = geometry
+            .prepare_range(&vertices, 0, total, scene.cull_back_faces)
+            .unwrap();
         let key = |p: &Prepared| {
             (
                 p.object,
@@ -2611,14 +2612,6 @@ mod tests {
         assert_eq!(batch.count, LANES);
         assert_eq!(&batch.points.p[0][..4], &[2.0, 3.0, 4.0, 0.0]);
         assert_eq!(batch.points.n[2][LANES - 1], -((LANES - 4) as f32));
-    }
-
-    #[test]
-    fn counts_are_grouped_by_thousands() {
-        let cases = [(0, "0"), (999, "999"), (1000, "1,000"), (61_438, "61,438")];
-        for (n, text) in cases.into_iter().chain([(1_234_567, "1,234,567")]) {
-            assert_eq!(thousands(n), text);
-        }
     }
 
     #[test]

@@ -19,6 +19,7 @@ use crate::app::widgets::layout::{errata_ui, labelled, reasoning_ui, section_tit
 use crate::app::widgets::scene_controls::{
     file_ui, light_ui, material_ui, orbit, output_ui, plan_ui, presets_ui, shading_ui, shape_ui,
 };
+use crate::budget::{MAX_TRIANGLES, shape_triangles};
 use crate::lessons::explain::Explanation;
 use crate::lessons::explain::lighting::{PointLighting, lighting_at_point};
 use crate::lessons::illumination::{
@@ -485,8 +486,11 @@ impl Lesson for IlluminationUi {
                     });
                 }
                 self.object = self.object.min(count.saturating_sub(1));
+                let cost = |o: &crate::scene::Object| shape_triangles(&o.shape).unwrap_or(0);
+                let all = crate::budget::scene_cost(&self.lesson.scene).triangles;
                 if let Some(object) = self.lesson.scene.objects.get_mut(self.object) {
-                    shape_ui(ui, &mut object.shape);
+                    let room = MAX_TRIANGLES.saturating_sub(all - cost(object));
+                    shape_ui(ui, &mut object.shape, room);
                     material_ui(ui, self.lesson.scene.technique, &mut object.material);
                 }
                 reasoning_ui(ui, &SHININESS, |_| {});

@@ -275,10 +275,15 @@ impl TransformsUi {
         }
         ui.horizontal_wrapped(|ui| {
             ui.label("Add");
+            let room = self.lesson.steps.len() < crate::budget::MAX_TRANSFORM_STEPS;
             for kind in templates() {
                 if ui
-                    .button(kind.symbol())
+                    .add_enabled(room, egui::Button::new(kind.symbol()))
                     .on_hover_text(format!("Append {} to the product", kind.label()))
+                    .on_disabled_hover_text(format!(
+                        "The product has {} steps, the most it may have",
+                        crate::budget::MAX_TRANSFORM_STEPS
+                    ))
                     .clicked()
                 {
                     self.lesson.steps.push(Step {

@@ -8,6 +8,7 @@ use egui::RichText;
 use crate::app::files::{self, Inbox, OpenField};
 use crate::app::widgets::field;
 use crate::app::widgets::layout::{labelled, section_title};
+use crate::budget::largest_count;
 use crate::lessons::illumination::material_presets;
 use crate::num;
 use crate::scene::{
@@ -356,6 +357,17 @@ pub fn plan_ui(ui: &mut egui::Ui, render: &Render, timings: bool) {
     }
 }
 
+/// Says, when a tessellation field stops short of [`MAX_TESSELLATION`], that the work budget
+/// stops it.
+fn budget_note_ui(ui: &mut egui::Ui, most: u32) {
+    if most < MAX_TESSELLATION {
+        ui.weak(format!(
+            "The fields stop where the scene would pass {} triangles, the work budget.",
+            num::count(crate::budget::MAX_TRIANGLES)
+        ));
+    }
+}
+
 /// Flat, Gouraud or Phong shading.
 pub fn shading_ui(ui: &mut egui::Ui, shading: &mut Shading) {
     ui.horizontal_wrapped(|ui| {
@@ -366,8 +378,10 @@ pub fn shading_ui(ui: &mut egui::Ui, shading: &mut Shading) {
     });
 }
 
-/// The object's mesh: a generated shape or an OBJ model (built in, or a file path).
-pub fn shape_ui(ui: &mut egui::Ui, shape: &mut Shape) {
+/// The object's mesh: a generated shape or an OBJ model (built in, or a file path); `room` is
+/// the most triangles it may have within the work budget ([`crate::budget`]), where the
+/// tessellation fields stop.
+pub fn shape_ui(ui: &mut egui::Ui, shape: &mut Shape, room: u64) {
     ui.horizontal_wrapped(|ui| {
         ui.label("Shape");
         let sphere = matches!(shape, Shape::Sphere { .. });
@@ -394,22 +408,30 @@ pub fn shape_ui(ui: &mut egui::Ui, shape: &mut Shape) {
     });
     match shape {
         Shape::Sphere { stacks, slices } => {
+            let (a, b) = (u64::from(*stacks), u64::from(*slices));
+            let most_stacks = largest_count(room, 2, |n| 2 * b * (u64::from(n) - 1));
+            let most_slices = largest_count(room, 3, |n| 2 * u64::from(n) * (a - 1));
             ui.horizontal_wrapped(|ui| {
                 let label = ui.label("Tessellation (stacks, slices)");
-                ui.add(field::drag(stacks, 2..=MAX_TESSELLATION).name("stacks"))
+                ui.add(field::drag(stacks, 2..=most_stacks).name("stacks"))
                     .labelled_by(label.id);
-                ui.add(field::drag(slices, 3..=MAX_TESSELLATION).name("slices"))
+                ui.add(field::drag(slices, 3..=most_slices).name("slices"))
                     .labelled_by(label.id);
             });
+            budget_note_ui(ui, most_stacks.min(most_slices));
         }
         Shape::Torus { rings, sides, .. } => {
+            let (a, b) = (u64::from(*rings), u64::from(*sides));
+            let most_rings = largest_count(room, 3, |n| 2 * u64::from(n) * b);
+            let most_sides = largest_count(room, 3, |n| 2 * a * u64::from(n));
             ui.horizontal_wrapped(|ui| {
                 let label = ui.label("Tessellation (rings, sides)");
-                ui.add(field::drag(rings, 3..=MAX_TESSELLATION).name("rings"))
+                ui.add(field::drag(rings, 3..=most_rings).name("rings"))
                     .labelled_by(label.id);
-                ui.add(field::drag(sides, 3..=MAX_TESSELLATION).name("sides"))
+                ui.add(field::drag(sides, 3..=most_sides).name("sides"))
                     .labelled_by(label.id);
             });
+            budget_note_ui(ui, most_rings.min(most_sides));
         }
         Shape::Obj { asset } => {
             ui.horizontal_wrapped(|ui| {
