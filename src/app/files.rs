@@ -123,13 +123,15 @@ impl Inbox {
         for file in dropped {
             let path = file.path().to_path_buf();
             #[cfg(not(target_arch = "wasm32"))]
+            // The path, read as every user's file is (a dropped FIFO or 10 GB video is
+            // refused); egui would read the whole file, whatever it is.
             self.deliver(
-                file.bytes()
+                crate::input::read_bytes(&path, crate::input::MAX_PICTURE_BYTES)
                     .map(|bytes| Opened {
                         path: path.clone(),
                         bytes: bytes.into(),
                     })
-                    .map_err(|e| format!("{}: {e}", path.display())),
+                    .map_err(|e| e.to_string()),
             );
             #[cfg(target_arch = "wasm32")]
             {

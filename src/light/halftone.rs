@@ -209,9 +209,8 @@ pub fn load_grey(path: &Path) -> Result<GreyImage, Error> {
 /// Decodes the PNG or JPEG file at `path`, with its EXIF orientation applied; a picture over
 /// [`MAX_DECODED_PIXELS`] is refused from its header.
 pub fn open_picture(path: &Path) -> Result<DynamicImage, Error> {
-    let reader =
-        ImageReader::open(path).map_err(|e| Error::file(path, format!("cannot open: {e}")))?;
-    decode_picture(reader, path)
+    let file = crate::input::open_regular(path)?;
+    decode_picture(ImageReader::new(std::io::BufReader::new(file)), path)
 }
 
 /// [`open_picture`] of a file's bytes; `path` names the file in errors.
