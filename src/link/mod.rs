@@ -17,18 +17,26 @@
 //! the names the CLI takes, the transform stack in the notes' product notation (`!` marks a step
 //! left out of the product); a scene is a shipped preset's name plus a compact patch
 //! ([`scene`]). The options `present=on|off` (presentation mode) and `theme=light|dark` may
-//! follow any lesson. The last field, `check=`, is a short hash of the rest: a link cut short or
-//! changed on the way still opens, but says so. Percent-encoding, added by some chat programs,
-//! is undone first; anything before the `#` (the page's address, or `rasterlab:` on the
-//! desktop) is ignored.
+//! follow any lesson. The last field, `check=`, is a short hash of the rest: a link changed on
+//! the way still opens, but says so. Percent-encoding, which some mail and chat programs add
+//! to the whole link, `#` included, is undone before anything else is read; anything before the
+//! `#` (the page's address, or `rasterlab:` on the desktop) is ignored.
+//!
+//! # A link means the same setup for years
+//!
+//! A field a link leaves out has the value [`v1`] fixed for it, and a scene name means the
+//! scene [`v1`] keeps under that name: what a link opens depends on the link alone, not on the
+//! reader's own work nor on this release's presets and defaults. So `#v1/lines/step=3`, typed
+//! by hand, is Figure 1's line at step 3 for everyone.
 //!
 //! # Reading never loses work silently
 //!
 //! [`parse`] fails only when the link names no lesson. Otherwise [`Parsed::open`] reads the
-//! fields over a *base* (the lesson's setup as the student has it): each field is checked with
-//! the lesson's own rules (NaN, too large, out of range, unknown names are refused by name); a
-//! refused, missing or unknown field keeps the base's value and is named in [`Opened::problem`],
-//! one line. A link from a newer version is read as far as it can be, and says so.
+//! fields: each is checked with the lesson's own rules (NaN, too large, out of range, unknown
+//! names are refused by name); a refused or unknown field keeps v1's value and is named in
+//! [`Opened::problem`], one line, as are a check that does not match and a link from a newer
+//! version (read as far as it can be). Fields that each read well but together make a setup
+//! the lesson cannot show leave the reader's setup as it was.
 //!
 //! Writing then reading gives back the same setup ([`Link::fragment`], tested by property over
 //! generated setups in `tests/core/link.rs`).
@@ -36,6 +44,7 @@
 pub mod scene;
 mod setups;
 pub mod text;
+pub mod v1;
 
 use crate::accuracy::Topic;
 use crate::lessons::Check;
@@ -265,17 +274,30 @@ pub struct Opened {
 }
 
 /// Reads the lesson, version and options of a link: a full address (anything before `#` is
-/// ignored) or the bare fragment. Fails, with one line, only when no lesson can be named.
+/// ignored) or the bare fragment, either of them percent-encoded or not. Fails, with one line,
+/// only when no lesson can be named.
 pub fn parse(text: &str) -> Result<Parsed, String> {
-    let fragment = text.split_once('#').map_or(text, |(_, f)| f).trim();
+    if text.len() > 3 * MAX_LINK_BYTES {
+        return Err(format!(
+            "the link is {} bytes long; a setup's link is at most {MAX_LINK_BYTES}",
+            crate::num::count(text.len() as u64)
+        ));
+    }
+    // First, since the `#` itself may be encoded; no field of a link holds a `#`, so the
+    // fragment is what follows the last one.
+    let decoded = percent_encoding::percent_decode_str(text).decode_utf8_lossy();
+    let fragment = decoded
+        .rsplit_once('#')
+        .map_or(&*decoded, |(_, f)| f)
+        .trim();
     if fragment.len() > MAX_LINK_BYTES {
         return Err(format!(
             "the link is {} bytes long; a setup's link is at most {MAX_LINK_BYTES}",
-            fragment.len()
+            crate::num::count(fragment.len() as u64)
         ));
     }
-    let fragment = text::percent_decode(fragment);
     let mut problems = Vec::new();
+    // A link without a check is one typed by hand: it is read as it is, without a word.
     let body = match fragment.rsplit_once("/check=") {
         Some((body, sum)) if sum == check(body) => body,
         Some((body, _)) => {
@@ -286,14 +308,7 @@ pub fn parse(text: &str) -> Result<Parsed, String> {
             );
             body
         }
-        None => {
-            problems.push(
-                "the link has no check at its end, so it may be cut short; its fields were \
-                 read as they are"
-                    .to_owned(),
-            );
-            fragment.as_str()
-        }
+        None => fragment,
     };
     let mut segments = body.split('/').filter(|s| !s.is_empty()).peekable();
     let version = segments
@@ -346,15 +361,11 @@ impl Parsed {
         self.lesson
     }
 
-    /// Reads the setup over `base`, the lesson's current setup (another lesson's setup is
-    /// replaced by the named lesson's default first).
+    /// Reads the setup over v1's setup of the lesson ([`v1::default_of`]); `base`, the
+    /// lesson's setup as the reader has it, is kept whole when the fields together make a
+    /// setup the lesson cannot show.
     pub fn open(mut self, base: Setup) -> Opened {
-        let mut setup = if base.lesson() == self.lesson {
-            base
-        } else {
-            Setup::default_of(self.lesson)
-        };
-        let before = setup.clone();
+        let mut setup = v1::default_of(self.lesson);
         setup.read(&mut self.fields);
         self.fields.finish();
         // Fields that each read well may still make a setup the lesson cannot show.
@@ -362,7 +373,11 @@ impl Parsed {
             self.fields
                 .problems
                 .push(format!("{why}, so none of its fields were taken"));
-            setup = before;
+            setup = if base.lesson() == self.lesson {
+                base
+            } else {
+                Setup::default_of(self.lesson)
+            };
         }
         let problems = &self.fields.problems;
         let problem = (!problems.is_empty()).then(|| {
@@ -402,7 +417,7 @@ mod tests {
     fn the_figure_1_link_reads_as_written() {
         let written = "#v1/lines/from=0,0/to=8,3/tie=diagonal/step=3";
         let opened = decode(written).unwrap();
-        assert!(opened.problem.unwrap().contains("no check"));
+        assert_eq!(opened.problem, None, "a link typed by hand has no check");
         let Setup::Lines(s) = opened.link.setup else {
             panic!("not Lines")
         };
@@ -425,6 +440,8 @@ mod tests {
             format!("https://example.org/rasterlab/?x=1#v1/accuracy/topic=shading/check={sum}"),
             format!("rasterlab:#v1/accuracy/topic=shading/check={sum}"),
             format!("  v1/accuracy/topic%3Dshading/check%3D{sum} "),
+            format!("%23v1%2Faccuracy%2Ftopic%3Dshading%2Fcheck%3D{sum}"),
+            format!("https%3A%2F%2Fexample.org%2F%3Fq%3D%2523%23v1%2Faccuracy%2Ftopic%3Dshading"),
         ] {
             let text = text.as_str();
             let opened = decode(text).unwrap();

@@ -1,20 +1,24 @@
 //! A whole scene in a few characters: the shipped preset nearest to it, plus what differs.
 //!
 //! `scene=phong_sphere` is that preset unchanged; `scene=phong_sphere~<patch>` changes it, and
-//! `scene=~<patch>` changes [`Scene::default`]. The patch is JSON, deflated and written in
-//! base64url (RFC 4648 §5, no padding): an object patches the fields (or, for an array, the
-//! elements) it names, and a one-element array `[v]` replaces the value with `v`. The encoder
-//! tries every preset and keeps the shortest, so an edited preset costs about as much as its
-//! edits, and every preset is its own name.
+//! `scene=~<patch>` changes [`Scene::default`] — each as [`super::v1`] keeps it, so a link made
+//! today means the same scene after the shipped files change. The patch is JSON, deflated and
+//! written in base64url (RFC 4648 §5, no padding): an object patches the fields (or, for an
+//! array, the elements) it names, and a one-element array `[v]` replaces the value with `v`.
+//! The encoder tries every preset and keeps the shortest, so an edited preset costs about as
+//! much as its edits, and every preset is its own name.
 //!
 //! Reading checks everything: the base name, the base64, an inflated size of at most
 //! [`MAX_PATCH_BYTES`], the patch's shape, the scene's fields (unknown ones are refused) and
 //! [`Scene::validate_values`]; an OBJ mesh must be one of the built-in ones, since a link must
 //! not read files on the machine that opens it.
 
+use base64::Engine;
+use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde_json::{Map, Value};
 
-use crate::scene::{Scene, Shape, presets};
+use super::v1;
+use crate::scene::{Scene, Shape};
 use crate::shade::mesh::BUILT_IN_ASSETS;
 
 /// The most a patch may inflate to: a scene with eight lights and many objects is a few
@@ -25,15 +29,15 @@ pub const MAX_PATCH_BYTES: usize = 64 * 1024;
 pub fn write(scene: &Scene) -> String {
     let target = to_value(scene);
     let mut best: Option<String> = None;
-    let default = (String::new(), Scene::default());
-    let named = presets().into_iter().map(|(n, _, s)| (n.to_owned(), s));
+    let default = ("", v1::default_scene());
+    let named = v1::scenes().iter().map(|(n, s)| (*n, s));
     for (name, base) in std::iter::once(default).chain(named) {
-        let text = match diff(&to_value(&base), &target) {
-            None => name,
+        let text = match diff(&to_value(base), &target) {
+            None => name.to_owned(),
             Some(patch) => {
                 let json = patch.to_string();
                 let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 9);
-                format!("{name}~{}", base64url(&packed))
+                format!("{name}~{}", URL_SAFE_NO_PAD.encode(packed))
             }
         };
         if best.as_ref().is_none_or(|b| text.len() < b.len()) {
@@ -50,19 +54,22 @@ pub fn read(text: &str) -> Result<Scene, String> {
         None => (text, None),
     };
     let base = if name.is_empty() {
-        Scene::default()
+        v1::default_scene()
     } else {
-        crate::scene::preset(name).ok_or_else(|| format!("no prepared scene is called '{name}'"))?
+        v1::scene(name)
+            .ok_or_else(|| format!("no prepared scene is called {}", crate::num::quote(name)))?
     };
     let Some(patch) = patch else {
-        return Ok(base);
+        return Ok(base.clone());
     };
-    let packed = from_base64url(patch).ok_or("the scene's data is damaged (not base64url)")?;
+    let packed = URL_SAFE_NO_PAD
+        .decode(patch)
+        .map_err(|_| "the scene's data is damaged (not base64url)")?;
     let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_PATCH_BYTES)
         .map_err(|_| "the scene's data is damaged or cut short (it does not inflate)")?;
     let patch: Value = serde_json::from_slice(&json)
         .map_err(|_| "the scene's data is damaged (not the JSON of a patch)")?;
-    let mut value = to_value(&base);
+    let mut value = to_value(base);
     apply(&mut value, &patch)?;
     let scene: Scene = serde_json::from_value(value).map_err(|e| format!("the scene: {e}"))?;
     scene.validate_values().map_err(|e| e.to_string())?;
@@ -128,61 +135,14 @@ fn apply(value: &mut Value, patch: &Value) -> Result<(), String> {
     }
 }
 
-const ALPHABET: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789-_";
-
-/// base64url without padding.
-fn base64url(bytes: &[u8]) -> String {
-    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
-    for chunk in bytes.chunks(3) {
-        let n = chunk
-            .iter()
-            .enumerate()
-            .fold(0u32, |n, (i, &b)| n | u32::from(b) << (16 - 8 * i));
-        for i in 0..=chunk.len() {
-            out.push(ALPHABET[(n >> (18 - 6 * i) & 63) as usize] as char);
-        }
-    }
-    out
-}
-
-/// Reads [`base64url`]; `None` for a character outside the alphabet or an impossible length.
-fn from_base64url(text: &str) -> Option<Vec<u8>> {
-    if text.len() % 4 == 1 {
-        return None;
-    }
-    let mut out = Vec::with_capacity(text.len() * 3 / 4);
-    for chunk in text.as_bytes().chunks(4) {
-        let mut n = 0u32;
-        for (i, &c) in chunk.iter().enumerate() {
-            let digit = ALPHABET.iter().position(|&a| a == c)? as u32;
-            n |= digit << (18 - 6 * i);
-        }
-        for i in 0..chunk.len() - 1 {
-            out.push((n >> (16 - 8 * i)) as u8);
-        }
-    }
-    Some(out)
-}
-
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
     #[test]
-    fn base64url_round_trips_every_length() {
-        for len in 0..10 {
-            let bytes: Vec<u8> = (0..len).map(|i| (i * 97 + 13) as u8).collect();
-            assert_eq!(from_base64url(&base64url(&bytes)).unwrap(), bytes);
-        }
-        assert_eq!(base64url(b"\xfb\xff"), "-_8");
-        assert_eq!(from_base64url("abcde"), None);
-        assert_eq!(from_base64url("ab+c"), None);
-    }
-
-    #[test]
     fn every_preset_is_its_name() {
-        for (name, _, scene) in presets() {
+        for (name, _, scene) in crate::scene::presets() {
             assert_eq!(write(&scene), name);
             assert_eq!(read(name).unwrap(), scene);
         }
@@ -207,9 +167,11 @@ mod tests {
         assert!(read(&text[..text.len() - 3]).is_err(), "cut short");
         assert!(read("nowhere").unwrap_err().contains("'nowhere'"));
         assert!(read("teapot~%%%").unwrap_err().contains("base64url"));
+        assert!(read("teapot~ab+c").unwrap_err().contains("base64url"));
+        assert!(read("teapot~abcde").unwrap_err().contains("base64url"));
         let patch = |json: &str| {
             let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 9);
-            format!("teapot~{}", base64url(&packed))
+            format!("teapot~{}", URL_SAFE_NO_PAD.encode(packed))
         };
         assert!(
             read(&patch(r#"{"gamma":[-1.0]}"#))

@@ -1,5 +1,6 @@
-//! Each lesson's fields in a link: how its setup is written, and how it is read back over a base
-//! setup with the lesson's own checks (a refused field keeps the base's value and is named).
+//! Each lesson's fields in a link: how its setup is written, and how it is read back over v1's
+//! setup of the lesson with the lesson's own checks (a refused field keeps v1's value and is
+//! named).
 
 use glam::IVec2;
 
@@ -9,6 +10,7 @@ use super::text::{
 };
 use super::{CirclesSetup, LinesSetup, TransformsSetup};
 use crate::accuracy::Topic;
+use crate::budget::MAX_TRANSFORM_STEPS as MAX_STEPS;
 use crate::colour::cie::{Rule, STEPS_NM};
 use crate::lessons::Check;
 use crate::lessons::achromatic::{AchromaticLesson, Source as Picture};
@@ -69,7 +71,7 @@ pub fn read_lines(f: &mut Fields, s: &mut LinesSetup) {
     f.read("from", &mut s.setup.from, parse_i32_pair);
     f.read("to", &mut s.setup.to, parse_i32_pair);
     f.read("tie", &mut s.setup.tie, |t| parse_name(t, &tie_names()));
-    f.read_or("reverse", &mut s.setup.show_reverse, false, parse_flag);
+    f.read("reverse", &mut s.setup.show_reverse, parse_flag);
     let len = LineTrace::new(s.setup.from, s.setup.to, s.setup.tie).decision_count();
     f.read("step", &mut s.step, |t| parse_step(t, len));
 }
@@ -94,12 +96,7 @@ pub fn read_circles(f: &mut Fields, s: &mut CirclesSetup) {
     f.read("variant", &mut s.setup.variant, |t| {
         parse_name(t, &variant_names())
     });
-    f.read_or(
-        "duplicates",
-        &mut s.setup.show_duplicates,
-        false,
-        parse_flag,
-    );
+    f.read("duplicates", &mut s.setup.show_duplicates, parse_flag);
     let setup = s.setup;
     let len = match CircleTrace::new(setup.center, setup.radius, setup.variant) {
         Ok(trace) => trace.decision_count(),
@@ -134,9 +131,6 @@ fn step_text(step: &Step) -> String {
         format!("!{factor}")
     }
 }
-
-/// The most steps a link may hold: far more than any product a lesson shows.
-const MAX_STEPS: usize = 64;
 
 fn parse_steps(text: &str) -> Result<Vec<Step>, String> {
     if text.is_empty() {
@@ -187,7 +181,7 @@ pub fn write_transforms(s: &TransformsSetup, out: &mut Out) {
     if l.compare_reversed {
         out.push(("reversed", flag(true).to_owned()));
     }
-    if s.camera != Camera::default() {
+    if s.camera != super::v1::transforms().camera {
         let c = &s.camera;
         out.push(("view", numbers(&[c.yaw_deg, c.pitch_deg, c.zoom])));
     }
@@ -204,8 +198,8 @@ pub fn read_transforms(f: &mut Fields, s: &mut TransformsSetup) {
     f.read("alpha", &mut l.alpha, parse_number);
     f.read("u", &mut l.u, parse_numbers);
     f.read("v", &mut l.v, parse_numbers);
-    f.read_or("reversed", &mut l.compare_reversed, false, parse_flag);
-    f.read_or("view", &mut s.camera, Camera::default(), |t| {
+    f.read("reversed", &mut l.compare_reversed, parse_flag);
+    f.read("view", &mut s.camera, |t| {
         let [yaw_deg, pitch_deg, zoom] = parse_numbers(t)?;
         let camera = Camera {
             yaw_deg,
@@ -345,7 +339,7 @@ pub fn write_colour(l: &ColourLesson, out: &mut Out) {
     out.push(("kelvin", number(l.kelvin)));
     out.push(("step", l.step_nm.to_string()));
     out.push(("rule", l.rule.name().to_owned()));
-    if l.drawn != ColourLesson::default().drawn {
+    if l.drawn != super::v1::colour().drawn {
         out.push(("drawn", numbers(&l.drawn)));
     }
     if let Some(xy) = l.picked_xy {
@@ -382,7 +376,7 @@ pub fn read_colour(f: &mut Fields, l: &mut ColourLesson) {
             .ok_or_else(|| format!("'{t}' is not one of {STEPS_NM:?} nm"))
     });
     f.read("rule", &mut l.rule, |t| parse_name(t, &rule_names()));
-    f.read_or("drawn", &mut l.drawn, ColourLesson::default().drawn, |t| {
+    f.read("drawn", &mut l.drawn, |t| {
         let drawn = parse_list(t)?;
         if drawn.len() != DRAWN_SAMPLES {
             return Err(format!(
@@ -395,7 +389,7 @@ pub fn read_colour(f: &mut Fields, l: &mut ColourLesson) {
             None => Ok(drawn),
         }
     });
-    f.read_or("xy", &mut l.picked_xy, None, |t| parse_numbers(t).map(Some));
+    f.read("xy", &mut l.picked_xy, |t| parse_numbers(t).map(Some));
 }
 
 pub fn write_accuracy(topic: Topic, out: &mut Out) {
@@ -415,11 +409,11 @@ pub fn read_scene(f: &mut Fields, scene: &mut crate::scene::Scene) {
     f.read("scene", scene, super::scene::read);
 }
 
-/// The scene, then what differs from a fresh lesson: the profile's scanline, the normals
-/// overlay, what the traced triangle interpolates and its step.
+/// The scene, then what differs from v1's setup: the profile's scanline, the normals overlay,
+/// what the traced triangle interpolates and its step.
 pub fn write_shading(l: &ShadingLesson, out: &mut Out) {
     write_scene(&l.scene, out);
-    let fresh = ShadingLesson::default();
+    let fresh = super::v1::shading();
     if l.scanline != fresh.scanline {
         out.push(("scanline", number(l.scanline)));
     }
@@ -435,16 +429,15 @@ pub fn write_shading(l: &ShadingLesson, out: &mut Out) {
 }
 
 pub fn read_shading(f: &mut Fields, l: &mut ShadingLesson) {
-    let fresh = ShadingLesson::default();
     read_scene(f, &mut l.scene);
-    f.read_or("scanline", &mut l.scanline, fresh.scanline, |t| {
+    f.read("scanline", &mut l.scanline, |t| {
         let y = parse_number(t)?;
         crate::lessons::within("the scanline", y, 0.0..=1.0).map(|()| y)
     });
-    f.read_or("normals", &mut l.show_normals, false, parse_flag);
-    f.read_or("trace", &mut l.trace_normals, false, |t| {
+    f.read("normals", &mut l.show_normals, parse_flag);
+    f.read("trace", &mut l.trace_normals, |t| {
         parse_name(t, &[("intensities", false), ("normals", true)])
     });
     let len = l.trace().len();
-    f.read_or("step", &mut l.stepper.position, 0, |t| parse_step(t, len));
+    f.read("step", &mut l.stepper.position, |t| parse_step(t, len));
 }

@@ -124,8 +124,9 @@ impl Fields {
             })
     }
 
-    /// Sets `target` from `key` if it is there and `parse` accepts it; otherwise keeps
-    /// `target` and notes why. Returns whether `target` was set.
+    /// Sets `target` from `key` if it is there and `parse` accepts it; a refused value keeps
+    /// `target` and notes why, a missing key keeps it without a word (`target` holds what the
+    /// link format gives a field left out). Returns whether `target` was set.
     pub fn read<T>(
         &mut self,
         key: &str,
@@ -133,28 +134,7 @@ impl Fields {
         parse: impl FnOnce(&str) -> Result<T, String>,
     ) -> bool {
         match self.take(key) {
-            None => {
-                self.problems.push(format!("{key} is missing"));
-                false
-            }
-            Some(text) => self.set(key, target, parse(&text)),
-        }
-    }
-
-    /// Like [`Fields::read`], but a missing `key` means `absent` (for fields written only when
-    /// they differ from it).
-    pub fn read_or<T>(
-        &mut self,
-        key: &str,
-        target: &mut T,
-        absent: T,
-        parse: impl FnOnce(&str) -> Result<T, String>,
-    ) -> bool {
-        match self.take(key) {
-            None => {
-                *target = absent;
-                true
-            }
+            None => false,
             Some(text) => self.set(key, target, parse(&text)),
         }
     }
@@ -187,29 +167,6 @@ impl Fields {
             .collect();
         self.problems.extend(unread);
     }
-}
-
-/// Undoes percent-encoding (`%2C` → `,`), which chat programs and browsers may add; a `%` not
-/// followed by two hex digits is kept as it is.
-pub fn percent_decode(text: &str) -> String {
-    let bytes = text.as_bytes();
-    let mut out = Vec::with_capacity(bytes.len());
-    let mut i = 0;
-    while i < bytes.len() {
-        let hex = |b: u8| (b as char).to_digit(16);
-        match (bytes[i], bytes.get(i + 1), bytes.get(i + 2)) {
-            (b'%', Some(&h), Some(&l)) if hex(h).is_some() && hex(l).is_some() => {
-                let (h, l) = (hex(h).unwrap_or(0), hex(l).unwrap_or(0));
-                out.push((h * 16 + l) as u8);
-                i += 3;
-            }
-            (b, _, _) => {
-                out.push(b);
-                i += 1;
-            }
-        }
-    }
-    String::from_utf8_lossy(&out).into_owned()
 }
 
 #[cfg(test)]
@@ -258,22 +215,19 @@ mod tests {
         assert!(!fields.read("b", &mut b, parse_i32));
         assert!(!fields.read("e", &mut e, parse_i32));
         fields.finish();
-        assert_eq!((a, b, e), (1, 7, 9));
+        assert_eq!(
+            (a, b, e),
+            (1, 7, 9),
+            "refused and missing fields keep their value"
+        );
         assert_eq!(
             fields.problems,
             [
                 "a is given twice",
                 "'c' is not a key=value field",
                 "b: 'x' is not a 32-bit integer",
-                "e is missing",
                 "d is not a field of this lesson"
             ]
         );
-    }
-
-    #[test]
-    fn percent_encoding_is_undone() {
-        assert_eq!(percent_decode("from=0%2C0%2x%"), "from=0,0%2x%");
-        assert_eq!(percent_decode("%E2%88%92"), "−");
     }
 }

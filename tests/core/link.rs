@@ -316,9 +316,17 @@ proptest! {
         let mut altered = text.clone().into_bytes();
         altered[at] = byte;
         let altered = String::from_utf8_lossy(&altered).into_owned();
-        for damaged in [text[..at].to_owned(), altered] {
+        // A link cut before its check is one typed by hand as far as anyone can tell: it opens
+        // what it says, without a word. Cut within the check, or changed anywhere, it says so.
+        let check_at = text.rfind("/check=").unwrap_or(0);
+        let cut_short = (text[..at].to_owned(), at > check_at + 1);
+        for (damaged, must_say) in [cut_short, (altered, true)] {
             if damaged != text && let Ok(opened) = decode(&damaged) {
-                prop_assert!(opened.problem.is_some(), "{} opened silently", damaged);
+                prop_assert!(
+                    !must_say || opened.problem.is_some(),
+                    "{} opened silently",
+                    damaged
+                );
             }
         }
     }
@@ -376,7 +384,6 @@ fn refused_values_are_named_and_the_rest_is_read() {
             "#v1/lines/from=0,0/to=8,3/tie=diagonal/step=9",
             "step: 9 is past",
         ),
-        ("#v1/lines/from=0,0/to=8,3/tie=diagonal", "step is missing"),
         (
             "#v1/lines/from=0,0/to=8,3/tie=diagonal/step=1/colour=red",
             "colour is not a field",
@@ -513,13 +520,94 @@ fn options_travel_with_any_lesson() {
 }
 
 #[test]
-fn a_hand_written_link_opens_with_a_note() {
-    let opened = decode("#lines/from=0,0/to=8,3/tie=diagonal/step=3").expect("a lesson");
-    assert!(opened.problem.expect("a note").contains("no check"));
-    let Setup::Lines(s) = opened.link.setup else {
+fn a_short_link_typed_by_hand_opens_without_a_note() {
+    for (typed, lesson) in [
+        (
+            "#lines/from=0,0/to=8,3/tie=diagonal/step=3",
+            LessonId::Lines,
+        ),
+        ("#v1/lines/step=3", LessonId::Lines),
+        ("#v1/lines", LessonId::Lines),
+        ("#v1/transforms/steps=Rz(30)", LessonId::Transforms),
+        ("#v1/circles/r=25", LessonId::Circles),
+        ("#v1/illumination/scene=techniques", LessonId::Illumination),
+    ] {
+        let opened = decode(typed).expect("a lesson");
+        assert_eq!(opened.problem, None, "{typed}");
+        assert_eq!(opened.link.setup.lesson(), lesson, "{typed}");
+    }
+    // What a short link leaves out is v1's setup of the lesson, whoever opens it.
+    let Setup::Lines(s) = decode("#v1/lines/step=3").expect("a lesson").link.setup else {
         panic!("Lines")
     };
-    assert_eq!((s.setup.to, s.step), (IVec2::new(8, 3), 3));
+    assert_eq!(
+        (s.setup.from, s.setup.to, s.step),
+        (IVec2::ZERO, IVec2::new(8, 3), 3)
+    );
+    assert_eq!(s.setup.tie, TieRule::Diagonal, "Figure 1's tie rule");
+    let Setup::Transforms(t) = decode("#v1/transforms/steps=Rz(30)")
+        .expect("a lesson")
+        .link
+        .setup
+    else {
+        panic!("Transforms")
+    };
+    assert_eq!(t.lesson.steps.len(), 1);
+    assert_eq!(t.lesson.point, TransformLesson::default().point);
+}
+
+/// Moves what v1 links mean to this release's presets and defaults, when asked to on purpose
+/// (`RASTERLAB_MOVE_LINK_V1=1`): every v1 link that relied on a changed one changes with it.
+fn move_v1_if_asked() {
+    if std::env::var_os("RASTERLAB_MOVE_LINK_V1").is_none() {
+        return;
+    }
+    let folder = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/link/v1");
+    for (name, _, scene) in presets() {
+        let path = folder.join("scenes").join(format!("{name}.ron"));
+        std::fs::write(path, scene.to_ron()).expect("written");
+    }
+    std::fs::write(folder.join("default_scene.ron"), Scene::default().to_ron()).expect("written");
+}
+
+#[test]
+fn a_v1_link_means_what_it_meant_when_v1_was_fixed() {
+    move_v1_if_asked();
+    let how = "a v1 link's meaning would change: keep the preset or default as it was, or move \
+               src/link/v1/ on purpose (RASTERLAB_MOVE_LINK_V1=1 cargo test --test core v1; \
+               default_of by hand) knowing every v1 link relying on it changes, or start v2";
+    for (name, _, scene) in presets() {
+        let kept = rasterlab::link::v1::scene(name);
+        assert_eq!(
+            kept,
+            Some(&scene),
+            "the shipped preset {name} differs from v1's: {how}"
+        );
+    }
+    assert_eq!(
+        rasterlab::link::v1::default_scene(),
+        &Scene::default(),
+        "Scene::default() differs from v1's: {how}"
+    );
+    for lesson in LessonId::ALL {
+        assert_eq!(
+            rasterlab::link::v1::default_of(lesson),
+            Setup::default_of(lesson),
+            "{} opens differently from v1's setup: {how}",
+            lesson.title()
+        );
+    }
+    // The snapshot is complete: a field added to Scene later takes its own default, but every
+    // field v1 knew is written out, so no default of this release decides an old link.
+    let kept = include_str!("../../src/link/v1/scenes/phong_sphere.ron");
+    for field in [
+        "global_ambient:",
+        "local_viewer:",
+        "clamp_attenuation:",
+        "background:",
+    ] {
+        assert!(kept.contains(field), "{field}");
+    }
 }
 
 /// The link to Lines (0,0)→(8,3) with the notes' tie rule at step 3.
