@@ -9,39 +9,56 @@ use tiny_skia::Pixmap;
 
 use crate::error::Error;
 
-/// Un-premultiplied RGBA8 bytes of `pixmap`, as image files store them.
-pub fn rgba8_from_pixmap(pixmap: &Pixmap) -> Vec<u8> {
-    pixmap
-        .pixels()
-        .iter()
-        .flat_map(|p| {
-            let c = p.demultiply();
-            [c.red(), c.green(), c.blue(), c.alpha()]
-        })
-        .collect()
+/// Un-premultiplied RGBA8 bytes of `pixmap`, as image files store them; reserved fallibly, as
+/// the picture may be as large as a render's (a refusal when memory cannot be had).
+pub fn rgba8_from_pixmap(pixmap: &Pixmap) -> Result<Vec<u8>, Error> {
+    let mut bytes = crate::budget::try_vec(pixmap.data().len(), "the picture's file")?;
+    bytes.extend(pixmap.pixels().iter().flat_map(|p| {
+        let c = p.demultiply();
+        [c.red(), c.green(), c.blue(), c.alpha()]
+    }));
+    Ok(bytes)
 }
 
 /// Encodes `pixmap` as PNG and writes it to `path` through a temporary file in the same folder,
-/// renamed into place only once complete.
+/// renamed into place only once complete; the file is encoded straight to disk.
 pub fn write_png_atomic(pixmap: &Pixmap, path: &Path) -> Result<(), Error> {
-    let png = png_from_pixmap(pixmap).map_err(|e| Error::file(path, e))?;
-    write_atomic(path, &png)
+    let rgba = rgba8_from_pixmap(pixmap)?;
+    write_atomic_with(path, |file| {
+        let mut out = std::io::BufWriter::new(file);
+        encode_png(&rgba, pixmap, &mut out).map_err(std::io::Error::other)?;
+        out.flush()
+    })
 }
 
 /// The PNG file of `pixmap`, in memory (for a download, where there is no path to write).
-pub fn png_from_pixmap(pixmap: &Pixmap) -> Result<Vec<u8>, image::ImageError> {
+pub fn png_from_pixmap(pixmap: &Pixmap) -> Result<Vec<u8>, Error> {
     let mut png = Vec::new();
-    PngEncoder::new(&mut png).write_image(
-        &rgba8_from_pixmap(pixmap),
+    encode_png(&rgba8_from_pixmap(pixmap)?, pixmap, &mut png)
+        .map_err(|e| Error::Input(format!("cannot encode the PNG: {e}")))?;
+    Ok(png)
+}
+
+/// Writes the PNG of `rgba`, `pixmap`'s un-premultiplied bytes, to `out`.
+fn encode_png(rgba: &[u8], pixmap: &Pixmap, out: impl Write) -> Result<(), image::ImageError> {
+    PngEncoder::new(out).write_image(
+        rgba,
         pixmap.width(),
         pixmap.height(),
         image::ExtendedColorType::Rgba8,
-    )?;
-    Ok(png)
+    )
 }
 
 /// Writes `bytes` to `path` via a sibling temporary file and a rename.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
+    write_atomic_with(path, |file| file.write_all(bytes))
+}
+
+/// Writes `path` via a sibling temporary file, filled by `write`, and a rename.
+fn write_atomic_with(
+    path: &Path,
+    write: impl FnOnce(&mut std::fs::File) -> std::io::Result<()>,
+) -> Result<(), Error> {
     let name = path
         .file_name()
         .ok_or_else(|| Error::Input(format!("{} is not a file name", path.display())))?;
@@ -58,7 +75,7 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> Result<(), Error> {
     let tmp = dir.join(tmp_name);
     let result = std::fs::File::create(&tmp)
         .and_then(|mut file| {
-            file.write_all(bytes)?;
+            write(&mut file)?;
             file.sync_all()
         })
         .and_then(|()| std::fs::rename(&tmp, path));

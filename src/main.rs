@@ -34,19 +34,7 @@ fn main() -> ExitCode {
         Err(e) if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
             return cli::fail("a subcommand is missing (see rasterlab --help)");
         }
-        Err(e) => {
-            // clap's message spans several lines; its first paragraph says what was wrong, e.g.
-            // "the following required arguments were not provided:" and then the names.
-            let text = e.to_string();
-            let first: Vec<&str> = text
-                .lines()
-                .take_while(|l| !l.trim().is_empty())
-                .map(str::trim)
-                .collect();
-            let message = first.join(" ");
-            let message = message.strip_prefix("error: ").unwrap_or(&message);
-            return cli::fail(&format!("{message} (see rasterlab --help)"));
-        }
+        Err(e) => return cli::fail(&cli::usage_error(&e.to_string())),
     };
     match cli.command {
         Some(Command::Open(args)) => open_link(&args.link),

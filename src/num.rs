@@ -120,9 +120,9 @@ pub fn parse(text: &str) -> Result<f64, String> {
 }
 
 /// Longest quoted text in a message, in characters.
-const QUOTE_CHARS: usize = 24;
+const QUOTE_CHARS: usize = 20;
 
-/// `text` in quotes for a one-line message, cut to its first 24 characters and `…`, so that a
+/// `text` in quotes for a one-line message, cut to its first 20 characters and `…`, so that a
 /// pasted megabyte cannot grow a message.
 pub fn quote(text: &str) -> String {
     let mut chars = text.chars();

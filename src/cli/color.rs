@@ -21,13 +21,14 @@ use crate::num;
         .args(["mono", "sodium", "blackbody", "illuminant", "spectrum"])
 ))]
 pub struct ColorCommand {
-    /// Monochromatic light of wavelength NM (360 to 830 nm).
+    /// Monochromatic light of wavelength NM (360 to 830 nm, the CIE tables' range).
     #[arg(long, value_name = "NM", allow_negative_numbers = true)]
     pub mono: Option<f64>,
     /// The sodium D doublet (588.995 and 589.592 nm, D2 twice as strong as D1).
     #[arg(long)]
     pub sodium: bool,
-    /// A black body at temperature K (kelvin, positive), by Planck's law.
+    /// A black body at temperature K, by Planck's law: 1000 to 25000 K (a candle to blue sky,
+    /// the Colour lesson's range).
     #[arg(long, value_name = "K", allow_negative_numbers = true)]
     pub blackbody: Option<f64>,
     /// A CIE illuminant: D65 (daylight) or E (equal energy, a flat spectrum).
@@ -107,11 +108,16 @@ fn no_colour_reason(command: &ColorCommand, spectrum: &Spectrum, name: &str) -> 
         return format!(
             "{name}: the XYZ sums are not finite ({}, {}, {}); the powers are too large, scale \
              them down",
-            xyz.x, xyz.y, xyz.z
+            num::sig(xyz.x, 4),
+            num::sig(xyz.y, 4),
+            num::sig(xyz.z, 4)
         );
     }
     if xyz.y > 0.0 {
-        return format!("{name}: Y = {:e} is too small to scale to 1", xyz.y);
+        return format!(
+            "{name}: Y = {} is too small to scale to 1",
+            num::sig(xyz.y, 4)
+        );
     }
     let seen = CMF_FIRST_NM..=CMF_LAST_NM;
     let visible_power = match spectrum {

@@ -127,6 +127,34 @@ pub fn run(command: Command) -> ExitCode {
     }
 }
 
+/// clap's message for a command line it could not read, as one line: its first paragraph says
+/// what was wrong ("invalid value '…' for '<X0>'", "the following required arguments were not
+/// provided:" and the names), each quoted value shortened as every message quotes
+/// ([`crate::num::quote`]: a pasted 400-digit number stays 20 digits).
+pub fn usage_error(text: &str) -> String {
+    let first: Vec<&str> = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect();
+    let message = first.join(" ");
+    let message = message.strip_prefix("error: ").unwrap_or(&message);
+    // Quoted parts alternate with the rest: 'value' for '<X0>'.
+    let shortened: Vec<String> = message
+        .split('\'')
+        .enumerate()
+        .map(|(i, part)| {
+            if i % 2 == 1 {
+                let quoted = crate::num::quote(part);
+                quoted[1..quoted.len() - 1].to_owned()
+            } else {
+                part.to_owned()
+            }
+        })
+        .collect();
+    format!("{} (see rasterlab --help)", shortened.join("'"))
+}
+
 /// Prints one line on stderr and returns the usage-error status.
 pub fn fail(message: &str) -> ExitCode {
     eprintln!("rasterlab: {message}");

@@ -40,6 +40,11 @@ pub const WIEN_B_M_K: f64 = 2.897_771_955e-3;
 /// CIE illuminant D65, relative spectral power, 300–830 nm every 5 nm, S(560) = 100.
 const D65_CSV: &str = include_str!("../../assets/cie/d65_5nm.csv");
 
+/// Black-body temperatures, in kelvin: a candle's flame to blue sky. Planck's law stays finite
+/// and non-zero in f64 across the visible range for every one of them, and it is the Colour
+/// lesson's range, the command line's and a link's alike.
+pub const KELVIN_RANGE: std::ops::RangeInclusive<f64> = 1000.0..=25_000.0;
+
 /// A power spectrum the lesson can show and integrate.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Spectrum {
@@ -71,21 +76,19 @@ pub enum Spectrum {
 impl Spectrum {
     /// Monochromatic light, or why not: the wavelength must lie in the CIE tables' 360–830 nm.
     pub fn monochromatic(wavelength_nm: f64) -> Result<Spectrum, Error> {
-        if !(360.0..=830.0).contains(&wavelength_nm) {
-            return Err(Error::Input(format!(
-                "the wavelength {wavelength_nm} nm is outside the CIE tables' 360–830 nm"
-            )));
-        }
+        crate::lessons::within(
+            "the wavelength λ (nm, the CIE tables' range)",
+            wavelength_nm,
+            360.0..=830.0,
+        )
+        .map_err(Error::Input)?;
         Ok(Spectrum::Monochromatic { wavelength_nm })
     }
 
-    /// A black body, or why not: the temperature must be a positive, finite number of kelvin.
+    /// A black body, or why not: the temperature must be in [`KELVIN_RANGE`].
     pub fn black_body(kelvin: f64) -> Result<Spectrum, Error> {
-        if !(kelvin.is_finite() && kelvin > 0.0) {
-            return Err(Error::Input(format!(
-                "the temperature {kelvin} K is not a positive, finite number of kelvin"
-            )));
-        }
+        crate::lessons::within("the temperature T (K)", kelvin, KELVIN_RANGE)
+            .map_err(Error::Input)?;
         Ok(Spectrum::BlackBody { kelvin })
     }
 
@@ -93,10 +96,15 @@ impl Spectrum {
     pub fn name(&self) -> String {
         match self {
             Spectrum::Monochromatic { wavelength_nm } => {
-                format!("monochromatic {wavelength_nm} nm")
+                format!(
+                    "monochromatic {} nm",
+                    crate::num::general(*wavelength_nm, 3)
+                )
             }
             Spectrum::Sodium => "sodium D doublet".to_owned(),
-            Spectrum::BlackBody { kelvin } => format!("black body {kelvin} K"),
+            Spectrum::BlackBody { kelvin } => {
+                format!("black body {} K", crate::num::general(*kelvin, 1))
+            }
             Spectrum::Flat => "flat (illuminant E)".to_owned(),
             Spectrum::D65 => "CIE illuminant D65".to_owned(),
             Spectrum::Sampled { samples } => format!("sampled ({} samples)", samples.len()),

@@ -76,8 +76,7 @@ pub fn drawn_wavelength_nm(i: usize) -> f64 {
 
 /// The range of the monochromatic wavelength: the CIE tables', in nm.
 pub const WAVELENGTH_RANGE_NM: std::ops::RangeInclusive<f64> = 360.0..=830.0;
-/// The black-body slider's range, in K (any positive temperature is accepted when typed).
-pub const KELVIN_SLIDER_RANGE: std::ops::RangeInclusive<f64> = 1000.0..=25_000.0;
+pub use crate::colour::spectrum::KELVIN_RANGE;
 
 /// The lesson as the student left it.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -429,7 +428,7 @@ impl super::Check for ColourLesson {
     fn check(&self) -> Result<(), String> {
         use super::within;
         within("λ", self.wavelength_nm, WAVELENGTH_RANGE_NM)?;
-        within("T", self.kelvin, KELVIN_SLIDER_RANGE)?;
+        within("T", self.kelvin, KELVIN_RANGE)?;
         if self.drawn.len() != DRAWN_SAMPLES {
             return Err(format!(
                 "the drawn spectrum has {} samples; it must have {DRAWN_SAMPLES}",
@@ -550,13 +549,13 @@ mod tests {
         for preset in presets() {
             if preset.lesson.source == Source::BlackBody {
                 assert!(
-                    KELVIN_SLIDER_RANGE.contains(&preset.lesson.kelvin),
+                    KELVIN_RANGE.contains(&preset.lesson.kelvin),
                     "{}",
                     preset.name
                 );
             }
         }
-        assert!(KELVIN_SLIDER_RANGE.contains(&ColourLesson::default().kelvin));
+        assert!(KELVIN_RANGE.contains(&ColourLesson::default().kelvin));
     }
 
     #[test]

@@ -158,12 +158,17 @@ impl Parser {
                 format!("expected a number, found {}", self.describe()),
             ));
         }
-        let value: f64 = text
-            .replace('−', "-")
-            .parse()
-            .map_err(|_| self.error(start, format!("'{text}' is not a number")))?;
+        let value: f64 = text.replace('−', "-").parse().map_err(|_| {
+            self.error(
+                start,
+                format!("{} is not a number", crate::num::quote(&text)),
+            )
+        })?;
         if !value.is_finite() {
-            return Err(self.error(start, format!("'{text}' is not a finite number")));
+            return Err(self.error(
+                start,
+                format!("{} is not a finite number", crate::num::quote(&text)),
+            ));
         }
         Ok((start, value))
     }
@@ -200,7 +205,10 @@ impl Parser {
         if !known.contains(&canonical.as_str()) {
             return Err(self.error(
                 start,
-                format!("unknown factor '{name}' (expected T, S, Rx, Ry, Rz, P or M)"),
+                format!(
+                    "unknown factor {} (expected T, S, Rx, Ry, Rz, P or M)",
+                    crate::num::quote(&name)
+                ),
             ));
         }
         let args = self.arguments(&name)?;

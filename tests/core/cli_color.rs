@@ -170,12 +170,12 @@ fn a_dark_or_overflowing_spectrum_says_why_and_names_the_file() {
 
 #[test]
 fn bad_input_exits_2_with_one_line() {
-    assert_refused(&["color", "--mono", "359"], "360–830");
-    assert_refused(&["color", "--mono", "831"], "360–830");
-    assert_refused(&["color", "--mono", "nan"], "360–830");
-    assert_refused(&["color", "--blackbody", "0"], "positive");
-    assert_refused(&["color", "--blackbody", "-300"], "positive");
-    assert_refused(&["color", "--blackbody", "inf"], "positive");
+    assert_refused(&["color", "--mono", "359"], "between 360 and 830");
+    assert_refused(&["color", "--mono", "831"], "between 360 and 830");
+    assert_refused(&["color", "--mono", "nan"], "between 360 and 830");
+    assert_refused(&["color", "--blackbody", "0"], "between 1000 and 25000");
+    assert_refused(&["color", "--blackbody", "-300"], "between 1000 and 25000");
+    assert_refused(&["color", "--blackbody", "inf"], "between 1000 and 25000");
     assert_refused(&["color", "--mono", "580", "--step", "7"], "--step");
     assert_refused(
         &["color", "--mono", "580", "--sodium"],

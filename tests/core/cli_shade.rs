@@ -147,7 +147,7 @@ fn render_writes_the_same_picture_as_the_library() {
             .unwrap();
     assert_eq!(
         decoded.as_raw(),
-        &rasterlab::export::rgba8_from_pixmap(&expected.pixmap)
+        &rasterlab::export::rgba8_from_pixmap(&expected.pixmap).unwrap()
     );
     let leftovers = std::fs::read_dir(&dir).unwrap().count();
     assert_eq!(leftovers, 1, "written atomically, no temporary file left");
@@ -300,6 +300,111 @@ fn plan_then_a_lighting_edit_says_it_re_shaded_and_rasterized_nothing() {
             .as_u64()
             .unwrap()
             > 0
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// A scene file of `count` copies of a sphere of `stacks` × `slices`.
+fn spheres(dir: &std::path::Path, count: usize, stacks: u32, slices: u32) -> String {
+    let sphere = format!("Object(shape: Sphere(stacks: {stacks}, slices: {slices})),");
+    let text = format!(
+        "Scene(version: 1, objects: [{}], lights: [Light(position: (1, 2, 3))])",
+        sphere.repeat(count)
+    );
+    let path = dir.join(format!("{count}x{stacks}x{slices}.ron"));
+    std::fs::write(&path, text).unwrap();
+    path.to_string_lossy().into_owned()
+}
+
+#[test]
+fn a_scene_far_past_the_work_budget_is_refused_before_anything_is_made() {
+    let dir = temp_dir("budget");
+    let out = dir.join("out.png").to_string_lossy().into_owned();
+    // Valid field by field: 300 spheres at the largest tessellation are 628,531,200 triangles,
+    // and 100,000 small ones 100,000 objects. Each used to run until memory ran out.
+    let started = std::time::Instant::now();
+    for (scene, needle) in [
+        (
+            spheres(&dir, 300, 1024, 1024),
+            "the scene has 300 objects; at most 256",
+        ),
+        (
+            spheres(&dir, 200, 1024, 1024),
+            "the scene has 419,020,800 triangles; at most 1,000,000",
+        ),
+        (
+            spheres(&dir, 100_000, 4, 4),
+            "the scene has 100,000 objects; at most 256",
+        ),
+    ] {
+        for args in [
+            vec!["plan", scene.as_str()],
+            vec![
+                "render",
+                scene.as_str(),
+                "-o",
+                out.as_str(),
+                "--size",
+                "64x64",
+            ],
+        ] {
+            let err = crate::run::refusal(&args);
+            assert!(err.contains(needle), "{args:?}: {err}");
+        }
+    }
+    // Refused from the counts alone: nothing was tessellated.
+    assert!(started.elapsed() < std::time::Duration::from_secs(20));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Runs `rasterlab ARGS…` with its address space limited to `kib` (the shell's `ulimit -v`).
+fn with_memory_limit(kib: u64, args: &[&str]) -> Output {
+    let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -v {kib} && exec '{}' {}",
+            env!("CARGO_BIN_EXE_rasterlab"),
+            quoted.join(" ")
+        ))
+        .output()
+        .unwrap()
+}
+
+#[test]
+fn a_render_that_runs_out_of_memory_is_refused_in_one_line() {
+    let dir = temp_dir("memory");
+    let out = dir.join("out.png").to_string_lossy().into_owned();
+    let scene = format!(
+        "{}/assets/scenes/phong_sphere.ron",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let args = [
+        "render",
+        scene.as_str(),
+        "-o",
+        out.as_str(),
+        "--size",
+        "8192x8192",
+    ];
+    // Each limit runs out at another of the render's buffers (the picture, the overflow map,
+    // the file's bytes); every one is refused, none aborts.
+    let mut refused = 0;
+    for kib in [400_000, 500_000, 650_000] {
+        let run = with_memory_limit(kib, &args);
+        let err = String::from_utf8_lossy(&run.stderr);
+        assert_eq!(run.status.code(), Some(2), "{kib} KiB: {err}");
+        assert_eq!(err.lines().count(), 1, "{kib} KiB: {err}");
+        assert!(
+            err.starts_with("rasterlab: not enough memory for "),
+            "{err}"
+        );
+        refused += 1;
+    }
+    assert_eq!(refused, 3);
+    assert!(
+        !std::path::Path::new(&out).exists(),
+        "no half-written picture"
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }

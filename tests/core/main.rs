@@ -6,6 +6,7 @@ mod circles;
 mod cli;
 mod cli_bench;
 mod cli_color;
+mod cli_numbers;
 mod cli_shade;
 mod cli_transform;
 mod colour;

@@ -341,18 +341,47 @@ fn a_mirrored_cube_draws_its_outside_faces() {
 }
 
 #[test]
-fn a_scene_naming_an_endless_file_as_its_mesh_is_refused_by_size() {
-    // A scene may name any path as its OBJ mesh; reading `/dev/zero` whole would never end.
-    let mut scene = rasterlab::scene::preset("phong_sphere").unwrap();
-    scene.objects[0].shape = rasterlab::scene::Shape::Obj {
-        asset: "/dev/zero".into(),
-    };
-    let message = scene.validate().unwrap_err().to_string();
+fn a_scene_naming_a_device_or_a_fifo_as_its_mesh_is_refused_at_once() {
+    // A scene may name any path as its OBJ mesh: reading `/dev/zero` whole would never end, and
+    // opening a FIFO nobody writes blocks open itself.
+    let dir = std::env::temp_dir().join(format!("rasterlab-fifo-scene-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("mesh.obj");
     assert!(
-        message.contains("/dev/zero") && message.contains("larger than"),
-        "{message}"
+        std::process::Command::new("mkfifo")
+            .arg(&fifo)
+            .status()
+            .unwrap()
+            .success()
     );
-    assert_eq!(message.lines().count(), 1, "{message}");
+    for (path, what) in [
+        ("/dev/zero".to_owned(), "a device"),
+        (fifo.display().to_string(), "a named pipe (FIFO)"),
+        ("/".to_owned(), "a folder"),
+    ] {
+        let mut scene = rasterlab::scene::preset("phong_sphere").unwrap();
+        scene.objects[0].shape = rasterlab::scene::Shape::Obj {
+            asset: path.clone(),
+        };
+        let message = scene.validate().unwrap_err().to_string();
+        assert_eq!(
+            message,
+            format!("object 0: OBJ file {path}: {what}, not a file to read")
+        );
+    }
+    // The CLI answers at once too.
+    let text = format!(
+        "Scene(version: 1, objects: [Object(shape: Obj(asset: \"{}\"))])",
+        fifo.display()
+    );
+    let scene_file = dir.join("fifo.ron");
+    std::fs::write(&scene_file, text).unwrap();
+    let err = crate::run::refusal(&["plan", &scene_file.to_string_lossy()]);
+    std::fs::remove_dir_all(&dir).unwrap();
+    assert!(
+        err.contains("a named pipe (FIFO), not a file to read"),
+        "{err}"
+    );
 }
 
 /// The largest difference in any channel between the flat- and Phong-shaded pictures (0–255).

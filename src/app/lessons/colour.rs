@@ -33,8 +33,8 @@ use crate::colour::rgb::LINEAR_SRGB_FROM_XYZ;
 use crate::colour::yiq::{RGB_FROM_YIQ, YIQ_FROM_RGB, channel_images, channel_rows, channel_views};
 use crate::lessons::Check;
 use crate::lessons::colour::{
-    ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_SLIDER_RANGE, Source,
-    WAVELENGTH_RANGE_NM, drawn_wavelength_nm, presets, test_card,
+    ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_RANGE, Source, WAVELENGTH_RANGE_NM,
+    drawn_wavelength_nm, presets, test_card,
 };
 use crate::light::halftone::open_picture;
 use crate::link::Setup;
@@ -153,7 +153,7 @@ impl ColourUi {
                     labelled(
                         ui,
                         "Temperature T",
-                        field::slider(&mut self.lesson.kelvin, KELVIN_SLIDER_RANGE)
+                        field::slider(&mut self.lesson.kelvin, KELVIN_RANGE)
                             .logarithmic(1000.0)
                             .suffix(" K")
                             .decimals(0)
