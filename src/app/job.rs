@@ -14,8 +14,16 @@
 //!   run (the Shading lesson has three previews and three readouts).
 //!
 //! A job runs only while it is wanted: a replaced or dropped job stops at its next step.
+//!
+//! A job whose work panics ends as [`Poll::Failed`] with the panic's message, natively: the
+//! lesson says so in one line, keeps its last result and starts the same work again only when
+//! its input changes. (In a browser a panic ends the page's program, as every panic there does:
+//! wasm32 has no unwinding.)
 
 use crate::work::Task;
+
+/// The longest failure message a job gives, in characters: one line under a lesson.
+const MAX_FAILURE_CHARS: usize = 120;
 
 /// How long the jobs polled in one frame may run steps in the browser before they yield it.
 pub const SLICE_BUDGET: std::time::Duration = std::time::Duration::from_millis(8);
@@ -31,8 +39,10 @@ pub enum Poll<T> {
     Running(f32),
     /// Finished with this result; the job is spent.
     Done(T),
-    /// Cancelled or failed to produce a result; the job is spent.
+    /// Cancelled; the job is spent.
     Stopped,
+    /// The work failed (it panicked) with this message; the job is spent.
+    Failed(String),
 }
 
 /// A computation beside the UI producing one `T`.
@@ -93,11 +103,14 @@ mod threaded {
     use super::Poll;
     use crate::work::{Task, run};
 
+    /// What the thread sends: the result, `None` when cancelled, or the panic's message.
+    type Outcome<T> = Result<Option<T>, String>;
+
     /// The task's steps on a thread of their own.
     pub struct Threaded<T> {
         fraction: Arc<AtomicU32>,
         cancelled: Arc<AtomicBool>,
-        result: Receiver<Option<T>>,
+        result: Receiver<Outcome<T>>,
     }
 
     impl<T: Send + 'static> Threaded<T> {
@@ -114,11 +127,16 @@ mod threaded {
             let _ = std::thread::Builder::new()
                 .name("rasterlab-job".to_owned())
                 .spawn(move || {
-                    let outcome = run(&mut task, |done| {
-                        f.store(done.clamp(0.0, 1.0).to_bits(), Ordering::Relaxed);
-                        ctx.request_repaint();
-                        !c.load(Ordering::Relaxed)
-                    });
+                    // The task is dropped with the thread whatever happens, so unwinding out of
+                    // it leaves nothing half-changed behind for anyone to see.
+                    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                        run(&mut task, |done| {
+                            f.store(done.clamp(0.0, 1.0).to_bits(), Ordering::Relaxed);
+                            ctx.request_repaint();
+                            !c.load(Ordering::Relaxed)
+                        })
+                    }))
+                    .map_err(|payload| panic_message(payload.as_ref()));
                     // The receiver is gone only if the lesson dropped the job: nobody wants it.
                     let _ = sender.send(outcome);
                     ctx.request_repaint();
@@ -132,16 +150,16 @@ mod threaded {
 
         pub fn poll(&mut self) -> Poll<T> {
             match self.result.try_recv() {
-                Ok(Some(value)) => Poll::Done(value),
-                Ok(None) | Err(TryRecvError::Disconnected) => Poll::Stopped,
+                Ok(outcome) => finished(outcome),
+                Err(TryRecvError::Disconnected) => Poll::Stopped,
                 Err(TryRecvError::Empty) => Poll::Running(self.fraction()),
             }
         }
 
         pub fn poll_within(&mut self, wait: Duration) -> Poll<T> {
             match self.result.recv_timeout(wait) {
-                Ok(Some(value)) => Poll::Done(value),
-                Ok(None) | Err(RecvTimeoutError::Disconnected) => Poll::Stopped,
+                Ok(outcome) => finished(outcome),
+                Err(RecvTimeoutError::Disconnected) => Poll::Stopped,
                 Err(RecvTimeoutError::Timeout) => Poll::Running(self.fraction()),
             }
         }
@@ -152,6 +170,31 @@ mod threaded {
 
         pub fn cancel(&mut self) {
             self.cancelled.store(true, Ordering::Relaxed);
+        }
+    }
+
+    fn finished<T>(outcome: Outcome<T>) -> Poll<T> {
+        match outcome {
+            Ok(Some(value)) => Poll::Done(value),
+            Ok(None) => Poll::Stopped,
+            Err(message) => Poll::Failed(message),
+        }
+    }
+
+    /// What a panic said, its first line and at most [`MAX_FAILURE_CHARS`] characters.
+    fn panic_message(payload: &(dyn std::any::Any + Send)) -> String {
+        let said = payload
+            .downcast_ref::<&str>()
+            .map(|s| (*s).to_owned())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "a panic without a message".to_owned());
+        let first = said.lines().next().unwrap_or_default();
+        let mut chars = first.chars();
+        let head: String = chars.by_ref().take(super::MAX_FAILURE_CHARS).collect();
+        if chars.next().is_some() {
+            format!("{head}…")
+        } else {
+            head
         }
     }
 
@@ -317,6 +360,29 @@ mod tests {
         assert!(matches!(wait(&mut job), Poll::Stopped));
     }
 
+    /// Panics in its first step.
+    struct Panicking;
+
+    impl Task for Panicking {
+        type Output = ();
+        fn step(&mut self) -> Step<()> {
+            panic!("index out of bounds: the len is 3 but the index is 7")
+        }
+    }
+
+    #[test]
+    fn a_job_that_panics_fails_with_the_panics_message() {
+        let ctx = egui::Context::default();
+        let mut job = Job::start(&ctx, "doomed", Panicking);
+        match wait(&mut job) {
+            Poll::Failed(message) => {
+                assert_eq!(message, "index out of bounds: the len is 3 but the index is 7")
+            }
+            _ => panic!("a panic is a failure, not a cancel"),
+        }
+        assert!(matches!(job.poll(), Poll::Stopped), "a job is spent");
+    }
+
     /// A step of about a millisecond.
     struct Slow(u32);
 
@@ -353,7 +419,7 @@ mod tests {
                     last = f;
                 }
                 Poll::Done(v) => break v,
-                Poll::Stopped => panic!("stopped without a cancel"),
+                Poll::Stopped | Poll::Failed(_) => panic!("stopped without a cancel"),
             }
         };
         assert_eq!(result, 7);
@@ -370,7 +436,7 @@ mod tests {
             match sliced.poll() {
                 Poll::Running(_) => {}
                 Poll::Done(v) => break Some(v),
-                Poll::Stopped => break None,
+                Poll::Stopped | Poll::Failed(_) => break None,
             }
         };
         let mut threaded = Job::start(&ctx, "sum", Squares::new(100_000, 10));

@@ -136,6 +136,11 @@ impl SceneView {
                     self.failed = Some(request.clone());
                     self.job = None;
                 }
+                Poll::Failed(message) => {
+                    self.error = Some(format!("The render failed: {message}"));
+                    self.failed = Some(request.clone());
+                    self.job = None;
+                }
                 Poll::Stopped => self.job = None,
             }
         }

@@ -145,6 +145,12 @@ impl AccuracyUi {
                         page.job = None;
                     }
                     Poll::Done(None) | Poll::Stopped => page.job = None,
+                    Poll::Failed(why) => {
+                        page.job = None;
+                        if let Ok(mut slot) = self.message.lock() {
+                            *slot = Some(Err(format!("The measurement failed: {why}")));
+                        }
+                    }
                 }
             }
         }

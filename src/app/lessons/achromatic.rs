@@ -516,7 +516,7 @@ impl AchromaticUi {
                 self.results = Some(Results::new(key.clone(), finished));
                 self.job = None;
             }
-            Poll::Done(Err(message)) => {
+            Poll::Done(Err(message)) | Poll::Failed(message) => {
                 self.failure = Some((key.clone(), message));
                 self.job = None;
             }

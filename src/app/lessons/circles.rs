@@ -66,6 +66,8 @@ pub struct CirclesUi {
     variants: Option<(CircleSetup, Vec<VariantRow>)>,
     /// The comparison under way, and the circle it is for.
     compare_job: Option<(CircleSetup, Job<Vec<VariantRow>>)>,
+    /// The circle whose comparison failed, and why: not compared again until the circle changes.
+    compare_failure: Option<(CircleSetup, String)>,
     history: History<CircleSetup>,
     /// The canvas texture.
     pub preview: Preview<CircleCanvas>,
@@ -93,6 +95,7 @@ impl CirclesUi {
             trace: None,
             variants: None,
             compare_job: None,
+            compare_failure: None,
             history: History::new(lesson.setup()),
             followed_position: lesson.stepper.position,
             lesson,
@@ -136,7 +139,11 @@ impl CirclesUi {
         };
         let current = self.variants.as_ref().is_some_and(|(s, _)| *s == setup);
         let running = self.compare_job.as_ref().is_some_and(|(s, _)| *s == setup);
-        if !current && !running {
+        let failed = self.compare_failure.as_ref().filter(|(s, _)| *s == setup);
+        if let Some((_, why)) = failed {
+            ui.colored_label(ui.visuals().error_fg_color, why);
+        }
+        if !current && !running && failed.is_none() {
             self.compare_job = Some((
                 setup,
                 Job::start(ui.ctx(), "Comparing the variants…", Comparing::new(setup)),
@@ -154,6 +161,11 @@ impl CirclesUi {
                     self.compare_job = None;
                 }
                 Poll::Stopped => self.compare_job = None,
+                Poll::Failed(why) => {
+                    let why = format!("The comparison failed: {why}");
+                    self.compare_failure = Some((*for_setup, why));
+                    self.compare_job = None;
+                }
             }
         }
         let Some((shown, rows)) = &self.variants else {

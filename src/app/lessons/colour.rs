@@ -501,7 +501,7 @@ impl ColourUi {
                     r.failure = None;
                     r.job = None;
                 }
-                Poll::Done(Err(message)) => {
+                Poll::Done(Err(message)) | Poll::Failed(message) => {
                     r.failure = Some(message);
                     r.job = None;
                 }

@@ -110,6 +110,8 @@ pub struct TransformsUi {
 struct Drift {
     job: Option<Job<(DriftReport, DriftReport)>>,
     result: Option<[DriftReport; 2]>,
+    /// Why the last run failed, if it did.
+    failure: Option<String>,
 }
 
 /// How many 1° rotations the drift experiment composes.
@@ -417,13 +419,21 @@ impl TransformsUi {
                     d.job = None;
                 }
                 Poll::Stopped => d.job = None,
+                Poll::Failed(why) => {
+                    d.failure = Some(format!("The experiment failed: {why}"));
+                    d.job = None;
+                }
             }
         } else if ui.button("Run the drift experiment").clicked() {
             let experiment = pair(
                 transform::Drift::new(DRIFT_STEPS, 1.0, None),
                 transform::Drift::new(DRIFT_STEPS, 1.0, Some(DRIFT_RENORMALIZE_EVERY)),
             );
+            d.failure = None;
             d.job = Some(Job::start(ui.ctx(), "Composing rotations…", experiment));
+        }
+        if let Some(why) = &d.failure {
+            ui.colored_label(ui.visuals().error_fg_color, why);
         }
         if let Some([plain, bounded]) = &d.result {
             egui::Grid::new("drift")

@@ -13,6 +13,8 @@ pub struct Readout {
     topic: Topic,
     measured: Option<(String, Option<Row>)>,
     job: Option<(Job<Option<Row>>, String)>,
+    /// The variant whose measurement failed, and why: not measured again this run.
+    failure: Option<(String, String)>,
 }
 
 impl Readout {
@@ -22,6 +24,7 @@ impl Readout {
             topic,
             measured: None,
             job: None,
+            failure: None,
         }
     }
 
@@ -39,10 +42,19 @@ impl Readout {
                     self.job = None;
                 }
                 Poll::Stopped => self.job = None,
+                Poll::Failed(why) => {
+                    self.failure = Some((name.clone(), format!("The measurement failed: {why}")));
+                    self.job = None;
+                }
             }
         }
         let current = self.measured.as_ref().is_some_and(|(n, _)| n == variant);
         let running = self.job.as_ref().is_some_and(|(_, n)| n == variant);
+        let failed = self.failure.as_ref().filter(|(n, _)| n == variant);
+        if let Some((_, why)) = failed {
+            ui.colored_label(ui.visuals().error_fg_color, why);
+            return;
+        }
         if !current && !running {
             // One quick variant, in steps of one timed batch (see `accuracy::Measurement`).
             let task = work::map(Measurement::readout(self.topic, variant), |rows| {
