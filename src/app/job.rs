@@ -376,7 +376,10 @@ mod tests {
         let mut job = Job::start(&ctx, "doomed", Panicking);
         match wait(&mut job) {
             Poll::Failed(message) => {
-                assert_eq!(message, "index out of bounds: the len is 3 but the index is 7")
+                assert_eq!(
+                    message,
+                    "index out of bounds: the len is 3 but the index is 7"
+                )
             }
             _ => panic!("a panic is a failure, not a cancel"),
         }

@@ -254,6 +254,20 @@ impl Saved {
     }
 }
 
+/// The most of a notice shown on its line; the rest is on hover.
+pub const NOTICE_CHARS: usize = 200;
+
+/// `message` cut to [`NOTICE_CHARS`] characters, with `…` where it was cut.
+fn notice_line(message: &str) -> String {
+    let mut chars = message.chars();
+    let head: String = chars.by_ref().take(NOTICE_CHARS).collect();
+    if chars.next().is_some() {
+        format!("{}…", head.trim_end())
+    } else {
+        head
+    }
+}
+
 /// The storage key of one part of the saved state.
 fn part_key(field: &str) -> String {
     format!("{STORAGE_KEY}.{field}")
@@ -723,7 +737,8 @@ impl RasterlabApp {
         }
     }
 
-    /// The notice, one line under the menu, with a button to dismiss it.
+    /// The notice, one line under the menu, with a button to dismiss it: at most
+    /// [`NOTICE_CHARS`] characters of it, the whole text on hover.
     fn notice_ui(&mut self, ui: &mut egui::Ui) {
         let Some(message) = &self.notice else {
             return;
@@ -732,8 +747,12 @@ impl RasterlabApp {
         egui::Panel::top("link-message").show(ui, |ui| {
             ui.horizontal(|ui| {
                 dismiss = ui.small_button("✕").on_hover_text("Dismiss").clicked();
-                // One line, whatever its length: the whole text on hover.
-                ui.add(egui::Label::new(message.as_str()).truncate());
+                let short = notice_line(message);
+                // One line, whatever the window's width.
+                let label = ui.add(egui::Label::new(short.as_str()).truncate());
+                if short != *message {
+                    label.on_hover_text(message.as_str());
+                }
             });
         });
         if dismiss {

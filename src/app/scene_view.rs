@@ -146,6 +146,14 @@ impl SceneView {
         }
     }
 
+    /// Stops the render under way, for a scene that was replaced (a reset, a link, a preset, a
+    /// file): nothing keeps computing a picture nobody will see. The shown picture stays.
+    pub fn cancel(&mut self) {
+        // A dropped job stops at its next step.
+        self.job = None;
+        self.spare = None;
+    }
+
     /// Whether a render is under way.
     pub fn busy(&self) -> bool {
         self.job.is_some()

@@ -3,7 +3,7 @@
 
 use egui::{Key, Modifiers, Vec2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use glam::IVec2;
 use rasterlab::app::RasterlabApp;
 use rasterlab::lessons::lines::LineLesson;
@@ -136,4 +136,97 @@ fn copy_link_copies_the_setup_as_it_is() {
     other.run();
     assert_eq!(other.state().notice, None);
     assert_eq!(other.state().lines.lesson.stepper.position, 3);
+}
+
+/// A link to the Illumination lesson whose scene is `count` spheres of 1024 × 1024: valid field
+/// by field, and a few hundred characters long.
+fn heavy_link(count: usize) -> String {
+    let sphere = rasterlab::scene::Object {
+        shape: rasterlab::scene::Shape::Sphere {
+            stacks: 1024,
+            slices: 1024,
+        },
+        ..rasterlab::scene::Object::default()
+    };
+    let mut scene = rasterlab::scene::preset("phong_sphere").expect("shipped");
+    scene.objects = vec![sphere; count];
+    Link {
+        setup: Setup::Illumination(scene),
+        options: Options::default(),
+    }
+    .fragment()
+}
+
+#[test]
+fn a_link_to_a_scene_far_past_the_work_budget_is_refused_and_nothing_runs_away() {
+    let link = heavy_link(100);
+    assert!(link.len() < 1000, "{} characters", link.len());
+    let mut harness = harness_at(LessonId::Illumination, SIZE);
+    let before = harness.state().illumination.lesson.scene.clone();
+    harness.state_mut().open_link(&link);
+    harness.run();
+    let app = harness.state();
+    let notice = app.notice.clone().expect("a notice");
+    assert!(
+        notice.contains("the scene has 209,510,400 triangles; at most 1,000,000"),
+        "{notice}"
+    );
+    assert_eq!(app.illumination.lesson.scene, before, "the scene is kept");
+    // What renders is the scene kept, which finishes as always.
+    for _ in 0..200 {
+        if !harness.state().illumination.rendering() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        harness.step();
+    }
+    let shown = harness
+        .state()
+        .illumination
+        .shown_render()
+        .map(|r| r.scene.clone());
+    assert_eq!(shown, Some(before));
+}
+
+#[test]
+fn a_notice_shows_at_most_200_characters_and_the_rest_on_hover() {
+    let mut harness = harness_at(LessonId::Lines, SIZE);
+    let bad: String = (0..30).map(|i| format!("/x{i}=1")).collect();
+    harness.state_mut().open_link(&format!("#v1/lines{bad}"));
+    harness.run();
+    let notice = harness.state().notice.clone().expect("a notice");
+    assert!(notice.chars().count() > 200, "{notice}");
+    let shown = harness.get_by_label_contains("could not be read in full");
+    let node = shown.accesskit_node();
+    let text = node.label().or(node.value()).unwrap_or_default();
+    assert!(
+        text.chars().count() <= 201,
+        "{} characters: {text}",
+        text.chars().count()
+    );
+    assert!(text.ends_with('…'), "{text}");
+}
+
+#[test]
+fn resetting_a_lesson_cancels_the_render_under_way() {
+    let mut harness = harness_at(LessonId::Illumination, SIZE);
+    harness.run();
+    // Within the budget but far from quick: a million triangles.
+    let mut scene = rasterlab::scene::preset("phong_sphere").expect("shipped");
+    scene.objects.truncate(1);
+    scene.objects[0].shape = rasterlab::scene::Shape::Sphere {
+        stacks: 1024,
+        slices: 488,
+    };
+    harness.state_mut().illumination.lesson.scene = scene;
+    harness.step();
+    assert!(
+        harness.state().illumination.rendering(),
+        "the render started"
+    );
+    harness.state_mut().reset(LessonId::Illumination);
+    assert!(
+        !harness.state().illumination.rendering(),
+        "the render of the replaced scene was cancelled"
+    );
 }

@@ -446,12 +446,14 @@ impl Lesson for IlluminationUi {
         if let Setup::Illumination(scene) = setup {
             self.history.replace(&mut self.lesson.scene, scene);
             self.note = None;
+            self.views.iter_mut().for_each(SceneView::cancel);
         }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Illumination");
         if let Some(name) = presets_ui(ui, "illumination-presets", &mut self.lesson.scene) {
+            self.views.iter_mut().for_each(SceneView::cancel);
             self.note = Some(name);
             self.clicked = None;
             self.probe = None;
@@ -459,13 +461,16 @@ impl Lesson for IlluminationUi {
         if let Some(note) = &self.note {
             ui.label(RichText::new(note).italics());
         }
-        file_ui(
+        let loaded = file_ui(
             ui,
             &mut self.lesson.scene,
             &mut self.path_text,
             &mut self.file_message,
             &self.scene_files,
         );
+        if loaded {
+            self.views.iter_mut().for_each(SceneView::cancel);
+        }
         ui.separator();
         self.technique_ui(ui);
         ui.separator();

@@ -353,12 +353,14 @@ impl Lesson for ShadingUi {
             };
             self.history.replace(&mut self.lesson.scene, scene);
             self.note = None;
+            self.views.iter_mut().for_each(SceneView::cancel);
         }
     }
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Polygon shading");
         if let Some(name) = presets_ui(ui, "shading-presets", &mut self.lesson.scene) {
+            self.views.iter_mut().for_each(SceneView::cancel);
             self.note = Some(name);
         }
         if let Some(note) = &self.note {

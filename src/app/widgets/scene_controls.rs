@@ -52,15 +52,16 @@ fn display_name(name: &str) -> String {
 
 /// Load and save the scene as a RON file (by path on the desktop; in a browser through its file
 /// picker and as a download), or drop one on the window; a refused file leaves the scene as it
-/// was.
+/// was. Returns whether a loaded file replaced the scene.
 pub fn file_ui(
     ui: &mut egui::Ui,
     scene: &mut Scene,
     path_text: &mut String,
     message: &mut Option<Result<String, String>>,
     inbox: &Inbox,
-) {
+) -> bool {
     inbox.collect_dropped(ui.ctx());
+    let mut replaced = false;
     ui.horizontal_wrapped(|ui| {
         let field = OpenField {
             label: "Scene file",
@@ -70,7 +71,9 @@ pub fn file_ui(
             width: 180.0,
         };
         if let Some(path) = files::open_ui(ui, inbox, path_text, &field) {
-            *message = Some(take_loaded(scene, Scene::load(&path), &path));
+            let loaded = take_loaded(scene, Scene::load(&path), &path);
+            replaced |= loaded.is_ok();
+            *message = Some(loaded);
         }
         if ui.button("Save").clicked() {
             let name = path_text.trim();
@@ -90,6 +93,7 @@ pub fn file_ui(
             let loaded = Scene::from_ron_bytes(&file.bytes, &file.path);
             take_loaded(scene, loaded, &file.path)
         }));
+        replaced |= matches!(message, Some(Ok(_)));
     }
     match message {
         Some(Ok(text)) => {
@@ -100,6 +104,7 @@ pub fn file_ui(
         }
         None => {}
     }
+    replaced
 }
 
 /// Replaces `scene` with a loaded one, or says why it was refused.
