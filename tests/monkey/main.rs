@@ -1,6 +1,8 @@
 //! The monkey test: every lesson driven by a seeded random stream of clicks, drags, shortcut
 //! keys, typed and pasted text (digits, signs, `e308`, `NaN`, letters, a long paste), window
-//! resizes from 1024×700 to 1920×1080 and presentation mode on and off. After each batch:
+//! resizes from 1024×700 to 1920×1080 and presentation mode on and off; and, from a second
+//! stream of the same seed, once a batch, an item of the Edit or View menu, or a link opened
+//! (the current setup's, cut short, or with one byte changed). After each batch:
 //! no panic, every lesson's state within its documented ranges ([`Check`]), the controls
 //! panel within its bound and the canvas at least its minimum; at the end, undoing every
 //! lesson's edits returns it to where it started.
@@ -10,12 +12,14 @@
 //! A failing seed is printed; keep it as a named test below with its event count.
 //!
 //! One test binary of its own: it works in a temporary folder set as the
-//! current directory, so that a scene the monkey saves lands there; it never clicks the menu
-//! bar, whose Export would write into the home folder.
+//! current directory, so that a scene the monkey saves lands there; it clicks the menu bar
+//! only to choose Edit and View items by name, since File → Export would write into the home
+//! folder.
 #![cfg(feature = "gui")]
 
 use egui::{Event, Key, Modifiers, Pos2, Vec2};
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
 use rasterlab::app::RasterlabApp;
 use rasterlab::app::lessons::{CONTROLS_MIN, CONTROLS_SHARE};
 use rasterlab::lessons::Check;
@@ -225,6 +229,54 @@ fn act(harness: &mut Harness<'static, RasterlabApp>, s: &mut Stream, size: &mut 
     harness.step();
 }
 
+/// The Edit and View menus' items, by the start of their labels.
+const MENU_ITEMS: [(&str, &str); 10] = [
+    ("Edit", "Undo"),
+    ("Edit", "Redo"),
+    ("Edit", "Reset this lesson"),
+    ("Edit", "Reset all lessons"),
+    ("Edit", "Copy link to this setup"),
+    ("View", "Presentation mode"),
+    ("View", "Show measured times"),
+    ("View", "Zoom in"),
+    ("View", "Zoom out"),
+    ("View", "Actual size"),
+];
+
+/// Once a batch: a menu item, or a link opened whole, cut short or with one byte changed.
+fn menus_and_links(harness: &mut Harness<'static, RasterlabApp>, s: &mut Stream) {
+    if s.below(2) == 0 {
+        let (menu, item) = MENU_ITEMS[s.below(MENU_ITEMS.len())];
+        let opened = harness
+            .query_all_by_label(menu)
+            .next()
+            .map(|node| node.click());
+        if opened.is_some() {
+            // The menu opens in the next frame, its items laid out in the one after.
+            harness.step();
+            harness.step();
+            if let Some(node) = harness.query_all_by_label_contains(item).next() {
+                node.click();
+            }
+            harness.step();
+            harness.key_press(Key::Escape);
+        }
+    } else {
+        let link = harness.state_mut().link().fragment();
+        let mut bytes = link.into_bytes();
+        let at = s.below(bytes.len());
+        match s.below(3) {
+            0 => {}
+            1 => bytes.truncate(at),
+            _ => bytes[at] = b"/=,~!%#x09"[s.below(10)],
+        }
+        harness
+            .state_mut()
+            .open_link(&String::from_utf8_lossy(&bytes));
+    }
+    harness.step();
+}
+
 fn monkey(seed: u64, events: usize) {
     let dir = std::env::temp_dir().join(format!("rasterlab-monkey-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("a temporary folder");
@@ -235,6 +287,8 @@ fn monkey(seed: u64, events: usize) {
         start.push(undoable(harness.state_mut(), lesson));
     }
     let mut s = Stream(seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1);
+    // A stream of its own, so that the first one's runs (named tests below) stay as they were.
+    let mut menus = Stream(seed.wrapping_mul(0xd1b5_4a32_d192_ed03) | 1);
     let mut size = Vec2::new(1280.0, 800.0);
     for event in 0..events {
         // Each lesson gets its share of the stream.
@@ -243,6 +297,7 @@ fn monkey(seed: u64, events: usize) {
         }
         act(&mut harness, &mut s, &mut size);
         if event % BATCH == BATCH - 1 {
+            menus_and_links(&mut harness, &mut menus);
             let state = checked(harness.state()).and_then(|()| laid_out(&harness));
             if let Err(why) = state {
                 panic!("monkey seed {seed}, after event {event}: {why}");
