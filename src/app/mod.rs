@@ -434,7 +434,11 @@ impl RasterlabApp {
     /// no lesson changes nothing but the message.
     pub fn open_link(&mut self, text: &str) {
         match link::parse(text) {
-            Err(message) => self.notice = Some(format!("Cannot open the link: {message}.")),
+            Err(message) => {
+                let notice = format!("Cannot open the link: {message}.");
+                trace::notice(&notice);
+                self.notice = Some(notice);
+            }
             Ok(parsed) => {
                 // A link is a prepared case: it opens on the case, not on the first page.
                 self.settings.welcomed = true;
@@ -446,6 +450,9 @@ impl RasterlabApp {
                 let Options { presentation, dark } = opened.link.options;
                 self.settings.presentation = presentation.unwrap_or(self.settings.presentation);
                 self.settings.dark = dark.unwrap_or(self.settings.dark);
+                if let Some(problem) = &opened.problem {
+                    trace::notice(problem);
+                }
                 self.notice = opened.problem;
             }
         }

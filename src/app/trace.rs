@@ -50,6 +50,15 @@ pub fn frame(n: u64, update: web_time::Duration) {
     ));
 }
 
+/// Records the notice a link left under the menu: `notice TEXT` (the browser test reads what a
+/// link could not open without reading the pixels of its text).
+pub fn notice(text: &str) {
+    #[cfg(not(target_arch = "wasm32"))]
+    write(format_args!("notice {text}"));
+    #[cfg(target_arch = "wasm32")]
+    web_sys::console::debug_1(&format!("notice {text}").into());
+}
+
 /// Records a finished scene render of the preview `name`, asked for at `asked` and collected in
 /// this frame, which shows it: `render NAME WxH full|reshade MS` with the render's own time in
 /// milliseconds, and natively ` ASKED_UNIX_MS SHOWN_UNIX_MS` (for the drag latency: a drag step

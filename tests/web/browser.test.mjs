@@ -3,6 +3,7 @@
 // while frames keep coming. Run by scripts/test-web.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
+import { deflateRawSync } from "node:zlib";
 import {
   serve,
   launch,
@@ -144,6 +145,38 @@ test("a file that is not a picture gets the desktop's message and nothing breaks
   const red = (shot) => regions(shot, [0xff, 0x00, 0x00], 40).reduce((n, b) => n + b.n, 0);
   assert.ok(red(after) >= red(before) + 30, `no error text (${red(before)} → ${red(after)} red pixels)`);
   assert.ok(distinctColours(after) >= distinctColours(before) * 0.5, "the page lost its pictures");
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+/** A link to the Illumination lesson whose scene is `count` spheres at the largest
+ *  tessellation: every field in its range, the whole far past the work budget. The scene is a
+ *  patch of the shipped phong_sphere (src/link/scene.rs): deflated JSON in base64url. */
+function heavyLink(count) {
+  const sphere = { shape: { Sphere: { stacks: 1024, slices: 1024 } } };
+  const patch = JSON.stringify({ objects: [Array(count).fill(sphere)] });
+  const packed = deflateRawSync(Buffer.from(patch)).toString("base64url");
+  return link(`v1/illumination/scene=phong_sphere~${packed}`);
+}
+
+test("a link to a scene far past the work budget is refused, the tab lives and reloads", async () => {
+  const heavy = heavyLink(200);
+  assert.ok(heavy.length < 600, `${heavy.length} characters`);
+  const { page, errors, messages } = await open(browser, server.base + heavy);
+  const notice = messages.find((m) => m.startsWith("notice "));
+  assert.ok(notice, `no notice among ${messages.length} console messages`);
+  assert.match(notice, /the scene has 419,020,800 triangles; at most 1,000,000/);
+  // The tab still answers: a shortcut switches the lesson at once.
+  await page.focus("#rasterlab_canvas");
+  await page.keyboard.press("Control+2");
+  await page.waitForFunction(() => document.title.includes("Circles"), null, { timeout: 10_000 });
+  // Nothing of the refused scene was kept: the page without the fragment starts as usual.
+  await page.goto(server.base);
+  await page.waitForFunction(() => !document.getElementById("rasterlab_status"), null, {
+    timeout: 120_000,
+  });
+  const shot = await pixels(browser, page);
+  assert.ok(distinctColours(shot) >= 16, "the reloaded page draws the app");
   assert.deepEqual(errors, []);
   await page.close();
 });
