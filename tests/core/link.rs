@@ -711,3 +711,37 @@ fn the_lesson_pages_example_links_open_in_full() {
         assert_eq!(opened.problem, None, "{link}");
     }
 }
+
+#[test]
+fn every_link_written_inline_in_the_docs_opens_without_a_problem() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut pages = vec![root.join("README.md"), root.join("docs/ranges.md")];
+    for entry in std::fs::read_dir(root.join("docs/lessons")).expect("the lesson pages") {
+        pages.push(entry.expect("a page").path());
+    }
+    let mut seen = 0;
+    for page in pages {
+        let text = std::fs::read_to_string(&page).expect("a page");
+        // `#v1/…` in backticks, as the prose quotes a link.
+        for quoted in text.split('`').skip(1).step_by(2) {
+            let Some(at) = quoted.find("#v1/") else {
+                continue;
+            };
+            let link = &quoted[at..];
+            // The README's example of a link that names no lesson.
+            if link.starts_with("#v1/painting") || link.contains('<') || link.contains('…') {
+                continue;
+            }
+            let opened = decode(link).unwrap_or_else(|e| panic!("{page:?}: {link}: {e}"));
+            assert_eq!(opened.problem, None, "{page:?}: {link}");
+            seen += 1;
+        }
+    }
+    assert!(seen >= 2, "{seen} inline links");
+    // "`#v1/lines/step=3` is the line above at step 3": the README's Figure 1 link.
+    let short = decode("#v1/lines/step=3").expect("opens").link;
+    let full = decode("rasterlab:#v1/lines/from=0,0/to=8,3/tie=diagonal/step=3/check=055fba")
+        .expect("opens")
+        .link;
+    assert_eq!(short, full);
+}
