@@ -484,3 +484,31 @@ fn each_technique_reads_exactly_the_material_fields_it_says() {
         }
     }
 }
+
+#[test]
+fn a_scene_file_past_the_work_budget_is_refused_by_load_and_by_its_bytes() {
+    // The app's Load reads a path; a file dropped on the window or picked in a browser arrives
+    // as bytes: both are refused before a triangle is made.
+    let sphere = "Object(shape: Sphere(stacks: 1024, slices: 1024)),".repeat(200);
+    let text = format!("Scene(version: 1, objects: [{sphere}])");
+    let dir = std::env::temp_dir().join(format!("rasterlab-heavy-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("heavy.ron");
+    std::fs::write(&path, &text).unwrap();
+    let loaded = rasterlab::scene::Scene::load(&path)
+        .unwrap_err()
+        .to_string();
+    let dropped = rasterlab::scene::Scene::from_ron_bytes(text.as_bytes(), &path)
+        .unwrap_err()
+        .to_string();
+    std::fs::remove_dir_all(&dir).unwrap();
+    for message in [loaded, dropped] {
+        assert!(
+            message.ends_with(
+                "heavy.ron: the scene has 419,020,800 triangles; at most 1,000,000 (the work \
+                 budget, docs/ranges.md)"
+            ),
+            "{message}"
+        );
+    }
+}

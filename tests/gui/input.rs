@@ -75,7 +75,7 @@ fn a_huge_or_nan_translation_is_refused_and_the_panel_keeps_its_width() {
         ("NaN", "tx: 'NaN' is not a number; kept 3"),
         (
             "9".repeat(400).as_str(),
-            "tx: '999999999999999999999999…' is too large; kept 3",
+            "tx: '99999999999999999999…' is too large; kept 3",
         ),
     ] {
         type_keys(&mut harness, "tx", 0, typed);
@@ -105,4 +105,39 @@ fn the_largest_value_in_range_is_shown_compactly() {
     harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
     harness.run();
     assert_eq!(harness.state().transforms.lesson.product().w_axis.x, 3.0);
+}
+
+#[test]
+fn a_tessellation_field_stops_at_the_work_budget() {
+    // Tall enough that the object's fields are on screen without scrolling.
+    let mut harness = harness_at(LessonId::Illumination, Vec2::new(1280.0, 2400.0));
+    let sphere = |stacks, slices| rasterlab::scene::Shape::Sphere { stacks, slices };
+    harness
+        .state_mut()
+        .illumination
+        .lesson
+        .scene
+        .objects
+        .truncate(1);
+    harness.state_mut().illumination.lesson.scene.objects[0].shape = sphere(32, 1024);
+    // Typing runs frames until they settle: first let the preview finish its render.
+    for _ in 0..500 {
+        harness.step();
+        if !harness.state().illumination.rendering() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    // 2 · 1024 · (stacks − 1) ≤ 1,000,000 up to 489 stacks.
+    type_keys(&mut harness, "Tessellation (stacks, slices)", 0, "1024");
+    enter(&mut harness);
+    assert_eq!(
+        harness.state().notice.as_deref(),
+        Some("stacks: '1024' is outside 2 to 489; kept 32")
+    );
+    type_keys(&mut harness, "Tessellation (stacks, slices)", 0, "489");
+    enter(&mut harness);
+    let shape = &harness.state().illumination.lesson.scene.objects[0].shape;
+    assert_eq!(*shape, sphere(489, 1024));
+    harness.get_by_label_contains("the work budget");
 }
