@@ -22,6 +22,7 @@
 //! | a scene | lights | [`crate::scene::MAX_LIGHTS`] |
 //! | a render | pixels, each side | [`crate::shade::render::MAX_SIZE`] |
 //! | a transform stack | steps | [`MAX_TRANSFORM_STEPS`] |
+//! | a spectrum file | samples | [`MAX_SPECTRUM_SAMPLES`] |
 //!
 //! The other lessons' inputs have their bounds where they are computed: a line or circle is
 //! stepped, never drawn whole (a window shows its part of it), a picture's decoded pixels
@@ -46,6 +47,10 @@ pub const MAX_OBJECTS: usize = 256;
 
 /// The most steps a transform stack may have: far more than any product a lesson shows.
 pub const MAX_TRANSFORM_STEPS: usize = 64;
+
+/// The most samples a spectrum file may have: one every 0.005 nm across the CIE tables'
+/// 360–830 nm.
+pub const MAX_SPECTRUM_SAMPLES: usize = 100_000;
 
 /// What a scene asks of the renderer.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -253,34 +253,56 @@ pub fn parse_csv(text: &str) -> Result<Spectrum, Error> {
         let bad = |why: String| Error::Input(format!("line {number}: {why}"));
         let [w, p] = fields[..] else {
             return Err(bad(format!(
-                "expected wavelength_nm,power (two comma-separated fields), found {} in '{line}'",
-                fields.len()
+                "expected wavelength_nm,power (two comma-separated fields), found {} in {}",
+                fields.len(),
+                crate::num::quote(line)
             )));
         };
-        let wavelength: f64 = w
-            .parse()
-            .map_err(|_| bad(format!("the wavelength '{w}' is not a number")))?;
-        let power: f64 = p
-            .parse()
-            .map_err(|_| bad(format!("the power '{p}' is not a number")))?;
+        let wavelength: f64 = w.parse().map_err(|_| {
+            bad(format!(
+                "the wavelength {} is not a number",
+                crate::num::quote(w)
+            ))
+        })?;
+        let power: f64 = p.parse().map_err(|_| {
+            bad(format!(
+                "the power {} is not a number",
+                crate::num::quote(p)
+            ))
+        })?;
         if !wavelength.is_finite() || wavelength <= 0.0 {
             return Err(bad(format!(
-                "the wavelength {w} is not a positive, finite number of nm"
+                "the wavelength {} is not a positive, finite number of nm",
+                crate::num::quote(w)
             )));
         }
         if !power.is_finite() {
-            return Err(bad(format!("the power {p} is not finite")));
+            return Err(bad(format!(
+                "the power {} is not finite",
+                crate::num::quote(p)
+            )));
         }
         if power < 0.0 {
-            return Err(bad(format!("the power {p} is negative")));
+            return Err(bad(format!(
+                "the power {} is negative",
+                crate::num::quote(p)
+            )));
         }
         if let Some(previous) = samples.last()
             && wavelength <= previous[0]
         {
             return Err(bad(format!(
-                "the wavelength {wavelength} nm does not increase on {} nm (line {last_line}); \
+                "the wavelength {} nm does not increase on {} nm (line {last_line}); \
                  samples must be sorted, without repeats",
-                previous[0]
+                crate::num::general(wavelength, 3),
+                crate::num::general(previous[0], 3)
+            )));
+        }
+        if samples.len() == crate::budget::MAX_SPECTRUM_SAMPLES {
+            return Err(bad(format!(
+                "the spectrum has more than {} samples, the most it may have (the work \
+                 budget, docs/ranges.md)",
+                crate::num::count(crate::budget::MAX_SPECTRUM_SAMPLES as u64)
             )));
         }
         samples.push([wavelength, power]);
@@ -404,6 +426,15 @@ mod tests {
         let message = parse_csv("400,1\n").expect_err("one sample").to_string();
         assert!(message.contains("at least 2"), "{message}");
         assert!(parse_csv("").is_err());
+        // Pasted numbers are quoted short, and the samples have a budget.
+        let long = format!("400,1\n500,{}\n", "9".repeat(400));
+        let message = parse_csv(&long).expect_err("not finite").to_string();
+        assert!(message.len() < 80, "{message}");
+        let many: String = (0..=crate::budget::MAX_SPECTRUM_SAMPLES)
+            .map(|i| format!("{},1\n", 360.0 + i as f64 * 0.004))
+            .collect();
+        let message = parse_csv(&many).expect_err("too many").to_string();
+        assert!(message.contains("more than 100,000 samples"), "{message}");
     }
 
     #[test]
