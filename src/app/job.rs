@@ -22,9 +22,6 @@
 
 use crate::work::Task;
 
-/// The longest failure message a job gives, in characters: one line under a lesson.
-const MAX_FAILURE_CHARS: usize = 120;
-
 /// How long the jobs polled in one frame may run steps in the browser before they yield it.
 pub const SLICE_BUDGET: std::time::Duration = std::time::Duration::from_millis(8);
 
@@ -102,6 +99,9 @@ mod threaded {
 
     use super::Poll;
     use crate::work::{Task, run};
+
+    /// The longest failure message a job gives, in characters: one line under a lesson.
+    const MAX_FAILURE_CHARS: usize = 120;
 
     /// What the thread sends: the result, `None` when cancelled, or the panic's message.
     type Outcome<T> = Result<Option<T>, String>;
@@ -190,7 +190,7 @@ mod threaded {
             .unwrap_or_else(|| "a panic without a message".to_owned());
         let first = said.lines().next().unwrap_or_default();
         let mut chars = first.chars();
-        let head: String = chars.by_ref().take(super::MAX_FAILURE_CHARS).collect();
+        let head: String = chars.by_ref().take(MAX_FAILURE_CHARS).collect();
         if chars.next().is_some() {
             format!("{head}…")
         } else {
