@@ -972,8 +972,10 @@ mod tests {
             saved.illumination.scene,
             lessons::illumination::IlluminationSaved::default().scene
         );
-        let mut written = Saved::default();
-        written.illumination = heavy;
+        let written = Saved {
+            illumination: heavy,
+            ..Saved::default()
+        };
         let mut keys = Vec::new();
         written.store(|key, _| keys.push(key.to_owned()));
         assert!(!keys.contains(&part_key("illumination")), "{keys:?}");

@@ -441,7 +441,7 @@ mod tests {
             format!("rasterlab:#v1/accuracy/topic=shading/check={sum}"),
             format!("  v1/accuracy/topic%3Dshading/check%3D{sum} "),
             format!("%23v1%2Faccuracy%2Ftopic%3Dshading%2Fcheck%3D{sum}"),
-            format!("https%3A%2F%2Fexample.org%2F%3Fq%3D%2523%23v1%2Faccuracy%2Ftopic%3Dshading"),
+            "https%3A%2F%2Fexample.org%2F%3Fq%3D%2523%23v1%2Faccuracy%2Ftopic%3Dshading".to_owned(),
         ] {
             let text = text.as_str();
             let opened = decode(text).unwrap();
