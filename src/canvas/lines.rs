@@ -133,7 +133,7 @@ fn draw_candidates(
         }
     }
     let [straight, _] = trace.candidates(pixel);
-    let midpoint = straight.as_dvec2() + trace.minor_step.as_dvec2() * 0.5;
+    let midpoint = straight.as_dvec2() + trace.minor_direction().as_dvec2() * 0.5;
     let m = view.screen_from_grid(size, midpoint);
     let radius = (view.cell * 0.12).clamp(2.0, 7.0) as f32 * scale.sqrt();
     if let Some(dot) = PathBuilder::from_circle(m.x as f32, m.y as f32, radius) {

@@ -265,13 +265,22 @@ pub fn presets() -> Vec<LinePreset> {
     ]
 }
 
+/// What "first octant" means in this lesson, where the student meets the word (the Circles
+/// lesson's is a different eighth of the plane).
+pub const FIRST_OCTANT: &str = "The first octant here is the notes' §1 case 0 ≤ dy ≤ dx: the \
+     directions 0°–45° from the x axis, with the moves E and NE. (In Circles, the first octant is \
+     §2's arc from (0, R) at the top to the diagonal x = y, the directions 45°–90°, with the \
+     moves E and SE.)";
+
 /// Where the notes' §1 text disagrees with the math, and what the lesson does instead (the
 /// lesson shows these; docs/errata.md says the same at more length).
 pub const ERRATA: [(&str, &str); 4] = [
     (
         "“if d < 0 … else if d > 0 …” leaves d = 0 undefined.",
-        "Read literally, a tie does nothing, not even update d. Figure 1 treats d = 0 like \
-         d > 0; here that is the “diagonal” tie rule.",
+        "Read literally, a tie runs only the first bullet, increment x: y and d stay, so d is \
+         0 again at every later decision and the line runs straight on — (0, 0) → (8, 3) ties \
+         at k = 3 and ends at (8, 1). The explanation of a line's first tie says where it would \
+         end. Figure 1 treats d = 0 like d > 0; here that is the “diagonal” tie rule.",
     ),
     (
         "Treating every tie like d > 0 is not reversible.",
@@ -443,7 +452,7 @@ fn notes_figure_1(trace: &LineTrace, step: &LineStep, reveal: bool) -> Vec<CodeL
 /// Figure 1 generalized to every octant (by the major and minor axes) and every tie rule.
 fn generalized_figure_1(trace: &LineTrace, step: &LineStep, reveal: bool) -> Vec<CodeLine> {
     let straight = move_code(trace.major_step);
-    let diagonal = move_code(trace.major_step + trace.minor_step);
+    let diagonal = move_code(trace.choice_step(Choice::Diagonal));
     let straight = if straight.is_empty() {
         "/* zero length */".to_owned()
     } else {

@@ -70,3 +70,20 @@ pub struct Reasoning {
     /// The argument, in a few sentences.
     pub body: &'static str,
 }
+
+/// The title of a lesson's step table for `rows` decisions: "Step table (1 decision)",
+/// "Step table (8 decisions)".
+pub fn step_table_title(rows: u64) -> String {
+    let noun = if rows == 1 { "decision" } else { "decisions" };
+    format!("Step table ({rows} {noun})")
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn one_decision_is_singular() {
+        assert_eq!(super::step_table_title(1), "Step table (1 decision)");
+        assert_eq!(super::step_table_title(0), "Step table (0 decisions)");
+        assert_eq!(super::step_table_title(8), "Step table (8 decisions)");
+    }
+}

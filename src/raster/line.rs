@@ -286,20 +286,66 @@ impl LineTrace {
         }
     }
 
+    /// The first decision that is a tie (`d = 0`), if the line has one: ties are where
+    /// `2(k + 1)·dv / du` is an odd integer, so with `g = gcd(2dv, du)` the first is at
+    /// `k + 1 = du/g` when `2dv/g` is odd (and never otherwise). O(1).
+    pub fn first_tie(&self) -> Option<u64> {
+        if self.du == 0 {
+            return None;
+        }
+        let (a, b) = (2 * self.dv, self.du);
+        let g = gcd(a, b);
+        let k = b / g - 1;
+        ((a / g) % 2 == 1 && k < self.du).then_some(k as u64)
+    }
+
+    /// The notes' iteration list read literally ("if d < 0 …; else if d > 0 …", with nothing
+    /// for `d = 0` but the first bullet, "increment x"): at the first tie the line steps
+    /// straight and `d` stays 0, so every later decision is a tie too and the line runs
+    /// straight on along the major axis. `(k of the first tie, the pixel it then ends on)`, or
+    /// `None` for a line without a tie. The ending pixel is in 64 bits like the candidates.
+    pub fn literal_reading_end(&self) -> Option<(u64, glam::I64Vec2)> {
+        let k = self.first_tie()?;
+        let at_tie = self.step(k)?.pixel.as_i64vec2();
+        let rest = (self.du as u64 - k) as i64;
+        Some((k, at_tie + self.major_step.as_i64vec2() * rest))
+    }
+
+    /// The unit step the diagonal move adds to the straight one, in pixel coordinates: the
+    /// minor step, or, on a line with `dv = 0` (horizontal or vertical), where the minor axis
+    /// has no sign, the one of the notes' first octant: `+y` beside a horizontal line (E and
+    /// NE), `+x` beside a vertical one (N and NE, or S and SE). Such a line never takes the
+    /// diagonal move (`d = −du < 0` throughout), but its two candidates are still two pixels.
+    /// `(0, 0)` only for a zero-length line, which has no decision.
+    pub fn minor_direction(&self) -> IVec2 {
+        match (self.minor_step, self.major_step) {
+            (IVec2::ZERO, IVec2::ZERO) => IVec2::ZERO,
+            (IVec2::ZERO, major) if major.x == 0 => IVec2::X,
+            (IVec2::ZERO, _) => IVec2::Y,
+            (minor, _) => minor,
+        }
+    }
+
     /// The two candidates for the pixel after `pixel`: `[straight, diagonal]`, in 64 bits: on
     /// a line along the edge of the 32-bit grid the candidate never taken lies one past it.
+    /// They differ in every line with a decision ([`LineTrace::minor_direction`]).
     pub fn candidates(&self, pixel: IVec2) -> [glam::I64Vec2; 2] {
         let straight = pixel.as_i64vec2() + self.major_step.as_i64vec2();
-        [straight, straight + self.minor_step.as_i64vec2()]
+        [straight, straight + self.minor_direction().as_i64vec2()]
+    }
+
+    /// The unit move of `choice` in pixel coordinates: the major step, plus
+    /// [`LineTrace::minor_direction`] for the diagonal move.
+    pub fn choice_step(&self, choice: Choice) -> IVec2 {
+        match choice {
+            Choice::Straight => self.major_step,
+            Choice::Diagonal => self.major_step + self.minor_direction(),
+        }
     }
 
     /// The compass name of a move from this line's pixels (`E`, `NE`, `N`, …; y up).
     pub fn choice_name(&self, choice: Choice) -> &'static str {
-        let step = match choice {
-            Choice::Straight => self.major_step,
-            Choice::Diagonal => self.major_step + self.minor_step,
-        };
-        compass_name(step)
+        compass_name(self.choice_step(choice))
     }
 
     /// The signed minor-axis distance of pixel `k` from the ideal line, as the exact fraction
@@ -373,6 +419,14 @@ impl Iterator for LineSteps {
         let left = usize::try_from(self.trace.du + 1 - self.k).unwrap_or(usize::MAX);
         (left, Some(left))
     }
+}
+
+/// The greatest common divisor of two non-negative numbers, `gcd(0, b) = b`.
+fn gcd(mut a: i64, mut b: i64) -> i64 {
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    a
 }
 
 /// The compass name of a unit step (y up, as in the notes' diagrams).
@@ -462,6 +516,57 @@ mod tests {
             .steps()
             .map(|s| (s.pixel.x, s.pixel.y))
             .collect()
+    }
+
+    /// The notes' iteration list, read literally, in the line's own frame: `(k of the first
+    /// tie, the last pixel)`.
+    fn literal_list(trace: &LineTrace) -> (Option<u64>, glam::I64Vec2) {
+        let (mut u, mut v, mut d) = (0i64, 0i64, 2 * trace.dv - trace.du);
+        let mut first_tie = None;
+        for k in 0..trace.du {
+            u += 1;
+            if d < 0 {
+                d += 2 * trace.dv;
+            } else if d > 0 {
+                v += 1;
+                d += 2 * (trace.dv - trace.du);
+            } else {
+                first_tie.get_or_insert(k as u64);
+            }
+        }
+        let end = trace.from.as_i64vec2()
+            + trace.major_step.as_i64vec2() * u
+            + trace.minor_step.as_i64vec2() * v;
+        (first_tie, end)
+    }
+
+    #[test]
+    fn the_literal_reading_of_the_tie_runs_straight_on() {
+        for dx in -12..=12 {
+            for dy in -12..=12 {
+                let trace = LineTrace::new(
+                    IVec2::new(1, 2),
+                    IVec2::new(1 + dx, 2 + dy),
+                    TieRule::Diagonal,
+                );
+                let (tie, end) = literal_list(&trace);
+                assert_eq!(trace.first_tie(), tie, "{dx}, {dy}");
+                let first = trace
+                    .steps()
+                    .position(|s| s.decision.is_some_and(|d| d.d == 0));
+                assert_eq!(first.map(|k| k as u64), tie, "{dx}, {dy}");
+                match trace.literal_reading_end() {
+                    Some((_, literal)) => assert_eq!(literal, end, "{dx}, {dy}"),
+                    None => assert_eq!(end, trace.to.as_i64vec2(), "{dx}, {dy}"),
+                }
+            }
+        }
+        // The notes' own example: (0, 0) → (8, 3) ties at k = 3 and ends at (8, 1).
+        let trace = LineTrace::new(IVec2::ZERO, IVec2::new(8, 3), TieRule::Diagonal);
+        assert_eq!(
+            trace.literal_reading_end(),
+            Some((3, glam::I64Vec2::new(8, 1)))
+        );
     }
 
     #[test]

@@ -50,6 +50,135 @@ proptest! {
     }
 }
 
+/// The numbers of every `(x, y)` pair in `text`, in order.
+fn pairs(text: &str) -> Vec<(f64, f64)> {
+    text.split('(')
+        .skip(1)
+        .filter_map(|rest| {
+            let (inside, _) = rest.split_once(')')?;
+            let (x, y) = inside.split_once(", ")?;
+            Some((x.trim().parse().ok()?, y.trim().parse().ok()?))
+        })
+        .collect()
+}
+
+/// The explanation's line starting with `prefix`.
+fn line_starting<'a>(text: &'a str, prefix: &str) -> &'a str {
+    text.lines()
+        .map(str::trim)
+        .find(|l| l.starts_with(prefix))
+        .unwrap_or_else(|| panic!("no line {prefix:?} in\n{text}"))
+}
+
+/// What step `k`'s explanation says, in x, y: the two candidates with their names, the midpoint,
+/// and the offsets that take it to the next midpoint after each candidate.
+struct SaidStep {
+    names: [String; 2],
+    candidates: [(f64, f64); 2],
+    midpoint: (f64, f64),
+    offsets: [(f64, f64); 2],
+}
+
+fn said(trace: &LineTrace, k: u64) -> Option<SaidStep> {
+    let step = trace.step(k)?;
+    step.decision?;
+    let text = line_step(trace, &step).to_string();
+    let candidates = line_starting(&text, "Candidates:");
+    let words: Vec<&str> = candidates.split_whitespace().collect();
+    let names = [words[1].to_owned(), words[6].to_owned()];
+    let c = pairs(candidates);
+    let m = pairs(line_starting(&text, "Midpoint between them:"));
+    let next = line_starting(&text, "Next midpoint:");
+    let o = pairs(next);
+    assert!(
+        next.contains(&format!("after {},", names[0]))
+            && next.contains(&format!("after {};", names[1])),
+        "{next}"
+    );
+    Some(SaidStep {
+        names,
+        candidates: [c[0], c[1]],
+        midpoint: m[0],
+        offsets: [o[0], o[1]],
+    })
+}
+
+#[test]
+fn every_line_case_explains_itself_in_the_octant_s_own_x_and_y() {
+    let mut lines: Vec<(IVec2, IVec2)> = rasterlab::lessons::lines::presets()
+        .into_iter()
+        .map(|p| (p.from, p.to))
+        .collect();
+    // Every octant, both axes in both directions, the diagonals, and zero length.
+    for x in [-8, -3, 0, 3, 8] {
+        for y in [-8, -3, 0, 3, 8] {
+            lines.push((IVec2::new(2, -1), IVec2::new(2 + x, y - 1)));
+        }
+    }
+    for (from, to) in lines {
+        for tie in TieRule::ALL {
+            let trace = LineTrace::new(from, to, tie);
+            let n = trace.decision_count();
+            // The first and last steps of long lines; every step of short ones.
+            let ks: Vec<u64> = (0..n.min(12)).chain(n.saturating_sub(12)..n).collect();
+            for k in ks {
+                let here = said(&trace, k).unwrap();
+                let case = format!("{from} → {to}, {tie:?}, step {k}");
+                let pixel = trace.step(k).unwrap().pixel.as_dvec2();
+                let [a, b] = here.candidates;
+                assert_ne!(a, b, "{case}: the two candidates are one pixel");
+                assert_ne!(here.names[0], here.names[1], "{case}");
+                // Each candidate is a neighbour of the plotted pixel, reached by its offset.
+                for (c, o) in here.candidates.iter().zip(here.offsets) {
+                    assert_eq!((c.0 - pixel.x, c.1 - pixel.y), o, "{case}: candidate {c:?}");
+                }
+                let between = ((a.0 + b.0) / 2.0, (a.1 + b.1) / 2.0);
+                assert_eq!(
+                    here.midpoint, between,
+                    "{case}: M is not between the candidates"
+                );
+                // The offset of the move taken takes M to the next step's midpoint.
+                let choice = trace.step(k).unwrap().decision.unwrap().choice;
+                let taken = here
+                    .names
+                    .iter()
+                    .position(|n| n == trace.choice_name(choice));
+                let o = here.offsets[taken.unwrap()];
+                if let Some(next) = said(&trace, k + 1) {
+                    let m = here.midpoint;
+                    assert_eq!(
+                        (m.0 + o.0, m.1 + o.1),
+                        next.midpoint,
+                        "{case}: M′ ≠ M + offset"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_verdict_states_the_notes_sign_rule() {
+    let trace = LineTrace::new(IVec2::ZERO, IVec2::new(8, 3), TieRule::Diagonal);
+    let text = |k| line_step(&trace, &trace.step(k).unwrap()).to_string();
+    let first = text(0);
+    assert!(
+        first.contains("F(M) = -1 < 0: M is above the line (F < 0 above, > 0 below) → L = E"),
+        "{first}"
+    );
+    assert!(
+        text(1).contains("F(M) = 2 > 0: M is below the line"),
+        "{}",
+        text(1)
+    );
+    // The literal reading of the tie at k = 3 runs straight on to (8, 1).
+    assert!(
+        text(3).contains("runs straight on to (8, 1) instead of ending at (8, 3)"),
+        "{}",
+        text(3)
+    );
+}
+
 #[test]
 fn circle_explanations_show_f_of_m_exactly_and_derive_the_updates() {
     for radius in 1..=120 {

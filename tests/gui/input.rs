@@ -41,7 +41,8 @@ fn controls_left_edge(harness: &Harness<'static, RasterlabApp>, label: &str) -> 
 
 #[test]
 fn digits_typed_one_by_one_are_applied_whole_on_enter() {
-    let mut harness = harness_at(LessonId::Lines, Vec2::new(1280.0, 800.0));
+    // Tall enough that the endpoint fields are on screen below the step's explanation.
+    let mut harness = harness_at(LessonId::Lines, Vec2::new(1280.0, 900.0));
     let before = harness.state().lines.lesson.to;
     // "To x" is the second field labelled "x =" (the first is "From x").
     type_keys(&mut harness, "x =", 1, "123");

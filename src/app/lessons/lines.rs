@@ -302,7 +302,7 @@ impl LinesUi {
         } else {
             (rows + 1).min(trace.decision_count())
         };
-        let title = format!("Step table ({rows} decisions)");
+        let title = crate::lessons::step_table_title(rows);
         let copy = step_table_ui(ui, "step-table", &title, shown, &columns, |k| {
             let step = trace.step(k)?;
             let decision = step.decision?;
@@ -374,7 +374,8 @@ impl Lesson for LinesUi {
         ui.label(
             "Choose each pixel with integer additions only: the sign of d = 2F(M) at the \
              midpoint M between the two candidates says which side of M the line passes.",
-        );
+        )
+        .on_hover_text(crate::lessons::lines::FIRST_OCTANT);
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             ui.strong("Stepping");

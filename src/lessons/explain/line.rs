@@ -8,6 +8,13 @@
 //! midpoint is `M + (1, 0)` after a straight step and `M + (1, 1)` after a diagonal one, so
 //! `d` changes by `2F(M′) − 2F(M) = 2dv` (`L`) or `2dv − 2du` (`H`): the derivation is shown
 //! with the current numbers. All arithmetic is in `i128`, exact for any `i32` endpoints.
+//!
+//! What the student reads is in the true `x, y` of the line's octant: the candidates, `M`, and
+//! the moves that take `M` to the next midpoint (the frame's `(1, 0)` and `(1, 1)` mapped back
+//! by [`LineTrace::choice_step`]); beside a horizontal or vertical line, where `dv = 0` gives
+//! the minor axis no sign, the diagonal candidate is the notes' first-octant one
+//! ([`LineTrace::minor_direction`]), so the two candidates are still two pixels. The verdict
+//! states the notes' sign rule: `F < 0` above the line, `M` above → `L`.
 
 use glam::IVec2;
 
@@ -39,11 +46,12 @@ pub fn line_step(trace: &LineTrace, step: &LineStep) -> Explanation {
         trace.choice_name(Choice::Straight),
         trace.choice_name(Choice::Diagonal),
     );
+    let minor = trace.minor_direction();
     let offset = p.as_i64vec2() - trace.from.as_i64vec2();
     let k = i128::from(step.k);
     let v = i128::from(offset.dot(trace.minor_step.as_i64vec2()));
     let (du, dv) = (i128::from(trace.du), i128::from(trace.dv));
-    let twice_m = straight * 2 + trace.minor_step.as_i64vec2();
+    let twice_m = straight * 2 + minor.as_i64vec2();
 
     e.push(
         LineKind::Note,
@@ -64,11 +72,12 @@ pub fn line_step(trace: &LineTrace, step: &LineStep) -> Explanation {
             half(i128::from(twice_m.y))
         ),
     );
+    let (u_axis, v_axis) = if trace.steep { ("y", "x") } else { ("x", "y") };
     e.push(
         LineKind::Note,
         format!(
-            "k = {k} steps along the major axis, v = {v} along the minor axis, from (x0, y0); \
-             du = {du}, dv = {dv}."
+            "k = {k} steps along the major axis ({u_axis}), v = {v} along the minor axis \
+             ({v_axis}), from (x0, y0); du = {du}, dv = {dv}."
         ),
     );
     e.push(LineKind::Formula, "d = 2F(M) = 2(k + 1)·dv − (2v + 1)·du");
@@ -85,23 +94,65 @@ pub fn line_step(trace: &LineTrace, step: &LineStep) -> Explanation {
         );
         e.push_secret(LineKind::Substituted, notes);
     }
+    // The verdict states the notes' sign rule (§1) in their words; off their octant, "above" is
+    // the side of the diagonal candidate along the minor axis, where F decreases.
+    if !in_notes_frame(trace) {
+        e.push(
+            LineKind::Note,
+            format!(
+                "In this octant “above” means on the {d_name} side, one step along {v_axis} \
+                 from the straight candidate: L is {s_name}, H is {d_name}."
+            ),
+        );
+    }
     let verdict = match d.signum() {
-        -1 => format!("d < 0: the line passes on the {s_name} side of M → {s_name}"),
-        1 => format!("d > 0: the line passes on the {d_name} side of M → {d_name}"),
+        -1 => format!(
+            "F(M) = {} < 0: M is above the line (F < 0 above, > 0 below) → L = {s_name}",
+            half(d)
+        ),
+        1 => format!(
+            "F(M) = {} > 0: M is below the line (F < 0 above, > 0 below) → H = {d_name}",
+            half(d)
+        ),
         _ => format!(
-            "d = 0: M is on the line, a tie; the {} rule takes {}",
+            "F(M) = 0: M is on the line, a tie; the {} rule takes {}",
             trace.tie.cli_name(),
             trace.choice_name(decision.choice)
         ),
     };
     e.push_secret(LineKind::Verdict, verdict);
+    if let Some((_, end)) = trace
+        .literal_reading_end()
+        .filter(|&(tie, end)| tie == step.k && end != trace.to.as_i64vec2())
+    {
+        let bullet = if in_notes_frame(trace) {
+            "increment x".to_owned()
+        } else {
+            format!("increment x, here one step {s_name}")
+        };
+        e.push_secret(
+            LineKind::Note,
+            format!(
+                "Read literally, the notes' list (“if d < 0 …; else if d > 0 …”) has nothing \
+                 for this tie but its first bullet, {bullet}: y and d stay, so d is 0 again at \
+                 every later decision, and the line runs straight on to ({}, {}) instead of \
+                 ending at ({}, {}).",
+                end.x, end.y, trace.to.x, trace.to.y
+            ),
+        );
+    }
 
     // The update of d, derived from F at the next midpoint, for both moves.
+    let (s_step, d_step) = (
+        trace.choice_step(Choice::Straight),
+        trace.choice_step(Choice::Diagonal),
+    );
     e.push(
         LineKind::Formula,
         format!(
-            "Next midpoint: M′ = M + (1, 0) after {s_name}, M + (1, 1) after {d_name}; \
-             d changes by 2F(M′) − 2F(M)"
+            "Next midpoint: M′ = M + ({}, {}) after {s_name}, M + ({}, {}) after {d_name}; \
+             d changes by 2F(M′) − 2F(M)",
+            s_step.x, s_step.y, d_step.x, d_step.y
         ),
     );
     let next = |dv_steps: i128| 2 * (k + 2) * dv - (2 * (v + dv_steps) + 1) * du;
@@ -144,6 +195,13 @@ pub fn line_step(trace: &LineTrace, step: &LineStep) -> Explanation {
         ),
     );
     e
+}
+
+/// Whether the line's straight and diagonal moves are the notes' E and NE, so that "above"
+/// means larger y.
+fn in_notes_frame(trace: &LineTrace) -> bool {
+    trace.choice_step(Choice::Straight) == IVec2::X
+        && trace.choice_step(Choice::Diagonal) == IVec2::ONE
 }
 
 /// In the notes' own octant (0 ≤ dy ≤ dx), `F(M)` in the notes' form
