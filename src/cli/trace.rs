@@ -50,8 +50,9 @@ pub enum TraceCommand {
         /// The centre "X,Y", any i32 coordinates (e.g. --center=-5,3 or --center -5,3).
         #[arg(long, default_value = "0,0", value_parser = parse_center, allow_hyphen_values = true)]
         center: IVec2,
-        /// How d is computed: integer (exact), float (the notes), second-order, f32.
-        #[arg(long, default_value = "integer", value_parser = parse_variant)]
+        /// How d is computed: float (the notes' Figure 3, d = 1.25 − R), integer (d = 1 − R),
+        /// second-order, f32.
+        #[arg(long, default_value = "float", value_parser = parse_variant)]
         variant: CircleVariant,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]

@@ -214,8 +214,9 @@ pub fn presets() -> Vec<CirclePreset> {
         ),
         preset(
             "R = 1",
-            "One decision (d = 1 − R = 0, so SE): four pixels, each plotted four times by \
-             circlepoints (twice at (0, 1), twice again at (1, 0)).",
+            "One decision (d = 5/4 − R = 0.25 ≥ 0, so SE; the integer variant's 1 − R = 0): \
+             four pixels, each plotted four times by circlepoints (twice at (0, 1), twice again \
+             at (1, 0)).",
             1,
         ),
         preset(
@@ -226,7 +227,9 @@ pub fn presets() -> Vec<CirclePreset> {
         preset("R = 3", "Ends on the diagonal at (2, 2).", 3),
         preset(
             "Even R = 10",
-            "d = 1 − R = −9, then −6, −1, 6, −3, 8, 5: eight pixels in the first octant.",
+            "d = 5/4 − R = −8.75, then −5.75, −0.75, 6.25, −2.75, 8.25, 5.25 (the integer \
+             variant's −9, −6, −1, 6, −3, 8, 5 are each ¼ less): eight pixels in the first \
+             octant.",
             10,
         ),
         preset("Odd R = 11", "One more pixel of radius than R = 10.", 11),
@@ -285,6 +288,13 @@ pub fn presets() -> Vec<CirclePreset> {
         },
     ]
 }
+
+/// What "first octant" means in this lesson, where the student meets the word (the Lines
+/// lesson's is a different eighth of the plane).
+pub const FIRST_OCTANT: &str = "The first octant here is the notes' §2 one: the arc from (0, R) at \
+     the top clockwise to the diagonal x = y, the directions 45°–90° from the x axis, with the \
+     moves E and SE. (In Lines, the first octant is §1's case 0 ≤ dy ≤ dx, the directions \
+     0°–45°, with the moves E and NE.)";
 
 /// Where the notes' §2 text disagrees with the math, and what the lesson does instead (the
 /// lesson shows these; docs/errata.md says the same at more length).
@@ -379,6 +389,21 @@ fn variant_code(variant: CircleVariant) -> VariantCode {
             e: "d += 2.0f * x + 3.0f;",
             se: "d += 2.0f * (x - y) + 5.0f;",
         },
+    }
+}
+
+/// The listing's title: the notes' Figures 3 and 4 for the notes' own `double` form, which then
+/// shows their code line for line; otherwise what the listing is, Figure 3 changed.
+pub fn figures_3_4_title(variant: CircleVariant) -> &'static str {
+    match variant {
+        CircleVariant::Float => "Figures 3 and 4",
+        CircleVariant::Integer => {
+            "Figure 3 with an integer d = 1 − R (the notes' d − ¼), and Figure 4"
+        }
+        CircleVariant::SecondOrder => {
+            "Figure 3 with second-order differences (integer d, dE, dSE), and Figure 4"
+        }
+        CircleVariant::F32 => "Figure 3 in single precision (float d), and Figure 4",
     }
 }
 
@@ -574,7 +599,8 @@ impl crate::work::Task for Comparing {
         }
         let reference = self
             .traces
-            .first()
+            .iter()
+            .find(|(v, _)| *v == CircleVariant::Integer)
             .and_then(|(_, t)| t.as_ref())
             .filter(|t| t.decision_count() <= COMPARE_STEPS_MAX);
         let (variant, trace) = &self.traces[self.rows.len()];
@@ -724,11 +750,36 @@ mod tests {
         let csv = table_csv(&lesson.trace(), 4).expect("short table");
         assert_eq!(
             csv,
+            "k,x,y,d,choice\n0,0,10,-8.75,E\n1,1,10,-5.75,E\n2,2,10,-0.75,E\n3,3,10,6.25,SE\n"
+        );
+        let integer = CircleTrace::new(IVec2::ZERO, 10, CircleVariant::Integer).expect("valid");
+        let csv = table_csv(&integer, 4).expect("short table");
+        assert_eq!(
+            csv,
             "k,x,y,d,choice\n0,0,10,-9,E\n1,1,10,-6,E\n2,2,10,-1,E\n3,3,10,6,SE\n"
         );
-        let float = CircleTrace::new(IVec2::ZERO, 10, CircleVariant::Float).expect("valid");
-        let csv = table_csv(&float, 1).expect("short table");
-        assert_eq!(csv, "k,x,y,d,choice\n0,0,10,-8.75,E\n");
+    }
+
+    #[test]
+    fn the_even_r_10_case_lists_the_default_variant_s_d() {
+        let why = presets()
+            .into_iter()
+            .find(|p| p.name == "Even R = 10")
+            .expect("preset")
+            .why;
+        let trace = CircleTrace::new(IVec2::ZERO, 10, CircleVariant::default()).expect("valid");
+        let ds: Vec<String> = trace
+            .steps()
+            .filter_map(|s| {
+                s.decision
+                    .map(|d| d.d.as_f64().to_string().replace('-', "−"))
+            })
+            .collect();
+        assert_eq!(ds.len(), 7);
+        assert!(
+            why.contains(&ds.join(", ").replacen(", ", ", then ", 1)),
+            "{why} {ds:?}"
+        );
     }
 
     #[test]
@@ -754,7 +805,7 @@ mod tests {
                 "circlepoints(x, y);",
                 "while (y > x) {",
                 "if (d < 0)",
-                "d += 2 * x + 3;",
+                "d += 2.0 * x + 3.0;",
                 "x++;"
             ]
         );

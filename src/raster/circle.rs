@@ -64,12 +64,14 @@ pub const F32_FIRST_DIVERGENT_RADIUS: i64 = 8_391_511;
 /// How the decision variable is computed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum CircleVariant {
-    /// `d = 1 − R` in integers: the notes' `5/4 − R` shifted by ¼ (see the module docs). Exact.
+    /// The notes' Figure 3: `double d = 1.25 − radius`, the default, so the lesson's listing is
+    /// the notes' code and its table the notes' values (`5/4 − R = −8.75` for R = 10). Exact for
+    /// every allowed radius, because every value is a multiple of ¼ below 2³⁴, so it always
+    /// equals the integer form's `d + ¼`.
     #[default]
-    Integer,
-    /// The notes' Figure 3: `double d = 1.25 − radius`. Exact for every allowed radius, because
-    /// every value is a multiple of ¼ below 2³⁴, so it always equals the integer form's `d + ¼`.
     Float,
+    /// `d = 1 − R` in integers: the notes' `5/4 − R` shifted by ¼ (see the module docs). Exact.
+    Integer,
     /// Second-order differences: the increments `ΔE = 2x_p + 3` and `ΔSE = 2(x_p − y_p) + 5` are
     /// themselves updated by additions (`ΔE += 2`, and `ΔSE += 2` after `E` or `4` after `SE`), so
     /// the loop has no multiplication at all. Same `d` as the integer form.
@@ -83,8 +85,8 @@ pub enum CircleVariant {
 impl CircleVariant {
     /// Every variant, in the order a menu lists them.
     pub const ALL: [CircleVariant; 4] = [
-        CircleVariant::Integer,
         CircleVariant::Float,
+        CircleVariant::Integer,
         CircleVariant::SecondOrder,
         CircleVariant::F32,
     ];

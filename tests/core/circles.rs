@@ -316,3 +316,59 @@ fn decision_values_stay_in_the_range_the_f32_bound_uses() {
         }
     }
 }
+
+/// The notes' Figure 3, as printed (notes §2).
+const NOTES_FIGURE_3: &str = "void circle (int radius) {
+    int x = 0;
+    int y = radius;
+    double d = 1.25 - radius;
+    circlepoints(x, y);
+    while (y > x) {
+        if (d < 0)
+            d += 2.0 * x + 3.0;
+        else {
+            d += 2.0 * (x - y) + 5.0;
+            y--;
+        }
+        x++;
+        circlepoints(x, y);
+    }
+}";
+
+#[test]
+fn circles_follow_the_notes_figure_3_by_default() {
+    use rasterlab::lessons::circles::{CircleLesson, figure_3, figures_3_4_title, table_csv};
+    let lesson = CircleLesson::default();
+    let trace = lesson.trace();
+    assert_eq!(trace.variant, CircleVariant::Float);
+    assert_eq!(CircleVariant::default(), CircleVariant::Float);
+    // The listing titled "Figures 3 and 4" is the notes' code line for line.
+    let step = trace.step(0).expect("R = 10 has steps");
+    let listing: Vec<String> = figure_3(&trace, &step, true)
+        .into_iter()
+        .map(|l| l.code)
+        .collect();
+    assert_eq!(listing.join("\n"), NOTES_FIGURE_3);
+    assert_eq!(figures_3_4_title(trace.variant), "Figures 3 and 4");
+    // The table starts at the notes' F(M) = 5/4 − R = −8.75.
+    let csv = table_csv(&trace, 1).expect("short");
+    assert_eq!(csv, "k,x,y,d,choice\n0,0,10,-8.75,E\n");
+    // Every other variant's listing is titled by what it is, not as the notes' figures.
+    for variant in CircleVariant::ALL {
+        let title = figures_3_4_title(variant);
+        let t = trace_of(variant);
+        let code: Vec<String> = figure_3(&t, &t.step(0).expect("steps"), true)
+            .into_iter()
+            .map(|l| l.code)
+            .collect();
+        assert_eq!(
+            code.join("\n") == NOTES_FIGURE_3,
+            title == "Figures 3 and 4",
+            "{variant:?}: {title}"
+        );
+    }
+}
+
+fn trace_of(variant: CircleVariant) -> CircleTrace {
+    trace(IVec2::ZERO, 10, variant)
+}

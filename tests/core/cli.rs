@@ -122,16 +122,18 @@ fn circle_json_has_the_documented_shape() {
     keys.sort_unstable();
     assert_eq!(keys, expected);
     assert_eq!(v["algorithm"], "midpoint-circle");
-    assert_eq!(v["variant"], "integer");
+    // The notes' Figure 3 by default: d = 5/4 − R in double precision.
+    assert_eq!(v["variant"], "float");
     assert_eq!(v["center"], serde_json::json!([-5, 3]));
     assert_eq!(v["radius"], 10);
     let steps = v["steps"].as_array().expect("steps");
     assert_eq!(steps.len(), 7);
     assert_eq!(
         steps[3],
-        serde_json::json!({"k": 3, "x": 3, "y": 10, "d": 6, "choice": "SE"})
+        serde_json::json!({"k": 3, "x": 3, "y": 10, "d": 6.25, "choice": "SE"})
     );
-    assert!(steps.iter().all(|s| s["d"].is_i64()), "integer d");
+    assert_eq!(steps[0]["d"], serde_json::json!(-8.75));
+    assert!(steps.iter().all(|s| s["d"].is_f64()), "the notes' double d");
     let octant = v["octant"].as_array().expect("octant");
     assert_eq!(octant[0], serde_json::json!([0, 10]));
     assert_eq!(octant[7], serde_json::json!([7, 7]));
@@ -161,6 +163,20 @@ fn circle_variants_print_their_own_d() {
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("valid JSON");
     assert_eq!(v["center"], serde_json::json!([-5, 3]));
     assert_eq!(v["steps"][0]["d"], serde_json::json!(-1.75));
+    let out = rasterlab(&[
+        "trace",
+        "circle",
+        "10",
+        "--variant",
+        "integer",
+        "--format",
+        "csv",
+    ]);
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    assert!(
+        text.starts_with("k,x,y,d,choice\n0,0,10,-9,E\n1,1,10,-6,E\n"),
+        "{text}"
+    );
     let out = rasterlab(&[
         "trace",
         "circle",

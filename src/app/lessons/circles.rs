@@ -28,8 +28,8 @@ use crate::canvas::grid::GridView;
 use crate::canvas::palette::Palette;
 use crate::lessons::Check;
 use crate::lessons::circles::{
-    CircleLesson, CircleSetup, Comparing, ERRATA, VariantRow, figure_3, figure_4, presets,
-    table_csv,
+    CircleLesson, CircleSetup, Comparing, ERRATA, VariantRow, figure_3, figure_4,
+    figures_3_4_title, presets, table_csv,
 };
 use crate::lessons::explain::circle::circle_step;
 use crate::link::{CirclesSetup, Setup};
@@ -412,7 +412,7 @@ impl CirclesUi {
         let step = self.lesson.current_in(&trace);
         let mut lines = figure_3(&trace, &step, !self.lesson.quiz.enabled);
         lines.extend(figure_4(&trace, &step));
-        listing_ui(ui, "figures-3-4", "Figures 3 and 4", &lines);
+        listing_ui(ui, "figures-3-4", figures_3_4_title(trace.variant), &lines);
     }
 
     fn table_ui(&mut self, ui: &mut egui::Ui) {
@@ -437,7 +437,7 @@ impl CirclesUi {
         } else {
             (rows + 1).min(trace.decision_count())
         };
-        let title = format!("Step table ({rows} decisions)");
+        let title = crate::lessons::step_table_title(rows);
         let copy = step_table_ui(ui, "circle-table", &title, shown, &columns, |k| {
             let step = trace.step(k)?;
             let decision = step.decision?;
@@ -539,6 +539,7 @@ impl Lesson for CirclesUi {
             "Walk the first octant from (0, R) while y > x, choosing E or SE by the sign of \
              d = F(M) at the midpoint M; the other seven octants are mirrors.",
         );
+        ui.label(RichText::new(crate::lessons::circles::FIRST_OCTANT).small());
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             ui.strong("Stepping");
