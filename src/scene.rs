@@ -846,7 +846,7 @@ impl Light {
 }
 
 /// The scenes shipped in `assets/scenes/`: (file stem, what it shows, RON text).
-const PRESET_FILES: [(&str, &str, &str); 20] = [
+const PRESET_FILES: [(&str, &str, &str); 21] = [
     (
         "phong_sphere",
         "A Phong-shaded sphere of 6,048 triangles lit by three coloured lights.",
@@ -856,6 +856,12 @@ const PRESET_FILES: [(&str, &str, &str); 20] = [
         "techniques",
         "The notes' techniques #1–#7 on one sphere and one positional light: step the technique.",
         include_str!("../assets/scenes/techniques.ron"),
+    ),
+    (
+        "attenuation_brightens",
+        "Technique #4 with C = 0.5: the notes' f = 1/(C + Ld + Qd²) exceeds 1 near the light, \
+         so #4 brightens the near side of the sphere; clamp the attenuation to take it away.",
+        include_str!("../assets/scenes/attenuation_brightens.ron"),
     ),
     (
         "gouraud_misses",

@@ -9,7 +9,7 @@
 use super::Reasoning;
 use serde::{Deserialize, Serialize};
 
-use crate::scene::{Light, LightKind, Material, Scene};
+use crate::scene::{Light, LightKind, Material, Scene, Technique};
 
 /// The Illumination lesson as the student left it: the scene the panels edit and the two
 /// display choices. The clicked point, the previews and the undo history are the app's.
@@ -139,10 +139,216 @@ pub const ERRATA: [(&str, &str); 11] = [
     ),
     (
         "Technique #4 dims the light with distance: f = 1/(C + Ld + Qd²).",
-        "Where C + Ld + Qd² < 1, f > 1 and the light brightens (the techniques scene has C = 0.5). \
-         The notes write no clamp; Foley uses min(f, 1). The app computes the notes' formula \
-         unless the scene asks for the clamp, as the techniques scene does.",
+        "Where C + Ld + Qd² < 1, f > 1 and the light brightens: the scene Attenuation brightens \
+         has C = 0.5. The notes write no clamp; Foley et al. (eq. 16.8, §16.1.2) use min(f, 1). \
+         The app computes the notes' formula unless the scene asks for the clamp; the \
+         Techniques scene has C = 1, so f ≤ 1 and #4 dims.",
     ),
+];
+
+/// Where the scene's formula is evaluated, said beside the shading choice: the notes' OpenGL
+/// equation is a *vertex* brightness (`V_λ`), which only Gouraud shading computes as such.
+pub fn where_evaluated(scene: &Scene) -> &'static str {
+    use crate::scene::Shading;
+    match (scene.shading, scene.technique) {
+        (Shading::Phong, Technique::OpenGl) => {
+            "Phong shading evaluates the formula at every pixel, with the interpolated normal. \
+             The notes (and OpenGL 1.x) give this equation per vertex, V_λ = vertex brightness; \
+             choose Gouraud to light only the vertices and interpolate, as OpenGL does."
+        }
+        (Shading::Phong, _) => {
+            "Phong shading evaluates the formula at every pixel, with the interpolated normal."
+        }
+        (Shading::Gouraud, _) => {
+            "Gouraud shading evaluates the formula at each vertex and interpolates the colours \
+             across the triangle, as OpenGL 1.x does with its vertex brightness V_λ."
+        }
+        (Shading::Flat, _) => {
+            "Flat shading evaluates the formula once per triangle, with the face's normal."
+        }
+    }
+}
+
+/// A way to look at a prepared scene: its technique, and Foley's attenuation clamp as the scene
+/// has it or set.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Look {
+    /// The technique rendered.
+    pub technique: Technique,
+    /// The scene's `clamp_attenuation`, `None` for the scene's own.
+    pub clamp_attenuation: Option<bool>,
+}
+
+impl Look {
+    /// `technique`, the rest as the scene has it.
+    pub const fn technique(technique: Technique) -> Look {
+        Look {
+            technique,
+            clamp_attenuation: None,
+        }
+    }
+
+    /// The prepared scene `scene` seen this way.
+    pub fn apply(self, scene: &Scene) -> Scene {
+        Scene {
+            technique: self.technique,
+            clamp_attenuation: self.clamp_attenuation.unwrap_or(scene.clamp_attenuation),
+            ..scene.clone()
+        }
+    }
+}
+
+/// What one step of a prepared scene does to the object's pixels, with the numbers that make
+/// the lesson's words true: a change counts where a pixel's brightest channel (its sRGB code,
+/// 0–255) moves by more than `codes`, and the step shows it in at least `share` of the
+/// object's pixels.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Change {
+    /// Both pictures are flat: every pixel of the object has the picture's one colour.
+    Flat,
+    /// No pixel gets brighter, and `share` of them get dimmer by more than `codes`.
+    Dims {
+        /// Codes of the brightest channel.
+        codes: u8,
+        /// Fraction of the object's pixels, 0–1.
+        share: f64,
+    },
+    /// `share` of the pixels get brighter by more than `codes` (some may dim a little).
+    Brightens {
+        /// Codes of the brightest channel.
+        codes: u8,
+        /// Fraction of the object's pixels, 0–1.
+        share: f64,
+    },
+    /// The first picture is grey, and in the second `share` of the pixels have channels
+    /// more than `codes` apart.
+    Colours {
+        /// Codes between the largest and the smallest channel.
+        codes: u8,
+        /// Fraction of the object's pixels, 0–1.
+        share: f64,
+    },
+    /// No channel of any pixel gets darker, and `share` of the pixels gain more than `codes`
+    /// in every channel that was not already at 255: a white highlight.
+    AddsWhite {
+        /// Codes in every channel.
+        codes: u8,
+        /// Fraction of the object's pixels, 0–1.
+        share: f64,
+    },
+    /// `share` of the pixels lose more than `codes` of blue against red: the highlight takes
+    /// the specular colour `O_s`, which has less blue than red.
+    Tints {
+        /// Codes of blue lost beyond red's change.
+        codes: u8,
+        /// Fraction of the object's pixels, 0–1.
+        share: f64,
+    },
+}
+
+/// One step the lesson's texts describe: from one look at a prepared scene to the next, the
+/// words that say what happens (as they stand in docs/lessons/illumination.md, the app's
+/// "Things to try"), and the change they promise. `tests/core/shade.rs` renders each step
+/// and checks the change.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step {
+    /// The prepared scene (`scene::preset`).
+    pub scene: &'static str,
+    /// The look before.
+    pub from: Look,
+    /// The look after.
+    pub to: Look,
+    /// What the lesson says, word for word.
+    pub says: &'static str,
+    /// What the pictures must show.
+    pub change: Change,
+}
+
+/// The steps of the prepared scenes that the lesson describes, in the order the student takes
+/// them: the notes' techniques #1 → #7 on the `techniques` scene, then the `C < 1` erratum on
+/// `attenuation_brightens`. The thresholds are what 128 × 128 renders show with a margin
+/// (`every_described_step_changes_the_picture_as_the_lesson_says` prints the measured shares).
+pub const STEPS: [Step; 8] = [
+    Step {
+        scene: "techniques",
+        from: Look::technique(Technique::T1),
+        to: Look::technique(Technique::T2),
+        says: "#1 and #2 are flat discs",
+        change: Change::Flat,
+    },
+    Step {
+        scene: "techniques",
+        from: Look::technique(Technique::T2),
+        to: Look::technique(Technique::T3),
+        says: "#3 gives the shape",
+        change: Change::Brightens {
+            codes: 20,
+            share: 0.4,
+        },
+    },
+    Step {
+        scene: "techniques",
+        from: Look::technique(Technique::T3),
+        to: Look::technique(Technique::T4),
+        says: "#4 dims it with distance",
+        change: Change::Dims {
+            codes: 10,
+            share: 0.4,
+        },
+    },
+    Step {
+        scene: "techniques",
+        from: Look::technique(Technique::T4),
+        to: Look::technique(Technique::T5),
+        says: "#5 colours it",
+        change: Change::Colours {
+            codes: 20,
+            share: 0.9,
+        },
+    },
+    Step {
+        scene: "techniques",
+        from: Look::technique(Technique::T5),
+        to: Look::technique(Technique::T6),
+        says: "#6 adds a white highlight",
+        change: Change::AddsWhite {
+            codes: 10,
+            share: 0.02,
+        },
+    },
+    Step {
+        scene: "techniques",
+        from: Look::technique(Technique::T6),
+        to: Look::technique(Technique::T7),
+        says: "#7 tints it",
+        change: Change::Tints {
+            codes: 5,
+            share: 0.02,
+        },
+    },
+    Step {
+        scene: "attenuation_brightens",
+        from: Look::technique(Technique::T3),
+        to: Look::technique(Technique::T4),
+        says: "#4 brightens the near side of the sphere",
+        change: Change::Brightens {
+            codes: 3,
+            share: 0.2,
+        },
+    },
+    Step {
+        scene: "attenuation_brightens",
+        from: Look::technique(Technique::T4),
+        to: Look {
+            technique: Technique::T4,
+            clamp_attenuation: Some(true),
+        },
+        says: "Foley's clamp takes the brightening away",
+        change: Change::Dims {
+            codes: 3,
+            share: 0.2,
+        },
+    },
 ];
 
 /// The classic OpenGL material table (from *Advanced Graphics Programming Using OpenGL*,

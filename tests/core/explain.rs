@@ -547,36 +547,6 @@ fn cli_light_explain_substitutes_each_vertex() {
     assert_eq!(text.matches("  V_r = ").count(), 2, "{text}");
 }
 
-/// Pixels of `a` brighter and dimmer than the same pixels of `b` (by their red channel).
-fn brighter_and_dimmer(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap) -> (usize, usize) {
-    let pairs = a.pixels().iter().zip(b.pixels());
-    let brighter = pairs.clone().filter(|(p, q)| p.red() > q.red()).count();
-    let dimmer = pairs.filter(|(p, q)| p.red() < q.red()).count();
-    (brighter, dimmer)
-}
-
-#[test]
-fn technique_4_in_the_techniques_scene_dims_where_the_notes_formula_brightens() {
-    let shipped = rasterlab::scene::preset("techniques").unwrap();
-    assert!(shipped.clamp_attenuation, "the shipped scene shows the fix");
-    let at = |technique, clamp| {
-        let mut scene = shipped.clone();
-        scene.technique = technique;
-        scene.clamp_attenuation = clamp;
-        rasterlab::shade::render::render(&scene, 64, 64)
-            .unwrap()
-            .pixmap
-    };
-    let t3 = at(Technique::T3, true);
-    // Foley's clamp: #4 never brightens #3 and dims its far side.
-    let (brighter, dimmer) = brighter_and_dimmer(&at(Technique::T4, true), &t3);
-    assert_eq!(brighter, 0);
-    assert!(dimmer > 0);
-    // The notes' formula, with k_c = 0.5, brightens much of the lit side.
-    let (brighter, _) = brighter_and_dimmer(&at(Technique::T4, false), &t3);
-    assert!(brighter > 300, "{brighter}");
-}
-
 #[test]
 fn illumination_and_shading_state_saved_before_the_move_still_loads() {
     // The fields of the app's former IlluminationSaved and ShadingSaved, as eframe saved them.

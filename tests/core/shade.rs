@@ -455,3 +455,110 @@ fn each_technique_reads_exactly_the_material_fields_it_says() {
         }
     }
 }
+
+/// The object's pixels of a prepared scene seen one way, as sRGB codes.
+fn object_pixels(scene: &Scene, look: rasterlab::lessons::illumination::Look) -> Vec<[u8; 3]> {
+    let render = render(&look.apply(scene), 128, 128).unwrap();
+    let width = render.pixmap.width() as usize;
+    render
+        .pixmap
+        .pixels()
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| {
+            let pixel = IVec2::new((i % width) as i32, (i / width) as i32);
+            render.visibility.at(pixel).is_some()
+        })
+        .map(|(_, p)| [p.red(), p.green(), p.blue()])
+        .collect()
+}
+
+#[test]
+fn every_described_step_changes_the_picture_as_the_lesson_says() {
+    use rasterlab::lessons::illumination::{Change, STEPS};
+    let lesson = include_str!("../../docs/lessons/illumination.md");
+    let lesson = lesson.split_whitespace().collect::<Vec<_>>().join(" ");
+    for step in STEPS {
+        let scene = rasterlab::scene::preset(step.scene).unwrap();
+        let name = format!("{}: {:?} → {:?}", step.scene, step.from, step.to);
+        assert!(
+            lesson.contains(step.says),
+            "{name}: the lesson does not say {:?}",
+            step.says
+        );
+        let before = object_pixels(&scene, step.from);
+        let after = object_pixels(&scene, step.to);
+        assert_eq!(before.len(), after.len(), "{name}: the object moved");
+        assert!(before.len() > 3000, "{name}: {} pixels", before.len());
+        let level = |p: &[u8; 3]| i32::from(*p.iter().max().unwrap());
+        let spread = |p: &[u8; 3]| i32::from(*p.iter().max().unwrap() - *p.iter().min().unwrap());
+        let pairs = || before.iter().zip(&after);
+        let share_of = |n: usize| n as f64 / before.len() as f64;
+        let (counted, share) = match step.change {
+            Change::Flat => {
+                assert!(
+                    before.iter().all(|p| *p == before[0]),
+                    "{name}: the first is not flat"
+                );
+                assert!(
+                    after.iter().all(|p| *p == after[0]),
+                    "{name}: the second is not flat"
+                );
+                continue;
+            }
+            Change::Dims { codes, share } => {
+                let brighter = pairs().filter(|(a, b)| level(b) > level(a)).count();
+                assert_eq!(brighter, 0, "{name}: {brighter} pixels brighter");
+                let n = pairs()
+                    .filter(|(a, b)| level(a) - level(b) > i32::from(codes))
+                    .count();
+                (share_of(n), share)
+            }
+            Change::Brightens { codes, share } => {
+                let n = pairs()
+                    .filter(|(a, b)| level(b) - level(a) > i32::from(codes))
+                    .count();
+                (share_of(n), share)
+            }
+            Change::Colours { codes, share } => {
+                assert!(
+                    before.iter().all(|p| spread(p) == 0),
+                    "{name}: the first is not grey"
+                );
+                let n = after
+                    .iter()
+                    .filter(|p| spread(p) > i32::from(codes))
+                    .count();
+                (share_of(n), share)
+            }
+            Change::AddsWhite { codes, share } => {
+                let darker = pairs().filter(|(a, b)| (0..3).any(|c| b[c] < a[c])).count();
+                assert_eq!(darker, 0, "{name}: {darker} pixels darker");
+                let white = |(a, b): (&[u8; 3], &[u8; 3])| {
+                    (0..3).all(|c| {
+                        a[c] == 255 || i32::from(b[c]) - i32::from(a[c]) > i32::from(codes)
+                    })
+                };
+                (share_of(pairs().filter(|&p| white(p)).count()), share)
+            }
+            Change::Tints { codes, share } => {
+                let tinted = |(a, b): (&[u8; 3], &[u8; 3])| {
+                    let change = |c: usize| i32::from(b[c]) - i32::from(a[c]);
+                    change(0) - change(2) > i32::from(codes)
+                };
+                (share_of(pairs().filter(|&p| tinted(p)).count()), share)
+            }
+        };
+        println!(
+            "{name}: {:.1}% of {} pixels (at least {:.1}%)",
+            counted * 100.0,
+            before.len(),
+            share * 100.0
+        );
+        assert!(
+            counted >= share,
+            "{name}: {:.3} of the pixels, not {share}",
+            counted
+        );
+    }
+}

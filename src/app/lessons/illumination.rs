@@ -141,6 +141,12 @@ impl IlluminationUi {
         reasoning_ui(ui, &LAMBERT, |_| {});
         reasoning_ui(ui, &HIGHLIGHT_COLOUR, |_| {});
         shading_ui(ui, &mut self.lesson.scene.shading);
+        ui.label(
+            RichText::new(crate::lessons::illumination::where_evaluated(
+                &self.lesson.scene,
+            ))
+            .small(),
+        );
         ui.horizontal_wrapped(|ui| {
             ui.label("Specular model");
             ui.selectable_value(
