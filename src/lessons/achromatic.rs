@@ -231,8 +231,10 @@ pub fn presets() -> Vec<AchromaticPreset> {
     ]
 }
 
-/// Where the notes' §5.1 text is wrong, incomplete or ambiguous, and what the lesson does (the
-/// lesson shows these; docs/errata.md says the same at more length).
+/// Where the notes' §5.1 text is wrong, incomplete or ambiguous, and what the lesson does: the
+/// data of the lesson's *Where the notes are wrong* panel. Each claim is, word for word, the
+/// title of an entry of docs/errata.md's §5.1 section, in its order, where the entry is longer
+/// (`the_errata_are_those_of_docs_errata` checks it).
 pub const ERRATA: &[(&str, &str)] = &[
     (
         "k means two things.",
@@ -241,14 +243,10 @@ pub const ERRATA: &[(&str, &str)] = &[
          constant is K.",
     ),
     (
-        "The 2 × 2 patterns are “shown below”, but no figure follows.",
-        "The lesson draws them: level j has j white dots out of 4, intensity j/4 (0, ¼, ½, ¾, 1). \
-         The pattern table shows every n from 2 to 8.",
-    ),
-    (
-        "V = (I0·r^j/k)^(1/γ) can exceed the tube's range.",
-        "Voltages are normalized to 0–1, so a level brighter than K needs V > 1: with K < 1 the \
-         top levels saturate. The table clamps V to 1 and shows it.",
+        "The 2 × 2 patterns are missing.",
+        "They are “shown below”, but no figure follows. The lesson draws them: level j has j \
+         white dots out of 4, intensity j/4 (0, ¼, ½, ¾, 1). The pattern table shows every n \
+         from 2 to 8.",
     ),
     (
         "Intensity, luminance and brightness are not synonyms.",
@@ -258,24 +256,37 @@ pub const ERRATA: &[(&str, &str)] = &[
          cube root (CIE L*) overall.",
     ),
     (
-        "Pattern levels are spaced evenly in intensity, not by the ratio r.",
-        "n × n patterns give j/n², j = 0 … n², including true black; the ladder starts at I0 > 0 \
-         and grows by a ratio. The two schemes the section describes do not agree.",
+        "Patterns enlarge the image.",
+        "Replacing each pixel by an n × n pattern makes the image n times larger each way. \
+         Ordered dithering compares the image with an n × n threshold matrix tiled at the \
+         image's own resolution, which gives the same pattern in flat areas; the lesson does \
+         that.",
     ),
     (
-        "Replacing each pixel by a pattern enlarges the image n times.",
-        "Ordered dithering compares the image with an n × n threshold matrix tiled at the image's \
-         own resolution, which gives the same pattern in flat areas; the lesson does that.",
+        "“Dithering” is wider than clustered-dot ordered dithering.",
+        "Dispersed-dot (Bayer) ordered dithering and error diffusion (Floyd–Steinberg) are \
+         dithering too; the lesson compares all of them with a plain threshold.",
     ),
     (
         "Ties are not discussed.",
         "A grey exactly between two levels — 0.5 for a threshold, (j + ½)/n² for an n × n \
          screen — goes to the lighter level, in every method.",
     ),
+];
+
+/// Where the lesson's own choices need a word beside §5.1, which the notes do not get wrong:
+/// the panel's *Notes on the app*. Each claim is the title of a §5.1 entry of docs/errata.md's
+/// *Notes on the app*, without its "§5.1: ", in its order.
+pub const NOTES_ON_THE_APP: &[(&str, &str)] = &[
     (
-        "“Dithering” is more than clustered-dot ordered dithering.",
-        "Dispersed-dot (Bayer) ordered dithering and error diffusion (Floyd–Steinberg) are \
-         dithering too; the lesson compares all of them with a plain threshold.",
+        "The corrected voltage can leave the tube's range.",
+        "Voltages are normalized to 0–1, so a level brighter than K needs V > 1: with K < 1 the \
+         top levels saturate. The table clamps V to 1 and shows it.",
+    ),
+    (
+        "The two ways of making greys differ.",
+        "n × n patterns give j/n², j = 0 … n², including true black; the ladder starts at I0 > 0 \
+         and grows by a ratio. Each is as the notes describe it; the lesson shows both.",
     ),
 ];
 
@@ -299,6 +310,44 @@ impl super::Check for AchromaticLesson {
 
 #[cfg(test)]
 mod tests {
+
+    /// The titles of the numbered entries of `section`, as plain text (no backticks); with a
+    /// `prefix`, only those that start with it, without it and with the first letter in
+    /// capitals. "Checked and correct" is not an entry.
+    fn titles(section: &str, prefix: &str) -> Vec<String> {
+        section
+            .lines()
+            .filter_map(|l| {
+                let (number, rest) = l.split_once(". **")?;
+                number.trim().parse::<u32>().ok()?;
+                let title = rest.split("**").next()?.replace('`', "");
+                let title = title.strip_prefix(prefix)?;
+                if prefix.is_empty() {
+                    return Some(title.to_owned());
+                }
+                // "§5.1: the corrected voltage …" is the sentence "The corrected voltage …".
+                let mut chars = title.chars();
+                let first = chars.next()?.to_uppercase().collect::<String>();
+                Some(first + chars.as_str())
+            })
+            .filter(|t| !t.starts_with("Checked and correct"))
+            .collect()
+    }
+
+    #[test]
+    fn the_errata_are_those_of_docs_errata() {
+        let errata = include_str!("../../docs/errata.md");
+        let start = errata
+            .find("## §5.1 Achromatic Light")
+            .expect("the section");
+        let end = start + 3 + errata[start + 3..].find("\n## ").expect("the next section");
+        let claims: Vec<&str> = ERRATA.iter().map(|(claim, _)| *claim).collect();
+        assert_eq!(titles(&errata[start..end], ""), claims);
+        let notes = errata.find("## Notes on the app").expect("the notes");
+        let claims: Vec<&str> = NOTES_ON_THE_APP.iter().map(|(claim, _)| *claim).collect();
+        assert_eq!(titles(&errata[notes..], "§5.1: "), claims);
+    }
+
     use super::*;
 
     #[test]

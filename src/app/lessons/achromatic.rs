@@ -876,6 +876,12 @@ impl Lesson for AchromaticUi {
         self.halftone_controls_ui(ui);
         ui.separator();
         errata_ui(ui, "achromatic-errata", "Where the notes are wrong", ERRATA);
+        errata_ui(
+            ui,
+            "achromatic-notes",
+            "Notes on the app",
+            crate::lessons::achromatic::NOTES_ON_THE_APP,
+        );
     }
 
     fn canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
