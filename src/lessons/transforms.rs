@@ -627,10 +627,15 @@ pub const ERRATA: &[&str] = &[
     "Figure 5's scale matrix has 0 in its bottom-right corner. It must be 1: with 0 every point \
      (x, y, z, 1) becomes (s_x x, s_y y, s_z z, 0), a vector, and the matrix is singular. The \
      app uses 1 and shows the notes' version beside it.",
-    "Figure 5's rotation about Y has −sin θ in the top row and sin θ in the bottom row. That \
-     turns x toward z, i.e. clockwise looking down the y axis, the opposite of the X and Z \
-     rotations and of the text (\"counterclockwise\"). The counterclockwise matrix has sin θ top \
-     right and −sin θ bottom left; the app uses it and shows the notes' variant beside it.",
+    "Figure 5's rotation about Y has −sin θ in the top row and sin θ in the bottom row, the \
+     opposite sign from its X and Z rotations, so the three cannot all turn the same way. Read \
+     as moving points (the app's reading): printed Rx and Rz turn points counterclockwise \
+     looking down their axis, and printed Ry turns x toward z, clockwise looking down y. Read \
+     as a change of coordinates (x′ = Mx, the other reading in the entry on §3.2 below): every turn \
+     reverses, so printed Rx and Rz turn the frame clockwise and only printed Ry turns it \
+     counterclockwise, as the text says. Either way Ry disagrees with the other two. The \
+     counterclockwise matrix of the points reading has sin θ top right and −sin θ bottom left; \
+     the app uses it and shows the notes' variant beside it.",
     "§3.1 swaps point and vector: \"The difference between two points P and Q is a point\" and \
      \"The sum of a point P and a vector v is a vector\" should read: the difference of two \
      points is a vector, and the sum of a point and a vector is a point (as the representation \

@@ -1,7 +1,8 @@
-//! The explanation of a product of transformations read both ways (notes §4): on points, the
-//! factors act from right to left, `M·p = S₁(S₂(…(Sₙ·p)))`; on the coordinate frame, from left
-//! to right, each factor acting in the frame the previous ones moved. The lesson's point is
-//! carried through the factors from the right, with its coordinates after each.
+//! The explanation of a product of transformations read both ways (notes §3.2, "Sequences of
+//! Transformations"): on points, the factors act from right to left,
+//! `M·p = S₁(S₂(…(Sₙ·p)))`; on the coordinate frame, from left to right, each factor acting in
+//! the frame the previous ones moved. The lesson's point is carried through the factors from the
+//! right, with its coordinates after each.
 
 use super::{Explanation, LineKind};
 use crate::lessons::transforms::TransformLesson;
