@@ -272,6 +272,12 @@ pub const ERRATA: &[(&str, &str)] = &[
         "A grey exactly between two levels — 0.5 for a threshold, (j + ½)/n² for an n × n \
          screen — goes to the lighter level, in every method.",
     ),
+    (
+        "Printing halftones vary the dot size (an imprecision).",
+        "A printed halftone has one dot per cell of a fixed screen and varies its size with the \
+         grey. Clustered-dot ordered dithering imitates that with dots all of one size, growing \
+         a cluster of them from the cell's centre, as the lesson's patterns do.",
+    ),
 ];
 
 /// Where the lesson's own choices need a word beside §5.1, which the notes do not get wrong:
