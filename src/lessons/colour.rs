@@ -20,6 +20,20 @@ use crate::colour::spectrum::Spectrum;
 use crate::colour::yiq::yiq_from_rgb;
 use crate::error::Error;
 
+/// Notes §5.2's opening argument: why colour can be three numbers at all.
+pub const WHY_THREE_NUMBERS: super::Reasoning = super::Reasoning {
+    title: "Why three numbers are enough (§5.2)",
+    body: "Light is electromagnetic radiation in the narrow band of wavelengths the eye sees, \
+           about 400–750 nm: radio waves, heat and infra-red are longer, ultra-violet and X-rays \
+           shorter. Encoded the way audio is, by sampling its waveform at 4·10¹⁴ to 7.5·10¹⁴ Hz, \
+           light would need of the order of 10¹⁶ bits per second. It need not be: the ear \
+           resolves a spectrum into many frequencies, but the eye has only three kinds of cone, \
+           each with a broad response, so every light is seen as three numbers, and two lights \
+           that give the same three look the same whatever their spectra (metamers). That is \
+           why a screen mixes three primaries, and why a colour has three coordinates, such as \
+           CIE X, Y and Z.",
+};
+
 /// Which light the lesson shows.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Source {

@@ -265,6 +265,15 @@ pub fn presets() -> Vec<LinePreset> {
     ]
 }
 
+/// Where the midpoint line algorithm comes from (notes §1's opening).
+pub const HISTORY: super::Reasoning = super::Reasoning {
+    title: "Where the algorithm comes from",
+    body: "Bresenham (1965) had the original idea, drawing lines on a digital plotter with \
+           integer additions only; Pitteway (1967) gave the midpoint formulation, deciding by \
+           the sign of F at the midpoint between the two candidates; the version in the notes, \
+           and here, is due to Van Aken (1984).",
+};
+
 /// What "first octant" means in this lesson, where the student meets the word (the Circles
 /// lesson's is a different eighth of the plane).
 pub const FIRST_OCTANT: &str = "The first octant here is the notes' §1 case 0 ≤ dy ≤ dx: the \

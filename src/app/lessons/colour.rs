@@ -20,7 +20,9 @@ use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::field;
-use crate::app::widgets::layout::{errata_ui, labelled, preset_buttons_ui, section_title};
+use crate::app::widgets::layout::{
+    errata_ui, labelled, preset_buttons_ui, reasoning_ui, section_title,
+};
 use crate::app::widgets::matrix::cell_text;
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::staged::{Pictures, Staged};
@@ -802,6 +804,7 @@ impl Lesson for ColourUi {
 
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Chromatic light");
+        reasoning_ui(ui, &crate::lessons::colour::WHY_THREE_NUMBERS, |_| {});
         self.presets_ui(ui);
         ui.separator();
         self.source_ui(ui, env.timings);

@@ -14,7 +14,7 @@ use crate::app::widgets::canvas::texels_per_point;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
 use crate::app::widgets::layout::{
-    ViewRequest, bottom_split_ui, errata_ui, section_title, view_toolbar_ui,
+    ViewRequest, bottom_split_ui, errata_ui, reasoning_ui, section_title, view_toolbar_ui,
 };
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
@@ -420,6 +420,7 @@ impl Lesson for LinesUi {
             .id_salt("lines-ties")
             .default_open(true)
             .show(ui, |ui| self.tie_ui(ui, env.timings));
+        reasoning_ui(ui, &crate::lessons::lines::HISTORY, |_| {});
         errata_ui(
             ui,
             "lines-errata",
