@@ -14,7 +14,7 @@ use crate::app::widgets::canvas::texels_per_point;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
 use crate::app::widgets::layout::{
-    ViewRequest, bottom_split_ui, errata_ui, section_title, view_toolbar_ui,
+    ViewRequest, bottom_split_ui, errata_ui, reasoning_ui, section_title, view_toolbar_ui,
 };
 use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
@@ -302,7 +302,7 @@ impl LinesUi {
         } else {
             (rows + 1).min(trace.decision_count())
         };
-        let title = format!("Step table ({rows} decisions)");
+        let title = crate::lessons::step_table_title(rows);
         let copy = step_table_ui(ui, "step-table", &title, shown, &columns, |k| {
             let step = trace.step(k)?;
             let decision = step.decision?;
@@ -374,7 +374,8 @@ impl Lesson for LinesUi {
         ui.label(
             "Choose each pixel with integer additions only: the sign of d = 2F(M) at the \
              midpoint M between the two candidates says which side of M the line passes.",
-        );
+        )
+        .on_hover_text(crate::lessons::lines::FIRST_OCTANT);
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             ui.strong("Stepping");
@@ -419,6 +420,7 @@ impl Lesson for LinesUi {
             .id_salt("lines-ties")
             .default_open(true)
             .show(ui, |ui| self.tie_ui(ui, env.timings));
+        reasoning_ui(ui, &crate::lessons::lines::HISTORY, |_| {});
         errata_ui(
             ui,
             "lines-errata",

@@ -32,9 +32,13 @@ use crate::raster::stepper::Stepper;
 use crate::scene::Scene;
 
 /// The scenes a v1 link may name: (name, complete RON), in the shipped presets' order.
-const SCENES: [(&str, &str); 20] = [
+const SCENES: [(&str, &str); 21] = [
     ("phong_sphere", include_str!("scenes/phong_sphere.ron")),
     ("techniques", include_str!("scenes/techniques.ron")),
+    (
+        "attenuation_brightens",
+        include_str!("scenes/attenuation_brightens.ron"),
+    ),
     ("gouraud_misses", include_str!("scenes/gouraud_misses.ron")),
     ("mach_bands", include_str!("scenes/mach_bands.ron")),
     ("flat_curved", include_str!("scenes/flat_curved.ron")),
@@ -127,7 +131,7 @@ pub fn default_of(lesson: LessonId) -> Setup {
             setup: CircleSetup {
                 center: IVec2::ZERO,
                 radius: 10,
-                variant: CircleVariant::Integer,
+                variant: CircleVariant::Float,
                 show_duplicates: false,
             },
             step: 0,
