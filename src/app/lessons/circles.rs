@@ -551,7 +551,8 @@ impl Lesson for CirclesUi {
             "Walk the first octant from (0, R) while y > x, choosing E or SE by the sign of \
              d = F(M) at the midpoint M; the other seven octants are mirrors.",
         );
-        ui.label(RichText::new(crate::lessons::circles::FIRST_OCTANT).small());
+        // Weak, not small: it must stay legible from the back row in presentation mode.
+        ui.label(RichText::new(crate::lessons::circles::FIRST_OCTANT).weak());
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             ui.strong("Stepping");
