@@ -968,22 +968,34 @@ const PRESET_FILES: [(&str, &str, &str); 21] = [
 
 /// The shipped scenes: (name, what it shows, scene), in the lessons' order.
 pub fn presets() -> Vec<(&'static str, &'static str, Scene)> {
-    PRESET_FILES
-        .iter()
-        .filter_map(|&(name, description, text)| {
-            // Every shipped preset is parsed by `every_preset_parses_and_validates`, so none is
-            // dropped here in practice; a broken one is skipped rather than crashing the app.
-            Scene::from_ron(text).ok().map(|s| (name, description, s))
-        })
-        .collect()
+    parsed_presets().to_vec()
+}
+
+/// The shipped scenes, parsed the first time they are asked for: the scene header asks every
+/// frame it is drawn, drags included, and parsing twenty RON files each time cost more than the
+/// frame's other work.
+fn parsed_presets() -> &'static [(&'static str, &'static str, Scene)] {
+    static PARSED: std::sync::OnceLock<Vec<(&'static str, &'static str, Scene)>> =
+        std::sync::OnceLock::new();
+    PARSED.get_or_init(|| {
+        PRESET_FILES
+            .iter()
+            .filter_map(|&(name, description, text)| {
+                // Every shipped preset is parsed by `every_preset_parses_and_validates`, so none
+                // is dropped here in practice; a broken one is skipped rather than crashing the
+                // app.
+                Scene::from_ron(text).ok().map(|s| (name, description, s))
+            })
+            .collect()
+    })
 }
 
 /// The shipped scene called `name`, if there is one.
 pub fn preset(name: &str) -> Option<Scene> {
-    presets()
-        .into_iter()
+    parsed_presets()
+        .iter()
         .find(|(n, _, _)| *n == name)
-        .map(|(_, _, s)| s)
+        .map(|(_, _, s)| s.clone())
 }
 
 #[cfg(test)]
