@@ -336,7 +336,8 @@ mod tests {
         let ctx = egui::Context::default();
         let mut job = Job::start(&ctx, "sum", Squares::new(1000, 7));
         assert!(matches!(wait(&mut job), Poll::Done(332_833_500)));
-        assert!(matches!(job.poll(), Poll::Stopped), "a job is spent");
+        // Spent once its thread has ended, which may be a moment after it reported.
+        assert!(matches!(wait(&mut job), Poll::Stopped), "a job is spent");
     }
 
     /// Waits on a gate in its first step, then counts forever.
@@ -383,7 +384,8 @@ mod tests {
             }
             _ => panic!("a panic is a failure, not a cancel"),
         }
-        assert!(matches!(job.poll(), Poll::Stopped), "a job is spent");
+        // Spent once its thread has ended, which may be a moment after it reported.
+        assert!(matches!(wait(&mut job), Poll::Stopped), "a job is spent");
     }
 
     /// A step of about a millisecond.
