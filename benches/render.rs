@@ -20,7 +20,7 @@ use std::time::Instant;
 
 use rasterlab::scene::{LightKind, Normals, Scene, Shading, preset};
 use rasterlab::shade::mesh::{Mesh, MeshCache};
-use rasterlab::shade::render::{Render, Rendering, render, render_all_stages};
+use rasterlab::shade::render::{Render, Rendering, render};
 
 const ANCHOR: [(&str, &str); 6] = [
     ("flat S=72", include_str!("anchor/flat_S72.ron")),
@@ -158,7 +158,12 @@ fn main() {
             black_box(render(&scene, 512, 512).ok());
         });
         row(format!("{name} 512²: all stages"), &mut || {
-            black_box(render_all_stages(&scene, 512, 512).ok());
+            black_box(
+                Rendering::new(scene.clone(), 512, 512)
+                    .all_stages()
+                    .run()
+                    .ok(),
+            );
         });
     }
 }

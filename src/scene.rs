@@ -730,12 +730,26 @@ impl Camera {
     /// would make both directions 0 (and the matrix NaN). Scaling by a power of two first is
     /// exact, so for every ordinary camera the result is bit for bit what normalising directly
     /// gives.
-    pub(crate) fn sight_and_up(&self) -> (glam::DVec3, glam::DVec3) {
+    fn sight_and_up(&self) -> (glam::DVec3, glam::DVec3) {
         let sight = glam::DVec3::from(self.target) - glam::DVec3::from(self.eye);
         (
             power_of_two_scaled(sight).normalize_or_zero(),
             power_of_two_scaled(glam::DVec3::from(self.up)),
         )
+    }
+
+    /// The camera's `view_from_world`: a right-handed look-at.
+    pub fn view_from_world(&self) -> glam::DMat4 {
+        let (sight, up) = self.sight_and_up();
+        glam::DMat4::look_to_rh(glam::DVec3::from(self.eye), sight, up)
+    }
+
+    /// The camera's `clip_from_view` for a `width × height` picture: OpenGL's perspective
+    /// with the vertical field of view and the picture's aspect ratio, the near plane at
+    /// z = −near mapping to NDC z = −1.
+    pub fn clip_from_view(&self, width: u32, height: u32) -> glam::DMat4 {
+        let aspect = f64::from(width.max(1)) / f64::from(height.max(1));
+        glam::DMat4::perspective_rh_gl(self.fov_y_deg.to_radians(), aspect, self.near, self.far)
     }
 
     fn validate(&self) -> Result<(), Error> {
@@ -1084,7 +1098,7 @@ mod tests {
         let (f, up) = camera.sight_and_up();
         assert_eq!(f, glam::DVec3::NEG_X);
         assert_eq!(up, glam::DVec3::Y);
-        let view = crate::shade::render::view_from_world(&camera);
+        let view = camera.view_from_world();
         assert!(view.is_finite(), "{view}");
         let tiny_up = Camera {
             up: [0.0, 1e-300, 1e-300],
@@ -1110,7 +1124,7 @@ mod tests {
             glam::DVec3::from(ordinary.target),
             glam::DVec3::from(ordinary.up),
         );
-        assert_eq!(crate::shade::render::view_from_world(&ordinary), direct);
+        assert_eq!(ordinary.view_from_world(), direct);
     }
 
     #[test]

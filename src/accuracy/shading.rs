@@ -15,7 +15,7 @@
 //! directional light, `stacks` bands of latitude and `2·stacks` of longitude for `stacks` in
 //! [`QUICK_LEVELS`] or [`LEVELS`], rendered at 96 × 96 (quick) or 256 × 256. One item is one
 //! frame, so the time is per frame (with the renderer's setup), timed with every band on one
-//! thread ([`crate::shade::render::render_on_this_thread`]): handing a small frame's bands to
+//! thread ([`crate::shade::render::Rendering::on_this_thread`]): handing a small frame's bands to
 //! another thread costs a scheduler wait on a busy machine, milliseconds that would swamp it.
 //!
 //! Variant names: `flat 8×16`, `gouraud 8×16`, `phong 8×16` ([`variant_name`]), and
@@ -30,7 +30,7 @@ use crate::colour::rgb::srgb_encode;
 use crate::scene::{Light, Material, Object, Scene, Shading, Shape};
 use crate::shade::lighting::{EyeLight, Shader, TermCounts, apply_overflow, rgb};
 use crate::shade::plan::{Plan, Precision};
-use crate::shade::render::{clip_from_view, render_on_this_thread, view_from_world};
+use crate::shade::render::Rendering;
 use crate::work::once;
 
 /// The background, a blue that the grey sphere can never produce, so coverage can be read back
@@ -84,8 +84,8 @@ pub fn scene(shading: Shading, stacks: u32) -> Scene {
 /// The exact picture of `scene`'s first object taken as the unit sphere it approximates:
 /// row-major, top row first, the sRGB-encoded colour of each covered pixel.
 pub fn reference(scene: &Scene, width: u32, height: u32) -> Vec<Option<DVec3>> {
-    let view = view_from_world(&scene.camera);
-    let view_from_clip = clip_from_view(&scene.camera, width, height).inverse();
+    let view = scene.camera.view_from_world();
+    let view_from_clip = scene.camera.clip_from_view(width, height).inverse();
     let lights = EyeLight::all_from_scene(&scene.lights, &view);
     let plan = Plan::compile(scene);
     let terms: Vec<_> = (0..lights.len()).map(|i| plan.light_terms(i)).collect();
@@ -209,7 +209,13 @@ fn prepare(shading: Shading, precision: Precision, stacks: u32, size: u32) -> Op
     let exact = reference(&scene, size, size);
     // The scene is fixed and valid (the tests render every level), so the render does not fail
     // here; if it ever did, the topic would end without rows rather than panic.
-    let rendered = render_on_this_thread(&scene, size, size, precision).ok()?;
+    let on_this_thread = move |scene: &Scene| {
+        Rendering::new(scene.clone(), size, size)
+            .precision(precision)
+            .on_this_thread()
+            .run()
+    };
+    let rendered = on_this_thread(&scene).ok()?;
     let error = ShadingError::of(rendered.pixmap.data(), &exact);
     let error = vec![
         ("rmse", error.rmse),
@@ -222,6 +228,6 @@ fn prepare(shading: Shading, precision: Precision, stacks: u32, size: u32) -> Op
         named(shading, precision, stacks),
         1,
         error,
-        move || render_on_this_thread(&scene, size, size, precision).map(|r| r.counters.fragments),
+        move || on_this_thread(&scene).map(|r| r.counters.fragments),
     ))
 }

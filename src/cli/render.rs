@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use super::{Failure, TableOrJson};
 use crate::num;
 use crate::scene::Scene;
-use crate::shade::render::{MAX_SIZE, render, rerender};
+use crate::shade::render::{MAX_SIZE, Rendering, render};
 
 /// The arguments of `rasterlab render`.
 #[derive(Debug, clap::Args)]
@@ -72,7 +72,9 @@ pub fn run_plan(args: PlanArgs, out: &mut impl Write) -> Result<(), Failure> {
     let (w, h) = args.size;
     let first = render(&scene, w, h)?;
     let last = match &args.then {
-        Some(path) => rerender(&first, &Scene::load(path)?, w, h)?,
+        Some(path) => Rendering::new(Scene::load(path)?, w, h)
+            .reusing(&first)
+            .run()?,
         None => first,
     };
     match args.format {

@@ -4,7 +4,7 @@
 //! The lesson's state is a [`crate::scene::Scene`]; the formula is
 //! [`crate::scene::Technique::formula`], its numbers at a clicked point
 //! [`crate::lessons::explain::lighting::lighting_at_point`], the click probe
-//! [`crate::shade::render::probe`].
+//! [`crate::shade::probe::probe`].
 
 use super::Reasoning;
 use serde::{Deserialize, Serialize};

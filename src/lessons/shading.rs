@@ -4,8 +4,8 @@
 //!
 //! Flat, Gouraud and Phong shading are [`crate::scene::Shading`]; the stepped scan conversion
 //! of one triangle is [`crate::raster::triangle::TriangleTrace`]; the Mach-band profile is
-//! [`crate::shade::render::profile`]; vertex normals on screen are
-//! [`crate::shade::render::normal_segments`].
+//! [`crate::shade::probe::profile`]; vertex normals on screen are
+//! [`crate::shade::probe::normal_segments`].
 
 use super::Reasoning;
 use glam::{DVec2, DVec3};

@@ -8,4 +8,5 @@ pub mod lighting;
 pub mod mesh;
 pub mod plan;
 pub mod planes;
+pub mod probe;
 pub mod render;

@@ -11,7 +11,8 @@ use rasterlab::scene::{
 };
 use rasterlab::shade::lanes::{self, LANES, Lanes, Points};
 use rasterlab::shade::lighting::{EyeLight, Shader, TermCounts, Terms, apply_overflow};
-use rasterlab::shade::render::{render, render_reference};
+use rasterlab::shade::plan::Precision;
+use rasterlab::shade::render::{Rendering, render};
 
 /// The largest difference of any channel of any pixel, in 8-bit levels.
 fn levels_apart(a: &[u8], b: &[u8]) -> u8 {
@@ -34,7 +35,10 @@ fn every_preset_in_lanes_is_within_one_level_of_the_reference() {
                     scene.technique = technique;
                     scene.specular_model = model;
                     let lanes = render(&scene, 64, 48).unwrap();
-                    let reference = render_reference(&scene, 64, 48).unwrap();
+                    let reference = Rendering::new(scene.clone(), 64, 48)
+                        .precision(Precision::Reference)
+                        .run()
+                        .unwrap();
                     let apart = levels_apart(lanes.pixmap.data(), reference.pixmap.data());
                     // Flat shading copies a face's colour: nothing per pixel to round.
                     let most = if shading == Shading::Flat { 0 } else { 1 };
@@ -65,7 +69,10 @@ fn the_plan_says_which_arithmetic_lights_the_pixels() {
     let mut scene = scene;
     scene.shading = Shading::Phong;
     let lanes = render(&scene, 16, 16).unwrap();
-    let reference = render_reference(&scene, 16, 16).unwrap();
+    let reference = Rendering::new(scene.clone(), 16, 16)
+        .precision(Precision::Reference)
+        .run()
+        .unwrap();
     assert!(
         lanes
             .plan
@@ -238,7 +245,10 @@ fn a_scene_beyond_f32_is_lit_by_the_reference_and_its_plan_says_so() {
     scene.lights[0].kind = LightKind::Positional;
     scene.lights[0].position = [1e5, 1e5, 1e5];
     let lanes = render(&scene, 24, 24).unwrap();
-    let reference = render_reference(&scene, 24, 24).unwrap();
+    let reference = Rendering::new(scene.clone(), 24, 24)
+        .precision(Precision::Reference)
+        .run()
+        .unwrap();
     assert!(lanes.pixmap.data() == reference.pixmap.data());
     assert!(
         lanes
@@ -278,7 +288,7 @@ proptest! {
         object.transform.scale = scale;
         object.transform.rotate_deg = rotate;
         object.transform.translate = [0.0, 0.0, distance];
-        let (Ok(lanes), Ok(reference)) = (render(&scene, 48, 36), render_reference(&scene, 48, 36)) else {
+        let (Ok(lanes), Ok(reference)) = (render(&scene, 48, 36), Rendering::new(scene.clone(), 48, 36).precision(Precision::Reference).run()) else {
             return Err(TestCaseError::fail("the scene renders"));
         };
         let (a, b) = (lanes.pixmap.data(), reference.pixmap.data());

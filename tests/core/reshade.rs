@@ -8,7 +8,7 @@ use rasterlab::scene::{
     LightKind, Output, Overflow, Scene, Shading, SpecularModel, Technique, presets,
 };
 use rasterlab::shade::edit::{Redo, redo};
-use rasterlab::shade::render::{Render, render, rerender};
+use rasterlab::shade::render::{Render, Rendering, render};
 
 const W: u32 = 40;
 const H: u32 = 30;
@@ -153,7 +153,10 @@ fn every_lighting_edit_of_every_preset_re_shades_to_the_full_render() {
             f(&mut edited);
             let what = format!("{name}: {what}");
             assert_eq!(redo(&scene, &edited), Redo::Reshade, "{what}");
-            let reshaded = rerender(&first, &edited, W, H).unwrap();
+            let reshaded = Rendering::new(edited.clone(), W, H)
+                .reusing(&first)
+                .run()
+                .unwrap();
             assert!(reshaded.reshaded, "{what}");
             let c = &reshaded.counters;
             assert_eq!(
@@ -188,7 +191,10 @@ fn a_chain_of_lighting_edits_keeps_re_shading_the_first_frame() {
         let mut current = scene.clone();
         for (what, f) in lighting_edits(&scene) {
             f(&mut current);
-            let next = rerender(&last, &current, W, H).unwrap();
+            let next = Rendering::new(current.clone(), W, H)
+                .reusing(&last)
+                .run()
+                .unwrap();
             assert!(next.reshaded, "{name}: {what}");
             assert!(std::sync::Arc::ptr_eq(&next.visibility, &last.visibility));
             assert_same_picture(
@@ -213,7 +219,10 @@ fn colour_and_shininess_edits_re_light_from_the_last_re_shade_s_factors() {
         let first = render(&scene, W, H).unwrap();
         let mut warm = scene.clone();
         warm.global_ambient = [0.3, 0.2, 0.1, 1.0];
-        let warm_render = rerender(&first, &warm, W, H).unwrap();
+        let warm_render = Rendering::new(warm.clone(), W, H)
+            .reusing(&first)
+            .run()
+            .unwrap();
         assert_eq!(
             warm_render.counters.pixels_relit, 0,
             "{name}: nothing to re-light from yet"
@@ -222,7 +231,10 @@ fn colour_and_shininess_edits_re_light_from_the_last_re_shade_s_factors() {
             let mut edited = warm.clone();
             f(&mut edited);
             let what = format!("{name}: {what}");
-            let next = rerender(&warm_render, &edited, W, H).unwrap();
+            let next = Rendering::new(edited.clone(), W, H)
+                .reusing(&warm_render)
+                .run()
+                .unwrap();
             assert_same_picture(&next, &render(&edited, W, H).unwrap(), &what);
             if next.counters.pixels_relit > 0 {
                 relit_edits += 1;
@@ -251,11 +263,17 @@ fn every_geometry_edit_renders_in_full() {
             }
             let what = format!("{name}: {what}");
             assert_eq!(redo(&scene, &edited), Redo::Full, "{what}");
-            let again = rerender(&first, &edited, W, H).unwrap();
+            let again = Rendering::new(edited.clone(), W, H)
+                .reusing(&first)
+                .run()
+                .unwrap();
             assert!(!again.reshaded, "{what}");
             assert_same_picture(&again, &render(&edited, W, H).unwrap(), &what);
         }
-        let resized = rerender(&first, &scene, W + 1, H).unwrap();
+        let resized = Rendering::new(scene.clone(), W + 1, H)
+            .reusing(&first)
+            .run()
+            .unwrap();
         assert!(!resized.reshaded, "{name}: a new size renders in full");
     }
 }
@@ -268,7 +286,11 @@ fn a_refused_lighting_edit_is_refused_as_a_full_render_refuses_it() {
     bad.gamma = -1.0;
     assert_eq!(redo(&scene, &bad), Redo::Reshade);
     assert_eq!(
-        rerender(&first, &bad, W, H).unwrap_err().to_string(),
+        Rendering::new(bad.clone(), W, H)
+            .reusing(&first)
+            .run()
+            .unwrap_err()
+            .to_string(),
         render(&bad, W, H).unwrap_err().to_string()
     );
 }
@@ -279,7 +301,7 @@ fn the_probe_reads_the_visibility_buffer_as_a_fresh_probe_finds_it() {
         let r = render(&scene, W, H).unwrap();
         for (x, y) in [(W / 2, H / 2), (W / 3, H / 2), (W / 2, H / 3), (1, 1)] {
             let pixel = glam::IVec2::new(x as i32, y as i32);
-            let fresh = rasterlab::shade::render::probe(&scene, W, H, pixel);
+            let fresh = rasterlab::shade::probe::probe(&scene, W, H, pixel);
             let seen = r.visibility.at(pixel);
             assert_eq!(
                 seen.map(|(object, _)| object),
@@ -295,7 +317,6 @@ fn the_probe_reads_the_visibility_buffer_as_a_fresh_probe_finds_it() {
 
 #[test]
 fn a_render_filling_a_replaced_frame_s_buffers_is_the_same_render() {
-    use rasterlab::shade::render::Rendering;
     let run = |task: &mut Rendering| rasterlab::work::run(task, |_| true).unwrap().unwrap();
     let scenes: Vec<Scene> = presets().into_iter().map(|(_, _, s)| s).collect();
     let mut spare = None;

@@ -11,10 +11,9 @@ use rasterlab::scene::{
 };
 use rasterlab::shade::lighting::{EyeLight, Shader, TermCounts, apply_overflow, rgb};
 use rasterlab::shade::mesh::Mesh;
-use rasterlab::shade::plan::{Plan, Stage};
-use rasterlab::shade::render::{
-    probe, render, render_all_stages, render_reference, view_from_world,
-};
+use rasterlab::shade::plan::{Plan, Precision, Stage};
+use rasterlab::shade::probe::probe;
+use rasterlab::shade::render::{Rendering, render};
 
 const STAGES: [Stage; 15] = [
     Stage::TransformVertices,
@@ -70,8 +69,14 @@ fn skipped_stages_do_not_run_and_change_no_pixel() {
         let fast = render(&scene, 40, 32).unwrap();
         // The all-stages path is f64 throughout: the skips are checked in the same arithmetic
         // (tests/core/lanes.rs holds the f32 lanes to it).
-        let reference = render_reference(&scene, 40, 32).unwrap();
-        let all = render_all_stages(&scene, 40, 32).unwrap();
+        let reference = Rendering::new(scene.clone(), 40, 32)
+            .precision(Precision::Reference)
+            .run()
+            .unwrap();
+        let all = Rendering::new(scene.clone(), 40, 32)
+            .all_stages()
+            .run()
+            .unwrap();
         assert!(
             reference.pixmap.data() == all.pixmap.data(),
             "{name}: the skipping changed the picture"
@@ -104,7 +109,10 @@ fn skipped_stages_do_not_run_and_change_no_pixel() {
 fn the_plan_saves_work() {
     let scene = rasterlab::scene::preset("phong_sphere").unwrap();
     let fast = render(&scene, 64, 64).unwrap();
-    let all = render_all_stages(&scene, 64, 64).unwrap();
+    let all = Rendering::new(scene.clone(), 64, 64)
+        .all_stages()
+        .run()
+        .unwrap();
     assert!(fast.counters.depth_tests == 0 && all.counters.depth_tests > 0);
     let attenuations = |c: &TermCounts| c.per_light.iter().map(|t| t[3]).sum::<u64>();
     assert!(attenuations(&fast.counters.terms) < attenuations(&all.counters.terms));
@@ -149,7 +157,7 @@ fn gouraud_vertex_colours_equal_the_light_command() {
         slices: 16,
     };
     scene.objects = vec![object.clone()];
-    let view = view_from_world(&scene.camera);
+    let view = scene.camera.view_from_world();
     assert!(view.abs_diff_eq(glam::DMat4::IDENTITY, 1e-15));
 
     // The renderer's per-vertex lighting, with the plan's skips.
@@ -314,7 +322,10 @@ fn a_mirrored_cube_draws_its_outside_faces() {
     // triangles: the same faces must face the eye and be lit the same.
     scene.objects[0].transform.scale = [-1.0, 1.0, 1.0];
     let mirrored = render(&scene, 48, 48).unwrap();
-    let all = render_all_stages(&scene, 48, 48).unwrap();
+    let all = Rendering::new(scene.clone(), 48, 48)
+        .all_stages()
+        .run()
+        .unwrap();
     assert!(
         mirrored.pixmap.data() == all.pixmap.data(),
         "the plan's skips"
@@ -438,9 +449,10 @@ fn rendering_on_one_thread_gives_the_same_pixels() {
     for name in ["phong_sphere", "flat_near_viewer", "eight_lights"] {
         let scene = rasterlab::scene::preset(name).unwrap();
         let parallel = render(&scene, 67, 45).unwrap();
-        let serial =
-            rasterlab::shade::render::render_on_this_thread(&scene, 67, 45, Default::default())
-                .unwrap();
+        let serial = Rendering::new(scene.clone(), 67, 45)
+            .on_this_thread()
+            .run()
+            .unwrap();
         assert_eq!(parallel.pixmap.data(), serial.pixmap.data(), "{name}");
         assert_eq!(parallel.overflow, serial.overflow, "{name}");
     }

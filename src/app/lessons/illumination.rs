@@ -30,7 +30,7 @@ use crate::num;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
 use crate::shade::mesh::MeshCache;
-use crate::shade::render::Probe;
+use crate::shade::probe::Probe;
 
 /// What the Illumination lesson saves between runs: the lesson state (the same fields as
 /// before the state moved into the core, so saved state still loads).

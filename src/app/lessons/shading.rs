@@ -28,7 +28,7 @@ use crate::num;
 use crate::raster::triangle::TriangleTrace;
 use crate::scene::{Normals, Scene, Shading, Shape};
 use crate::shade::mesh::MeshCache;
-use crate::shade::render::{normal_segments, profile};
+use crate::shade::probe::{normal_segments, profile};
 
 /// What the Shading lesson saves between runs: the lesson state (the same fields as before the
 /// state moved into the core, so saved state still loads).
