@@ -13,7 +13,7 @@
 //! factors that re-shade kept. Then the plan against the all-stages path on `phong_sphere`.
 //!
 //! `cargo bench --no-default-features --bench render [-- FILTER]`; `RASTERLAB_FRAMES` sets
-//! the frames per row (default 30).
+//! the frames per row (default 30). Under `cargo test` each row renders once.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -31,9 +31,18 @@ const ANCHOR: [(&str, &str); 6] = [
     ("phong S=100", include_str!("anchor/phong_S100.ron")),
 ];
 
-/// Median and minimum milliseconds of `frames` calls of `f` after three warm-up calls.
-fn time(frames: usize, mut f: impl FnMut()) -> (f64, f64) {
-    for _ in 0..3 {
+/// `RASTERLAB_FRAMES`, by default 30.
+fn frames_per_row() -> usize {
+    std::env::var("RASTERLAB_FRAMES")
+        .ok()
+        .and_then(|f| f.parse().ok())
+        .unwrap_or(30)
+        .max(1)
+}
+
+/// Median and minimum milliseconds of `frames` calls of `f` after `warm_up` calls.
+fn time(warm_up: usize, frames: usize, mut f: impl FnMut()) -> (f64, f64) {
+    for _ in 0..warm_up {
         f();
     }
     let mut ms: Vec<f64> = (0..frames)
@@ -65,14 +74,16 @@ fn main() {
         .skip(1)
         .find(|a| !a.starts_with('-'))
         .unwrap_or_default();
-    let frames: usize = std::env::var("RASTERLAB_FRAMES")
-        .ok()
-        .and_then(|f| f.parse().ok())
-        .unwrap_or(30)
-        .max(1);
+    // Under `cargo test` (no `--bench`) every row renders once, untimed in effect: the rows
+    // are exercised without spending the test run's time on them.
+    let bench = std::env::args().any(|a| a == "--bench");
+    let (warm_up, frames) = match bench {
+        true => (3, frames_per_row()),
+        false => (0, 1),
+    };
     let row = |name: String, f: &mut dyn FnMut()| {
         if name.contains(&filter) {
-            let (median, min) = time(frames, f);
+            let (median, min) = time(warm_up, frames, f);
             println!("| {name} | {median:.2} | {min:.2} |");
         }
     };
