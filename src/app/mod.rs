@@ -24,13 +24,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::canvas::palette::CanvasStyle;
 use crate::lessons::Check;
-use crate::lessons::registry::LessonId;
+use crate::lessons::registry::{LessonId, lesson_table};
 use crate::link::{self, Link, Options, Setup};
-use lessons::{
-    Lesson, LessonEnv, accuracy::AccuracyUi, achromatic::AchromaticUi, circles::CirclesUi,
-    colour::ColourUi, illumination::IlluminationUi, lines::LinesUi, shading::ShadingUi,
-    transforms::TransformsUi, viewing::ViewingUi,
-};
+use lessons::{Lesson, LessonEnv, Linked};
 
 /// Opens the app in a native window; with `link`, at that link's setup (see [`crate::link`]).
 #[cfg(not(target_arch = "wasm32"))]
@@ -147,22 +143,130 @@ impl Settings {
     }
 }
 
-/// What is saved between runs.
-#[derive(Default, Serialize, Deserialize)]
-#[serde(default)]
-struct Saved {
-    settings: Settings,
-    current: LessonId,
-    lines: lessons::lines::LinesSaved,
-    circles: lessons::circles::CirclesSaved,
-    transforms: lessons::transforms::TransformsSaved,
-    viewing: lessons::viewing::ViewingSaved,
-    achromatic: lessons::achromatic::AchromaticSaved,
-    colour: lessons::colour::ColourSaved,
-    illumination: lessons::illumination::IlluminationSaved,
-    shading: lessons::shading::ShadingSaved,
-    accuracy: lessons::accuracy::AccuracySaved,
+/// The app's part of [`lesson_table`]: each lesson's field in [`RasterlabApp`] and in the
+/// saved state (under the lesson's id), and the one mapping from [`LessonId`] and [`Setup`] to
+/// them.
+macro_rules! app_lessons {
+    ($($(#[$doc:meta])* $lesson:ident {
+        id: $id:ident, title: $title:literal, section: $section:literal,
+        setup: $setup:ty, ui: $ui:ident, saved: $saved:ident $(,)?
+    }),+ $(,)?) => {
+        /// What is saved between runs.
+        #[derive(Default, Serialize, Deserialize)]
+        #[serde(default)]
+        struct Saved {
+            settings: Settings,
+            current: LessonId,
+            $($id: lessons::$id::$saved,)+
+        }
+
+        impl Saved {
+            /// Reads the settings and every lesson's part ([`load_part`]).
+            fn load_parts(
+                &mut self,
+                get: &impl Fn(&str) -> Option<String>,
+                dropped: &mut Vec<String>,
+            ) {
+                load_part(&mut self.settings, "settings", "the settings", get, dropped);
+                $(load_part(&mut self.$id, stringify!($id), $title, get, dropped);)+
+            }
+
+            /// Writes the settings and every lesson's part ([`store_part`]).
+            fn store_parts(&self, mut set: impl FnMut(&str, String)) {
+                store_part("settings", &self.settings, &mut set);
+                $(store_part(stringify!($id), &self.$id, &mut set);)+
+            }
+        }
+
+        /// The whole app.
+        pub struct RasterlabApp {
+            /// Theme, zoom and presentation mode.
+            pub settings: Settings,
+            /// The lesson shown.
+            pub current: LessonId,
+            $(#[doc = concat!("The ", $title, " lesson.")] pub $id: lessons::$id::$ui,)+
+            export: ExportDialog,
+            show_shortcuts: bool,
+            show_welcome: bool,
+            /// Frames drawn, for the frame log ([`trace::frame`]).
+            frames: u64,
+            /// The one-line notice under the menu: what a link could not restore, that a link
+            /// was copied, or a typed number that was refused.
+            pub notice: Option<String>,
+            /// Where the last frame put the lesson's controls and canvas.
+            pub layout: Option<lessons::Layout>,
+            page: page::Page,
+        }
+
+        impl RasterlabApp {
+            fn from_saved(saved: Saved) -> Self {
+                let default_path = std::env::var_os("HOME")
+                    .map(PathBuf::from)
+                    .unwrap_or_else(|| PathBuf::from("."))
+                    .join("rasterlab.png");
+                let mut settings = saved.settings;
+                settings.ui_zoom = settings
+                    .ui_zoom
+                    .clamp(*Settings::ZOOM_RANGE.start(), *Settings::ZOOM_RANGE.end());
+                RasterlabApp {
+                    settings,
+                    current: saved.current,
+                    $($id: lessons::$id::$ui::from_saved(saved.$id),)+
+                    export: ExportDialog {
+                        open: false,
+                        path: default_path.display().to_string(),
+                        outcome: None,
+                    },
+                    show_shortcuts: false,
+                    show_welcome: false,
+                    frames: 0,
+                    notice: None,
+                    layout: None,
+                    page: page::Page::default(),
+                }
+            }
+
+            fn saved(&self) -> Saved {
+                Saved {
+                    settings: self.settings.clone(),
+                    current: self.current,
+                    $($id: self.$id.saved(),)+
+                }
+            }
+
+            /// The lesson `id`.
+            pub fn lesson_mut(&mut self, id: LessonId) -> &mut dyn Lesson {
+                match id {
+                    $(LessonId::$lesson => &mut self.$id,)+
+                }
+            }
+
+            /// The setup a link to lesson `id` carries.
+            pub fn link_setup(&self, id: LessonId) -> Setup {
+                match id {
+                    $(LessonId::$lesson => Setup::$lesson(self.$id.link_setup()),)+
+                }
+            }
+
+            /// Shows `setup` in its own lesson as one undoable edit of that lesson.
+            pub fn open_setup(&mut self, setup: Setup) {
+                match setup {
+                    $(Setup::$lesson(setup) => self.$id.open_setup(setup),)+
+                }
+            }
+
+            /// Lesson `id`'s state and view against their documented ranges: the check its
+            /// saved state passes at every start.
+            pub fn check(&self, id: LessonId) -> Result<(), String> {
+                match id {
+                    $(LessonId::$lesson => self.$id.saved().check(),)+
+                }
+            }
+        }
+    };
 }
+
+lesson_table!(app_lessons);
 
 /// Where the state was saved as one value, before each part had its own key.
 const STORAGE_KEY: &str = "rasterlab";
@@ -189,32 +293,7 @@ impl Saved {
             .and_then(|text| ron::from_str::<Saved>(&text).ok())
             .unwrap_or_default();
         let mut dropped = Vec::new();
-        macro_rules! part {
-            ($($field:ident: $name:expr),+ $(,)?) => {$(
-                if let Some(text) = get(&part_key(stringify!($field))) {
-                    match ron::from_str(&text) {
-                        Ok(part) => saved.$field = part,
-                        Err(_) => dropped.push(format!("{} (unreadable)", $name)),
-                    }
-                }
-                if let Err(why) = saved.$field.check() {
-                    dropped.push(format!("{} ({why})", $name));
-                    saved.$field = Default::default();
-                }
-            )+};
-        }
-        part!(
-            settings: "the settings",
-            lines: LessonId::Lines.title(),
-            circles: LessonId::Circles.title(),
-            transforms: LessonId::Transforms.title(),
-            viewing: LessonId::Viewing.title(),
-            achromatic: LessonId::Achromatic.title(),
-            colour: LessonId::Colour.title(),
-            illumination: LessonId::Illumination.title(),
-            shading: LessonId::Shading.title(),
-            accuracy: LessonId::Accuracy.title(),
-        );
+        saved.load_parts(&get, &mut dropped);
         if let Some(current) = get(&part_key("current")).and_then(|t| ron::from_str(&t).ok()) {
             saved.current = current;
         }
@@ -224,31 +303,10 @@ impl Saved {
     /// Writes each part under its own key with `set`: only a part that passes the checks a
     /// start applies, so that no state written here can fail the next start.
     fn store(&self, mut set: impl FnMut(&str, String)) {
-        let mut part =
-            |field: &str, check: Result<(), String>, text: Result<String, ron::Error>| {
-                // A part that fails or cannot be written keeps what was saved before.
-                if let (Ok(()), Ok(text)) = (check, text) {
-                    set(&part_key(field), text);
-                }
-            };
-        macro_rules! parts {
-            ($($field:ident),+ $(,)?) => {$(
-                part(stringify!($field), self.$field.check(), ron::to_string(&self.$field));
-            )+};
+        self.store_parts(&mut set);
+        if let Ok(text) = ron::to_string(&self.current) {
+            set(&part_key("current"), text);
         }
-        parts!(
-            settings,
-            lines,
-            circles,
-            transforms,
-            viewing,
-            achromatic,
-            colour,
-            illumination,
-            shading,
-            accuracy,
-        );
-        part("current", Ok(()), ron::to_string(&self.current));
         // The parts replace the old single value.
         set(STORAGE_KEY, String::new());
     }
@@ -273,48 +331,41 @@ fn part_key(field: &str) -> String {
     format!("{STORAGE_KEY}.{field}")
 }
 
+/// Reads the part `field` of the saved state over `part` (the value under [`STORAGE_KEY`], or
+/// the default), then checks it: a part that cannot be read keeps that value, and one that
+/// fails its check is reset to its default; either adds a line naming it (`name`) and why.
+fn load_part<T: serde::de::DeserializeOwned + Check + Default>(
+    part: &mut T,
+    field: &str,
+    name: &str,
+    get: impl Fn(&str) -> Option<String>,
+    dropped: &mut Vec<String>,
+) {
+    if let Some(text) = get(&part_key(field)) {
+        match ron::from_str(&text) {
+            Ok(read) => *part = read,
+            Err(_) => dropped.push(format!("{name} (unreadable)")),
+        }
+    }
+    if let Err(why) = part.check() {
+        dropped.push(format!("{name} ({why})"));
+        *part = T::default();
+    }
+}
+
+/// Writes `part` under its key, if it passes the check a start applies: a part that fails or
+/// cannot be written keeps what was saved before.
+fn store_part<T: Serialize + Check>(field: &str, part: &T, mut set: impl FnMut(&str, String)) {
+    if let (Ok(()), Ok(text)) = (part.check(), ron::to_string(part)) {
+        set(&part_key(field), text);
+    }
+}
+
 /// The PNG export window's state.
 struct ExportDialog {
     open: bool,
     path: String,
     outcome: Option<Result<String, String>>,
-}
-
-/// The whole app.
-pub struct RasterlabApp {
-    /// Theme, zoom and presentation mode.
-    pub settings: Settings,
-    /// The lesson shown.
-    pub current: LessonId,
-    /// The Lines lesson.
-    pub lines: LinesUi,
-    /// The Circles lesson.
-    pub circles: CirclesUi,
-    /// The Transforms lesson.
-    pub transforms: TransformsUi,
-    /// The Viewing lesson.
-    pub viewing: ViewingUi,
-    /// The Achromatic light lesson.
-    pub achromatic: AchromaticUi,
-    /// The Colour lesson.
-    pub colour: ColourUi,
-    /// The Illumination lesson.
-    pub illumination: IlluminationUi,
-    /// The Shading lesson.
-    pub shading: ShadingUi,
-    /// The Cost of accuracy lesson.
-    pub accuracy: AccuracyUi,
-    export: ExportDialog,
-    show_shortcuts: bool,
-    show_welcome: bool,
-    /// Frames drawn, for the frame log ([`trace::frame`]).
-    frames: u64,
-    /// The one-line notice under the menu: what a link could not restore, that a link was
-    /// copied, or a typed number that was refused.
-    pub notice: Option<String>,
-    /// Where the last frame put the lesson's controls and canvas.
-    pub layout: Option<lessons::Layout>,
-    page: page::Page,
 }
 
 impl Default for RasterlabApp {
@@ -344,6 +395,7 @@ const PRESENT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::F5
 const EXPORT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::E);
 const QUIT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Q);
 const HELP: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::F1);
+/// Ctrl+1 … opens the lessons in the navigator's order.
 const LESSON_KEYS: [Key; 9] = [
     Key::Num1,
     Key::Num2,
@@ -355,6 +407,9 @@ const LESSON_KEYS: [Key; 9] = [
     Key::Num8,
     Key::Num9,
 ];
+
+// A lesson past the last key would have no shortcut, while its tooltip names one.
+const _: () = assert!(LessonId::ALL.len() <= LESSON_KEYS.len());
 
 impl RasterlabApp {
     /// The app as saved last time, or fresh.
@@ -372,56 +427,6 @@ impl RasterlabApp {
             ));
         }
         app
-    }
-
-    fn from_saved(saved: Saved) -> Self {
-        let default_path = std::env::var_os("HOME")
-            .map(PathBuf::from)
-            .unwrap_or_else(|| PathBuf::from("."))
-            .join("rasterlab.png");
-        let mut settings = saved.settings;
-        settings.ui_zoom = settings
-            .ui_zoom
-            .clamp(*Settings::ZOOM_RANGE.start(), *Settings::ZOOM_RANGE.end());
-        RasterlabApp {
-            settings,
-            current: saved.current,
-            lines: LinesUi::from_saved(saved.lines),
-            circles: CirclesUi::from_saved(saved.circles),
-            transforms: TransformsUi::from_saved(saved.transforms),
-            viewing: ViewingUi::from_saved(saved.viewing),
-            achromatic: AchromaticUi::from_saved(saved.achromatic),
-            colour: ColourUi::from_saved(saved.colour),
-            illumination: IlluminationUi::from_saved(saved.illumination),
-            shading: ShadingUi::from_saved(saved.shading),
-            accuracy: AccuracyUi::from_saved(saved.accuracy),
-            export: ExportDialog {
-                open: false,
-                path: default_path.display().to_string(),
-                outcome: None,
-            },
-            show_shortcuts: false,
-            show_welcome: false,
-            frames: 0,
-            notice: None,
-            layout: None,
-            page: page::Page::default(),
-        }
-    }
-
-    /// The lesson `id`: the one place that maps the registry to the app's lessons.
-    pub fn lesson_mut(&mut self, id: LessonId) -> &mut dyn Lesson {
-        match id {
-            LessonId::Lines => &mut self.lines,
-            LessonId::Circles => &mut self.circles,
-            LessonId::Transforms => &mut self.transforms,
-            LessonId::Viewing => &mut self.viewing,
-            LessonId::Achromatic => &mut self.achromatic,
-            LessonId::Colour => &mut self.colour,
-            LessonId::Illumination => &mut self.illumination,
-            LessonId::Shading => &mut self.shading,
-            LessonId::Accuracy => &mut self.accuracy,
-        }
     }
 
     fn lesson(&mut self) -> &mut dyn Lesson {
@@ -443,10 +448,9 @@ impl RasterlabApp {
                 // A link is a prepared case: it opens on the case, not on the first page.
                 self.settings.welcomed = true;
                 let lesson = parsed.lesson();
-                let base = self.lesson_mut(lesson).link_setup();
-                let opened = parsed.open(base);
+                let opened = parsed.open(self.link_setup(lesson));
                 self.current = lesson;
-                self.lesson_mut(lesson).open_setup(opened.link.setup);
+                self.open_setup(opened.link.setup);
                 let Options { presentation, dark } = opened.link.options;
                 self.settings.presentation = presentation.unwrap_or(self.settings.presentation);
                 self.settings.dark = dark.unwrap_or(self.settings.dark);
@@ -465,14 +469,14 @@ impl RasterlabApp {
 
     /// Shows lesson `id` as it first opens, as one undoable edit of that lesson.
     pub fn reset(&mut self, id: LessonId) {
-        self.lesson_mut(id).open_setup(Setup::default_of(id));
+        self.open_setup(Setup::default_of(id));
     }
 
     /// The link to the current lesson's setup; presentation mode and the dark theme are
     /// carried only when on, so a link never turns them off for its reader.
     pub fn link(&mut self) -> Link {
         Link {
-            setup: self.lesson().link_setup(),
+            setup: self.link_setup(self.current),
             options: Options {
                 presentation: self.settings.presentation.then_some(true),
                 dark: self.settings.dark.then_some(true),
@@ -834,6 +838,11 @@ impl RasterlabApp {
             .collapsible(false)
             .show(ctx, |ui| {
                 egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+                    let last = LessonId::ALL.len();
+                    let (lesson_keys, lesson_what) = (
+                        format!("Ctrl+1 … {last}"),
+                        format!("go to lesson 1 … {last}"),
+                    );
                     let keys = [
                         ("Space", "play / pause"),
                         ("→", "step"),
@@ -846,7 +855,7 @@ impl RasterlabApp {
                         ("F5", "presentation mode"),
                         ("Ctrl+E", "export the canvas as PNG"),
                         ("Ctrl+Q", "quit (the lessons are saved)"),
-                        ("Ctrl+1 … 9", "go to lesson 1 … 9"),
+                        (lesson_keys.as_str(), lesson_what.as_str()),
                         ("Mouse wheel", "zoom the canvas"),
                         ("Drag", "move an endpoint, or pan the canvas"),
                         ("F1", "this list"),
@@ -864,22 +873,6 @@ impl RasterlabApp {
     fn log_frame(&mut self, update: web_time::Duration) {
         self.frames += 1;
         trace::frame(self.frames, update);
-    }
-
-    fn saved(&self) -> Saved {
-        Saved {
-            settings: self.settings.clone(),
-            current: self.current,
-            lines: self.lines.saved(),
-            circles: self.circles.saved(),
-            transforms: self.transforms.saved(),
-            viewing: self.viewing.saved(),
-            achromatic: self.achromatic.saved(),
-            colour: self.colour.saved(),
-            illumination: self.illumination.saved(),
-            shading: self.shading.saved(),
-            accuracy: self.accuracy.saved(),
-        }
     }
 }
 

@@ -29,17 +29,7 @@ pub fn things_to_try(lesson: LessonId) -> &'static [String] {
 
 /// The lesson's page in docs/lessons.
 pub fn page(lesson: LessonId) -> &'static str {
-    match lesson {
-        LessonId::Lines => include_str!("../../docs/lessons/lines.md"),
-        LessonId::Circles => include_str!("../../docs/lessons/circles.md"),
-        LessonId::Transforms => include_str!("../../docs/lessons/transforms.md"),
-        LessonId::Viewing => include_str!("../../docs/lessons/viewing.md"),
-        LessonId::Achromatic => include_str!("../../docs/lessons/achromatic.md"),
-        LessonId::Colour => include_str!("../../docs/lessons/colour.md"),
-        LessonId::Illumination => include_str!("../../docs/lessons/illumination.md"),
-        LessonId::Shading => include_str!("../../docs/lessons/shading.md"),
-        LessonId::Accuracy => include_str!("../../docs/lessons/accuracy.md"),
-    }
+    lesson.info().page
 }
 
 fn read_summary(lesson: LessonId) -> String {

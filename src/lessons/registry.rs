@@ -1,36 +1,54 @@
-//! The one list of lessons: each has a stable id (used in links, saved state and tests), a title
-//! and the notes' section, in the navigator's order. Adding a lesson starts with one entry in
-//! [`LessonId::ALL`] and its arm in [`LessonId::info`]; the compiler then points at every match
-//! that must learn about it.
+//! The one table of lessons: each has a stable id (used in links, saved state, storage keys,
+//! the app's field and module, and its docs/lessons page), a title and the notes' section, in
+//! the navigator's order. Adding a lesson is one entry in [`lesson_table`]; the enum, the
+//! navigator, the shortcuts, the link [`crate::link::Setup`] and the app's saved state are made
+//! from it, and the compiler points at every other `match` that must learn about the lesson.
 //!
 //! Ids are never renumbered or reused: a saved state or a link names its lesson by
 //! [`LessonId::id`], not by position, so reordering the navigator breaks nothing.
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
-/// A lesson of the course.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
-pub enum LessonId {
-    /// §1, the midpoint line.
-    #[default]
-    Lines,
-    /// §2, the midpoint circle.
-    Circles,
-    /// §3, transformations.
-    Transforms,
-    /// §4, viewing and projection.
-    Viewing,
-    /// §5.1, achromatic light.
-    Achromatic,
-    /// §5.2, colour.
-    Colour,
-    /// §5.3–5.4, illumination.
-    Illumination,
-    /// §5.5, shading.
-    Shading,
-    /// Every section: the cost of accuracy.
-    Accuracy,
+/// Hands every lesson's entry, in the navigator's order, to the macro `$then`.
+///
+/// An entry is `Variant { id, title, section, setup, ui, saved }`: `id` is the stable id
+/// (lower case, never changed: links and saved state hold it), `setup` the type a link carries
+/// ([`crate::link::LinkSetup`]), `ui` and `saved` the app's lesson and its saved form in
+/// `crate::app::lessons::<id>` (named only by the `gui` feature's code).
+macro_rules! lesson_table {
+    ($then:ident) => {
+        $then! {
+            /// §1, the midpoint line.
+            Lines { id: lines, title: "Lines", section: "§1",
+                setup: LinesSetup, ui: LinesUi, saved: LinesSaved },
+            /// §2, the midpoint circle.
+            Circles { id: circles, title: "Circles", section: "§2",
+                setup: CirclesSetup, ui: CirclesUi, saved: CirclesSaved },
+            /// §3, transformations.
+            Transforms { id: transforms, title: "Transforms", section: "§3",
+                setup: TransformsSetup, ui: TransformsUi, saved: TransformsSaved },
+            /// §4, viewing and projection.
+            Viewing { id: viewing, title: "Viewing", section: "§4",
+                setup: ViewingLesson, ui: ViewingUi, saved: ViewingSaved },
+            /// §5.1, achromatic light.
+            Achromatic { id: achromatic, title: "Achromatic light", section: "§5.1",
+                setup: AchromaticLesson, ui: AchromaticUi, saved: AchromaticSaved },
+            /// §5.2, colour.
+            Colour { id: colour, title: "Colour", section: "§5.2",
+                setup: ColourLesson, ui: ColourUi, saved: ColourSaved },
+            /// §5.3–5.4, illumination: a link carries the scene.
+            Illumination { id: illumination, title: "Illumination", section: "§5.3",
+                setup: Scene, ui: IlluminationUi, saved: IlluminationSaved },
+            /// §5.5, shading.
+            Shading { id: shading, title: "Shading", section: "§5.5",
+                setup: ShadingLesson, ui: ShadingUi, saved: ShadingSaved },
+            /// Every section: the cost of accuracy; a link carries the topic shown.
+            Accuracy { id: accuracy, title: "Cost of accuracy", section: "§1–5",
+                setup: Topic, ui: AccuracyUi, saved: AccuracySaved },
+        }
+    };
 }
+pub(crate) use lesson_table;
 
 /// What the navigator, links and the CLI say about a lesson.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -41,38 +59,56 @@ pub struct LessonInfo {
     pub title: &'static str,
     /// The notes' section, e.g. "§1".
     pub section: &'static str,
+    /// The lesson's page, docs/lessons/<id>.md, compiled in.
+    pub page: &'static str,
 }
 
-impl LessonId {
-    /// Every lesson, in the navigator's order (Ctrl+1 … Ctrl+9 follow it).
-    pub const ALL: [LessonId; 9] = [
-        LessonId::Lines,
-        LessonId::Circles,
-        LessonId::Transforms,
-        LessonId::Viewing,
-        LessonId::Achromatic,
-        LessonId::Colour,
-        LessonId::Illumination,
-        LessonId::Shading,
-        LessonId::Accuracy,
-    ];
+/// The registry's part of [`lesson_table`]: the enum, its order and its info.
+macro_rules! lesson_ids {
+    ($($(#[$doc:meta])* $lesson:ident {
+        id: $id:ident, title: $title:literal, section: $section:literal,
+        setup: $setup:ty, ui: $ui:ident, saved: $saved:ident $(,)?
+    }),+ $(,)?) => {
+        /// A lesson of the course; the variants' order is the table's, so a lesson's
+        /// discriminant is its position in [`LessonId::ALL`].
+        #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+        pub enum LessonId {
+            #[default]
+            $($(#[$doc])* $lesson,)+
+        }
 
-    /// The lesson's id, title and section.
-    pub const fn info(self) -> LessonInfo {
-        let (id, title, section) = match self {
-            LessonId::Lines => ("lines", "Lines", "§1"),
-            LessonId::Circles => ("circles", "Circles", "§2"),
-            LessonId::Transforms => ("transforms", "Transforms", "§3"),
-            LessonId::Viewing => ("viewing", "Viewing", "§4"),
-            LessonId::Achromatic => ("achromatic", "Achromatic light", "§5.1"),
-            LessonId::Colour => ("colour", "Colour", "§5.2"),
-            LessonId::Illumination => ("illumination", "Illumination", "§5.3"),
-            LessonId::Shading => ("shading", "Shading", "§5.5"),
-            LessonId::Accuracy => ("accuracy", "Cost of accuracy", "§1–5"),
-        };
-        LessonInfo { id, title, section }
+        impl LessonId {
+            /// Every lesson, in the navigator's order (Ctrl+1 … follow it).
+            pub const ALL: [LessonId; [$(LessonId::$lesson),+].len()] = [$(LessonId::$lesson),+];
+
+            /// The lesson's id, title, section and page.
+            pub const fn info(self) -> LessonInfo {
+                match self {
+                    $(LessonId::$lesson => LessonInfo {
+                        id: stringify!($id),
+                        title: $title,
+                        section: $section,
+                        page: include_str!(concat!("../../docs/lessons/", stringify!($id), ".md")),
+                    },)+
+                }
+            }
+        }
+    };
+}
+
+lesson_table!(lesson_ids);
+
+// Each lesson's position is its place in ALL, which the navigator, the guide and the
+// shortcuts index by.
+const _: () = {
+    let mut i = 0;
+    while i < LessonId::ALL.len() {
+        assert!(LessonId::ALL[i].position() == i);
+        i += 1;
     }
+};
 
+impl LessonId {
     /// The stable id, e.g. "lines".
     pub const fn id(self) -> &'static str {
         self.info().id
@@ -94,9 +130,9 @@ impl LessonId {
     }
 
     /// The position in [`LessonId::ALL`]: 0 for the first lesson.
-    pub fn position(self) -> usize {
-        // Every variant is in ALL (checked by a test), so the fallback is never taken.
-        LessonId::ALL.iter().position(|&l| l == self).unwrap_or(0)
+    pub const fn position(self) -> usize {
+        // The enum and ALL are made from the same table in the same order.
+        self as usize
     }
 }
 

@@ -43,17 +43,18 @@
 
 pub mod scene;
 mod setups;
+pub use setups::LinkSetup;
 pub mod text;
 pub mod v1;
 
 use crate::accuracy::Topic;
+#[cfg(doc)]
 use crate::lessons::Check;
 use crate::lessons::achromatic::AchromaticLesson;
-use crate::lessons::circles::{CircleLesson, CircleSetup};
+use crate::lessons::circles::CircleSetup;
 use crate::lessons::colour::ColourLesson;
-use crate::lessons::illumination::IlluminationLesson;
-use crate::lessons::lines::{LineLesson, LineSetup};
-use crate::lessons::registry::LessonId;
+use crate::lessons::lines::LineSetup;
+use crate::lessons::registry::{LessonId, lesson_table};
 use crate::lessons::shading::ShadingLesson;
 use crate::lessons::transforms::{Camera, TransformLesson};
 use crate::lessons::viewing::ViewingLesson;
@@ -93,118 +94,58 @@ pub struct TransformsSetup {
     pub camera: Camera,
 }
 
-/// One lesson's setup, as a link carries it.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Setup {
-    /// §1.
-    Lines(LinesSetup),
-    /// §2.
-    Circles(CirclesSetup),
-    /// §3: the whole lesson state (the step stack and the affine-space inputs) and the view.
-    Transforms(TransformsSetup),
-    /// §4: the camera, `d`, the picked vertex and Figure 6's point.
-    Viewing(ViewingLesson),
-    /// §5.1: the whole lesson state; a picture file is not carried.
-    Achromatic(AchromaticLesson),
-    /// §5.2: the whole lesson state.
-    Colour(ColourLesson),
-    /// §5.3–5.4: the scene.
-    Illumination(Scene),
-    /// §5.5: the scene, the profile's scanline, the display choices and the triangle stepper.
-    Shading(ShadingLesson),
-    /// The topic shown.
-    Accuracy(Topic),
+/// The link's part of [`lesson_table`]: one [`Setup`] variant per lesson, holding the type
+/// its entry names.
+macro_rules! setups {
+    ($($(#[$doc:meta])* $lesson:ident {
+        id: $id:ident, title: $title:literal, section: $section:literal,
+        setup: $setup:ty, ui: $ui:ident, saved: $saved:ident $(,)?
+    }),+ $(,)?) => {
+        /// One lesson's setup, as a link carries it.
+        #[derive(Clone, Debug, PartialEq)]
+        pub enum Setup {
+            $($(#[$doc])* $lesson($setup),)+
+        }
+
+        impl Setup {
+            /// The lesson this setup belongs to.
+            pub fn lesson(&self) -> LessonId {
+                match self {
+                    $(Setup::$lesson(_) => LessonId::$lesson,)+
+                }
+            }
+
+            /// A fresh lesson's setup: the lesson as it first opens (what Reset shows, and
+            /// the base a link to another lesson is read over).
+            pub fn default_of(lesson: LessonId) -> Setup {
+                match lesson {
+                    $(LessonId::$lesson => Setup::$lesson(LinkSetup::fresh()),)+
+                }
+            }
+
+            /// The setup as its lesson checks it ([`Check`]).
+            pub fn check(&self) -> Result<(), String> {
+                match self {
+                    $(Setup::$lesson(s) => s.check_setup(),)+
+                }
+            }
+
+            fn write(&self, out: &mut setups::Out) {
+                match self {
+                    $(Setup::$lesson(s) => s.write(out),)+
+                }
+            }
+
+            fn read(&mut self, fields: &mut Fields) {
+                match self {
+                    $(Setup::$lesson(s) => s.read(fields),)+
+                }
+            }
+        }
+    };
 }
 
-impl Setup {
-    /// The lesson this setup belongs to.
-    pub fn lesson(&self) -> LessonId {
-        match self {
-            Setup::Lines(_) => LessonId::Lines,
-            Setup::Circles(_) => LessonId::Circles,
-            Setup::Transforms(_) => LessonId::Transforms,
-            Setup::Viewing(_) => LessonId::Viewing,
-            Setup::Achromatic(_) => LessonId::Achromatic,
-            Setup::Colour(_) => LessonId::Colour,
-            Setup::Illumination(_) => LessonId::Illumination,
-            Setup::Shading(_) => LessonId::Shading,
-            Setup::Accuracy(_) => LessonId::Accuracy,
-        }
-    }
-
-    /// A fresh lesson's setup: the lesson as it first opens (what Reset shows, and the base a
-    /// link to another lesson is read over).
-    pub fn default_of(lesson: LessonId) -> Setup {
-        match lesson {
-            LessonId::Lines => Setup::Lines(LinesSetup {
-                setup: LineLesson::default().setup(),
-                step: 0,
-            }),
-            LessonId::Circles => Setup::Circles(CirclesSetup {
-                setup: CircleLesson::default().setup(),
-                step: 0,
-            }),
-            LessonId::Transforms => Setup::Transforms(TransformsSetup::default()),
-            LessonId::Viewing => Setup::Viewing(ViewingLesson::default()),
-            LessonId::Achromatic => Setup::Achromatic(AchromaticLesson::default()),
-            LessonId::Colour => Setup::Colour(ColourLesson::default()),
-            LessonId::Illumination => Setup::Illumination(IlluminationLesson::default().scene),
-            LessonId::Shading => Setup::Shading(ShadingLesson::default()),
-            LessonId::Accuracy => Setup::Accuracy(Topic::Lines),
-        }
-    }
-
-    /// The setup as its lesson checks it ([`Check`]).
-    pub fn check(&self) -> Result<(), String> {
-        match self {
-            Setup::Lines(_) | Setup::Accuracy(_) => Ok(()),
-            Setup::Circles(s) => CircleLesson {
-                center: s.setup.center,
-                radius: s.setup.radius,
-                variant: s.setup.variant,
-                ..CircleLesson::default()
-            }
-            .check(),
-            Setup::Transforms(s) => {
-                s.lesson.check()?;
-                s.camera.check()
-            }
-            Setup::Viewing(l) => l.check(),
-            Setup::Achromatic(l) => l.check(),
-            Setup::Colour(l) => l.check(),
-            Setup::Illumination(scene) => scene.validate_values().map_err(|e| e.to_string()),
-            Setup::Shading(l) => l.check(),
-        }
-    }
-
-    fn write(&self, out: &mut setups::Out) {
-        match self {
-            Setup::Lines(s) => setups::write_lines(s, out),
-            Setup::Circles(s) => setups::write_circles(s, out),
-            Setup::Transforms(s) => setups::write_transforms(s, out),
-            Setup::Viewing(l) => setups::write_viewing(l, out),
-            Setup::Achromatic(l) => setups::write_achromatic(l, out),
-            Setup::Colour(l) => setups::write_colour(l, out),
-            Setup::Illumination(s) => setups::write_scene(s, out),
-            Setup::Shading(l) => setups::write_shading(l, out),
-            Setup::Accuracy(t) => setups::write_accuracy(*t, out),
-        }
-    }
-
-    fn read(&mut self, fields: &mut Fields) {
-        match self {
-            Setup::Lines(s) => setups::read_lines(fields, s),
-            Setup::Circles(s) => setups::read_circles(fields, s),
-            Setup::Transforms(s) => setups::read_transforms(fields, s),
-            Setup::Viewing(l) => setups::read_viewing(fields, l),
-            Setup::Achromatic(l) => setups::read_achromatic(fields, l),
-            Setup::Colour(l) => setups::read_colour(fields, l),
-            Setup::Illumination(s) => setups::read_scene(fields, s),
-            Setup::Shading(l) => setups::read_shading(fields, l),
-            Setup::Accuracy(t) => setups::read_accuracy(fields, t),
-        }
-    }
-}
+lesson_table!(setups);
 
 /// The app-wide options a link may set; `None` leaves the reader's own choice.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -1,6 +1,6 @@
-//! Each lesson's fields in a link: how its setup is written, and how it is read back over v1's
-//! setup of the lesson with the lesson's own checks (a refused field keeps v1's value and is
-//! named).
+//! Each lesson's fields in a link, each written once with its key, how it is shown and how it
+//! is read back: over v1's setup of the lesson, with the lesson's own checks (a refused field
+//! keeps v1's value and is named).
 
 use glam::IVec2;
 
@@ -14,8 +14,12 @@ use crate::budget::MAX_TRANSFORM_STEPS as MAX_STEPS;
 use crate::colour::cie::{Rule, STEPS_NM};
 use crate::lessons::Check;
 use crate::lessons::achromatic::{AchromaticLesson, Source as Picture};
-use crate::lessons::circles::CircleSetup;
+use crate::lessons::circles::CircleLesson;
 use crate::lessons::colour::{ColourLesson, DRAWN_SAMPLES, Source as Light, WAVELENGTH_RANGE_NM};
+use crate::lessons::illumination::IlluminationLesson;
+use crate::lessons::lines::LineLesson;
+#[cfg(doc)]
+use crate::lessons::registry::lesson_table;
 use crate::lessons::shading::ShadingLesson;
 use crate::lessons::transforms::{Camera, Object, Step, StepKind};
 use crate::lessons::viewing::{ViewingLesson, scene_vertices};
@@ -24,13 +28,88 @@ use crate::light::halftone::{Method, check_n};
 use crate::light::levels::Levels;
 use crate::raster::circle::{CircleTrace, CircleVariant};
 use crate::raster::line::{LineTrace, TieRule};
+use crate::scene::Scene;
 use crate::space::expr::{self, Factor};
 use crate::space::transform::rows;
 
 /// The fields of a link, in order, as `(key, value)`.
 pub type Out = Vec<(&'static str, String)>;
 
-fn pair(p: IVec2) -> String {
+/// A lesson's setup as a link carries it: the type its [`lesson_table`] entry names.
+pub trait LinkSetup: Clone {
+    /// The lesson as it first opens: what Reset shows, and the base a link to another lesson
+    /// is read over.
+    fn fresh() -> Self;
+    /// The lesson's own check ([`Check`]), run on a link's setup before it is opened.
+    fn check_setup(&self) -> Result<(), String>;
+    /// Walks the link's fields in order: one walk both writes and reads them, so a field's key,
+    /// its text and its reader stand side by side.
+    fn fields(&mut self, pass: &mut Pass);
+
+    /// Writes the link's fields.
+    fn write(&self, out: &mut Out) {
+        self.clone().fields(&mut Pass::Write(out));
+    }
+
+    /// Reads the link's fields over `self`, v1's setup of the lesson.
+    fn read(&mut self, fields: &mut Fields) {
+        self.fields(&mut Pass::Read(fields));
+    }
+}
+
+/// One walk over a setup's fields: writing a link, or reading one.
+pub enum Pass<'a> {
+    /// Writing: each field's text is appended.
+    Write(&'a mut Out),
+    /// Reading: each field present is parsed over the value it has.
+    Read(&'a mut Fields),
+}
+
+impl Pass<'_> {
+    /// The field `key`, always written, as `show` gives it.
+    fn field<T>(
+        &mut self,
+        key: &'static str,
+        value: &mut T,
+        show: impl FnOnce(&T) -> String,
+        parse: impl FnOnce(&str) -> Result<T, String>,
+    ) {
+        self.optional(key, value, |v| Some(show(v)), parse);
+    }
+
+    /// The field `key`, written only when `show` gives text: left out, it reads as v1's value.
+    fn optional<T>(
+        &mut self,
+        key: &'static str,
+        value: &mut T,
+        show: impl FnOnce(&T) -> Option<String>,
+        parse: impl FnOnce(&str) -> Result<T, String>,
+    ) {
+        match self {
+            Pass::Write(out) => out.extend(show(value).map(|text| (key, text))),
+            Pass::Read(fields) => {
+                fields.read(key, value, parse);
+            }
+        }
+    }
+
+    /// A check of fields read together, run only when reading (a written setup has passed it):
+    /// `check` names the fields and why they were refused, and puts back what they replace.
+    fn refuse_together(&mut self, check: impl FnOnce() -> Option<(&'static str, String)>) {
+        if let Pass::Read(fields) = self
+            && let Some((keys, why)) = check()
+        {
+            fields.refuse(keys, &why);
+        }
+    }
+}
+
+/// `on` for a flag that is on; an off flag is left out (v1's value).
+fn on(value: &bool) -> Option<String> {
+    value.then(|| flag(true).to_owned())
+}
+
+fn pair(p: &IVec2) -> String {
     format!("{},{}", p.x, p.y)
 }
 
@@ -57,69 +136,88 @@ fn parse_step(text: &str, len: u64) -> Result<u64, String> {
     Ok(step)
 }
 
-pub fn write_lines(s: &LinesSetup, out: &mut Out) {
-    out.push(("from", pair(s.setup.from)));
-    out.push(("to", pair(s.setup.to)));
-    out.push(("tie", s.setup.tie.cli_name().to_owned()));
-    out.push(("step", s.step.to_string()));
-    if s.setup.show_reverse {
-        out.push(("reverse", flag(true).to_owned()));
-    }
-}
-
-pub fn read_lines(f: &mut Fields, s: &mut LinesSetup) {
-    f.read("from", &mut s.setup.from, parse_i32_pair);
-    f.read("to", &mut s.setup.to, parse_i32_pair);
-    f.read("tie", &mut s.setup.tie, |t| parse_name(t, &tie_names()));
-    f.read("reverse", &mut s.setup.show_reverse, parse_flag);
-    let len = LineTrace::new(s.setup.from, s.setup.to, s.setup.tie).decision_count();
-    f.read("step", &mut s.step, |t| parse_step(t, len));
-}
-
-pub fn write_circles(s: &CirclesSetup, out: &mut Out) {
-    out.push(("center", pair(s.setup.center)));
-    out.push(("r", s.setup.radius.to_string()));
-    out.push(("variant", s.setup.variant.cli_name().to_owned()));
-    out.push(("step", s.step.to_string()));
-    if s.setup.show_duplicates {
-        out.push(("duplicates", flag(true).to_owned()));
-    }
-}
-
-pub fn read_circles(f: &mut Fields, s: &mut CirclesSetup) {
-    let base = s.setup;
-    f.read("center", &mut s.setup.center, parse_i32_pair);
-    f.read("r", &mut s.setup.radius, |t| {
-        t.parse::<i64>()
-            .map_err(|_| format!("'{t}' is not a whole number"))
-    });
-    f.read("variant", &mut s.setup.variant, |t| {
-        parse_name(t, &variant_names())
-    });
-    f.read("duplicates", &mut s.setup.show_duplicates, parse_flag);
-    let setup = s.setup;
-    let len = match CircleTrace::new(setup.center, setup.radius, setup.variant) {
-        Ok(trace) => trace.decision_count(),
-        Err(why) => {
-            f.refuse("r", &why.to_string());
-            // The overlay does not depend on the circle, so it is kept.
-            s.setup = CircleSetup {
-                show_duplicates: setup.show_duplicates,
-                ..base
-            };
-            s.setup.trace().decision_count()
+impl LinkSetup for LinesSetup {
+    fn fresh() -> Self {
+        LinesSetup {
+            setup: LineLesson::default().setup(),
+            step: 0,
         }
-    };
-    f.read("step", &mut s.step, |t| parse_step(t, len));
+    }
+
+    fn check_setup(&self) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn fields(&mut self, f: &mut Pass) {
+        let s = &mut self.setup;
+        f.field("from", &mut s.from, pair, parse_i32_pair);
+        f.field("to", &mut s.to, pair, parse_i32_pair);
+        f.field(
+            "tie",
+            &mut s.tie,
+            |t| t.cli_name().to_owned(),
+            |t| parse_name(t, &tie_names()),
+        );
+        let line = || LineTrace::new(s.from, s.to, s.tie).decision_count();
+        f.field("step", &mut self.step, u64::to_string, |t| {
+            parse_step(t, line())
+        });
+        f.optional("reverse", &mut s.show_reverse, on, parse_flag);
+    }
+}
+
+impl LinkSetup for CirclesSetup {
+    fn fresh() -> Self {
+        CirclesSetup {
+            setup: CircleLesson::default().setup(),
+            step: 0,
+        }
+    }
+
+    fn check_setup(&self) -> Result<(), String> {
+        CircleLesson {
+            center: self.setup.center,
+            radius: self.setup.radius,
+            variant: self.setup.variant,
+            ..CircleLesson::default()
+        }
+        .check()
+    }
+
+    fn fields(&mut self, f: &mut Pass) {
+        let base = self.setup;
+        let s = &mut self.setup;
+        f.field("center", &mut s.center, pair, parse_i32_pair);
+        f.field("r", &mut s.radius, i64::to_string, |t| {
+            t.parse::<i64>()
+                .map_err(|_| format!("'{t}' is not a whole number"))
+        });
+        f.field(
+            "variant",
+            &mut s.variant,
+            |v| v.cli_name().to_owned(),
+            |t| parse_name(t, &variant_names()),
+        );
+        f.refuse_together(|| {
+            let why = CircleTrace::new(s.center, s.radius, s.variant).err()?;
+            *s = base;
+            Some(("r", why.to_string()))
+        });
+        let circle = || s.trace().decision_count();
+        f.field("step", &mut self.step, u64::to_string, |t| {
+            parse_step(t, circle())
+        });
+        // The overlay does not depend on the circle, so a refused circle keeps it.
+        f.optional("duplicates", &mut s.show_duplicates, on, parse_flag);
+    }
 }
 
 /// A step as a factor of the product notation ([`crate::space::expr`]), `!` before it when it
 /// is left out of the product.
 fn step_text(step: &Step) -> String {
-    let triple = |v: &[f64; 3]| numbers(v);
     let factor = match &step.kind {
-        StepKind::Translate { t } => format!("T({})", triple(t)),
-        StepKind::Scale { s } => format!("S({})", triple(s)),
+        StepKind::Translate { t } => format!("T({})", coordinates(t)),
+        StepKind::Scale { s } => format!("S({})", coordinates(s)),
         StepKind::RotateX { angle_deg } => format!("Rx({})", number(*angle_deg)),
         StepKind::RotateY { angle_deg } => format!("Ry({})", number(*angle_deg)),
         StepKind::RotateZ { angle_deg } => format!("Rz({})", number(*angle_deg)),
@@ -166,82 +264,95 @@ fn object_names() -> [(&'static str, Object); 2] {
     [("f", Object::LetterF), ("cube", Object::Cube)]
 }
 
-pub fn write_transforms(s: &TransformsSetup, out: &mut Out) {
-    let l = &s.lesson;
-    let steps: Vec<String> = l.steps.iter().map(step_text).collect();
-    out.push(("steps", steps.join("*")));
-    out.push(("object", name_of(&l.object, &object_names()).to_owned()));
-    out.push(("point", numbers(&l.point)));
-    out.push(("vector", numbers(&l.vector)));
-    out.push(("p", numbers(&l.p)));
-    out.push(("q", numbers(&l.q)));
-    out.push(("alpha", number(l.alpha)));
-    out.push(("u", numbers(&l.u)));
-    out.push(("v", numbers(&l.v)));
-    if l.compare_reversed {
-        out.push(("reversed", flag(true).to_owned()));
+/// A point's or vector's coordinates, as `x,y` or `x,y,z`.
+fn coordinates<const N: usize>(v: &[f64; N]) -> String {
+    numbers(v)
+}
+
+impl LinkSetup for TransformsSetup {
+    fn fresh() -> Self {
+        TransformsSetup::default()
     }
-    if s.camera != super::v1::transforms().camera {
-        let c = &s.camera;
-        out.push(("view", numbers(&[c.yaw_deg, c.pitch_deg, c.zoom])));
+
+    fn check_setup(&self) -> Result<(), String> {
+        self.lesson.check()?;
+        self.camera.check()
+    }
+
+    fn fields(&mut self, f: &mut Pass) {
+        let l = &mut self.lesson;
+        let steps = |steps: &Vec<Step>| steps.iter().map(step_text).collect::<Vec<_>>().join("*");
+        f.field("steps", &mut l.steps, steps, parse_steps);
+        f.field(
+            "object",
+            &mut l.object,
+            |o| name_of(o, &object_names()).to_owned(),
+            |t| parse_name(t, &object_names()),
+        );
+        f.field("point", &mut l.point, coordinates, parse_numbers);
+        f.field("vector", &mut l.vector, coordinates, parse_numbers);
+        f.field("p", &mut l.p, coordinates, parse_numbers);
+        f.field("q", &mut l.q, coordinates, parse_numbers);
+        f.field("alpha", &mut l.alpha, |a| number(*a), parse_number);
+        f.field("u", &mut l.u, coordinates, parse_numbers);
+        f.field("v", &mut l.v, coordinates, parse_numbers);
+        f.optional("reversed", &mut l.compare_reversed, on, parse_flag);
+        let fresh = super::v1::transforms().camera;
+        f.optional(
+            "view",
+            &mut self.camera,
+            |c| (*c != fresh).then(|| numbers(&[c.yaw_deg, c.pitch_deg, c.zoom])),
+            |t| {
+                let [yaw_deg, pitch_deg, zoom] = parse_numbers(t)?;
+                let camera = Camera {
+                    yaw_deg,
+                    pitch_deg,
+                    zoom,
+                };
+                camera.check().map(|()| camera)
+            },
+        );
     }
 }
 
-pub fn read_transforms(f: &mut Fields, s: &mut TransformsSetup) {
-    let l = &mut s.lesson;
-    f.read("steps", &mut l.steps, parse_steps);
-    f.read("object", &mut l.object, |t| parse_name(t, &object_names()));
-    f.read("point", &mut l.point, parse_numbers);
-    f.read("vector", &mut l.vector, parse_numbers);
-    f.read("p", &mut l.p, parse_numbers);
-    f.read("q", &mut l.q, parse_numbers);
-    f.read("alpha", &mut l.alpha, parse_number);
-    f.read("u", &mut l.u, parse_numbers);
-    f.read("v", &mut l.v, parse_numbers);
-    f.read("reversed", &mut l.compare_reversed, parse_flag);
-    f.read("view", &mut s.camera, |t| {
-        let [yaw_deg, pitch_deg, zoom] = parse_numbers(t)?;
-        let camera = Camera {
-            yaw_deg,
-            pitch_deg,
-            zoom,
-        };
-        camera.check().map(|()| camera)
-    });
-}
+impl LinkSetup for ViewingLesson {
+    fn fresh() -> Self {
+        ViewingLesson::default()
+    }
 
-pub fn write_viewing(l: &ViewingLesson, out: &mut Out) {
-    out.push(("d", number(l.d)));
-    out.push(("pick", l.picked.to_string()));
-    out.push(("p", numbers(&l.figure_point)));
-    out.push(("yaw", number(l.yaw_deg)));
-    out.push(("pitch", number(l.pitch_deg)));
-    out.push(("z", number(l.scene_z)));
-}
+    fn check_setup(&self) -> Result<(), String> {
+        self.check()
+    }
 
-pub fn read_viewing(f: &mut Fields, l: &mut ViewingLesson) {
-    f.read("d", &mut l.d, |t| {
-        let d = parse_number(t)?;
-        if d > 0.0 {
-            Ok(d)
-        } else {
-            Err(format!(
-                "d must be greater than 0 (the eye is at z = −d), not {d}"
-            ))
-        }
-    });
-    let vertices = scene_vertices(l).len();
-    f.read("pick", &mut l.picked, |t| {
-        let i = parse_u64(t)?;
-        usize::try_from(i)
-            .ok()
-            .filter(|&i| i < vertices)
-            .ok_or_else(|| format!("{i} is not a vertex (0 to {})", vertices - 1))
-    });
-    f.read("p", &mut l.figure_point, parse_numbers);
-    f.read("yaw", &mut l.yaw_deg, parse_number);
-    f.read("pitch", &mut l.pitch_deg, parse_number);
-    f.read("z", &mut l.scene_z, parse_number);
+    fn fields(&mut self, f: &mut Pass) {
+        f.field(
+            "d",
+            &mut self.d,
+            |d| number(*d),
+            |t| {
+                let d = parse_number(t)?;
+                if d > 0.0 {
+                    Ok(d)
+                } else {
+                    Err(format!(
+                        "d must be greater than 0 (the eye is at z = −d), not {d}"
+                    ))
+                }
+            },
+        );
+        let vertices = scene_vertices(self).len();
+        f.field("pick", &mut self.picked, usize::to_string, |t| {
+            let i = parse_u64(t)?;
+            usize::try_from(i)
+                .ok()
+                .filter(|&i| i < vertices)
+                .ok_or_else(|| format!("{i} is not a vertex (0 to {})", vertices - 1))
+        });
+        f.field("p", &mut self.figure_point, coordinates, parse_numbers);
+        f.field("yaw", &mut self.yaw_deg, |a| number(*a), parse_number);
+        f.field("pitch", &mut self.pitch_deg, |a| number(*a), parse_number);
+        f.field("z", &mut self.scene_z, |z| number(*z), parse_number);
+    }
 }
 
 fn method_names() -> [(&'static str, Method); 4] {
@@ -282,40 +393,50 @@ fn parse_picture(text: &str) -> Result<Picture, String> {
     }
 }
 
-pub fn write_achromatic(l: &AchromaticLesson, out: &mut Out) {
-    out.push(("i0", number(l.i0)));
-    out.push(("k", l.k.to_string()));
-    out.push(("gamma", number(l.gamma)));
-    out.push(("K", number(l.k_crt)));
-    out.push(("n", l.n.to_string()));
-    out.push(("method", name_of(&l.method, &method_names()).to_owned()));
-    out.push(("picture", picture_text(&l.source)));
+/// A whole number of levels, halftone cells and the like.
+fn parse_count(text: &str) -> Result<u32, String> {
+    text.parse::<u32>()
+        .map_err(|_| format!("'{text}' is not a whole number"))
 }
 
-pub fn read_achromatic(f: &mut Fields, l: &mut AchromaticLesson) {
-    let base = l.clone();
-    let count = |t: &str| {
-        t.parse::<u32>()
-            .map_err(|_| format!("'{t}' is not a whole number"))
-    };
-    f.read("i0", &mut l.i0, parse_number);
-    f.read("k", &mut l.k, count);
-    if let Err(why) = Levels::try_new(l.i0, l.k) {
-        f.refuse("i0 and k", &why.to_string());
-        (l.i0, l.k) = (base.i0, base.k);
+impl LinkSetup for AchromaticLesson {
+    fn fresh() -> Self {
+        AchromaticLesson::default()
     }
-    f.read("gamma", &mut l.gamma, parse_number);
-    f.read("K", &mut l.k_crt, parse_number);
-    if let Err(why) = check_crt(l.k_crt, l.gamma) {
-        f.refuse("gamma and K", &why.to_string());
-        (l.gamma, l.k_crt) = (base.gamma, base.k_crt);
+
+    fn check_setup(&self) -> Result<(), String> {
+        self.check()
     }
-    f.read("n", &mut l.n, |t| {
-        let n = count(t)?;
-        check_n(n).map(|()| n).map_err(|e| e.to_string())
-    });
-    f.read("method", &mut l.method, |t| parse_name(t, &method_names()));
-    f.read("picture", &mut l.source, parse_picture);
+
+    fn fields(&mut self, f: &mut Pass) {
+        let base = self.clone();
+        let l = self;
+        f.field("i0", &mut l.i0, |i| number(*i), parse_number);
+        f.field("k", &mut l.k, u32::to_string, parse_count);
+        f.refuse_together(|| {
+            let why = Levels::try_new(l.i0, l.k).err()?;
+            (l.i0, l.k) = (base.i0, base.k);
+            Some(("i0 and k", why.to_string()))
+        });
+        f.field("gamma", &mut l.gamma, |g| number(*g), parse_number);
+        f.field("K", &mut l.k_crt, |k| number(*k), parse_number);
+        f.refuse_together(|| {
+            let why = check_crt(l.k_crt, l.gamma).err()?;
+            (l.gamma, l.k_crt) = (base.gamma, base.k_crt);
+            Some(("gamma and K", why.to_string()))
+        });
+        f.field("n", &mut l.n, u32::to_string, |t| {
+            let n = parse_count(t)?;
+            check_n(n).map(|()| n).map_err(|e| e.to_string())
+        });
+        f.field(
+            "method",
+            &mut l.method,
+            |m| name_of(m, &method_names()).to_owned(),
+            |t| parse_name(t, &method_names()),
+        );
+        f.field("picture", &mut l.source, picture_text, parse_picture);
+    }
 }
 
 fn light_names() -> [(&'static str, Light); 6] {
@@ -333,111 +454,165 @@ fn rule_names() -> [(&'static str, Rule); 2] {
     [Rule::Rectangle, Rule::Trapezoid].map(|r| (r.name(), r))
 }
 
-pub fn write_colour(l: &ColourLesson, out: &mut Out) {
-    out.push(("light", name_of(&l.source, &light_names()).to_owned()));
-    out.push(("nm", number(l.wavelength_nm)));
-    out.push(("kelvin", number(l.kelvin)));
-    out.push(("step", l.step_nm.to_string()));
-    out.push(("rule", l.rule.name().to_owned()));
-    if l.drawn != super::v1::colour().drawn {
-        out.push(("drawn", numbers(&l.drawn)));
+impl LinkSetup for ColourLesson {
+    fn fresh() -> Self {
+        ColourLesson::default()
     }
-    if let Some(xy) = l.picked_xy {
-        out.push(("xy", numbers(&xy)));
+
+    fn check_setup(&self) -> Result<(), String> {
+        self.check()
+    }
+
+    fn fields(&mut self, f: &mut Pass) {
+        let l = self;
+        f.field(
+            "light",
+            &mut l.source,
+            |s| name_of(s, &light_names()).to_owned(),
+            |t| parse_name(t, &light_names()),
+        );
+        f.field(
+            "nm",
+            &mut l.wavelength_nm,
+            |nm| number(*nm),
+            |t| {
+                let nm = parse_number(t)?;
+                if WAVELENGTH_RANGE_NM.contains(&nm) {
+                    Ok(nm)
+                } else {
+                    Err(format!(
+                        "{nm} nm is outside the CIE tables ({} to {} nm)",
+                        WAVELENGTH_RANGE_NM.start(),
+                        WAVELENGTH_RANGE_NM.end()
+                    ))
+                }
+            },
+        );
+        f.field(
+            "kelvin",
+            &mut l.kelvin,
+            |k| number(*k),
+            |t| {
+                let k = parse_number(t)?;
+                if k > 0.0 {
+                    Ok(k)
+                } else {
+                    Err(format!("a temperature must be above 0 K, not {k}"))
+                }
+            },
+        );
+        f.field("step", &mut l.step_nm, u32::to_string, |t| {
+            t.parse::<u32>()
+                .ok()
+                .filter(|step| STEPS_NM.contains(step))
+                .ok_or_else(|| format!("'{t}' is not one of {STEPS_NM:?} nm"))
+        });
+        f.field(
+            "rule",
+            &mut l.rule,
+            |r| r.name().to_owned(),
+            |t| parse_name(t, &rule_names()),
+        );
+        let fresh = super::v1::colour().drawn;
+        f.optional(
+            "drawn",
+            &mut l.drawn,
+            |d| (*d != fresh).then(|| numbers(d)),
+            |t| {
+                let drawn = parse_list(t)?;
+                if drawn.len() != DRAWN_SAMPLES {
+                    return Err(format!(
+                        "{} samples where {DRAWN_SAMPLES} belong (380 to 780 nm)",
+                        drawn.len()
+                    ));
+                }
+                match drawn.iter().find(|&&p| p < 0.0) {
+                    Some(p) => Err(format!("a power cannot be negative ({p})")),
+                    None => Ok(drawn),
+                }
+            },
+        );
+        f.optional(
+            "xy",
+            &mut l.picked_xy,
+            |xy| xy.as_ref().map(coordinates),
+            |t| parse_numbers(t).map(Some),
+        );
     }
 }
 
-pub fn read_colour(f: &mut Fields, l: &mut ColourLesson) {
-    f.read("light", &mut l.source, |t| parse_name(t, &light_names()));
-    f.read("nm", &mut l.wavelength_nm, |t| {
-        let nm = parse_number(t)?;
-        if WAVELENGTH_RANGE_NM.contains(&nm) {
-            Ok(nm)
-        } else {
-            Err(format!(
-                "{nm} nm is outside the CIE tables ({} to {} nm)",
-                WAVELENGTH_RANGE_NM.start(),
-                WAVELENGTH_RANGE_NM.end()
-            ))
-        }
-    });
-    f.read("kelvin", &mut l.kelvin, |t| {
-        let k = parse_number(t)?;
-        if k > 0.0 {
-            Ok(k)
-        } else {
-            Err(format!("a temperature must be above 0 K, not {k}"))
-        }
-    });
-    f.read("step", &mut l.step_nm, |t| {
-        t.parse::<u32>()
-            .ok()
-            .filter(|step| STEPS_NM.contains(step))
-            .ok_or_else(|| format!("'{t}' is not one of {STEPS_NM:?} nm"))
-    });
-    f.read("rule", &mut l.rule, |t| parse_name(t, &rule_names()));
-    f.read("drawn", &mut l.drawn, |t| {
-        let drawn = parse_list(t)?;
-        if drawn.len() != DRAWN_SAMPLES {
-            return Err(format!(
-                "{} samples where {DRAWN_SAMPLES} belong (380 to 780 nm)",
-                drawn.len()
-            ));
-        }
-        match drawn.iter().find(|&&p| p < 0.0) {
-            Some(p) => Err(format!("a power cannot be negative ({p})")),
-            None => Ok(drawn),
-        }
-    });
-    f.read("xy", &mut l.picked_xy, |t| parse_numbers(t).map(Some));
+impl LinkSetup for Topic {
+    fn fresh() -> Self {
+        Topic::Lines
+    }
+
+    fn check_setup(&self) -> Result<(), String> {
+        Ok(())
+    }
+
+    fn fields(&mut self, f: &mut Pass) {
+        let names: Vec<(&str, Topic)> = Topic::ALL.into_iter().map(|t| (t.name(), t)).collect();
+        f.field(
+            "topic",
+            self,
+            |t| t.name().to_owned(),
+            |t| parse_name(t, &names),
+        );
+    }
 }
 
-pub fn write_accuracy(topic: Topic, out: &mut Out) {
-    out.push(("topic", topic.name().to_owned()));
-}
+/// The Illumination lesson's setup: its scene.
+impl LinkSetup for Scene {
+    fn fresh() -> Self {
+        IlluminationLesson::default().scene
+    }
 
-pub fn read_accuracy(f: &mut Fields, topic: &mut Topic) {
-    let names: Vec<(&str, Topic)> = Topic::ALL.into_iter().map(|t| (t.name(), t)).collect();
-    f.read("topic", topic, |t| parse_name(t, &names));
-}
+    fn check_setup(&self) -> Result<(), String> {
+        self.validate_values().map_err(|e| e.to_string())
+    }
 
-pub fn write_scene(scene: &crate::scene::Scene, out: &mut Out) {
-    out.push(("scene", super::scene::write(scene)));
-}
-
-pub fn read_scene(f: &mut Fields, scene: &mut crate::scene::Scene) {
-    f.read("scene", scene, super::scene::read);
+    fn fields(&mut self, f: &mut Pass) {
+        f.field("scene", self, super::scene::write, super::scene::read);
+    }
 }
 
 /// The scene, then what differs from v1's setup: the profile's scanline, the normals overlay,
 /// what the traced triangle interpolates and its step.
-pub fn write_shading(l: &ShadingLesson, out: &mut Out) {
-    write_scene(&l.scene, out);
-    let fresh = super::v1::shading();
-    if l.scanline != fresh.scanline {
-        out.push(("scanline", number(l.scanline)));
+impl LinkSetup for ShadingLesson {
+    fn fresh() -> Self {
+        ShadingLesson::default()
     }
-    if l.show_normals {
-        out.push(("normals", flag(true).to_owned()));
-    }
-    if l.trace_normals {
-        out.push(("trace", "normals".to_owned()));
-    }
-    if l.stepper.position > 0 {
-        out.push(("step", l.stepper.position.to_string()));
-    }
-}
 
-pub fn read_shading(f: &mut Fields, l: &mut ShadingLesson) {
-    read_scene(f, &mut l.scene);
-    f.read("scanline", &mut l.scanline, |t| {
-        let y = parse_number(t)?;
-        crate::lessons::within("the scanline", y, 0.0..=1.0).map(|()| y)
-    });
-    f.read("normals", &mut l.show_normals, parse_flag);
-    f.read("trace", &mut l.trace_normals, |t| {
-        parse_name(t, &[("intensities", false), ("normals", true)])
-    });
-    let len = l.trace().len();
-    f.read("step", &mut l.stepper.position, |t| parse_step(t, len));
+    fn check_setup(&self) -> Result<(), String> {
+        self.check()
+    }
+
+    fn fields(&mut self, f: &mut Pass) {
+        let l = self;
+        l.scene.fields(f);
+        let fresh = super::v1::shading();
+        f.optional(
+            "scanline",
+            &mut l.scanline,
+            |y| (*y != fresh.scanline).then(|| number(*y)),
+            |t| {
+                let y = parse_number(t)?;
+                crate::lessons::within("the scanline", y, 0.0..=1.0).map(|()| y)
+            },
+        );
+        f.optional("normals", &mut l.show_normals, on, parse_flag);
+        f.optional(
+            "trace",
+            &mut l.trace_normals,
+            |&normals| normals.then(|| "normals".to_owned()),
+            |t| parse_name(t, &[("intensities", false), ("normals", true)]),
+        );
+        let len = l.trace().len();
+        f.optional(
+            "step",
+            &mut l.stepper.position,
+            |&step| (step > 0).then(|| step.to_string()),
+            |t| parse_step(t, len),
+        );
+    }
 }

@@ -277,18 +277,26 @@ fn scene() -> impl Strategy<Value = Scene> {
         )
 }
 
+/// Any setup of `lesson`.
+fn setup_of(lesson: LessonId) -> BoxedStrategy<Setup> {
+    match lesson {
+        LessonId::Lines => lines().boxed(),
+        LessonId::Circles => circles().boxed(),
+        LessonId::Transforms => transforms().boxed(),
+        LessonId::Viewing => viewing().boxed(),
+        LessonId::Achromatic => achromatic().boxed(),
+        LessonId::Colour => colour().boxed(),
+        LessonId::Illumination => scene().prop_map(Setup::Illumination).boxed(),
+        LessonId::Shading => shading().boxed(),
+        LessonId::Accuracy => (0..Topic::ALL.len())
+            .prop_map(|i| Setup::Accuracy(Topic::ALL[i]))
+            .boxed(),
+    }
+}
+
+/// Any setup of any lesson in the registry.
 fn setup() -> impl Strategy<Value = Setup> {
-    prop_oneof![
-        lines(),
-        circles(),
-        transforms(),
-        viewing(),
-        achromatic(),
-        colour(),
-        scene().prop_map(Setup::Illumination),
-        shading(),
-        (0..Topic::ALL.len()).prop_map(|i| Setup::Accuracy(Topic::ALL[i])),
-    ]
+    prop::sample::select(LessonId::ALL.to_vec()).prop_flat_map(setup_of)
 }
 
 proptest! {

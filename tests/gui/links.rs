@@ -71,10 +71,7 @@ fn a_damaged_link_says_what_it_could_not_read_and_every_lesson_keeps_its_work() 
         .set_circle(IVec2::new(4, -2), 17, Default::default())
         .expect("a valid circle");
     let circles_before = harness.state().circles.lesson.clone();
-    let accuracy_before = harness
-        .state_mut()
-        .lesson_mut(LessonId::Accuracy)
-        .link_setup();
+    let accuracy_before = harness.state().link_setup(LessonId::Accuracy);
 
     harness
         .state_mut()
@@ -107,10 +104,7 @@ fn a_damaged_link_says_what_it_could_not_read_and_every_lesson_keeps_its_work() 
     let message = app.notice.clone().expect("a message");
     assert!(message.starts_with("Cannot open the link"), "{message}");
     assert_eq!(app.lines.lesson.from, IVec2::new(2, 2));
-    assert_eq!(
-        app.lesson_mut(LessonId::Accuracy).link_setup(),
-        accuracy_before
-    );
+    assert_eq!(app.link_setup(LessonId::Accuracy), accuracy_before);
     click(&mut harness, "✕");
     assert_eq!(harness.state().notice, None);
 }

@@ -22,7 +22,6 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use rasterlab::app::RasterlabApp;
 use rasterlab::app::lessons::{CONTROLS_MIN, CONTROLS_SHARE};
-use rasterlab::lessons::Check;
 use rasterlab::lessons::registry::LessonId;
 use rasterlab::link::Setup;
 
@@ -109,7 +108,7 @@ fn harness() -> Harness<'static, RasterlabApp> {
 
 /// The state undo restores, per lesson (the Lines and Circles steps are not edits).
 fn undoable(app: &mut RasterlabApp, lesson: LessonId) -> Option<Setup> {
-    match app.lesson_mut(lesson).link_setup() {
+    match app.link_setup(lesson) {
         Setup::Lines(mut s) => {
             s.step = 0;
             Some(Setup::Lines(s))
@@ -125,18 +124,9 @@ fn undoable(app: &mut RasterlabApp, lesson: LessonId) -> Option<Setup> {
 }
 
 fn checked(app: &RasterlabApp) -> Result<(), String> {
-    let parts: [(&str, Result<(), String>); 8] = [
-        ("Lines", app.lines.lesson.check()),
-        ("Circles", app.circles.lesson.check()),
-        ("Transforms", app.transforms.lesson.check()),
-        ("Viewing", app.viewing.lesson.check()),
-        ("Achromatic", app.achromatic.lesson.check()),
-        ("Colour", app.colour.lesson.check()),
-        ("Illumination", app.illumination.lesson.check()),
-        ("Shading", app.shading.lesson.check()),
-    ];
-    for (name, result) in parts {
-        result.map_err(|why| format!("{name}: {why}"))?;
+    for lesson in LessonId::ALL {
+        app.check(lesson)
+            .map_err(|why| format!("{}: {why}", lesson.title()))?;
     }
     Ok(())
 }

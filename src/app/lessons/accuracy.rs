@@ -14,13 +14,12 @@ use egui_plot::{
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv};
+use super::{Lesson, LessonEnv, Linked};
 use crate::accuracy::{MIN_SAMPLE_NS, Measurement, Row, Topic, pareto_front, speed_ranks, to_csv};
 use crate::app::files;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::widgets::layout::labelled;
 use crate::lessons::Check;
-use crate::link::Setup;
 
 /// What the lesson saves between runs: which topic and error metric are shown, and the export
 /// folder. Measurements are not saved: they belong to the machine and the moment.
@@ -392,18 +391,20 @@ fn variant_marker(i: usize) -> (Color32, MarkerShape) {
     )
 }
 
-impl Lesson for AccuracyUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Accuracy(self.topic)
+impl Linked for AccuracyUi {
+    type Setup = Topic;
+
+    fn link_setup(&self) -> Topic {
+        self.topic
     }
 
     /// Switching the topic is not an edit here (there is nothing to undo in this lesson).
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Accuracy(topic) = setup {
-            self.topic = topic;
-        }
+    fn open_setup(&mut self, topic: Topic) {
+        self.topic = topic;
     }
+}
 
+impl Lesson for AccuracyUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("What accuracy costs in time");
         ui.label(

@@ -12,7 +12,7 @@ use egui_plot::{Line, Plot, PlotPoints, Points};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv, snapshot_undo};
+use super::{Lesson, LessonEnv, Linked, snapshot_undo};
 use crate::Error;
 use crate::app::files::{self, Inbox, OpenField, Opened};
 use crate::app::history::History;
@@ -36,7 +36,6 @@ use crate::light::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
 use crate::light::halftone::{Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE};
 use crate::light::levels::Levels;
 use crate::light::levels::MAX_LEVELS;
-use crate::link::Setup;
 use crate::num;
 use crate::work::{Step, Task};
 
@@ -848,18 +847,20 @@ fn crop_bitmap(bitmap: &Bitmap, window: (u32, u32, u32, u32)) -> Bitmap {
     }
 }
 
+impl Linked for AchromaticUi {
+    type Setup = AchromaticLesson;
+
+    fn link_setup(&self) -> AchromaticLesson {
+        self.lesson.clone()
+    }
+
+    fn open_setup(&mut self, lesson: AchromaticLesson) {
+        self.history.replace(&mut self.lesson, lesson);
+        self.note = None;
+    }
+}
+
 impl Lesson for AchromaticUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Achromatic(self.lesson.clone())
-    }
-
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Achromatic(lesson) = setup {
-            self.history.replace(&mut self.lesson, lesson);
-            self.note = None;
-        }
-    }
-
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
         ui.heading("Achromatic light");
         ui.horizontal(|ui| {

@@ -7,7 +7,7 @@ use glam::{DVec2, IVec2, UVec2};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv};
+use super::{Lesson, LessonEnv, Linked};
 use crate::accuracy::Topic;
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
@@ -32,7 +32,7 @@ use crate::lessons::circles::{
     figures_3_4_title, presets, table_csv,
 };
 use crate::lessons::explain::circle::circle_step;
-use crate::link::{CirclesSetup, Setup};
+use crate::link::CirclesSetup;
 use crate::num;
 use crate::raster::circle::{CircleChoice, CircleTrace, CircleVariant, Octant, max_radius};
 
@@ -524,27 +524,29 @@ impl CirclesUi {
     }
 }
 
-impl Lesson for CirclesUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Circles(CirclesSetup {
+impl Linked for CirclesUi {
+    type Setup = CirclesSetup;
+
+    fn link_setup(&self) -> CirclesSetup {
+        CirclesSetup {
             setup: self.lesson.setup(),
             step: self.lesson.stepper.position,
-        })
-    }
-
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Circles(s) = setup {
-            self.history.commit(&self.lesson.setup());
-            self.lesson.apply_setup(s.setup);
-            self.lesson.stepper.reset();
-            self.lesson.stepper.position = s.step;
-            self.lesson.clamp();
-            self.history.commit(&self.lesson.setup());
-            self.fit_pending = true;
-            self.note = None;
         }
     }
 
+    fn open_setup(&mut self, s: CirclesSetup) {
+        self.history.commit(&self.lesson.setup());
+        self.lesson.apply_setup(s.setup);
+        self.lesson.stepper.reset();
+        self.lesson.stepper.position = s.step;
+        self.lesson.clamp();
+        self.history.commit(&self.lesson.setup());
+        self.fit_pending = true;
+        self.note = None;
+    }
+}
+
+impl Lesson for CirclesUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("The midpoint circle");
         ui.label(

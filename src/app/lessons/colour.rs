@@ -11,7 +11,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv, snapshot_undo};
+use super::{Lesson, LessonEnv, Linked, snapshot_undo};
 use crate::accuracy::Topic;
 use crate::accuracy::colour::cmf_variant_name;
 use crate::app::files::{self, Inbox, OpenField};
@@ -39,7 +39,6 @@ use crate::lessons::colour::{
     drawn_wavelength_nm, presets, test_card,
 };
 use crate::light::halftone::open_picture;
-use crate::link::Setup;
 use crate::num;
 use crate::work::{Step, Task};
 
@@ -790,18 +789,20 @@ fn mat3_ui(ui: &mut egui::Ui, id: &str, m: &glam::DMat3) {
     });
 }
 
+impl Linked for ColourUi {
+    type Setup = ColourLesson;
+
+    fn link_setup(&self) -> ColourLesson {
+        self.lesson.clone()
+    }
+
+    fn open_setup(&mut self, lesson: ColourLesson) {
+        self.history.replace(&mut self.lesson, lesson);
+        self.note = None;
+    }
+}
+
 impl Lesson for ColourUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Colour(self.lesson.clone())
-    }
-
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Colour(lesson) = setup {
-            self.history.replace(&mut self.lesson, lesson);
-            self.note = None;
-        }
-    }
-
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Chromatic light");
         reasoning_ui(ui, &crate::lessons::colour::WHY_THREE_NUMBERS, |_| {});

@@ -8,7 +8,7 @@ use egui::{Color32, Key, Pos2, RichText, Stroke, Vec2};
 use glam::{DMat4, DVec2, IVec2};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv, snapshot_undo};
+use super::{Lesson, LessonEnv, Linked, snapshot_undo};
 use crate::app::files::Inbox;
 use crate::app::history::History;
 use crate::app::scene_view::SceneView;
@@ -25,7 +25,6 @@ use crate::lessons::explain::lighting::{PointLighting, lighting_at_point};
 use crate::lessons::illumination::{
     ATTENUATION, ERRATA, HIGHLIGHT_COLOUR, IlluminationLesson, LAMBERT, SHININESS, light_presets,
 };
-use crate::link::Setup;
 use crate::num;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
@@ -443,19 +442,21 @@ fn point_explanation(scene: &Scene, p: &Probe) -> Explanation {
     })
 }
 
+impl Linked for IlluminationUi {
+    type Setup = Scene;
+
+    fn link_setup(&self) -> Scene {
+        self.lesson.scene.clone()
+    }
+
+    fn open_setup(&mut self, scene: Scene) {
+        self.history.replace(&mut self.lesson.scene, scene);
+        self.note = None;
+        self.views.iter_mut().for_each(SceneView::cancel);
+    }
+}
+
 impl Lesson for IlluminationUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Illumination(self.lesson.scene.clone())
-    }
-
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Illumination(scene) = setup {
-            self.history.replace(&mut self.lesson.scene, scene);
-            self.note = None;
-            self.views.iter_mut().for_each(SceneView::cancel);
-        }
-    }
-
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Illumination");
         if let Some(name) = presets_ui(ui, "illumination-presets", &mut self.lesson.scene) {

@@ -6,7 +6,7 @@ use glam::{DVec2, IVec2, UVec2};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv};
+use super::{Lesson, LessonEnv, Linked};
 use crate::accuracy::Topic;
 use crate::app::history::History;
 use crate::app::preview::Preview;
@@ -28,7 +28,7 @@ use crate::lessons::explain::line::{distance_from_line, line_step};
 use crate::lessons::lines::{
     ERRATA, LineLesson, LineSetup, figure_1, figure_1_title, presets, table_csv,
 };
-use crate::link::{LinesSetup, Setup};
+use crate::link::LinesSetup;
 use crate::raster::line::{Choice, TieRule};
 
 /// What the Lines lesson saves between runs.
@@ -348,27 +348,29 @@ impl LinesUi {
     }
 }
 
-impl Lesson for LinesUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Lines(LinesSetup {
+impl Linked for LinesUi {
+    type Setup = LinesSetup;
+
+    fn link_setup(&self) -> LinesSetup {
+        LinesSetup {
             setup: self.lesson.setup(),
             step: self.lesson.stepper.position,
-        })
-    }
-
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Lines(s) = setup {
-            self.history.commit(&self.lesson.setup());
-            self.lesson.apply_setup(s.setup);
-            self.lesson.stepper.reset();
-            self.lesson.stepper.position = s.step;
-            self.lesson.clamp();
-            self.history.commit(&self.lesson.setup());
-            self.fit_pending = true;
-            self.note = None;
         }
     }
 
+    fn open_setup(&mut self, s: LinesSetup) {
+        self.history.commit(&self.lesson.setup());
+        self.lesson.apply_setup(s.setup);
+        self.lesson.stepper.reset();
+        self.lesson.stepper.position = s.step;
+        self.lesson.clamp();
+        self.history.commit(&self.lesson.setup());
+        self.fit_pending = true;
+        self.note = None;
+    }
+}
+
+impl Lesson for LinesUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("The midpoint line");
         ui.label(

@@ -1,5 +1,5 @@
-//! The lessons the navigator lists: each is one file implementing [`Lesson`]; their ids,
-//! titles, sections and order come from [`crate::lessons::registry`].
+//! The lessons the navigator lists: each is one file implementing [`Lesson`] and [`Linked`];
+//! their ids, titles, sections and order come from [`crate::lessons::registry`].
 
 pub mod accuracy;
 pub mod achromatic;
@@ -15,6 +15,7 @@ use egui::Key;
 use tiny_skia::Pixmap;
 
 use crate::canvas::palette::CanvasStyle;
+#[cfg(doc)]
 use crate::link::Setup;
 
 /// The four undo methods of [`Lesson`] for a lesson whose undoable state is one field (given as
@@ -114,9 +115,15 @@ pub trait Lesson {
     fn can_redo(&self) -> bool;
     /// The canvas as last shown, for PNG export.
     fn export_pixmap(&self) -> Option<Pixmap>;
+}
+
+/// A lesson's side of its link: the setup its [`Setup`] variant holds (the type its
+/// `lesson_table` entry names), which the app wraps and unwraps in one place.
+pub trait Linked {
+    /// What a link to this lesson carries.
+    type Setup;
     /// The setup a link to this lesson carries.
-    fn link_setup(&self) -> Setup;
-    /// Shows an opened link's setup as one undoable edit. The shell passes only this lesson's
-    /// own kind of [`Setup`]; another is ignored.
-    fn open_setup(&mut self, setup: Setup);
+    fn link_setup(&self) -> Self::Setup;
+    /// Shows an opened link's setup, or Reset's, as one undoable edit.
+    fn open_setup(&mut self, setup: Self::Setup);
 }

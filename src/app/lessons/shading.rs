@@ -7,7 +7,7 @@ use egui_plot::{Line, Plot, PlotPoints};
 use glam::DVec2;
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv, snapshot_undo};
+use super::{Lesson, LessonEnv, Linked, snapshot_undo};
 use crate::accuracy::Topic;
 use crate::accuracy::shading::variant_name;
 use crate::app::history::History;
@@ -23,7 +23,6 @@ use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::triangle::{TriangleCanvas, render};
 use crate::lessons::explain::triangle::triangle_step;
 use crate::lessons::shading::{APP_NOTES, ERRATA, FLAT_ASSUMPTIONS, ShadingLesson, TRACE_GRID};
-use crate::link::Setup;
 use crate::num;
 use crate::raster::triangle::TriangleTrace;
 use crate::scene::{Normals, Scene, Shading, Shape};
@@ -339,24 +338,26 @@ impl ShadingUi {
     }
 }
 
+impl Linked for ShadingUi {
+    type Setup = ShadingLesson;
+
+    fn link_setup(&self) -> ShadingLesson {
+        self.lesson.clone()
+    }
+
+    fn open_setup(&mut self, lesson: ShadingLesson) {
+        let ShadingLesson { scene, .. } = lesson.clone();
+        self.lesson = ShadingLesson {
+            scene: self.lesson.scene.clone(),
+            ..lesson
+        };
+        self.history.replace(&mut self.lesson.scene, scene);
+        self.note = None;
+        self.views.iter_mut().for_each(SceneView::cancel);
+    }
+}
+
 impl Lesson for ShadingUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Shading(self.lesson.clone())
-    }
-
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Shading(lesson) = setup {
-            let ShadingLesson { scene, .. } = lesson.clone();
-            self.lesson = ShadingLesson {
-                scene: self.lesson.scene.clone(),
-                ..lesson
-            };
-            self.history.replace(&mut self.lesson.scene, scene);
-            self.note = None;
-            self.views.iter_mut().for_each(SceneView::cancel);
-        }
-    }
-
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Polygon shading");
         if let Some(name) = presets_ui(ui, "shading-presets", &mut self.lesson.scene) {

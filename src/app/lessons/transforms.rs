@@ -9,7 +9,7 @@ use glam::{DMat4, DVec2, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv};
+use super::{Lesson, LessonEnv, Linked};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
@@ -30,7 +30,7 @@ use crate::lessons::transforms::{
     AFFINE_RATIOS, Camera, ERRATA, FRAME_CHANGES, NO_TRANSLATION_3X3, Object, Reading,
     SPAN_AND_DIMENSION, Step, StepKind, TransformLesson, presets, templates, validate_cell,
 };
-use crate::link::{Setup, TransformsSetup};
+use crate::link::TransformsSetup;
 use crate::num;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{self, DriftReport};
@@ -828,23 +828,25 @@ fn to_color32(c: tiny_skia::Color) -> Color32 {
     Color32::from_rgba_unmultiplied(c.red(), c.green(), c.blue(), c.alpha())
 }
 
-impl Lesson for TransformsUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Transforms(TransformsSetup {
+impl Linked for TransformsUi {
+    type Setup = TransformsSetup;
+
+    fn link_setup(&self) -> TransformsSetup {
+        TransformsSetup {
             lesson: self.lesson.clone(),
             camera: self.camera,
-        })
-    }
-
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Transforms(TransformsSetup { lesson, camera }) = setup {
-            self.history.replace(&mut self.lesson, lesson);
-            self.camera = camera;
-            self.animation = None;
-            self.note = None;
         }
     }
 
+    fn open_setup(&mut self, TransformsSetup { lesson, camera }: TransformsSetup) {
+        self.history.replace(&mut self.lesson, lesson);
+        self.camera = camera;
+        self.animation = None;
+        self.note = None;
+    }
+}
+
+impl Lesson for TransformsUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
         ui.heading("Spaces and transformations");
         ui.horizontal_wrapped(|ui| {

@@ -8,7 +8,7 @@ use glam::DVec2;
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv, snapshot_undo};
+use super::{Lesson, LessonEnv, Linked, snapshot_undo};
 use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
@@ -23,7 +23,6 @@ use crate::lessons::viewing::{
     D_RANGE, ERRATA, KEEPING_Z, PITCH_RANGE_DEG, Projection, SCENE_Z_RANGE, ViewingLesson,
     YAW_RANGE_DEG, depth_curve, figure6, presets, project_vertex, scene_vertices,
 };
-use crate::link::Setup;
 use crate::space::projection::{depth, depth_step, perspective};
 
 /// What the Viewing lesson saves between runs.
@@ -411,18 +410,20 @@ fn round(x: f64) -> f64 {
     (x * 10.0).round() / 10.0
 }
 
+impl Linked for ViewingUi {
+    type Setup = ViewingLesson;
+
+    fn link_setup(&self) -> ViewingLesson {
+        self.lesson.clone()
+    }
+
+    fn open_setup(&mut self, lesson: ViewingLesson) {
+        self.history.replace(&mut self.lesson, lesson);
+        self.note = None;
+    }
+}
+
 impl Lesson for ViewingUi {
-    fn link_setup(&self) -> Setup {
-        Setup::Viewing(self.lesson.clone())
-    }
-
-    fn open_setup(&mut self, setup: Setup) {
-        if let Setup::Viewing(lesson) = setup {
-            self.history.replace(&mut self.lesson, lesson);
-            self.note = None;
-        }
-    }
-
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
         ui.heading("Viewing and perspective");
         self.presets_ui(ui);
