@@ -13,6 +13,7 @@ use crate::lessons::explain::circle::circle_step;
 use crate::lessons::explain::line::line_step;
 use crate::raster::circle::{CircleTrace, CircleVariant};
 use crate::raster::line::{LineTrace, TieRule};
+use crate::raster::step_table::Csv;
 
 /// The algorithms `trace` can step.
 #[derive(Debug, Subcommand)]
@@ -165,19 +166,14 @@ pub fn write_line_trace(out: &mut impl Write, trace: &LineTrace, format: Format)
                 )?;
             }
         }
-        Format::Csv => {
-            writeln!(out, "k,x,y,d,choice")?;
-            for step in trace.steps() {
-                if let Some(dec) = step.decision {
-                    let choice = trace.choice_name(dec.choice);
-                    writeln!(
-                        out,
-                        "{},{},{},{},{choice}",
-                        step.k, step.pixel.x, step.pixel.y, dec.d
-                    )?;
-                }
+        Format::Csv => write!(
+            out,
+            "{}",
+            Csv {
+                trace,
+                upto: u64::MAX
             }
-        }
+        )?,
         Format::Json => {
             write!(
                 out,
@@ -235,22 +231,14 @@ pub fn write_circle_trace(
                 )?;
             }
         }
-        Format::Csv => {
-            writeln!(out, "k,x,y,d,choice")?;
-            for step in trace.steps() {
-                if let Some(dec) = step.decision {
-                    writeln!(
-                        out,
-                        "{},{},{},{},{}",
-                        step.k,
-                        step.offset.x,
-                        step.offset.y,
-                        dec.d,
-                        dec.choice.name()
-                    )?;
-                }
+        Format::Csv => write!(
+            out,
+            "{}",
+            Csv {
+                trace,
+                upto: u64::MAX
             }
-        }
+        )?,
         Format::Json => {
             write!(
                 out,

@@ -323,37 +323,14 @@ pub const ERRATA: [(&str, &str); 4] = [
     ),
 ];
 
-/// The step table's columns, as in the CSV header.
-pub const TABLE_COLUMNS: [&str; 5] = ["k", "x", "y", "d", "choice"];
-
-/// Copying the table is refused past this many rows (an octant may have 7.6·10⁸ of them).
-pub const MAX_CSV_ROWS: u64 = 200_000;
-
 /// The decisions `0..upto` as CSV: `k,x,y,d,choice`, with `(x, y)` relative to the centre as in
 /// the notes' code.
 pub fn table_csv(trace: &CircleTrace, upto: u64) -> Result<String, Error> {
-    let upto = upto.min(trace.decision_count());
-    if upto > MAX_CSV_ROWS {
-        return Err(Error::Input(format!(
-            "the table has {upto} rows; copying is limited to {MAX_CSV_ROWS} \
-             (use `rasterlab trace circle` for larger circles)"
-        )));
-    }
-    let mut csv = TABLE_COLUMNS.join(",");
-    csv.push('\n');
-    for step in trace.steps().take(upto as usize) {
-        if let Some(decision) = step.decision {
-            csv.push_str(&format!(
-                "{},{},{},{},{}\n",
-                step.k,
-                step.offset.x,
-                step.offset.y,
-                decision.d,
-                decision.choice.name()
-            ));
-        }
-    }
-    Ok(csv)
+    super::step_table_csv(
+        trace,
+        upto,
+        "use `rasterlab trace circle` for larger circles",
+    )
 }
 
 /// The C text of the variant's declaration of `d` and its two updates.

@@ -310,36 +310,9 @@ pub const ERRATA: [(&str, &str); 4] = [
     ),
 ];
 
-/// The step table's columns, as in the CSV header.
-pub const TABLE_COLUMNS: [&str; 5] = ["k", "x", "y", "d", "choice"];
-
-/// Copying the table is refused past this many rows (a line may have 2³² of them).
-pub const MAX_CSV_ROWS: u64 = 200_000;
-
 /// The decisions `0..upto` as CSV: `k,x,y,d,choice`.
 pub fn table_csv(trace: &LineTrace, upto: u64) -> Result<String, Error> {
-    let upto = upto.min(trace.decision_count());
-    if upto > MAX_CSV_ROWS {
-        return Err(Error::Input(format!(
-            "the table has {upto} rows; copying is limited to {MAX_CSV_ROWS} \
-             (use `rasterlab trace line` for longer lines)"
-        )));
-    }
-    let mut csv = TABLE_COLUMNS.join(",");
-    csv.push('\n');
-    for step in trace.steps().take(upto as usize) {
-        if let Some(decision) = step.decision {
-            csv.push_str(&format!(
-                "{},{},{},{},{}\n",
-                step.k,
-                step.pixel.x,
-                step.pixel.y,
-                decision.d,
-                trace.choice_name(decision.choice)
-            ));
-        }
-    }
-    Ok(csv)
+    super::step_table_csv(trace, upto, "use `rasterlab trace line` for longer lines")
 }
 
 /// The C statement for a unit move, e.g. `x++;` or `x--; y++;`.

@@ -13,6 +13,9 @@ pub mod shading;
 pub mod transforms;
 pub mod viewing;
 
+use crate::error::Error;
+use crate::raster::step_table::{Csv, StepTrace};
+
 /// Whether a lesson's state is one the lesson can show: every number in its documented range
 /// (docs/ranges.md). Saved state and links are checked on the way in, so that a value the
 /// panels could never have produced is dropped with a message instead of breaking the lesson.
@@ -76,6 +79,22 @@ pub struct Reasoning {
 pub fn step_table_title(rows: u64) -> String {
     let noun = if rows == 1 { "decision" } else { "decisions" };
     format!("Step table ({rows} {noun})")
+}
+
+/// Copying a step table is refused past this many rows (a line may have 2³² of them, a
+/// circle's octant 7.6·10⁸).
+pub const MAX_CSV_ROWS: u64 = 200_000;
+
+/// The decisions `0..upto` of `trace` as CSV ([`Csv`]); refused past [`MAX_CSV_ROWS`], with
+/// `instead` saying what prints them all.
+pub fn step_table_csv(trace: &impl StepTrace, upto: u64, instead: &str) -> Result<String, Error> {
+    let upto = upto.min(trace.decision_count());
+    if upto > MAX_CSV_ROWS {
+        return Err(Error::Input(format!(
+            "the table has {upto} rows; copying is limited to {MAX_CSV_ROWS} ({instead})"
+        )));
+    }
+    Ok(Csv { trace, upto }.to_string())
 }
 
 #[cfg(test)]

@@ -2,5 +2,6 @@
 
 pub mod circle;
 pub mod line;
+pub mod step_table;
 pub mod stepper;
 pub mod triangle;
