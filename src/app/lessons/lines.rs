@@ -1,12 +1,12 @@
 //! The Lines lesson's panels: endpoints, tie rule, presets, stepping, quiz, the current decision
 //! with the notes' formulas substituted, the Figure 1 listing and the step table.
 
-use egui::{Color32, Key, RichText};
+use egui::{Color32, RichText};
 use glam::{DVec2, IVec2, UVec2};
 use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
-use super::{Lesson, LessonEnv, Linked};
+use super::{Lesson, LessonEnv, Linked, stepped_link, stepped_tail};
 use crate::accuracy::Topic;
 use crate::app::history::History;
 use crate::app::preview::Preview;
@@ -20,7 +20,7 @@ use crate::app::widgets::listing::listing_ui;
 use crate::app::widgets::pixel_grid::{GridDrag, PixelGrid};
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::step_table::{Column, step_table_ui};
-use crate::app::widgets::stepper::{self, stepper_ui};
+use crate::app::widgets::stepper::stepper_ui;
 use crate::canvas::grid::GridView;
 use crate::canvas::lines::{LineCanvas, render};
 use crate::lessons::Check;
@@ -68,6 +68,11 @@ pub struct LinesUi {
 }
 
 impl LinesUi {
+    /// The stepper's last position: the line's decision count.
+    fn decision_count(&self) -> u64 {
+        self.lesson.trace().decision_count()
+    }
+
     /// The lesson as saved.
     pub fn from_saved(saved: LinesSaved) -> LinesUi {
         let mut lesson = saved.lesson;
@@ -348,27 +353,7 @@ impl LinesUi {
     }
 }
 
-impl Linked for LinesUi {
-    type Setup = LinesSetup;
-
-    fn link_setup(&self) -> LinesSetup {
-        LinesSetup {
-            setup: self.lesson.setup(),
-            step: self.lesson.stepper.position,
-        }
-    }
-
-    fn open_setup(&mut self, s: LinesSetup) {
-        self.history.commit(&self.lesson.setup());
-        self.lesson.apply_setup(s.setup);
-        self.lesson.stepper.reset();
-        self.lesson.stepper.position = s.step;
-        self.lesson.clamp();
-        self.history.commit(&self.lesson.setup());
-        self.fit_pending = true;
-        self.note = None;
-    }
-}
+stepped_link!(LinesUi, LinesSetup);
 
 impl Lesson for LinesUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
@@ -489,40 +474,7 @@ impl Lesson for LinesUi {
         });
     }
 
-    fn step_key(&mut self, key: Key) {
-        let quiz_blocks =
-            self.lesson.quiz.enabled && matches!(key, Key::Space | Key::ArrowRight | Key::End);
-        if !quiz_blocks {
-            let len = self.lesson.trace().decision_count();
-            stepper::step_key(&mut self.lesson.stepper, key, len);
-        }
-    }
-
-    fn end_frame(&mut self, ctx: &egui::Context) {
-        let len = self.lesson.trace().decision_count();
-        stepper::play(ctx, &mut self.lesson.stepper, len, self.lesson.quiz.enabled);
-        self.history.commit_finished(ctx, &self.lesson.setup());
-    }
-
-    fn undo(&mut self) {
-        if let Some(previous) = self.history.undo(&self.lesson.setup()) {
-            self.lesson.apply_setup(previous);
-        }
-    }
-
-    fn redo(&mut self) {
-        if let Some(next) = self.history.redo(&self.lesson.setup()) {
-            self.lesson.apply_setup(next);
-        }
-    }
-
-    fn can_undo(&self) -> bool {
-        self.history.can_undo()
-    }
-
-    fn can_redo(&self) -> bool {
-        self.history.can_redo()
-    }
+    stepped_tail!();
 
     fn export_pixmap(&self) -> Option<Pixmap> {
         self.last_canvas.as_ref().and_then(render)

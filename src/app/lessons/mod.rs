@@ -41,6 +41,82 @@ macro_rules! snapshot_undo {
 }
 pub(crate) use snapshot_undo;
 
+/// The [`Lesson`] methods the stepped lessons (Lines, Circles) share: the stepper takes the
+/// stepping keys but those a quiz would give away (Space, →, End), and plays; `self.history`
+/// holds the setup only, so undo keeps the stepper position and the quiz score (stepping is
+/// not an edit). The lesson provides `self.decision_count()`, the stepper's last position.
+macro_rules! stepped_tail {
+    () => {
+        fn step_key(&mut self, key: egui::Key) {
+            use egui::Key;
+            let quiz_blocks =
+                self.lesson.quiz.enabled && matches!(key, Key::Space | Key::ArrowRight | Key::End);
+            if !quiz_blocks {
+                let len = self.decision_count();
+                $crate::app::widgets::stepper::step_key(&mut self.lesson.stepper, key, len);
+            }
+        }
+
+        fn end_frame(&mut self, ctx: &egui::Context) {
+            let len = self.decision_count();
+            let quiz = self.lesson.quiz.enabled;
+            $crate::app::widgets::stepper::play(ctx, &mut self.lesson.stepper, len, quiz);
+            self.history.commit_finished(ctx, &self.lesson.setup());
+        }
+
+        fn undo(&mut self) {
+            if let Some(previous) = self.history.undo(&self.lesson.setup()) {
+                self.lesson.apply_setup(previous);
+            }
+        }
+
+        fn redo(&mut self) {
+            if let Some(next) = self.history.redo(&self.lesson.setup()) {
+                self.lesson.apply_setup(next);
+            }
+        }
+
+        fn can_undo(&self) -> bool {
+            self.history.can_undo()
+        }
+
+        fn can_redo(&self) -> bool {
+            self.history.can_redo()
+        }
+    };
+}
+pub(crate) use stepped_tail;
+
+/// The [`Linked`] side of a stepped lesson `$ui` whose link carries `$setup` (its setup and
+/// the step shown): opening one is a single undoable edit of the setup, then the stepper
+/// moved to the linked step, and the view fitted to it again.
+macro_rules! stepped_link {
+    ($ui:ty, $setup:ident) => {
+        impl Linked for $ui {
+            type Setup = $setup;
+
+            fn link_setup(&self) -> $setup {
+                $setup {
+                    setup: self.lesson.setup(),
+                    step: self.lesson.stepper.position,
+                }
+            }
+
+            fn open_setup(&mut self, s: $setup) {
+                self.history.commit(&self.lesson.setup());
+                self.lesson.apply_setup(s.setup);
+                self.lesson.stepper.reset();
+                self.lesson.stepper.position = s.step;
+                self.lesson.clamp();
+                self.history.commit(&self.lesson.setup());
+                self.fit_pending = true;
+                self.note = None;
+            }
+        }
+    };
+}
+pub(crate) use stepped_link;
+
 /// The narrowest the controls panel gets, in points.
 pub const CONTROLS_MIN: f32 = 260.0;
 
