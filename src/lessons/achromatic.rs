@@ -9,6 +9,7 @@ use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
+use super::Preset;
 use crate::error::Error;
 use crate::light::gamma::{LutEntry, check_crt, gamma_lut};
 use crate::light::halftone::{GreyImage, Method, check_n, load_grey};
@@ -106,23 +107,12 @@ impl AchromaticLesson {
     }
 }
 
-/// A prepared case, one click away.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AchromaticPreset {
-    /// The button's label.
-    pub name: &'static str,
-    /// What the case shows, for the tooltip and the lesson text.
-    pub description: &'static str,
-    /// The whole lesson state it sets.
-    pub lesson: AchromaticLesson,
-}
-
 fn preset(
     name: &'static str,
     description: &'static str,
     lesson: AchromaticLesson,
-) -> AchromaticPreset {
-    AchromaticPreset {
+) -> Preset<AchromaticLesson> {
+    Preset {
         name,
         description,
         lesson,
@@ -130,7 +120,7 @@ fn preset(
 }
 
 /// The lesson's cases: the notes' example and the edges of each part.
-pub fn presets() -> Vec<AchromaticPreset> {
+pub fn presets() -> Vec<Preset<AchromaticLesson>> {
     let notes = AchromaticLesson::default();
     vec![
         preset(

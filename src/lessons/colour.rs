@@ -8,6 +8,7 @@
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
+use super::Preset;
 use crate::colour::cie::{
     Rule, chromaticity, locus_contains, xyz_from_spectrum, xyz_from_xy, xyz_normalised,
 };
@@ -251,7 +252,7 @@ impl ColourLesson {
 
     /// Loads a preset's light, keeping the student's step, rule and drawing unless the preset
     /// is a drawing itself.
-    pub fn apply(&mut self, preset: &ColourPreset) {
+    pub fn apply(&mut self, preset: &Preset<ColourLesson>) {
         let keep_drawing = preset.lesson.source != Source::Drawn;
         let drawn = std::mem::take(&mut self.drawn);
         let (step_nm, rule) = (self.step_nm, self.rule);
@@ -264,19 +265,12 @@ impl ColourLesson {
     }
 }
 
-/// A prepared light, one click away.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ColourPreset {
-    /// The button's label.
-    pub name: &'static str,
-    /// What the case shows, for the tooltip and the lesson text.
-    pub description: &'static str,
-    /// The lesson state it loads (see [`ColourLesson::apply`]).
-    pub lesson: ColourLesson,
-}
-
-fn preset(name: &'static str, description: &'static str, lesson: ColourLesson) -> ColourPreset {
-    ColourPreset {
+fn preset(
+    name: &'static str,
+    description: &'static str,
+    lesson: ColourLesson,
+) -> Preset<ColourLesson> {
+    Preset {
         name,
         description,
         lesson,
@@ -284,7 +278,7 @@ fn preset(name: &'static str, description: &'static str, lesson: ColourLesson) -
 }
 
 /// The lesson's prepared cases.
-pub fn presets() -> Vec<ColourPreset> {
+pub fn presets() -> Vec<Preset<ColourLesson>> {
     let base = ColourLesson::default();
     let mono = |nm: f64| ColourLesson {
         source: Source::Monochromatic,

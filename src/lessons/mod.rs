@@ -81,6 +81,18 @@ pub fn step_table_title(rows: u64) -> String {
     format!("Step table ({rows} {noun})")
 }
 
+/// A prepared case of a lesson whose case is its whole state `L`, one click away (Transforms,
+/// Viewing, Achromatic light, Colour).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Preset<L> {
+    /// The button's label.
+    pub name: &'static str,
+    /// What the case shows, for the tooltip and the lesson text.
+    pub description: &'static str,
+    /// The lesson state it loads.
+    pub lesson: L,
+}
+
 /// Copying a step table is refused past this many rows (a line may have 2³² of them, a
 /// circle's octant 7.6·10⁸).
 pub const MAX_CSV_ROWS: u64 = 200_000;

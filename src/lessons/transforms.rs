@@ -15,7 +15,7 @@
 use glam::{DMat4, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
-use super::Reasoning;
+use super::{Preset, Reasoning};
 use crate::num;
 use crate::space::affine::{Point, Vector};
 use crate::space::transform::{
@@ -433,7 +433,7 @@ impl TransformLesson {
     }
 
     /// Loads a preset.
-    pub fn apply(&mut self, preset: &TransformPreset) {
+    pub fn apply(&mut self, preset: &Preset<TransformLesson>) {
         *self = preset.lesson.clone();
     }
 }
@@ -457,17 +457,6 @@ pub fn validate_cell(text: &str) -> Result<f64, String> {
     }
 }
 
-/// A prepared case, one click away.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TransformPreset {
-    /// The button's label.
-    pub name: &'static str,
-    /// What the case shows, for the tooltip and the lesson text.
-    pub description: &'static str,
-    /// The whole lesson state it loads.
-    pub lesson: TransformLesson,
-}
-
 /// `d` of the notes' TR vs RT preset: the translation along x.
 pub const TR_D: f64 = 3.0;
 /// θ of the notes' TR vs RT preset, in degrees.
@@ -481,12 +470,12 @@ fn with_steps(kinds: Vec<StepKind>) -> TransformLesson {
 }
 
 /// The lesson's prepared cases.
-pub fn presets() -> Vec<TransformPreset> {
+pub fn presets() -> Vec<Preset<TransformLesson>> {
     let t = |x: f64, y: f64, z: f64| StepKind::Translate { t: [x, y, z] };
     let rz = |angle_deg| StepKind::RotateZ { angle_deg };
     let s = |x: f64, y: f64, z: f64| StepKind::Scale { s: [x, y, z] };
     vec![
-        TransformPreset {
+        Preset {
             name: "TR vs RT",
             description: "The notes' example: T translates by d along x, R = Rz(θ). TR·p \
                           rotates p and then translates it; RT·p translates and then rotates, \
@@ -497,7 +486,7 @@ pub fn presets() -> Vec<TransformPreset> {
                 ..with_steps(vec![t(TR_D, 0.0, 0.0), rz(TR_THETA_DEG)])
             },
         },
-        TransformPreset {
+        Preset {
             name: "Rotate about a point",
             description: "T·R·T⁻¹ turns about (2, 1) instead of the origin: move that point to \
                           the origin, rotate, move it back (read right to left).",
@@ -506,13 +495,13 @@ pub fn presets() -> Vec<TransformPreset> {
                 ..with_steps(vec![t(2.0, 1.0, 0.0), rz(90.0), t(-2.0, -1.0, 0.0)])
             },
         },
-        TransformPreset {
+        Preset {
             name: "Mirror",
             description: "S(−1, 1, 1) mirrors in the y axis: the F reads backwards, which no \
                           rotation can do (the determinant is −1).",
             lesson: with_steps(vec![s(-1.0, 1.0, 1.0)]),
         },
-        TransformPreset {
+        Preset {
             name: "Shear",
             description: "A free matrix with 0.5 in row 1, column 2: x′ = x + 0.5y. Not in \
                           Figure 5, but still affine (last row 0 0 0 1).",
@@ -525,7 +514,7 @@ pub fn presets() -> Vec<TransformPreset> {
                 ],
             }]),
         },
-        TransformPreset {
+        Preset {
             name: "Scale, then rotate",
             description: "Rz·S with a non-uniform S: the F is stretched along x first, then \
                           turned. Reversed (S·Rz), the stretch acts along the turned shape and \
@@ -535,13 +524,13 @@ pub fn presets() -> Vec<TransformPreset> {
                 ..with_steps(vec![rz(45.0), s(2.0, 0.5, 1.0)])
             },
         },
-        TransformPreset {
+        Preset {
             name: "Scale by 0",
             description: "S(0, 1, 1) flattens everything onto the y axis; nothing can undo \
                           that, so the product has no inverse.",
             lesson: with_steps(vec![rz(30.0), s(0.0, 1.0, 1.0)]),
         },
-        TransformPreset {
+        Preset {
             name: "Cube: Rx·Ry",
             description: "The unit cube turned about y and then about x (right to left), with \
                           its own axes carried along.",
@@ -553,7 +542,7 @@ pub fn presets() -> Vec<TransformPreset> {
                 ])
             },
         },
-        TransformPreset {
+        Preset {
             name: "The notes' Y rotation",
             description: "Ry(90°) takes z to x (counterclockwise looking down y). Figure 5 \
                           prints the opposite sign, which takes z to −x.",
@@ -563,7 +552,7 @@ pub fn presets() -> Vec<TransformPreset> {
                 ..with_steps(vec![StepKind::RotateY { angle_deg: 90.0 }])
             },
         },
-        TransformPreset {
+        Preset {
             name: "Points vs vectors",
             description: "T(2, 1, 0) applied to the point (1, 1, 0, 1) and the vector \
                           (1, 1, 0, 0): the point moves, the vector (a direction, w = 0) does not.",

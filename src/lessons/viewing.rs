@@ -11,7 +11,7 @@
 use glam::{DMat3, DVec2, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
-use super::Reasoning;
+use super::{Preset, Reasoning};
 use crate::space::projection::{BehindEye, W_MIN, depth, homogenize, perspective};
 
 /// The range of `d`, the eye's distance from the screen.
@@ -181,7 +181,7 @@ impl ViewingLesson {
     }
 
     /// Loads a preset.
-    pub fn apply(&mut self, preset: &ViewingPreset) {
+    pub fn apply(&mut self, preset: &Preset<ViewingLesson>) {
         *self = preset.lesson.clone();
     }
 }
@@ -248,28 +248,17 @@ pub fn figure6(lesson: &ViewingLesson) -> Figure6 {
     }
 }
 
-/// A prepared case, one click away.
-#[derive(Clone, Debug, PartialEq)]
-pub struct ViewingPreset {
-    /// The button's label.
-    pub name: &'static str,
-    /// What the case shows.
-    pub description: &'static str,
-    /// The whole lesson state it loads.
-    pub lesson: ViewingLesson,
-}
-
 /// The lesson's prepared cases.
-pub fn presets() -> Vec<ViewingPreset> {
+pub fn presets() -> Vec<Preset<ViewingLesson>> {
     let base = ViewingLesson::default();
     vec![
-        ViewingPreset {
+        Preset {
             name: "Default scene",
             description: "Four cubes at depths 1 to 8 behind the screen, eye at d = 4: in \
                           perspective the far cubes shrink, in orthographic they do not.",
             lesson: base.clone(),
         },
-        ViewingPreset {
+        Preset {
             name: "Straddling the eye plane",
             description: "The nearest cube is pushed across z = −d: some of its corners have \
                           w ≤ 0. Dividing by w would fling them to the far side of the screen; \
@@ -282,7 +271,7 @@ pub fn presets() -> Vec<ViewingPreset> {
                 ..base.clone()
             },
         },
-        ViewingPreset {
+        Preset {
             name: "Behind the eye",
             description: "The scene pushed further: the nearest cube is wholly behind the eye \
                           (w < 0 at every corner) and is dropped, the next straddles the eye \
@@ -295,7 +284,7 @@ pub fn presets() -> Vec<ViewingPreset> {
                 ..base.clone()
             },
         },
-        ViewingPreset {
+        Preset {
             name: "Small d: wide angle",
             description: "d = 1: the eye is close to the screen, depth differences dominate and \
                           the near cubes loom large.",
@@ -304,7 +293,7 @@ pub fn presets() -> Vec<ViewingPreset> {
                 ..base.clone()
             },
         },
-        ViewingPreset {
+        Preset {
             name: "Large d: nearly orthographic",
             description: "d = 200: w = z/d + 1 is close to 1 for every cube, so perspective \
                           differs from the orthographic projection only slightly.",
