@@ -1,5 +1,5 @@
-//! The lessons the navigator lists: each is one file implementing [`Lesson`]; their ids,
-//! titles, sections and order come from [`crate::lessons::registry`].
+//! The lessons the navigator lists: each is one file implementing [`Lesson`] and [`Linked`];
+//! their ids, titles, sections and order come from [`crate::lessons::registry`].
 
 pub mod accuracy;
 pub mod achromatic;
@@ -15,6 +15,7 @@ use egui::Key;
 use tiny_skia::Pixmap;
 
 use crate::canvas::palette::CanvasStyle;
+#[cfg(doc)]
 use crate::link::Setup;
 
 /// The four undo methods of [`Lesson`] for a lesson whose undoable state is one field (given as
@@ -39,6 +40,82 @@ macro_rules! snapshot_undo {
     };
 }
 pub(crate) use snapshot_undo;
+
+/// The [`Lesson`] methods the stepped lessons (Lines, Circles) share: the stepper takes the
+/// stepping keys but those a quiz would give away (Space, →, End), and plays; `self.history`
+/// holds the setup only, so undo keeps the stepper position and the quiz score (stepping is
+/// not an edit). The lesson provides `self.decision_count()`, the stepper's last position.
+macro_rules! stepped_tail {
+    () => {
+        fn step_key(&mut self, key: egui::Key) {
+            use egui::Key;
+            let quiz_blocks =
+                self.lesson.quiz.enabled && matches!(key, Key::Space | Key::ArrowRight | Key::End);
+            if !quiz_blocks {
+                let len = self.decision_count();
+                $crate::app::widgets::stepper::step_key(&mut self.lesson.stepper, key, len);
+            }
+        }
+
+        fn end_frame(&mut self, ctx: &egui::Context) {
+            let len = self.decision_count();
+            let quiz = self.lesson.quiz.enabled;
+            $crate::app::widgets::stepper::play(ctx, &mut self.lesson.stepper, len, quiz);
+            self.history.commit_finished(ctx, &self.lesson.setup());
+        }
+
+        fn undo(&mut self) {
+            if let Some(previous) = self.history.undo(&self.lesson.setup()) {
+                self.lesson.apply_setup(previous);
+            }
+        }
+
+        fn redo(&mut self) {
+            if let Some(next) = self.history.redo(&self.lesson.setup()) {
+                self.lesson.apply_setup(next);
+            }
+        }
+
+        fn can_undo(&self) -> bool {
+            self.history.can_undo()
+        }
+
+        fn can_redo(&self) -> bool {
+            self.history.can_redo()
+        }
+    };
+}
+pub(crate) use stepped_tail;
+
+/// The [`Linked`] side of a stepped lesson `$ui` whose link carries `$setup` (its setup and
+/// the step shown): opening one is a single undoable edit of the setup, then the stepper
+/// moved to the linked step, and the view fitted to it again.
+macro_rules! stepped_link {
+    ($ui:ty, $setup:ident) => {
+        impl Linked for $ui {
+            type Setup = $setup;
+
+            fn link_setup(&self) -> $setup {
+                $setup {
+                    setup: self.lesson.setup(),
+                    step: self.lesson.stepper.position,
+                }
+            }
+
+            fn open_setup(&mut self, s: $setup) {
+                self.history.commit(&self.lesson.setup());
+                self.lesson.apply_setup(s.setup);
+                self.lesson.stepper.reset();
+                self.lesson.stepper.position = s.step;
+                self.lesson.clamp();
+                self.history.commit(&self.lesson.setup());
+                self.fit_pending = true;
+                self.note = None;
+            }
+        }
+    };
+}
+pub(crate) use stepped_link;
 
 /// The narrowest the controls panel gets, in points.
 pub const CONTROLS_MIN: f32 = 260.0;
@@ -114,9 +191,15 @@ pub trait Lesson {
     fn can_redo(&self) -> bool;
     /// The canvas as last shown, for PNG export.
     fn export_pixmap(&self) -> Option<Pixmap>;
+}
+
+/// A lesson's side of its link: the setup its [`Setup`] variant holds (the type its
+/// `lesson_table` entry names), which the app wraps and unwraps in one place.
+pub trait Linked {
+    /// What a link to this lesson carries.
+    type Setup;
     /// The setup a link to this lesson carries.
-    fn link_setup(&self) -> Setup;
-    /// Shows an opened link's setup as one undoable edit. The shell passes only this lesson's
-    /// own kind of [`Setup`]; another is ignored.
-    fn open_setup(&mut self, setup: Setup);
+    fn link_setup(&self) -> Self::Setup;
+    /// Shows an opened link's setup, or Reset's, as one undoable edit.
+    fn open_setup(&mut self, setup: Self::Setup);
 }
