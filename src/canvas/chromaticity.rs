@@ -10,8 +10,6 @@
 //! The fill is one scanline pass: each pixmap row crosses the locus polygon an even number of
 //! times, and the pixels between pairs of crossings are inside.
 
-use std::sync::Mutex;
-
 use glam::{DVec2, UVec2};
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, StrokeDash, Transform};
 
@@ -146,27 +144,39 @@ fn polyline(view: &ChromaticityView, points: &[DVec2], close: bool) -> Option<ti
     path.finish()
 }
 
-/// Rasterizes the diagram; `None` for an empty size. The static part (everything but the two
-/// points) is cached for the last size and style, so moving a point costs a copy of the pixmap
-/// rather than a new fill.
-pub fn render(canvas: &ChromaticityCanvas) -> Option<Pixmap> {
-    type Layer = Option<(u32, u32, CanvasStyle, Pixmap)>;
-    static LAYER: Mutex<Layer> = Mutex::new(None);
-    let key = (canvas.width, canvas.height, canvas.style);
-    let cached = LAYER.lock().ok().and_then(|layer| match &*layer {
-        Some((w, h, style, pixmap)) if (*w, *h, *style) == key => Some(pixmap.clone()),
-        _ => None,
-    });
-    let mut pixmap = match cached {
-        Some(pixmap) => pixmap,
-        None => {
-            let layer = render_static(canvas)?;
-            if let Ok(mut slot) = LAYER.lock() {
-                *slot = Some((key.0, key.1, key.2, layer.clone()));
+/// The diagram's static part (everything but the two points) for the last size and style, kept
+/// by the view that draws the diagram: moving a point then costs a copy of the pixmap rather
+/// than a new fill of the locus.
+#[derive(Debug, Default)]
+pub struct ChromaticityLayer {
+    last: Option<(u32, u32, CanvasStyle, Pixmap)>,
+}
+
+impl ChromaticityLayer {
+    /// Rasterizes the diagram, reusing the static part when the size and style are the last
+    /// ones; `None` for an empty size.
+    pub fn render(&mut self, canvas: &ChromaticityCanvas) -> Option<Pixmap> {
+        let key = (canvas.width, canvas.height, canvas.style);
+        let layer = match &self.last {
+            Some((w, h, style, pixmap)) if (*w, *h, *style) == key => pixmap.clone(),
+            _ => {
+                let layer = render_static(canvas)?;
+                self.last = Some((key.0, key.1, key.2, layer.clone()));
+                layer
             }
-            layer
-        }
-    };
+        };
+        Some(with_points(canvas, layer))
+    }
+}
+
+/// Rasterizes the diagram from nothing; `None` for an empty size. A view that draws it
+/// repeatedly keeps a [`ChromaticityLayer`] instead.
+pub fn render(canvas: &ChromaticityCanvas) -> Option<Pixmap> {
+    Some(with_points(canvas, render_static(canvas)?))
+}
+
+/// `layer` (the static part) with the current and picked points drawn on it.
+fn with_points(canvas: &ChromaticityCanvas, mut pixmap: Pixmap) -> Pixmap {
     let palette = Palette::for_style(canvas.style);
     let scale = canvas.style.stroke_scale();
     let view = canvas.view();
@@ -199,7 +209,7 @@ pub fn render(canvas: &ChromaticityCanvas) -> Option<Pixmap> {
             palette.candidate,
         );
     }
-    Some(pixmap)
+    pixmap
 }
 
 /// The diagram without the current and picked points.
@@ -395,11 +405,30 @@ mod tests {
         c.width = 200;
         c.current = Some(DVec2::new(0.2, 0.6));
         let fresh = render_static(&c).expect("non-empty");
-        let first = render(&c).expect("non-empty");
-        let second = render(&c).expect("non-empty");
+        let mut layer = ChromaticityLayer::default();
+        let first = layer.render(&c).expect("non-empty");
+        let second = layer.render(&c).expect("non-empty");
         assert_eq!(first.data(), second.data());
+        assert_eq!(first.data(), render(&c).expect("non-empty").data());
         c.current = None;
-        assert_eq!(render(&c).expect("non-empty").data(), fresh.data());
+        assert_eq!(layer.render(&c).expect("non-empty").data(), fresh.data());
+    }
+
+    #[test]
+    fn the_layer_follows_the_size_and_style() {
+        let mut layer = ChromaticityLayer::default();
+        let mut c = canvas();
+        layer.render(&c).expect("non-empty");
+        c.width = 240;
+        assert_eq!(
+            layer.render(&c).expect("non-empty").data(),
+            render(&c).expect("non-empty").data()
+        );
+        c.style.dark = !c.style.dark;
+        assert_eq!(
+            layer.render(&c).expect("non-empty").data(),
+            render(&c).expect("non-empty").data()
+        );
     }
 
     #[test]

@@ -27,7 +27,7 @@ use crate::app::widgets::matrix::cell_text;
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::staged::{Pictures, Staged};
 use crate::canvas::chromaticity::{
-    ChromaticityCanvas, ChromaticityView, D65_XY, locus_labels, render,
+    ChromaticityCanvas, ChromaticityLayer, ChromaticityView, D65_XY, locus_labels, render,
 };
 use crate::colour::cie::{Rule, STEPS_NM, cmf_1nm};
 use crate::colour::metamer::metamer_pair;
@@ -63,6 +63,8 @@ pub struct ColourUi {
     pub lesson: ColourLesson,
     history: History<ColourLesson>,
     diagram: Preview<ChromaticityCanvas>,
+    /// The diagram's static part, so that moving a point does not refill the locus.
+    diagram_layer: ChromaticityLayer,
     note: Option<String>,
     last_canvas: Option<ChromaticityCanvas>,
     receiver: Receiver,
@@ -95,6 +97,7 @@ impl ColourUi {
             history: History::new(saved.lesson.clone()),
             lesson: saved.lesson,
             diagram: Preview::new("chromaticity-diagram"),
+            diagram_layer: ChromaticityLayer::default(),
             note: None,
             last_canvas: None,
             receiver: Receiver::default(),
@@ -398,7 +401,10 @@ impl ColourUi {
             let pick = |v: f64| ((v * 1000.0).round() / 1000.0).clamp(0.0, 1.0);
             self.lesson.picked_xy = Some([pick(xy.x), pick(xy.y)]);
         }
-        if let Some(texture) = self.diagram.texture(ui.ctx(), &canvas, render) {
+        if let Some(texture) = self
+            .diagram
+            .texture(ui.ctx(), &canvas, |c| self.diagram_layer.render(c))
+        {
             area.paint(ui, texture);
         }
         let text = ui.visuals().text_color();
