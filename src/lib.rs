@@ -39,6 +39,7 @@ pub mod raster;
 pub mod scene;
 pub mod shade;
 pub mod space;
+pub mod shape;
 pub mod work;
 
 #[cfg(feature = "gui")]

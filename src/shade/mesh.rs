@@ -18,7 +18,7 @@ use std::time::SystemTime;
 use glam::DVec3;
 
 use crate::error::Error;
-use crate::scene::{Normals, Shape};
+use crate::shape::{Normals, Shape};
 
 /// The meshes built into rasterlab, usable as `Obj(asset: "name")`: (name, OBJ text).
 pub const BUILT_IN_ASSETS: [(&str, &str); 3] = [
