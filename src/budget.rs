@@ -157,7 +157,6 @@ pub fn try_filled<T: Clone>(value: T, n: usize, what: &str) -> Result<Vec<T>, Er
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::scene::Object;

@@ -948,7 +948,6 @@ pub fn preset(name: &str) -> Option<Scene> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

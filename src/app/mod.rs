@@ -895,7 +895,6 @@ impl eframe::App for RasterlabApp {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

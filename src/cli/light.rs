@@ -374,7 +374,6 @@ pub fn run(args: LightArgs, out: &mut impl Write) -> Result<(), Failure> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

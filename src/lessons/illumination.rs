@@ -529,7 +529,6 @@ impl super::Check for IlluminationLesson {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::scene::{Scene, preset};

@@ -173,7 +173,6 @@ impl<'de> serde::de::Visitor<'de> for AnyLesson {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -407,7 +407,6 @@ pub fn decode(text: &str) -> Result<Opened, String> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use glam::IVec2;
 

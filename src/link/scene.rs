@@ -136,7 +136,6 @@ fn apply(value: &mut Value, patch: &Value) -> Result<(), String> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -426,7 +426,6 @@ pub fn averaged_normals(mesh: &Mesh) -> Vec<DVec3> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

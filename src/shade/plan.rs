@@ -292,7 +292,6 @@ fn no_overlap(scene: &Scene) -> bool {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::scene::{Light, Technique, preset};

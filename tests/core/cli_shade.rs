@@ -1,7 +1,5 @@
 //! The `rasterlab light`, `render` and `plan` commands, run as a user would.
 
-#![allow(clippy::unwrap_used)]
-
 use std::io::Write;
 use std::process::{Command, Output, Stdio};
 
@@ -17,18 +15,18 @@ fn rasterlab(args: &[&str], stdin: Option<&str>) -> Output {
         child
             .stdin
             .take()
-            .unwrap()
+            .expect("stdin is piped")
             .write_all(text.as_bytes())
-            .unwrap();
+            .expect("the binary reads its input");
     }
     drop(child.stdin.take());
-    child.wait_with_output().unwrap()
+    child.wait_with_output().expect("the binary ends")
 }
 
 fn temp_dir(name: &str) -> std::path::PathBuf {
     let dir =
         std::env::temp_dir().join(format!("rasterlab-cli-shade-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
     dir
 }
 
@@ -312,7 +310,7 @@ fn spheres(dir: &std::path::Path, count: usize, stacks: u32, slices: u32) -> Str
         sphere.repeat(count)
     );
     let path = dir.join(format!("{count}x{stacks}x{slices}.ron"));
-    std::fs::write(&path, text).unwrap();
+    std::fs::write(&path, text).expect("the scene file is written");
     path.to_string_lossy().into_owned()
 }
 
@@ -368,7 +366,7 @@ fn with_memory_limit(kib: u64, args: &[&str]) -> Output {
             quoted.join(" ")
         ))
         .output()
-        .unwrap()
+        .expect("the shell runs")
 }
 
 #[test]

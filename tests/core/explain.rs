@@ -1,8 +1,6 @@
 //! The explanations read headless: the substituted numbers are the algorithm's, quiz mode hides
 //! what gives the answer away, and the shown numbers evaluate to the shown result.
 
-#![allow(clippy::unwrap_used)]
-
 use glam::{DVec3, IVec2};
 use proptest::prelude::*;
 use rasterlab::lessons::circles::{CircleSetup, compare_variants};
@@ -343,7 +341,7 @@ fn check_substitutions(e: &Explanation) -> Result<(), String> {
                 continue;
             }
             let parts: Vec<&str> = text.split(" = ").collect();
-            let shown = parts.last().unwrap();
+            let shown = parts.last().expect("split yields a part");
             let result: f64 = shown.parse().map_err(|_| format!("no result: {text}"))?;
             let decimals = shown.split_once('.').map_or(0, |(_, f)| f.len());
             let unit = 10f64.powi(-(decimals as i32));

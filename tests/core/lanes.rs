@@ -2,8 +2,6 @@
 //! under every technique and specular model, and close in linear light on random lights,
 //! materials and points, the hard cases among them.
 
-#![allow(clippy::unwrap_used)]
-
 use glam::DVec3;
 use proptest::prelude::*;
 use rasterlab::scene::{

@@ -2,8 +2,6 @@
 //! is a function of the two scenes, and the re-shaded picture is the full render's, bit for
 //! bit, for every preset and every lighting field.
 
-#![allow(clippy::unwrap_used)]
-
 use rasterlab::scene::{
     LightKind, Output, Overflow, Scene, Shading, SpecularModel, Technique, presets,
 };

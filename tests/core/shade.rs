@@ -1,8 +1,6 @@
 //! The scene renderer's public behaviour: the plan's skips are real and exact, lighting agrees
 //! with the `light` command (OpenGL's equation), and the hard cases stay defined.
 
-#![allow(clippy::unwrap_used)]
-
 use glam::{DVec3, IVec2};
 use rasterlab::cli::light_case;
 use rasterlab::scene::{
@@ -45,7 +43,7 @@ fn scenes() -> Vec<(String, Scene)> {
             out.push((format!("{name} {shading:?}"), s));
         }
     }
-    let base = rasterlab::scene::preset("phong_sphere").unwrap();
+    let base = rasterlab::scene::preset("phong_sphere").expect("a shipped scene");
     for technique in Technique::ALL {
         let mut s = base.clone();
         s.technique = technique;
@@ -389,7 +387,7 @@ fn flat_against_phong(scene: &Scene) -> u8 {
     let shaded = |shading| {
         let mut s = scene.clone();
         s.shading = shading;
-        render(&s, 48, 48).unwrap().pixmap
+        render(&s, 48, 48).expect("the scene renders").pixmap
     };
     let (flat, phong) = (shaded(Shading::Flat), shaded(Shading::Phong));
     flat.pixels()
@@ -403,10 +401,10 @@ fn flat_against_phong(scene: &Scene) -> u8 {
             ]
             .into_iter()
             .max()
-            .unwrap()
+            .unwrap_or(0)
         })
         .max()
-        .unwrap()
+        .expect("the pictures have pixels")
 }
 
 #[test]
@@ -515,7 +513,7 @@ fn a_scene_file_past_the_work_budget_is_refused_by_load_and_by_its_bytes() {
 
 /// The object's pixels of a prepared scene seen one way, as sRGB codes.
 fn object_pixels(scene: &Scene, look: rasterlab::lessons::illumination::Look) -> Vec<[u8; 3]> {
-    let render = render(&look.apply(scene), 128, 128).unwrap();
+    let render = render(&look.apply(scene), 128, 128).expect("the scene renders");
     let width = render.pixmap.width() as usize;
     render
         .pixmap
