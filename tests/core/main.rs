@@ -3,12 +3,12 @@
 
 mod accuracy;
 mod circles;
-mod cli;
 mod cli_bench;
 mod cli_color;
 mod cli_numbers;
 mod cli_shade;
 mod cli_transform;
+mod cli_trace;
 mod colour;
 mod explain;
 mod lanes;

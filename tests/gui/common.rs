@@ -28,3 +28,19 @@ pub fn click_at(harness: &Harness<'static, RasterlabApp>, pos: egui::Pos2) {
     harness.drag_at(pos);
     harness.drop_at(pos);
 }
+
+/// Runs frames until no preview of the lesson is rendering in the background.
+pub fn settle(harness: &mut Harness<'static, RasterlabApp>, busy: fn(&RasterlabApp) -> bool) {
+    for _ in 0..4000 {
+        // Finished background renders wake the UI, so a frame may not settle at once.
+        let _ = harness.try_run();
+        if !busy(harness.state()) {
+            let _ = harness.try_run();
+            if !busy(harness.state()) {
+                return;
+            }
+        }
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    panic!("the previews did not finish rendering");
+}

@@ -3,10 +3,13 @@
 #![cfg(feature = "gui")]
 
 mod accuracy;
+mod achromatic;
+mod colour;
 mod common;
+mod illumination;
 mod input;
 mod lessons;
-mod light;
 mod links;
-mod shade;
-mod space;
+mod shading;
+mod transforms;
+mod viewing;

@@ -1,14 +1,13 @@
-//! The Transforms and Viewing lessons driven through egui_kittest.
+//! The Transforms lesson driven through egui_kittest.
 
-use crate::common::{click_at, harness_at};
+use crate::common::harness_at;
 use egui::{Key, Modifiers, Vec2};
-use egui_kittest::kittest::{NodeT, Queryable};
+use egui_kittest::kittest::Queryable;
 use glam::DVec3;
 use rasterlab::lessons::registry::LessonId;
 use rasterlab::space::transform::{rotation_z_deg, translation};
 
 const TRANSFORMS: LessonId = LessonId::Transforms;
-const VIEWING: LessonId = LessonId::Viewing;
 
 fn close(a: glam::DMat4, b: glam::DMat4) -> bool {
     a.abs_diff_eq(b, 1e-12)
@@ -77,33 +76,11 @@ fn nan_typed_into_a_matrix_cell_is_refused_and_the_value_kept() {
 }
 
 #[test]
-fn the_viewing_lesson_clips_a_cube_behind_the_eye_instead_of_dividing() {
-    let mut harness = harness_at(VIEWING, Vec2::new(1280.0, 900.0));
-    harness.get_by_label("Behind the eye").click();
-    harness.run();
-    let perspective = harness
-        .get_by_label_contains("perspective view of")
-        .accesskit_node()
-        .label()
-        .unwrap_or_default();
-    assert!(
-        !perspective.contains("0 edges clipped at the near plane, 0 dropped"),
-        "some edges are clipped or dropped: {perspective}"
-    );
-}
-
-#[test]
 fn snapshot_of_the_transforms_lesson_tr_vs_rt() {
     let mut harness = harness_at(TRANSFORMS, Vec2::new(1280.0, 820.0));
     harness.get_by_label("TR vs RT").click();
     harness.run();
     harness.snapshot("transforms_tr_vs_rt");
-}
-
-#[test]
-fn snapshot_of_the_viewing_lesson() {
-    let mut harness = harness_at(VIEWING, Vec2::new(1280.0, 820.0));
-    harness.snapshot("viewing_default");
 }
 
 /// The product animation plays each factor once and stops on the whole product, so the app
@@ -136,40 +113,4 @@ fn the_product_animation_plays_once_and_stops() {
             .is_some(),
         "Play at the end starts again"
     );
-}
-
-/// Clicking a vertex's image in either view picks it, and the slider follows.
-#[test]
-fn clicking_a_vertex_in_either_view_picks_it() {
-    use rasterlab::canvas::palette::CanvasStyle;
-    use rasterlab::canvas::viewing::ViewCanvas;
-    use rasterlab::lessons::viewing::{Projection, scene_vertices};
-
-    let mut harness = harness_at(VIEWING, Vec2::new(1280.0, 900.0));
-    for (projection, name, vertex) in [
-        (Projection::Orthographic, "orthographic view of", 13),
-        (Projection::Perspective, "perspective view of", 26),
-    ] {
-        let rect = harness.get_by_label_contains(name).rect();
-        let lesson = harness.state().viewing.lesson.clone();
-        assert_ne!(lesson.picked, vertex);
-        let canvas = ViewCanvas {
-            width: rect.width().round() as u32,
-            height: rect.height().round() as u32,
-            style: CanvasStyle::default(),
-            lesson: lesson.clone(),
-            projection,
-        };
-        let p = scene_vertices(&lesson)[vertex];
-        let s = canvas.screen_from_model(p).expect("in front of the eye");
-        // The harness draws one pixmap pixel per point; a click 3 points off still picks.
-        let at = rect.min + Vec2::new(s.x as f32 + 3.0, s.y as f32 - 2.0);
-        click_at(&harness, at);
-        harness.run();
-        assert_eq!(harness.state().viewing.lesson.picked, vertex, "{name}");
-        assert!(
-            harness.query_by_value(&vertex.to_string()).is_some(),
-            "the slider shows vertex {vertex}"
-        );
-    }
 }

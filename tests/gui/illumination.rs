@@ -1,6 +1,6 @@
-//! The Illumination and Shading lessons driven through egui_kittest.
+//! The Illumination lesson driven through egui_kittest.
 
-use crate::common::{click_at, harness_at};
+use crate::common::{click_at, harness_at, settle};
 use egui::{Role, Vec2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::{NodeT, Queryable};
@@ -8,30 +8,9 @@ use rasterlab::app::RasterlabApp;
 use rasterlab::lessons::registry::LessonId;
 
 const ILLUMINATION: LessonId = LessonId::Illumination;
-const SHADING: LessonId = LessonId::Shading;
-
-/// Runs frames until no preview of the lesson is rendering in the background.
-fn settle(harness: &mut Harness<'static, RasterlabApp>, busy: fn(&RasterlabApp) -> bool) {
-    for _ in 0..4000 {
-        // Finished background renders wake the UI, so a frame may not settle at once.
-        let _ = harness.try_run();
-        if !busy(harness.state()) {
-            let _ = harness.try_run();
-            if !busy(harness.state()) {
-                return;
-            }
-        }
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
-    panic!("the previews did not finish rendering");
-}
 
 fn illumination_busy(app: &RasterlabApp) -> bool {
     app.illumination.rendering() || app.illumination.shown_render().is_none()
-}
-
-fn shading_busy(app: &RasterlabApp) -> bool {
-    app.shading.rendering() || app.shading.shown() < 3
 }
 
 /// The Illumination lesson on the `techniques` scene under technique #7, the notes' formula,
@@ -165,41 +144,16 @@ fn clicking_the_picture_takes_its_colour_apart() {
 }
 
 #[test]
-fn the_shading_lesson_steps_through_one_triangle() {
-    let mut harness = harness_at(SHADING, Vec2::new(1280.0, 900.0));
-    settle(&mut harness, shading_busy);
-    for _ in 0..3 {
-        harness.get_by_role_and_label(Role::Button, "Step").click();
-        harness.run();
-    }
-    assert_eq!(harness.state().shading.lesson.stepper.position, 3);
-    assert!(
-        harness
-            .query_by_label_contains("the span covers pixels")
-            .is_some(),
-        "the third step of the first scanline is its span"
-    );
-}
-
-#[test]
 fn snapshot_of_the_illumination_lesson() {
     let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 820.0));
     settle(&mut harness, illumination_busy);
     harness.snapshot("illumination_phong_sphere");
 }
 
-#[test]
-fn snapshot_of_the_shading_lesson() {
-    let mut harness = harness_at(SHADING, Vec2::new(1280.0, 820.0));
-    settle(&mut harness, shading_busy);
-    harness.snapshot("shading_mach_bands");
-}
-
 /// Under OpenGL the notes' k coefficients cannot change the picture, so their sliders are off;
 /// technique #3 reads k_a and k_d, and turns those two on (and not k_s).
 #[test]
 fn sliders_a_technique_does_not_read_are_disabled() {
-    use egui_kittest::kittest::NodeT;
     let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 3000.0));
     let disabled = |harness: &Harness<'static, RasterlabApp>, label: &str| {
         let nodes: Vec<bool> = harness

@@ -1,4 +1,4 @@
-//! The `rasterlab trace line` command, run as a user would.
+//! The `rasterlab trace line` and `trace circle` commands, run as a user would.
 
 use glam::IVec2;
 use rasterlab::raster::circle::{CircleTrace, CircleVariant};

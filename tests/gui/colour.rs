@@ -1,0 +1,58 @@
+//! The Colour lesson driven through egui_kittest.
+
+use crate::common::harness_at;
+use egui::Vec2;
+use egui_kittest::kittest::Queryable;
+use rasterlab::lessons::registry::LessonId;
+
+const COLOUR: LessonId = LessonId::Colour;
+
+#[test]
+fn a_deep_blue_is_flagged_out_of_gamut() {
+    let mut harness = harness_at(COLOUR, Vec2::new(1280.0, 900.0));
+    harness.get_by_label("Deep blue 460 nm").click();
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("Out of gamut: a component is negative")
+            .is_some()
+    );
+}
+
+#[test]
+fn snapshot_of_the_colour_lesson() {
+    let mut harness = harness_at(COLOUR, Vec2::new(1280.0, 820.0));
+    harness.snapshot("colour_580nm");
+}
+
+/// The chromaticity diagram is numbered on both axes, and the black-and-white receiver's four
+/// pictures and their captions fit the panel or scroll into it (the I and Q captions fell off
+/// its bottom).
+#[test]
+fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
+    for size in [Vec2::new(1024.0, 700.0), Vec2::new(1920.0, 1080.0)] {
+        let mut harness = harness_at(COLOUR, size);
+        let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
+        for tenths in 0..=8 {
+            let text = format!("0.{tenths}");
+            let number = harness
+                .query_all_by_label(&text)
+                .find(|n| diagram.expand(40.0).contains(n.rect().center()));
+            assert!(number.is_some(), "{text} on the diagram's axes at {size:?}");
+        }
+        let window = egui::Rect::from_min_size(egui::Pos2::ZERO, size);
+        for caption in ["colour", "Y (luma)", "I (orange–cyan)", "Q (purple–green)"] {
+            harness
+                .get_by_role_and_label(egui::Role::Label, caption)
+                .scroll_to_me();
+            harness.run();
+            let rect = harness
+                .get_by_role_and_label(egui::Role::Label, caption)
+                .rect();
+            assert!(
+                window.contains_rect(rect),
+                "{caption} at {rect:?} is inside the window at {size:?}"
+            );
+        }
+    }
+}
