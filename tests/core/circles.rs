@@ -157,7 +157,7 @@ fn any_center_for(r: i64) -> impl Strategy<Value = IVec2> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(crate::proptest_config_with_cases(300))]
 
     #[test]
     fn circles_up_to_radius_2000_satisfy_every_property((r, center) in (0..=2000i64).prop_flat_map(|r| (Just(r), any_center_for(r)))) {

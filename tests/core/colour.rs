@@ -352,6 +352,7 @@ fn yiq_inverse_is_exact() {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     #[test]
     fn yiq_round_trips(r in 0.0f64..=1.0, g in 0.0f64..=1.0, b in 0.0f64..=1.0) {
         let rgb = DVec3::new(r, g, b);

@@ -21,6 +21,7 @@ fn shown(e: &Explanation, quiz: bool) -> String {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     #[test]
     fn line_explanations_carry_the_trace_s_numbers(
         from in prop::array::uniform2(-50i32..50),
@@ -442,6 +443,7 @@ fn rounded_n_dot_h_under_the_power_40_reproduces_the_result() {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     #[test]
     fn shown_numbers_evaluate_to_the_shown_result(
         technique in prop::sample::select(Technique::ALL.to_vec()),

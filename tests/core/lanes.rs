@@ -161,7 +161,7 @@ fn point() -> impl Strategy<Value = [f64; 3]> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(300))]
+    #![proptest_config(crate::proptest_config_with_cases(300))]
 
     /// Each lane gives the reference's colour within 1e-4 of the larger of 1 and the
     /// colour, whatever the light, the material and the points (a point on the light, at
@@ -252,7 +252,7 @@ fn stretch() -> impl Strategy<Value = f64> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(48))]
+    #![proptest_config(crate::proptest_config_with_cases(48))]
 
     /// The lanes on hard geometry: a sphere or cube stretched to slivers, far away or through
     /// the near plane, seen at a grazing angle. Nothing panics, every pixel is opaque, and the
@@ -301,6 +301,7 @@ fn sum() -> impl Strategy<Value = f32> {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     /// The lanes' overflow rule is the reference's (`lighting::apply_overflow`), NaN, ∞ and
     /// negative sums among the inputs.
     #[test]

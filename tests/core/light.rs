@@ -63,6 +63,7 @@ fn invalid_levels_say_why() {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     #[test]
     fn ladders_are_finite_and_increasing(i0 in 1e-9f64..0.999_999, k in 2u32..=MAX_LEVELS) {
         let levels = Levels::try_new(i0, k).expect("valid");

@@ -90,7 +90,7 @@ fn sorted(mut pixels: Vec<IVec2>) -> Vec<(i32, i32)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(400))]
+    #![proptest_config(crate::proptest_config_with_cases(400))]
 
     #[test]
     fn small_lines_satisfy_every_property(from in small_point(), to in small_point(), tie in tie_rule()) {

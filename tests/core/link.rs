@@ -292,7 +292,7 @@ fn setup() -> impl Strategy<Value = Setup> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(400))]
+    #![proptest_config(crate::proptest_config_with_cases(400))]
 
     #[test]
     fn every_setup_round_trips_through_its_link(setup in setup(), options in options()) {

@@ -55,6 +55,7 @@ fn basic() -> impl Strategy<Value = Factor> {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     #[test]
     fn rotations_are_orthonormal_with_determinant_1(a in -1e4..1e4f64, b in -1e4..1e4f64, c in -1e4..1e4f64) {
         for r in [rotation_x_deg(a), rotation_y_deg(b), rotation_z_deg(c),
