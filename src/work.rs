@@ -8,6 +8,9 @@
 //! **Invariant.** Slicing never changes the result: a task's output depends only on its input,
 //! never on how many steps ran in one call, and the fraction it reports never decreases.
 
+use std::sync::Arc;
+use std::sync::atomic::{AtomicBool, Ordering};
+
 /// Where a task stands after a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Step<T> {
@@ -114,6 +117,43 @@ impl<T: Task, U, F: FnMut(T::Output) -> U> Task for Map<T, F> {
     }
 }
 
+/// `task`, waiting before its first step for as long as `hold` is set: a test can keep a job
+/// running across as many frames as it likes, however fast the machine, then let it go. Once
+/// the task has begun, the hold no longer matters (the fraction done never goes back).
+pub fn held<T: Task>(task: T, hold: Arc<AtomicBool>) -> Held<T> {
+    Held {
+        task,
+        hold,
+        begun: false,
+    }
+}
+
+/// A task that waits to begin (see [`held`]).
+pub struct Held<T> {
+    task: T,
+    hold: Arc<AtomicBool>,
+    begun: bool,
+}
+
+impl<T: Task> Task for Held<T> {
+    type Output = T::Output;
+
+    fn step(&mut self) -> Step<T::Output> {
+        if !self.begun && self.hold.load(Ordering::Acquire) {
+            // On a thread, a nap rather than a spin; in a browser, `waiting` lets the frame go.
+            #[cfg(not(target_arch = "wasm32"))]
+            std::thread::sleep(std::time::Duration::from_millis(1));
+            return Step::Pending(0.0);
+        }
+        self.begun = true;
+        self.task.step()
+    }
+
+    fn waiting(&self) -> bool {
+        (!self.begun && self.hold.load(Ordering::Acquire)) || self.task.waiting()
+    }
+}
+
 /// Runs `first` and then `second`, yielding both results; each is half of the fraction done.
 pub fn pair<A: Task, B: Task>(first: A, second: B) -> Pair<A, B> {
     Pair {
@@ -215,6 +255,22 @@ pub(crate) mod tests {
         assert_eq!(both, Some((285, 14)));
         let doubled = run(&mut map(Squares::new(10, 3), |s| 2 * s), |_| true);
         assert_eq!(doubled, Some(570));
+    }
+
+    #[test]
+    fn a_held_task_begins_only_when_let_go_and_is_not_held_again() {
+        let hold = Arc::new(AtomicBool::new(true));
+        let mut task = held(Squares::new(10, 3), hold.clone());
+        for _ in 0..3 {
+            assert_eq!(task.step(), Step::Pending(0.0));
+            assert!(task.waiting(), "a held task lets a browser's frame go");
+        }
+        assert_eq!(task.task.steps, 0, "nothing ran while held");
+        hold.store(false, Ordering::Release);
+        assert_eq!(task.step(), Step::Pending(0.3));
+        hold.store(true, Ordering::Release);
+        assert!(!task.waiting());
+        assert_eq!(run(&mut task, |_| true), Some(285));
     }
 
     #[test]

@@ -12,24 +12,31 @@ fn a_quick_measurement_fills_the_table_while_frames_keep_coming() {
     let mut harness = harness_at(ACCURACY, Vec2::new(1280.0, 900.0));
     harness.get_by_label("lines").click();
     harness.run();
+    // Held before its first step, the measurement runs for as many frames as the test likes,
+    // on any machine; a UI that waited for it would never draw the frames below.
+    harness.state_mut().accuracy.hold_measurements(true);
     harness
         .get_by_role_and_label(Role::Button, "Measure")
         .click();
-    harness.step();
-    assert!(
-        harness.state().accuracy.measuring(),
-        "the work runs in the background"
-    );
-    let mut frames = 0;
+    for frame in 0..3 {
+        harness.step();
+        assert!(
+            harness.state().accuracy.measuring(),
+            "frame {frame} came while the measurement ran in the background"
+        );
+    }
+    harness.state_mut().accuracy.hold_measurements(false);
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(300);
     while harness.state().accuracy.measuring() {
         // One frame at a time: each returns at once, however long the measurement takes.
         harness.step();
-        frames += 1;
         std::thread::sleep(std::time::Duration::from_millis(2));
-        assert!(frames < 100_000, "the measurement finishes");
+        assert!(
+            std::time::Instant::now() < deadline,
+            "the measurement finishes"
+        );
     }
     harness.step();
-    assert!(frames > 1, "frames kept coming while it ran ({frames})");
     let rows = harness.state().accuracy.rows().expect("the rows arrived");
     let names: Vec<&str> = rows.iter().map(|r| r.variant.as_str()).collect();
     for variant in ["midpoint", "DDA f32", "Wu"] {

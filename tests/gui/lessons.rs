@@ -2,7 +2,7 @@
 
 use egui::{Key, Modifiers, Pos2, Role, Vec2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use glam::{DVec2, IVec2};
 use rasterlab::app::RasterlabApp;
 use rasterlab::lessons::registry::LessonId;
@@ -31,6 +31,40 @@ fn canvas_point(harness: &Harness<'static, RasterlabApp>, p: IVec2) -> Pos2 {
     rect.min + Vec2::new(s.x as f32, s.y as f32)
 }
 
+/// The cells of the step table's row `k` as drawn, left to right: the labels level with the
+/// label `k` nearest below the table's "k" header, in its column.
+fn step_table_row(harness: &Harness<'static, RasterlabApp>, k: &str) -> Vec<String> {
+    let text = |n: &egui_kittest::Node<'_>| n.accesskit_node().value().unwrap_or_default();
+    let labels: Vec<_> = harness.query_all_by_role(Role::Label).collect();
+    let choice = labels
+        .iter()
+        .find(|n| text(n) == "choice")
+        .expect("the step table's choice header")
+        .rect();
+    let k_header = labels
+        .iter()
+        .filter(|n| text(n) == "k")
+        .map(|n| n.rect())
+        .find(|r| (r.center().y - choice.center().y).abs() < 1.0)
+        .expect("the step table's k header");
+    let cell = labels
+        .iter()
+        .filter(|n| text(n) == k)
+        .map(|n| n.rect())
+        .filter(|r| {
+            r.center().y > k_header.max.y && (r.center().x - k_header.center().x).abs() < 1.0
+        })
+        .min_by(|a, b| a.center().y.total_cmp(&b.center().y))
+        .unwrap_or_else(|| panic!("row k = {k} in the step table"));
+    let mut row: Vec<_> = labels
+        .iter()
+        .filter(|n| (n.rect().center().y - cell.center().y).abs() < 1.0)
+        .map(|n| (n.rect().min.x, text(n)))
+        .collect();
+    row.sort_by(|a, b| a.0.total_cmp(&b.0));
+    row.into_iter().map(|(_, t)| t).collect()
+}
+
 #[test]
 fn three_steps_fill_three_table_rows_with_their_d_values() {
     let mut harness = harness();
@@ -40,15 +74,9 @@ fn three_steps_fill_three_table_rows_with_their_d_values() {
     assert_eq!(harness.state().lines.lesson.stepper.position, 3);
     // The Figure 1 case (0,0)→(8,3): d = −2, 4, −6 for the first three decisions.
     for (k, d, choice) in [("0", "-2", "E"), ("1", "4", "NE"), ("2", "-6", "E")] {
-        assert!(
-            harness.query_all_by_label(k).next().is_some(),
-            "row k = {k}"
-        );
-        assert!(
-            harness.query_all_by_label(d).next().is_some(),
-            "d = {d} in the table"
-        );
-        assert!(harness.query_all_by_label(choice).next().is_some());
+        let row = step_table_row(&harness, k);
+        assert_eq!(row.len(), 5, "k, x, y, d, choice in row {k}: {row:?}");
+        assert_eq!((row[3].as_str(), row[4].as_str()), (d, choice), "row {k}");
     }
     assert!(harness.query_by_label("Step table (3 decisions)").is_some());
     harness
@@ -263,7 +291,6 @@ fn the_first_page_lists_every_lesson_and_opens_the_one_chosen() {
 /// button named after the current state.
 #[test]
 fn the_theme_control_is_a_dark_theme_toggle() {
-    use egui_kittest::kittest::NodeT;
     let mut harness = harness();
     assert!(harness.query_by_label("Light").is_none());
     let toggled = |harness: &Harness<'static, RasterlabApp>| {

@@ -16,9 +16,19 @@ fn the_viewing_lesson_clips_a_cube_behind_the_eye_instead_of_dividing() {
         .get_by_label_contains("perspective view of")
         .accesskit_node()
         .label()
-        .unwrap_or_default();
+        .expect("the perspective view describes itself");
+    // "perspective view of N cubes, C edges clipped at the near plane, D dropped"
+    let count = |part: usize| -> u32 {
+        perspective
+            .split(", ")
+            .nth(part)
+            .and_then(|p| p.split(' ').next())
+            .and_then(|n| n.parse().ok())
+            .unwrap_or_else(|| panic!("no count in part {part} of {perspective:?}"))
+    };
+    let (clipped, dropped) = (count(1), count(2));
     assert!(
-        !perspective.contains("0 edges clipped at the near plane, 0 dropped"),
+        clipped + dropped > 0,
         "some edges are clipped or dropped: {perspective}"
     );
 }

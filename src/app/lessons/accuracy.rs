@@ -4,6 +4,7 @@
 //! background with a progress bar and Cancel; results export as CSV, the plot as PNG.
 
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
 
 use egui::{Color32, Key, RichText};
@@ -21,6 +22,7 @@ use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::widgets::layout::labelled;
 use crate::lessons::Check;
 use crate::link::Setup;
+use crate::work::held;
 
 /// What the lesson saves between runs: which topic and error metric are shown, and the export
 /// folder. Measurements are not saved: they belong to the machine and the moment.
@@ -78,6 +80,8 @@ pub struct AccuracyUi {
     plot_rect: Option<egui::Rect>,
     /// Space asked for a measurement; started by the next `controls_ui`, which has the context.
     measure_requested: bool,
+    /// While set, a measurement started waits before its first step (see `hold_measurements`).
+    hold: Arc<AtomicBool>,
 }
 
 impl AccuracyUi {
@@ -91,6 +95,7 @@ impl AccuracyUi {
             message: Arc::new(Mutex::new(None)),
             plot_rect: None,
             measure_requested: false,
+            hold: Arc::default(),
         }
     }
 
@@ -106,6 +111,13 @@ impl AccuracyUi {
     /// The shown topic's measured rows, once measured (for tests).
     pub fn rows(&self) -> Option<&[Row]> {
         self.page().rows.as_deref()
+    }
+
+    /// Makes the measurements started from now on wait before their first step until this is
+    /// called with `false` (for tests: one then outlasts any number of frames, however fast the
+    /// machine).
+    pub fn hold_measurements(&mut self, held: bool) {
+        self.hold.store(held, Ordering::Release);
     }
 
     /// Whether the shown topic is being measured (for tests).
@@ -132,7 +144,8 @@ impl AccuracyUi {
     fn start(&mut self, ctx: &egui::Context) {
         let (topic, quick) = (self.topic, self.quick);
         let label = format!("Measuring {} variants…", topic.name());
-        self.page_mut().job = Some(Job::start(ctx, label, Measurement::new(topic, quick)));
+        let measurement = held(Measurement::new(topic, quick), self.hold.clone());
+        self.page_mut().job = Some(Job::start(ctx, label, measurement));
     }
 
     fn poll(&mut self) {
