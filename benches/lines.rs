@@ -3,21 +3,14 @@
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use glam::IVec2;
+use rasterlab::accuracy::lines::segments;
 use rasterlab::raster::line::{LineTrace, TieRule, draw_line};
 use std::hint::black_box;
 
-/// Lines in all octants within a 1024×1024 frame, from a fixed linear congruential sequence.
+/// Lines in all octants within a 1024×1024 frame, from a fixed seed: the accuracy lesson's
+/// segments, which the peers bench draws too.
 fn lines(count: usize) -> Vec<(IVec2, IVec2)> {
-    let mut state = 0x2545_f491_u64;
-    let mut next = move || {
-        state = state
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        ((state >> 33) % 1024) as i32
-    };
-    (0..count)
-        .map(|_| (IVec2::new(next(), next()), IVec2::new(next(), next())))
-        .collect()
+    segments(count, 0x2545_f491)
 }
 
 fn bench_lines(c: &mut Criterion) {

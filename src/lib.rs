@@ -35,6 +35,7 @@ pub mod lessons;
 pub mod light;
 pub mod link;
 pub mod num;
+pub mod random;
 pub mod raster;
 pub mod scene;
 pub mod shade;

@@ -21,13 +21,14 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Offer, SplitMix64, Variant};
+use super::{Offer, Variant};
 use crate::colour::cie::{
     CMF_FIRST_NM, CMF_LAST_NM, LUMINOUS_EFFICACY, Rule, STEPS_NM, chromaticity, cmf_1nm,
     xyz_from_spectrum,
 };
 use crate::colour::rgb::{srgb_decode, srgb8_from_linear};
 use crate::colour::spectrum::Spectrum;
+use crate::random::SplitMix64;
 use crate::work::once;
 
 /// The reference grid's step, nm.

@@ -29,7 +29,8 @@
 use glam::{DVec2, IVec2};
 use tiny_skia::{Paint, PathBuilder, Pixmap, Stroke, Transform};
 
-use super::{Offer, SplitMix64, Variant};
+use super::{Offer, Variant};
+use crate::random::SplitMix64;
 use crate::raster::line::{LineTrace, TieRule, draw_line};
 use crate::work::{Step, Task};
 

@@ -20,7 +20,8 @@
 
 use glam::{DMat3, DMat4, DQuat, DVec3, Mat3, Mat4, Vec3};
 
-use super::{Offer, SplitMix64, Variant};
+use super::{Offer, Variant};
+use crate::random::SplitMix64;
 use crate::space::transform::{
     DRIFT_AXIS, orthonormality_error, orthonormality_error_f32, reorthonormalize,
     reorthonormalize_f32,
