@@ -26,7 +26,7 @@
 //!
 //! The other lessons' inputs have their bounds where they are computed: a line or circle is
 //! stepped, never drawn whole (a window shows its part of it), a picture's decoded pixels
-//! ([`crate::light::halftone::MAX_DECODED_PIXELS`]), a text file's bytes
+//! ([`crate::achromatic::halftone::MAX_DECODED_PIXELS`]), a text file's bytes
 //! ([`crate::input::MAX_TEXT_BYTES`]); docs/ranges.md lists them all.
 //!
 //! Buffers sized from input are also reserved fallibly ([`try_vec`], [`try_filled`]): a machine

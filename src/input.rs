@@ -15,7 +15,7 @@ use crate::Error;
 pub const MAX_TEXT_BYTES: u64 = 64 << 20;
 
 /// The largest picture file rasterlab reads: 256 MiB, far beyond a photograph of the largest
-/// size decoded ([`crate::light::halftone::MAX_DECODED_PIXELS`]).
+/// size decoded ([`crate::achromatic::halftone::MAX_DECODED_PIXELS`]).
 pub const MAX_PICTURE_BYTES: u64 = 256 << 20;
 
 /// Opens `path` for reading if it is a regular file (a link to one is followed); a FIFO, a

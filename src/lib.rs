@@ -23,6 +23,7 @@
 //! - Intensities in the core are linear light, 0 (black) to 1 (white); only a pixmap encodes.
 
 pub mod accuracy;
+pub mod achromatic;
 pub mod budget;
 pub mod canvas;
 #[cfg(not(target_arch = "wasm32"))]
@@ -32,18 +33,22 @@ pub mod error;
 pub mod export;
 pub mod input;
 pub mod lessons;
-pub mod light;
 pub mod link;
 pub mod num;
 pub mod random;
 pub mod raster;
 pub mod scene;
 pub mod shade;
-pub mod space;
 pub mod shape;
+pub mod space;
 pub mod work;
 
 #[cfg(feature = "gui")]
 pub mod app;
 
 pub use error::Error;
+
+// The Achromatic lesson's old module name, for src/shade/render.rs until its split into a
+// folder lands; then its three paths say `crate::achromatic` and this goes.
+#[doc(hidden)]
+pub use achromatic as light;

@@ -596,9 +596,9 @@ impl Scene {
         within("background", &self.background, COLOUR_RANGE)?;
         in_range("gamma", self.gamma, DISPLAY_GAMMA_RANGE)?;
         if let Output::Bilevel { n } = self.output
-            && !crate::light::halftone::N_RANGE.contains(&n)
+            && !crate::achromatic::halftone::N_RANGE.contains(&n)
         {
-            let range = crate::light::halftone::N_RANGE;
+            let range = crate::achromatic::halftone::N_RANGE;
             return Err(Error::Input(format!(
                 "the halftone pattern size n is {n}; it must be {}–{} (the Halftoning lesson's \
                  clustered-dot patterns)",

@@ -3,7 +3,7 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use rasterlab::light::halftone::{GreyImage, picture_from_bytes};
+use rasterlab::achromatic::halftone::{GreyImage, picture_from_bytes};
 
 fuzz_target!(|bytes: &[u8]| {
     let picture = picture_from_bytes(bytes, std::path::Path::new("fuzzed.png"));

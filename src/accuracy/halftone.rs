@@ -1,5 +1,5 @@
 //! What halftoning costs and how far each method is from the grey it stands for (notes §5.1):
-//! threshold, Bayer, clustered-dot and Floyd–Steinberg, by [`crate::light::halftone::halftone`].
+//! threshold, Bayer, clustered-dot and Floyd–Steinberg, by [`crate::achromatic::halftone::halftone`].
 //!
 //! **Errors**, against the original image: `rmse_blurred`, the RMS difference after both are
 //! blurred by the eye's Gaussian ([`EYE_SIGMA_PX`] pixels), and `mean_error`, the difference in
@@ -10,7 +10,7 @@
 //! One item is one pixel. Variant names are [`Method::name`].
 
 use super::{Offer, Variant};
-use crate::light::halftone::{
+use crate::achromatic::halftone::{
     EYE_SIGMA_PX, GreyImage, Method, halftone, mean_intensity_error, rmse_blurred,
 };
 use crate::work::once;

@@ -11,9 +11,9 @@ use std::sync::{Arc, Mutex};
 use image::DynamicImage;
 
 use crate::Error;
-use crate::app::widgets::layout::labelled;
 #[cfg(not(target_arch = "wasm32"))]
-use crate::light::halftone::picture_from_bytes;
+use crate::achromatic::halftone::picture_from_bytes;
+use crate::app::widgets::layout::labelled;
 use crate::work::{Step, Task};
 
 /// Whether files are named by a path the user types (the desktop); in a browser the panels
@@ -56,7 +56,8 @@ impl Task for Decode {
             Decode::Start(file) => Step::Done(picture_from_bytes(&file.bytes, &file.path)),
             #[cfg(target_arch = "wasm32")]
             Decode::Start(file) => {
-                if let Err(e) = crate::light::halftone::check_picture_bytes(&file.bytes, &file.path)
+                if let Err(e) =
+                    crate::achromatic::halftone::check_picture_bytes(&file.bytes, &file.path)
                 {
                     return Step::Done(Err(e));
                 }

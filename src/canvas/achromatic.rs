@@ -9,10 +9,10 @@
 use tiny_skia::{Pixmap, Rect};
 
 use super::palette::{CanvasStyle, Palette};
+use crate::achromatic::gamma::{Ramp, check_crt};
+use crate::achromatic::halftone::{Bitmap, GreyImage, check_n, pattern};
+use crate::achromatic::levels::Levels;
 use crate::colour::rgb::srgb8_from_linear;
-use crate::light::gamma::{Ramp, check_crt};
-use crate::light::halftone::{Bitmap, GreyImage, check_n, pattern};
-use crate::light::levels::Levels;
 
 /// Largest dot of [`pattern_table`], in pixels.
 pub const MAX_CELL_PX: u32 = 64;

@@ -2,17 +2,17 @@
 //!
 //! The state is plain data: the ladder (`I0`, `k`), the CRT (`γ`, `K`), the halftoning method
 //! with its pattern size `n`, and the picture being halftoned. The ladder, the gamma table and
-//! the halftones follow from it through [`crate::light`], so the app and the tests drive the
+//! the halftones follow from it through [`crate::achromatic`], so the app and the tests drive the
 //! same lesson.
 
 use std::path::PathBuf;
 
 use serde::{Deserialize, Serialize};
 
+use crate::achromatic::gamma::{LutEntry, check_crt, gamma_lut};
+use crate::achromatic::halftone::{GreyImage, Method, check_n, load_grey};
+use crate::achromatic::levels::Levels;
 use crate::error::Error;
-use crate::light::gamma::{LutEntry, check_crt, gamma_lut};
-use crate::light::halftone::{GreyImage, Method, check_n, load_grey};
-use crate::light::levels::Levels;
 
 /// The picture the halftoning part works on.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -29,7 +29,7 @@ pub enum Source {
 }
 
 /// The range of `I0` a student may set: a ladder needs `0 < I0 < 1`.
-pub const I0_RANGE: std::ops::RangeInclusive<f64> = crate::light::levels::MIN_I0..=0.99;
+pub const I0_RANGE: std::ops::RangeInclusive<f64> = crate::achromatic::levels::MIN_I0..=0.99;
 
 /// The range of `k`, the number of levels.
 pub const K_RANGE: std::ops::RangeInclusive<u32> = 2..=256;
@@ -43,7 +43,7 @@ pub const K_CRT_RANGE: std::ops::RangeInclusive<f64> = 0.05..=4.0;
 pub struct AchromaticLesson {
     /// `I0`, the darkest level of the ladder (0–1, exclusive).
     pub i0: f64,
-    /// `k`, the number of levels (2 to [`crate::light::levels::MAX_LEVELS`]).
+    /// `k`, the number of levels (2 to [`crate::achromatic::levels::MAX_LEVELS`]).
     pub k: u32,
     /// `γ`, the CRT's exponent (1–3).
     pub gamma: f64,
@@ -308,7 +308,7 @@ impl super::Check for AchromaticLesson {
                 K_RANGE.end()
             ));
         }
-        within("γ", self.gamma, crate::light::gamma::GAMMA_RANGE)?;
+        within("γ", self.gamma, crate::achromatic::gamma::GAMMA_RANGE)?;
         within("K", self.k_crt, K_CRT_RANGE)?;
         check_n(self.n).map_err(|e| e.to_string())
     }

@@ -10,6 +10,9 @@ use super::text::{
 };
 use super::{CirclesSetup, LinesSetup, TransformsSetup};
 use crate::accuracy::Topic;
+use crate::achromatic::gamma::check_crt;
+use crate::achromatic::halftone::{Method, check_n};
+use crate::achromatic::levels::Levels;
 use crate::budget::MAX_TRANSFORM_STEPS as MAX_STEPS;
 use crate::colour::cie::{Rule, STEPS_NM};
 use crate::lessons::Check;
@@ -19,9 +22,6 @@ use crate::lessons::colour::{ColourLesson, DRAWN_SAMPLES, Source as Light, WAVEL
 use crate::lessons::shading::ShadingLesson;
 use crate::lessons::transforms::{Camera, Object, Step, StepKind};
 use crate::lessons::viewing::{ViewingLesson, scene_vertices};
-use crate::light::gamma::check_crt;
-use crate::light::halftone::{Method, check_n};
-use crate::light::levels::Levels;
 use crate::raster::circle::{CircleTrace, CircleVariant};
 use crate::raster::line::{LineTrace, TieRule};
 use crate::space::expr::{self, Factor};

@@ -4,6 +4,7 @@
 use glam::IVec2;
 use proptest::prelude::*;
 use rasterlab::accuracy::Topic;
+use rasterlab::achromatic::halftone::Method;
 use rasterlab::cli::open::{check, link_argument};
 use rasterlab::colour::cie::Rule;
 use rasterlab::lessons::achromatic::{AchromaticLesson, Source as Picture};
@@ -14,7 +15,6 @@ use rasterlab::lessons::registry::LessonId;
 use rasterlab::lessons::shading::ShadingLesson;
 use rasterlab::lessons::transforms::{Camera, Object, Step, StepKind, TransformLesson};
 use rasterlab::lessons::viewing::ViewingLesson;
-use rasterlab::light::halftone::Method;
 use rasterlab::link::{
     CirclesSetup, LinesSetup, Link, Options, Setup, TransformsSetup, decode, parse,
 };

@@ -2,17 +2,17 @@
 //! dependencies are linked once.
 
 mod accuracy;
+mod achromatic;
 mod circles;
 mod cli_bench;
 mod cli_color;
 mod cli_numbers;
 mod cli_shade;
-mod cli_transform;
 mod cli_trace;
+mod cli_transform;
 mod colour;
 mod explain;
 mod lanes;
-mod light;
 mod lines;
 mod link;
 mod reshade;

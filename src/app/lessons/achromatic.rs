@@ -14,6 +14,12 @@ use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, snapshot_undo};
 use crate::Error;
+use crate::achromatic::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
+use crate::achromatic::halftone::{
+    Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE,
+};
+use crate::achromatic::levels::Levels;
+use crate::achromatic::levels::MAX_LEVELS;
 use crate::app::files::{self, Inbox, OpenField, Opened};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
@@ -32,10 +38,6 @@ use crate::lessons::Check;
 use crate::lessons::achromatic::{
     AchromaticLesson, ERRATA, I0_RANGE, K_CRT_RANGE, K_RANGE, Source, presets,
 };
-use crate::light::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
-use crate::light::halftone::{Bitmap, Comparing, Comparison, EYE_SIGMA_PX, GreyImage, N_RANGE};
-use crate::light::levels::Levels;
-use crate::light::levels::MAX_LEVELS;
 use crate::link::Setup;
 use crate::num;
 use crate::work::{Step, Task};

@@ -14,6 +14,7 @@ use tiny_skia::Pixmap;
 use super::{Lesson, LessonEnv, snapshot_undo};
 use crate::accuracy::Topic;
 use crate::accuracy::colour::cmf_variant_name;
+use crate::achromatic::halftone::open_picture;
 use crate::app::files::{self, Inbox, OpenField};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
@@ -38,7 +39,6 @@ use crate::lessons::colour::{
     ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_RANGE, Source, WAVELENGTH_RANGE_NM,
     drawn_wavelength_nm, presets, test_card,
 };
-use crate::light::halftone::open_picture;
 use crate::link::Setup;
 use crate::num;
 use crate::work::{Step, Task};

@@ -307,7 +307,7 @@ pub fn output_ui(ui: &mut egui::Ui, scene: &mut Scene) {
             labelled(
                 ui,
                 "Pattern size n",
-                field::slider(n, crate::light::halftone::N_RANGE).name("n"),
+                field::slider(n, crate::achromatic::halftone::N_RANGE).name("n"),
             );
         });
     }

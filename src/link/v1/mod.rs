@@ -16,6 +16,7 @@ use glam::IVec2;
 
 use super::{CirclesSetup, LinesSetup, Setup, TransformsSetup};
 use crate::accuracy::Topic;
+use crate::achromatic::halftone::Method;
 use crate::colour::cie::Rule;
 use crate::lessons::achromatic::{AchromaticLesson, Source as Picture};
 use crate::lessons::circles::CircleSetup;
@@ -25,7 +26,6 @@ use crate::lessons::registry::LessonId;
 use crate::lessons::shading::ShadingLesson;
 use crate::lessons::transforms::{Camera, Object, Step, StepKind, TransformLesson};
 use crate::lessons::viewing::ViewingLesson;
-use crate::light::halftone::Method;
 use crate::raster::circle::CircleVariant;
 use crate::raster::line::TieRule;
 use crate::raster::stepper::Stepper;

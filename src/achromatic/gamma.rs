@@ -16,9 +16,9 @@
 
 use std::ops::RangeInclusive;
 
+use crate::achromatic::levels::Levels;
 use crate::colour::rgb::srgb_decode;
 use crate::error::Error;
-use crate::light::levels::Levels;
 
 /// The range of `γ` the lesson offers (the notes give 2.2–2.6 for CRTs; 1 is a linear display).
 pub const GAMMA_RANGE: RangeInclusive<f64> = 1.0..=3.0;

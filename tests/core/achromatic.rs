@@ -5,18 +5,18 @@ use std::collections::HashSet;
 
 use proptest::prelude::*;
 use rasterlab::Error;
+use rasterlab::achromatic::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
+use rasterlab::achromatic::halftone::{
+    Bitmap, GreyImage, Method, N_RANGE, bayer_order, clustered_order, compare, halftone,
+    level_boundary, load_grey, mean_intensity_error, pattern, rmse_blurred,
+};
+use rasterlab::achromatic::levels::{Levels, MAX_LEVELS};
 use rasterlab::canvas::achromatic::{
     ladder, pattern_cell_rect, pattern_table, pixmap_from_bitmap, pixmap_from_grey, ramp_rect,
     ramps, swatch_rect,
 };
 use rasterlab::canvas::palette::CanvasStyle;
 use rasterlab::colour::rgb::srgb8_from_linear;
-use rasterlab::light::gamma::{GAMMA_RANGE, Ramp, crt_intensity, gamma_lut, voltage};
-use rasterlab::light::halftone::{
-    Bitmap, GreyImage, Method, N_RANGE, bayer_order, clustered_order, compare, halftone,
-    level_boundary, load_grey, mean_intensity_error, pattern, rmse_blurred,
-};
-use rasterlab::light::levels::{Levels, MAX_LEVELS};
 
 fn never_cancel() -> impl FnMut(f32) -> bool {
     |_| true
