@@ -9,6 +9,10 @@
 //!   integer point `(x, y)`, with x to the right and **y up**, so "north-east" means `(+1, +1)`.
 //! - **Pixmaps** are tiny-skia's: row 0 at the top, y down. [`canvas::grid::GridView`] is the only
 //!   place that converts between the two.
+//! - A **canvas** point is a position in a lesson canvas's pixmap, y down, in pixels or (scaled)
+//!   points: `canvas_from_grid`, `canvas_from_world`, `xy_from_canvas`. **Screen** is the notes'
+//!   screen plane of Viewing (below), and in the app egui's screen, the window's points
+//!   (`pixmap_from_screen`).
 //! - Integer algorithms take `i32` coordinates and widen internally (`i64`, `i128`), so no `i32`
 //!   input overflows.
 //! - World space is right-handed; matrices act on column vectors (`M * v`) and are written

@@ -32,7 +32,7 @@ impl AffineView {
     }
 
     /// The pixmap position of the plane point `p`.
-    pub fn screen_from_world(&self, p: DVec2) -> DVec2 {
+    pub fn canvas_from_world(&self, p: DVec2) -> DVec2 {
         let s = self.pixels_per_unit();
         let c = DVec2::new(f64::from(self.width), f64::from(self.height)) / 2.0;
         DVec2::new(c.x + p.x * s, c.y - p.y * s)
@@ -40,7 +40,7 @@ impl AffineView {
 
     /// The plane point under the pixmap position `s`, for dragging `P`, `Q` and the tips of `u`
     /// and `v`.
-    pub fn world_from_screen(&self, s: DVec2) -> DVec2 {
+    pub fn world_from_canvas(&self, s: DVec2) -> DVec2 {
         let k = self.pixels_per_unit();
         let c = DVec2::new(f64::from(self.width), f64::from(self.height)) / 2.0;
         DVec2::new((s.x - c.x) / k, (c.y - s.y) / k)
@@ -89,39 +89,39 @@ pub fn render(canvas: &AffineCanvas) -> Option<Pixmap> {
     let scale = canvas.style.stroke_scale();
     let view = canvas.view();
     let size = DVec2::new(f64::from(canvas.width), f64::from(canvas.height));
-    let screen = |p: DVec2| view.screen_from_world(p);
+    let on_canvas = |p: DVec2| view.canvas_from_world(p);
     pixmap.fill(palette.background);
 
     // Unit grid and axes.
-    let corner = view.world_from_screen(DVec2::new(size.x, 0.0)).abs().ceil();
+    let corner = view.world_from_canvas(DVec2::new(size.x, 0.0)).abs().ceil();
     let n = corner.max_element().min(1000.0) as i32;
     let mut grid = Lines::new(size);
     for i in -n..=n {
         let t = f64::from(i);
         let m = f64::from(n);
-        grid.segment(screen(DVec2::new(t, -m)), screen(DVec2::new(t, m)));
-        grid.segment(screen(DVec2::new(-m, t)), screen(DVec2::new(m, t)));
+        grid.segment(on_canvas(DVec2::new(t, -m)), on_canvas(DVec2::new(t, m)));
+        grid.segment(on_canvas(DVec2::new(-m, t)), on_canvas(DVec2::new(m, t)));
     }
     grid.stroke(&mut pixmap, palette.grid, scale, None);
     for (i, axis) in [DVec2::X, DVec2::Y].into_iter().enumerate() {
         let mut lines = Lines::new(size);
         let m = f64::from(n);
-        lines.segment(screen(-axis * m), screen(axis * m));
+        lines.segment(on_canvas(-axis * m), on_canvas(axis * m));
         lines.stroke(&mut pixmap, faded(palette.axes[i], 0.45), 1.5 * scale, None);
     }
 
     // The line through P and Q, and the segment between them.
     let p = Point::new(canvas.p[0], canvas.p[1], 0.0);
     let q = Point::new(canvas.q[0], canvas.q[1], 0.0);
-    let along = |alpha: f64| screen(p.affine_combination(q, alpha).0.truncate());
+    let along = |alpha: f64| on_canvas(p.affine_combination(q, alpha).0.truncate());
     if let Some(direction) = (q - p).try_normalize() {
         // Far enough in both directions to cross the whole view.
-        let reach = 4.0 * view.world_from_screen(DVec2::ZERO).length() + p.0.length();
+        let reach = 4.0 * view.world_from_canvas(DVec2::ZERO).length() + p.0.length();
         let far = Vector(direction.0 * reach);
         let mut line = Lines::new(size);
         line.segment(
-            screen((p - far).0.truncate()),
-            screen((p + far).0.truncate()),
+            on_canvas((p - far).0.truncate()),
+            on_canvas((p + far).0.truncate()),
         );
         line.stroke(
             &mut pixmap,
@@ -147,11 +147,11 @@ pub fn render(canvas: &AffineCanvas) -> Option<Pixmap> {
     // u and v from the origin, the angle between them, and the right-angle mark.
     let u = Vector::new(canvas.u[0], canvas.u[1], 0.0);
     let v = Vector::new(canvas.v[0], canvas.v[1], 0.0);
-    let origin = screen(DVec2::ZERO);
+    let origin = on_canvas(DVec2::ZERO);
     let head = 10.0 * f64::from(scale);
     for (w, color) in [(u, palette.lit), (v, palette.ideal)] {
         let mut lines = Lines::new(size);
-        arrow(&mut lines, origin, screen(w.0.truncate()), head);
+        arrow(&mut lines, origin, on_canvas(w.0.truncate()), head);
         lines.stroke(&mut pixmap, color, 2.5 * scale, None);
     }
     draw_angle(&mut pixmap, &view, u, v, &palette, scale);
@@ -182,12 +182,12 @@ fn draw_angle(
         let r = r * 0.7;
         let corner = (uh + vh) * r;
         lines.segment(
-            view.screen_from_world(uh * r),
-            view.screen_from_world(corner),
+            view.canvas_from_world(uh * r),
+            view.canvas_from_world(corner),
         );
         lines.segment(
-            view.screen_from_world(corner),
-            view.screen_from_world(vh * r),
+            view.canvas_from_world(corner),
+            view.canvas_from_world(vh * r),
         );
     } else {
         let start = uh.y.atan2(uh.x);
@@ -195,7 +195,7 @@ fn draw_angle(
         let steps = 24;
         let point = |i: i32| {
             let a = start + sweep * f64::from(i) / f64::from(steps);
-            view.screen_from_world(DVec2::new(a.cos(), a.sin()) * r)
+            view.canvas_from_world(DVec2::new(a.cos(), a.sin()) * r)
         };
         for i in 0..steps {
             lines.segment(point(i), point(i + 1));
@@ -222,13 +222,13 @@ mod tests {
     }
 
     #[test]
-    fn screen_and_world_round_trip() {
+    fn canvas_and_world_round_trip() {
         let view = canvas().view();
         let p = DVec2::new(1.25, -3.5);
-        assert!((view.world_from_screen(view.screen_from_world(p)) - p).length() < 1e-12);
-        assert_eq!(view.screen_from_world(DVec2::ZERO), DVec2::new(100.0, 80.0));
+        assert!((view.world_from_canvas(view.canvas_from_world(p)) - p).length() < 1e-12);
+        assert_eq!(view.canvas_from_world(DVec2::ZERO), DVec2::new(100.0, 80.0));
         assert_eq!(
-            view.screen_from_world(DVec2::new(0.0, 1.0)),
+            view.canvas_from_world(DVec2::new(0.0, 1.0)),
             DVec2::new(100.0, 60.0)
         );
     }
@@ -237,7 +237,7 @@ mod tests {
     fn the_point_at_alpha_is_marked() {
         let c = canvas();
         let pixmap = render(&c).expect("non-empty");
-        let s = c.view().screen_from_world(DVec2::new(-1.0, -0.5));
+        let s = c.view().canvas_from_world(DVec2::new(-1.0, -0.5));
         let px = pixmap.pixel(s.x as u32, s.y as u32).expect("inside");
         let want = Palette::for_style(c.style).current.to_color_u8();
         assert_eq!(

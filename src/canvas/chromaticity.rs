@@ -79,7 +79,7 @@ impl ChromaticityView {
     }
 
     /// The canvas point of chromaticity `xy`.
-    pub fn screen_from_xy(&self, xy: DVec2) -> DVec2 {
+    pub fn canvas_from_xy(&self, xy: DVec2) -> DVec2 {
         DVec2::new(
             self.origin.x + xy.x * self.scale,
             self.origin.y - xy.y * self.scale,
@@ -87,7 +87,7 @@ impl ChromaticityView {
     }
 
     /// The chromaticity under canvas point `s` (anything, for a zero-size view: (0, 0)).
-    pub fn xy_from_screen(&self, s: DVec2) -> DVec2 {
+    pub fn xy_from_canvas(&self, s: DVec2) -> DVec2 {
         if self.scale <= 0.0 {
             return DVec2::ZERO;
         }
@@ -131,7 +131,7 @@ fn paint(color: Color) -> Paint<'static> {
 fn polyline(view: &ChromaticityView, points: &[DVec2], close: bool) -> Option<tiny_skia::Path> {
     let mut path = PathBuilder::new();
     for (i, p) in points.iter().enumerate() {
-        let s = view.screen_from_xy(*p);
+        let s = view.canvas_from_xy(*p);
         if i == 0 {
             path.move_to(s.x as f32, s.y as f32);
         } else {
@@ -186,7 +186,7 @@ fn with_points(canvas: &ChromaticityCanvas, mut pixmap: Pixmap) -> Pixmap {
         ..Stroke::default()
     };
     let dot = |pixmap: &mut Pixmap, xy: DVec2, radius: f32, fill: Option<Color>, ring: Color| {
-        let s = view.screen_from_xy(xy);
+        let s = view.canvas_from_xy(xy);
         if !s.is_finite() || s.abs().max_element() > 1e6 {
             return;
         }
@@ -227,14 +227,14 @@ fn render_static(canvas: &ChromaticityCanvas) -> Option<Pixmap> {
     };
     let mut grid = PathBuilder::new();
     for i in 0..=8 {
-        let a = view.screen_from_xy(DVec2::new(f64::from(i) / 10.0, 0.0));
-        let b = view.screen_from_xy(DVec2::new(f64::from(i) / 10.0, ChromaticityView::XY_MAX.y));
+        let a = view.canvas_from_xy(DVec2::new(f64::from(i) / 10.0, 0.0));
+        let b = view.canvas_from_xy(DVec2::new(f64::from(i) / 10.0, ChromaticityView::XY_MAX.y));
         grid.move_to(a.x as f32, a.y as f32);
         grid.line_to(b.x as f32, b.y as f32);
     }
     for i in 0..=9 {
-        let a = view.screen_from_xy(DVec2::new(0.0, f64::from(i) / 10.0));
-        let b = view.screen_from_xy(DVec2::new(ChromaticityView::XY_MAX.x, f64::from(i) / 10.0));
+        let a = view.canvas_from_xy(DVec2::new(0.0, f64::from(i) / 10.0));
+        let b = view.canvas_from_xy(DVec2::new(ChromaticityView::XY_MAX.x, f64::from(i) / 10.0));
         grid.move_to(a.x as f32, a.y as f32);
         grid.line_to(b.x as f32, b.y as f32);
     }
@@ -265,7 +265,7 @@ fn render_static(canvas: &ChromaticityCanvas) -> Option<Pixmap> {
     let mut ticks = PathBuilder::new();
     for (_, xy) in locus_labels() {
         let outward = (xy - D65_XY).normalize_or_zero() * 0.015;
-        let (a, b) = (view.screen_from_xy(xy), view.screen_from_xy(xy + outward));
+        let (a, b) = (view.canvas_from_xy(xy), view.canvas_from_xy(xy + outward));
         ticks.move_to(a.x as f32, a.y as f32);
         ticks.line_to(b.x as f32, b.y as f32);
     }
@@ -280,7 +280,7 @@ fn render_static(canvas: &ChromaticityCanvas) -> Option<Pixmap> {
         pixmap.stroke_path(&path, &paint(palette.reverse), &outline, id, None);
     }
     // The white point sits on white in any theme: a black ring with a white core shows on it.
-    let s = view.screen_from_xy(D65_XY);
+    let s = view.canvas_from_xy(D65_XY);
     if let Some(circle) = PathBuilder::from_circle(s.x as f32, s.y as f32, 4.0 * scale) {
         for (color, width) in [(Color::BLACK, 3.0), (Color::WHITE, 1.2)] {
             let ring = Stroke {
@@ -301,7 +301,7 @@ fn fill_locus(pixmap: &mut Pixmap, view: &ChromaticityView, locus: &[DVec2]) {
     let data = pixmap.data_mut();
     let mut crossings: Vec<f64> = Vec::new();
     for row in 0..size.y {
-        let y = view.xy_from_screen(DVec2::new(0.0, f64::from(row) + 0.5)).y;
+        let y = view.xy_from_canvas(DVec2::new(0.0, f64::from(row) + 0.5)).y;
         crossings.clear();
         for (i, &a) in locus.iter().enumerate() {
             let b = locus[(i + 1) % locus.len()];
@@ -311,13 +311,13 @@ fn fill_locus(pixmap: &mut Pixmap, view: &ChromaticityView, locus: &[DVec2]) {
         }
         crossings.sort_by(f64::total_cmp);
         for span in crossings.chunks_exact(2) {
-            let from = view.screen_from_xy(DVec2::new(span[0], y)).x - 0.5;
-            let to = view.screen_from_xy(DVec2::new(span[1], y)).x - 0.5;
+            let from = view.canvas_from_xy(DVec2::new(span[0], y)).x - 0.5;
+            let to = view.canvas_from_xy(DVec2::new(span[1], y)).x - 0.5;
             let first = from.ceil().clamp(0.0, size.x as f64) as usize;
             let last = (to.floor() + 1.0).clamp(0.0, size.x as f64) as usize;
             for column in first..last {
                 let s = DVec2::new(column as f64 + 0.5, f64::from(row) + 0.5);
-                let rgb = rgb_for_chromaticity(view.xy_from_screen(s));
+                let rgb = rgb_for_chromaticity(view.xy_from_canvas(s));
                 let offset = 4 * (row as usize * width + column);
                 data[offset] = srgb8_from_linear(rgb.x);
                 data[offset + 1] = srgb8_from_linear(rgb.y);
@@ -351,16 +351,16 @@ mod tests {
     fn views_round_trip_and_keep_the_range_inside() {
         let view = ChromaticityView::fit(500.0, 300.0);
         let xy = DVec2::new(0.31, 0.47);
-        assert!((view.xy_from_screen(view.screen_from_xy(xy)) - xy).length() < 1e-12);
-        let top_right = view.screen_from_xy(ChromaticityView::XY_MAX);
-        let bottom_left = view.screen_from_xy(DVec2::ZERO);
+        assert!((view.xy_from_canvas(view.canvas_from_xy(xy)) - xy).length() < 1e-12);
+        let top_right = view.canvas_from_xy(ChromaticityView::XY_MAX);
+        let bottom_left = view.canvas_from_xy(DVec2::ZERO);
         assert!(bottom_left.x >= 0.0 && bottom_left.y <= 300.0);
         assert!(top_right.x <= 500.0 && top_right.y >= 0.0);
         let doubled = ChromaticityView::fit(1000.0, 600.0);
         assert!((doubled.scale - 2.0 * view.scale).abs() < 1e-9);
         assert!((doubled.origin - 2.0 * view.origin).length() < 1e-9);
         assert_eq!(
-            ChromaticityView::fit(0.0, 0.0).xy_from_screen(DVec2::ONE),
+            ChromaticityView::fit(0.0, 0.0).xy_from_canvas(DVec2::ONE),
             DVec2::ZERO
         );
     }
@@ -372,12 +372,12 @@ mod tests {
         let view = c.view();
         let green = DVec2::new(0.25, 0.55);
         let expected =
-            rgb_for_chromaticity(view.xy_from_screen((view.screen_from_xy(green)).floor() + 0.5))
+            rgb_for_chromaticity(view.xy_from_canvas((view.canvas_from_xy(green)).floor() + 0.5))
                 .to_array()
                 .map(srgb8_from_linear);
-        assert_eq!(rgb_at(&pixmap, view.screen_from_xy(green)), expected);
+        assert_eq!(rgb_at(&pixmap, view.canvas_from_xy(green)), expected);
         let background = Palette::for_style(c.style).background.to_color_u8();
-        let outside = view.screen_from_xy(DVec2::new(0.66, 0.76));
+        let outside = view.canvas_from_xy(DVec2::new(0.66, 0.76));
         assert_eq!(
             rgb_at(&pixmap, outside),
             [background.red(), background.green(), background.blue()]
@@ -391,7 +391,7 @@ mod tests {
         let pixmap = render(&c).expect("non-empty");
         let current = Palette::for_style(c.style).current.to_color_u8();
         assert_eq!(
-            rgb_at(&pixmap, c.view().screen_from_xy(DVec2::new(0.45, 0.41))),
+            rgb_at(&pixmap, c.view().canvas_from_xy(DVec2::new(0.45, 0.41))),
             [current.red(), current.green(), current.blue()]
         );
         c.current = Some(DVec2::new(f64::NAN, 1e300));

@@ -41,8 +41,8 @@ fn paint(color: Color) -> Paint<'static> {
 /// The visible box relative to the centre, in grid units, widened by `margin`.
 fn visible_box(view: &GridView, size: DVec2, center: IVec2, margin: f64) -> (DVec2, DVec2) {
     let c = center.as_dvec2();
-    let low = view.grid_from_screen(size, DVec2::new(0.0, size.y)) - c - DVec2::splat(margin);
-    let high = view.grid_from_screen(size, DVec2::new(size.x, 0.0)) - c + DVec2::splat(margin);
+    let low = view.grid_from_canvas(size, DVec2::new(0.0, size.y)) - c - DVec2::splat(margin);
+    let high = view.grid_from_canvas(size, DVec2::new(size.x, 0.0)) - c + DVec2::splat(margin);
     (low, high)
 }
 
@@ -161,7 +161,7 @@ fn draw_candidates(
             pixmap.stroke_path(&path, &outline, &stroke, Transform::identity(), None);
         }
     }
-    let m = view.screen_from_grid(size, trace.center.as_dvec2() + current.midpoint());
+    let m = view.canvas_from_grid(size, trace.center.as_dvec2() + current.midpoint());
     let radius = (view.cell * 0.12).clamp(2.0, 7.0) as f32 * scale.sqrt();
     if m.cmpge(DVec2::splat(-16.0)).all()
         && m.cmple(size + 16.0).all()
@@ -209,7 +209,7 @@ fn draw_duplicates(
             if count < 2 {
                 continue;
             }
-            let c = view.screen_from_grid(size, trace.pixel(offset).as_dvec2());
+            let c = view.canvas_from_grid(size, trace.pixel(offset).as_dvec2());
             if c.cmplt(DVec2::splat(-64.0)).any() || c.cmpgt(size + 64.0).any() {
                 continue;
             }
@@ -230,8 +230,8 @@ fn draw_duplicates(
     }
 }
 
-/// The ideal circle through the pixel centres' radius, sampled in `f64` every two screen pixels
-/// where it crosses the view, and drawn as polylines in screen space.
+/// The ideal circle through the pixel centres' radius, sampled in `f64` every two canvas pixels
+/// where it crosses the view, and drawn as polylines on the canvas.
 fn draw_ideal_circle(
     pixmap: &mut Pixmap,
     view: &GridView,
@@ -274,7 +274,7 @@ fn draw_ideal_circle(
                     drawing = false;
                     continue;
                 }
-                let s = view.screen_from_grid(size, center + p);
+                let s = view.canvas_from_grid(size, center + p);
                 if drawing {
                     path.line_to(s.x as f32, s.y as f32);
                 } else {
@@ -288,7 +288,7 @@ fn draw_ideal_circle(
         pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), None);
     }
     // The centre handle, so that R = 0 still shows a circle's centre.
-    let c = view.screen_from_grid(size, center);
+    let c = view.canvas_from_grid(size, center);
     let radius = (view.cell * 0.18).clamp(3.0, 9.0) as f32 * scale.sqrt();
     if c.cmpge(DVec2::splat(-16.0)).all()
         && c.cmple(size + 16.0).all()
@@ -333,7 +333,7 @@ mod tests {
         let p = pixel.as_dvec2();
         let outward = (p.length() - c.setup.radius as f64).signum();
         let probe = p + p.normalize_or_zero() * 0.3 * outward;
-        let s = c.view.screen_from_grid(size, probe);
+        let s = c.view.canvas_from_grid(size, probe);
         let px = pixmap.pixel(s.x as u32, s.y as u32).expect("inside");
         (px.red(), px.green(), px.blue())
     }

@@ -2,7 +2,7 @@
 //! (y up, pixel centres on integers) and pixmap coordinates (y down).
 //!
 //! Grid coordinates are `f64`: every `i32` is exact in it, so a view centred near 2³¹ still places
-//! cells to a fraction of a screen pixel. Only screen-space values (bounded by the pixmap size)
+//! cells to a fraction of a canvas pixel. Only canvas values (bounded by the pixmap size)
 //! are narrowed to `f32` for tiny-skia.
 
 use glam::{DVec2, IVec2, UVec2};
@@ -35,28 +35,28 @@ impl GridView {
     pub const CELL_RANGE: std::ops::RangeInclusive<f64> = 2.0..=160.0;
 
     /// The canvas point (y down, origin top-left) of grid point `p`, for a canvas of `size`.
-    pub fn screen_from_grid(&self, size: DVec2, p: DVec2) -> DVec2 {
+    pub fn canvas_from_grid(&self, size: DVec2, p: DVec2) -> DVec2 {
         let offset = (p - self.center) * self.cell;
         DVec2::new(size.x / 2.0 + offset.x, size.y / 2.0 - offset.y)
     }
 
     /// The grid point under canvas point `s`.
-    pub fn grid_from_screen(&self, size: DVec2, s: DVec2) -> DVec2 {
+    pub fn grid_from_canvas(&self, size: DVec2, s: DVec2) -> DVec2 {
         let offset = DVec2::new(s.x - size.x / 2.0, size.y / 2.0 - s.y) / self.cell;
         self.center + offset
     }
 
     /// The pixel cell under canvas point `s`, or `None` outside the i32 grid.
     pub fn pixel_at(&self, size: DVec2, s: DVec2) -> Option<IVec2> {
-        let p = self.grid_from_screen(size, s).round();
+        let p = self.grid_from_canvas(size, s).round();
         let fits = |v: f64| (f64::from(i32::MIN)..=f64::from(i32::MAX)).contains(&v);
         (fits(p.x) && fits(p.y)).then(|| IVec2::new(p.x as i32, p.y as i32))
     }
 
     /// The inclusive range of pixel cells at least partly visible, clamped to the i32 grid.
     pub fn visible_cells(&self, size: DVec2) -> (IVec2, IVec2) {
-        let low = self.grid_from_screen(size, DVec2::new(0.0, size.y));
-        let high = self.grid_from_screen(size, DVec2::new(size.x, 0.0));
+        let low = self.grid_from_canvas(size, DVec2::new(0.0, size.y));
+        let high = self.grid_from_canvas(size, DVec2::new(size.x, 0.0));
         let clamp = |v: f64| v.clamp(f64::from(i32::MIN), f64::from(i32::MAX)) as i32;
         (
             IVec2::new(clamp(low.x.round()), clamp(low.y.round())),
@@ -74,10 +74,10 @@ impl GridView {
 
     /// Zooms by `factor` keeping the grid point under `anchor` fixed.
     pub fn zoom_about(&mut self, size: DVec2, anchor: DVec2, factor: f64) {
-        let before = self.grid_from_screen(size, anchor);
+        let before = self.grid_from_canvas(size, anchor);
         let (low, high) = (*Self::CELL_RANGE.start(), *Self::CELL_RANGE.end());
         self.cell = (self.cell * factor).clamp(low, high);
-        let after = self.grid_from_screen(size, anchor);
+        let after = self.grid_from_canvas(size, anchor);
         self.center += before - after;
     }
 
@@ -110,7 +110,7 @@ impl GridView {
 
     /// The pixmap rectangle of cell `p`, shrunk by `inset` pixels on each side.
     pub fn cell_rect(&self, size: DVec2, p: IVec2, inset: f64) -> Option<Rect> {
-        let centre = self.screen_from_grid(size, p.as_dvec2());
+        let centre = self.canvas_from_grid(size, p.as_dvec2());
         let half = self.cell / 2.0 - inset;
         if half <= 0.0 {
             return None;
@@ -161,14 +161,14 @@ pub fn draw_grid(pixmap: &mut Pixmap, view: &GridView, background: Color, line: 
     let mut path = PathBuilder::new();
     for x in low.x..=high.x {
         let sx = view
-            .screen_from_grid(size, DVec2::new(f64::from(x) + 0.5, 0.0))
+            .canvas_from_grid(size, DVec2::new(f64::from(x) + 0.5, 0.0))
             .x as f32;
         path.move_to(sx, 0.0);
         path.line_to(sx, size.y as f32);
     }
     for y in low.y..=high.y {
         let sy = view
-            .screen_from_grid(size, DVec2::new(0.0, f64::from(y) + 0.5))
+            .canvas_from_grid(size, DVec2::new(0.0, f64::from(y) + 0.5))
             .y as f32;
         path.move_to(0.0, sy);
         path.line_to(size.x as f32, sy);
@@ -200,17 +200,17 @@ mod tests {
     use super::*;
 
     #[test]
-    fn screen_and_grid_round_trip_near_the_i32_limit() {
+    fn canvas_and_grid_round_trip_near_the_i32_limit() {
         let view = GridView {
             center: DVec2::new(2_147_483_640.0, -2_147_483_640.0),
             cell: 17.0,
         };
         let size = DVec2::new(640.0, 480.0);
         let p = DVec2::new(2_147_483_647.0, -2_147_483_648.0);
-        let back = view.grid_from_screen(size, view.screen_from_grid(size, p));
+        let back = view.grid_from_canvas(size, view.canvas_from_grid(size, p));
         assert!((back - p).length() < 1e-6);
         assert_eq!(
-            view.pixel_at(size, view.screen_from_grid(size, p)),
+            view.pixel_at(size, view.canvas_from_grid(size, p)),
             Some(IVec2::new(i32::MAX, i32::MIN))
         );
     }
@@ -220,9 +220,9 @@ mod tests {
         let mut view = GridView::default();
         let size = DVec2::new(400.0, 300.0);
         let anchor = DVec2::new(100.0, 50.0);
-        let before = view.grid_from_screen(size, anchor);
+        let before = view.grid_from_canvas(size, anchor);
         view.zoom_about(size, anchor, 1.7);
-        assert!((view.grid_from_screen(size, anchor) - before).length() < 1e-9);
+        assert!((view.grid_from_canvas(size, anchor) - before).length() < 1e-9);
     }
 
     #[test]

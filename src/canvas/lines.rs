@@ -134,7 +134,7 @@ fn draw_candidates(
     }
     let [straight, _] = trace.candidates(pixel);
     let midpoint = straight.as_dvec2() + trace.minor_direction().as_dvec2() * 0.5;
-    let m = view.screen_from_grid(size, midpoint);
+    let m = view.canvas_from_grid(size, midpoint);
     let radius = (view.cell * 0.12).clamp(2.0, 7.0) as f32 * scale.sqrt();
     if let Some(dot) = PathBuilder::from_circle(m.x as f32, m.y as f32, radius) {
         pixmap.fill_path(
@@ -172,7 +172,7 @@ fn draw_reverse(
             .k_at_major(i64::from(major))
             .and_then(|fk| trace.step(fk))
             .is_some_and(|f| f.pixel == step.pixel);
-        let c = view.screen_from_grid(size, step.pixel.as_dvec2());
+        let c = view.canvas_from_grid(size, step.pixel.as_dvec2());
         let (color, width) = if same {
             (palette.reverse, 1.5 * scale)
         } else {
@@ -188,7 +188,7 @@ fn draw_reverse(
     }
 }
 
-/// The exact line from centre to centre, clipped in `f64` before narrowing to screen `f32`.
+/// The exact line from centre to centre, clipped in `f64` before narrowing to canvas `f32`.
 fn draw_ideal_line(
     pixmap: &mut Pixmap,
     view: &GridView,
@@ -198,15 +198,15 @@ fn draw_ideal_line(
 ) {
     let size = UVec2::new(pixmap.width(), pixmap.height()).as_dvec2();
     let margin = DVec2::splat(2.0);
-    let low = view.grid_from_screen(size, DVec2::new(0.0, size.y)) - margin;
-    let high = view.grid_from_screen(size, DVec2::new(size.x, 0.0)) + margin;
+    let low = view.grid_from_canvas(size, DVec2::new(0.0, size.y)) - margin;
+    let high = view.grid_from_canvas(size, DVec2::new(size.x, 0.0)) + margin;
     let (a, b) = (trace.from.as_dvec2(), trace.to.as_dvec2());
     let Some((a, b)) = clip_segment(a, b, low, high) else {
         return;
     };
     let (a, b) = (
-        view.screen_from_grid(size, a),
-        view.screen_from_grid(size, b),
+        view.canvas_from_grid(size, a),
+        view.canvas_from_grid(size, b),
     );
     let mut path = PathBuilder::new();
     path.move_to(a.x as f32, a.y as f32);
@@ -221,7 +221,7 @@ fn draw_ideal_line(
     }
     // Endpoint handles: a dot at each end so a zero-length line still shows.
     for end in [trace.from, trace.to] {
-        let c = view.screen_from_grid(size, end.as_dvec2());
+        let c = view.canvas_from_grid(size, end.as_dvec2());
         let radius = (view.cell * 0.18).clamp(3.0, 9.0) as f32 * scale.sqrt();
         if let Some(dot) = PathBuilder::from_circle(c.x as f32, c.y as f32, radius) {
             pixmap.fill_path(
@@ -260,7 +260,7 @@ mod tests {
         let c = canvas(IVec2::ZERO, IVec2::new(8, 3), 8);
         let pixmap = render(&c).expect("non-empty");
         let size = c.size.as_dvec2();
-        let centre = c.view.screen_from_grid(size, DVec2::new(3.0, 1.0));
+        let centre = c.view.canvas_from_grid(size, DVec2::new(3.0, 1.0));
         // Sample inside the cell but away from the ring and the line.
         let probe = centre + DVec2::new(c.view.cell * 0.35, c.view.cell * 0.35);
         let px = pixmap

@@ -86,7 +86,7 @@ impl TransformCanvas {
         }
     }
 
-    fn screen_from_view(&self, v: DVec3) -> DVec2 {
+    fn canvas_from_view(&self, v: DVec3) -> DVec2 {
         let s = self.pixels_per_unit();
         let center = DVec2::new(f64::from(self.width), f64::from(self.height)) / 2.0;
         DVec2::new(center.x + v.x * s, center.y - v.y * s)
@@ -95,8 +95,8 @@ impl TransformCanvas {
 
 /// The pixmap position of the world point `p` (after any transformation: pass `M·p`), for the
 /// GUI's labels; `None` if it is not finite. The F's view ignores z.
-pub fn screen_from_world(canvas: &TransformCanvas, p: DVec3) -> Option<DVec2> {
-    let s = canvas.screen_from_view(canvas.view_from_world() * p);
+pub fn canvas_from_world(canvas: &TransformCanvas, p: DVec3) -> Option<DVec2> {
+    let s = canvas.canvas_from_view(canvas.view_from_world() * p);
     s.is_finite().then_some(s)
 }
 
@@ -125,7 +125,7 @@ fn transformed_segment(canvas: &TransformCanvas, lines: &mut Lines, m: &DMat4, a
     let (Ok(pa), Ok(pb)) = (homogenize(ha), homogenize(hb)) else {
         return;
     };
-    if let (Some(sa), Some(sb)) = (screen_from_world(canvas, pa), screen_from_world(canvas, pb)) {
+    if let (Some(sa), Some(sb)) = (canvas_from_world(canvas, pa), canvas_from_world(canvas, pb)) {
         lines.segment(sa, sb);
     }
 }
@@ -184,7 +184,7 @@ fn draw_grid_and_axes(
     scale: f32,
 ) {
     let size = DVec2::new(f64::from(canvas.width), f64::from(canvas.height));
-    let screen = |p: DVec3| screen_from_world(canvas, p);
+    let on_canvas = |p: DVec3| canvas_from_world(canvas, p);
     let n = match canvas.object {
         Object::LetterF => 12,
         Object::Cube => 4,
@@ -208,7 +208,7 @@ fn draw_grid_and_axes(
             ),
         };
         for (p, q) in [(a, b), (c, e)] {
-            if let (Some(p), Some(q)) = (screen(p), screen(q)) {
+            if let (Some(p), Some(q)) = (on_canvas(p), on_canvas(q)) {
                 grid.segment(p, q);
             }
         }
@@ -224,7 +224,7 @@ fn draw_grid_and_axes(
         .enumerate()
     {
         let mut lines = Lines::new(size);
-        if let (Some(p), Some(q)) = (screen(-axis * n_f), screen(axis * n_f)) {
+        if let (Some(p), Some(q)) = (on_canvas(-axis * n_f), on_canvas(axis * n_f)) {
             lines.segment(p, q);
         }
         lines.stroke(pixmap, faded(palette.axes[i], 0.45), 1.5 * scale, None);
@@ -248,7 +248,7 @@ fn draw_object(
                 let h = *m * p.extend(0.0).extend(1.0);
                 homogenize(h)
                     .ok()
-                    .and_then(|q| screen_from_world(canvas, q))
+                    .and_then(|q| canvas_from_world(canvas, q))
             })
             .collect();
         if let Some(corners) = corners {
@@ -286,7 +286,7 @@ mod tests {
         let pixmap = render(&c).expect("non-empty");
         let palette = Palette::for_style(c.style);
         // The middle of the top bar's right end, (1.4, 1.8), moved by (−4, −3).
-        let s = screen_from_world(&c, DVec3::new(-2.6, -1.2, 0.0)).expect("finite");
+        let s = canvas_from_world(&c, DVec3::new(-2.6, -1.2, 0.0)).expect("finite");
         let px = pixmap.pixel(s.x as u32, s.y as u32).expect("inside");
         let want = palette.transformed.to_color_u8();
         assert_eq!(

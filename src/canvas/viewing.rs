@@ -54,7 +54,7 @@ impl ViewCanvas {
     }
 
     /// The pixmap position of a screen-plane point `(x′, y′)`.
-    fn pixmap_from_screen(&self, s: DVec2) -> DVec2 {
+    fn canvas_from_screen(&self, s: DVec2) -> DVec2 {
         let k = self.pixels_per_unit();
         let c = DVec2::new(f64::from(self.width), f64::from(self.height)) / 2.0;
         DVec2::new(c.x + s.x * k, c.y - s.y * k)
@@ -62,14 +62,14 @@ impl ViewCanvas {
 
     /// The pixmap position of the world point `p` in this projection, for labels (e.g. the picked
     /// vertex); `None` in perspective when `p` is behind the near plane, or if not finite.
-    pub fn screen_from_model(&self, p: DVec3) -> Option<DVec2> {
+    pub fn canvas_from_model(&self, p: DVec3) -> Option<DVec2> {
         let s = match self.projection {
             Projection::Orthographic => orthographic(p.extend(1.0)),
             Projection::Perspective => homogenize(perspective(self.lesson.d) * p.extend(1.0))
                 .ok()?
                 .truncate(),
         };
-        let s = self.pixmap_from_screen(s);
+        let s = self.canvas_from_screen(s);
         s.is_finite().then_some(s)
     }
 
@@ -80,7 +80,7 @@ impl ViewCanvas {
         scene_vertices(&self.lesson)
             .into_iter()
             .enumerate()
-            .filter_map(|(i, p)| Some((i, self.screen_from_model(p)?.distance(at))))
+            .filter_map(|(i, p)| Some((i, self.canvas_from_model(p)?.distance(at))))
             .filter(|&(_, distance)| distance <= reach)
             .min_by(|a, b| a.1.total_cmp(&b.1))
             .map(|(i, _)| i)
@@ -97,7 +97,7 @@ pub fn render_scene(canvas: &ViewCanvas) -> (Option<Pixmap>, SceneStats) {
     if let Some(pixmap) = pixmap.as_mut() {
         pixmap.fill(palette.background);
         let mut axes = Lines::new(size);
-        let c = canvas.pixmap_from_screen(DVec2::ZERO);
+        let c = canvas.canvas_from_screen(DVec2::ZERO);
         axes.segment(DVec2::new(0.0, c.y), DVec2::new(size.x, c.y));
         axes.segment(DVec2::new(c.x, 0.0), DVec2::new(c.x, size.y));
         axes.stroke(pixmap, palette.grid, scale, None);
@@ -116,8 +116,8 @@ pub fn render_scene(canvas: &ViewCanvas) -> (Option<Pixmap>, SceneStats) {
                 Projection::Orthographic => {
                     stats.whole += 1;
                     lines.segment(
-                        canvas.pixmap_from_screen(orthographic(a.extend(1.0))),
-                        canvas.pixmap_from_screen(orthographic(b.extend(1.0))),
+                        canvas.canvas_from_screen(orthographic(a.extend(1.0))),
+                        canvas.canvas_from_screen(orthographic(b.extend(1.0))),
                     );
                 }
                 Projection::Perspective => {
@@ -136,8 +136,8 @@ pub fn render_scene(canvas: &ViewCanvas) -> (Option<Pixmap>, SceneStats) {
                         continue;
                     };
                     lines.segment(
-                        canvas.pixmap_from_screen(pa.truncate()),
-                        canvas.pixmap_from_screen(pb.truncate()),
+                        canvas.canvas_from_screen(pa.truncate()),
+                        canvas.canvas_from_screen(pb.truncate()),
                     );
                 }
             }
@@ -146,7 +146,7 @@ pub fn render_scene(canvas: &ViewCanvas) -> (Option<Pixmap>, SceneStats) {
             lines.stroke(pixmap, palette.octants[i % 8], 2.0 * scale, None);
             for cut in cuts {
                 if let Ok(p) = homogenize(cut) {
-                    let s = canvas.pixmap_from_screen(p.truncate());
+                    let s = canvas.canvas_from_screen(p.truncate());
                     dot(pixmap, s, 3.5 * scale, palette.mismatch);
                 }
             }
@@ -155,7 +155,7 @@ pub fn render_scene(canvas: &ViewCanvas) -> (Option<Pixmap>, SceneStats) {
     if let Some(pixmap) = pixmap.as_mut()
         && let Some(&picked) =
             vertices.get(canvas.lesson.picked.min(vertices.len().saturating_sub(1)))
-        && let Some(s) = canvas.screen_from_model(picked)
+        && let Some(s) = canvas.canvas_from_model(picked)
     {
         dot(pixmap, s, 5.0 * scale.sqrt(), palette.current);
     }
@@ -185,7 +185,7 @@ impl Figure6Canvas {
 
     /// The pixmap position of the diagram point `(z, y)` (z to the right, y up, the screen's
     /// centre in the middle).
-    pub fn screen_from_diagram(&self, q: DVec2) -> DVec2 {
+    pub fn canvas_from_diagram(&self, q: DVec2) -> DVec2 {
         let k = self.pixels_per_unit();
         let c = DVec2::new(f64::from(self.width), f64::from(self.height)) / 2.0;
         DVec2::new(c.x + q.x * k, c.y - q.y * k)
@@ -193,7 +193,7 @@ impl Figure6Canvas {
 
     /// The diagram point `(z, y)` under the pixmap position `s`, for dragging `P` and `E`
     /// (`d = −z` of the eye).
-    pub fn diagram_from_screen(&self, s: DVec2) -> DVec2 {
+    pub fn diagram_from_canvas(&self, s: DVec2) -> DVec2 {
         let k = self.pixels_per_unit();
         let c = DVec2::new(f64::from(self.width), f64::from(self.height)) / 2.0;
         DVec2::new((s.x - c.x) / k, (c.y - s.y) / k)
@@ -210,7 +210,7 @@ pub fn render_figure6(canvas: &Figure6Canvas) -> Option<Pixmap> {
     let scale = canvas.style.stroke_scale();
     let size = DVec2::new(f64::from(canvas.width), f64::from(canvas.height));
     let f = figure6(&canvas.lesson);
-    let s = |q: DVec2| canvas.screen_from_diagram(q);
+    let s = |q: DVec2| canvas.canvas_from_diagram(q);
     pixmap.fill(palette.background);
 
     let far = 1e3 * FIGURE6_HALF_WIDTH;
@@ -314,9 +314,9 @@ mod tests {
         let c = view(ViewingLesson::default(), Projection::Perspective);
         let p = DVec3::new(1.0, 2.0, 4.0);
         let h = perspective(c.lesson.d) * p.extend(1.0);
-        let expected = c.pixmap_from_screen(DVec2::new(h.x / h.w, h.y / h.w));
-        assert_eq!(c.screen_from_model(p), Some(expected));
-        assert_eq!(c.screen_from_model(DVec3::new(0.0, 0.0, -4.0)), None);
+        let expected = c.canvas_from_screen(DVec2::new(h.x / h.w, h.y / h.w));
+        assert_eq!(c.canvas_from_model(p), Some(expected));
+        assert_eq!(c.canvas_from_model(DVec3::new(0.0, 0.0, -4.0)), None);
     }
 
     #[test]
@@ -325,19 +325,19 @@ mod tests {
             let c = view(ViewingLesson::default(), projection);
             for (i, p) in scene_vertices(&c.lesson).into_iter().enumerate() {
                 let s = c
-                    .screen_from_model(p)
+                    .canvas_from_model(p)
                     .expect("the default scene is in front");
                 // A vertex hidden behind another in orthographic projection has the same image,
                 // so the check is on the image, not the index.
                 let exact = c.vertex_at(s, 0.0).expect("the vertex itself");
                 assert!(exact <= i);
                 assert_eq!(
-                    c.screen_from_model(scene_vertices(&c.lesson)[exact]),
+                    c.canvas_from_model(scene_vertices(&c.lesson)[exact]),
                     Some(s)
                 );
                 let at = s + DVec2::new(2.0, -1.0);
                 let picked = c.vertex_at(at, 6.0).expect("a vertex within reach");
-                let q = c.screen_from_model(scene_vertices(&c.lesson)[picked]);
+                let q = c.canvas_from_model(scene_vertices(&c.lesson)[picked]);
                 assert!(q.is_some_and(|q| q.distance(at) <= s.distance(at)));
             }
             assert_eq!(c.vertex_at(DVec2::new(-100.0, -100.0), 6.0), None);
@@ -364,7 +364,7 @@ mod tests {
             };
             assert!(render_figure6(&c).is_some());
             let q = DVec2::new(-3.0, 1.25);
-            assert!((c.diagram_from_screen(c.screen_from_diagram(q)) - q).length() < 1e-12);
+            assert!((c.diagram_from_canvas(c.canvas_from_diagram(q)) - q).length() < 1e-12);
         }
     }
 }

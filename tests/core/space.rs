@@ -186,7 +186,7 @@ proptest! {
             yaw_deg: angle, pitch_deg: shift, zoom: d,
         };
         prop_assert!(transforms::render(&t).is_some());
-        let _ = transforms::screen_from_world(&t, DVec3::new(angle, shift, d));
+        let _ = transforms::canvas_from_world(&t, DVec3::new(angle, shift, d));
         let lesson = ViewingLesson { d, picked: 7, figure_point: [angle, shift], yaw_deg: angle, pitch_deg: m[0], scene_z: shift };
         for projection in [Projection::Orthographic, Projection::Perspective] {
             let (pixmap, stats) = render_scene(&ViewCanvas { width: 64, height: 48, style, lesson: lesson.clone(), projection });
@@ -197,7 +197,7 @@ proptest! {
         prop_assert!(render_figure6(&figure).is_some());
         let a = AffineCanvas { width: 64, height: 48, style, p: [m[1], m[2]], q: [m[3], m[4]], alpha: angle, u: [m[5], m[6]], v: [m[7], d] };
         prop_assert!(affine::render(&a).is_some());
-        let _ = a.view().world_from_screen(DVec2::new(shift, d));
+        let _ = a.view().world_from_canvas(DVec2::new(shift, d));
     }
 }
 

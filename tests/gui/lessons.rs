@@ -27,7 +27,7 @@ fn canvas_point(harness: &Harness<'static, RasterlabApp>, p: IVec2) -> Pos2 {
     let rect = harness.get_by_label_contains("line from").rect();
     let view = harness.state().lines.view;
     let size = DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
-    let s = view.screen_from_grid(size, p.as_dvec2());
+    let s = view.canvas_from_grid(size, p.as_dvec2());
     rect.min + Vec2::new(s.x as f32, s.y as f32)
 }
 

@@ -62,7 +62,7 @@ fn clicking_a_vertex_in_either_view_picks_it() {
             projection,
         };
         let p = scene_vertices(&lesson)[vertex];
-        let s = canvas.screen_from_model(p).expect("in front of the eye");
+        let s = canvas.canvas_from_model(p).expect("in front of the eye");
         // The harness draws one pixmap pixel per point; a click 3 points off still picks.
         let at = rect.min + Vec2::new(s.x as f32 + 3.0, s.y as f32 - 2.0);
         click_at(&harness, at);

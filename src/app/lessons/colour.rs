@@ -396,7 +396,7 @@ impl ColourUi {
         if (area.response.dragged() || area.response.clicked())
             && let Some(pos) = area.response.interact_pointer_pos()
         {
-            let xy = view.xy_from_screen(area.pixmap_from_screen(pos));
+            let xy = view.xy_from_canvas(area.pixmap_from_screen(pos));
             // A chromaticity is 0–1 in x and y; a click on the margin picks the nearest edge.
             let pick = |v: f64| ((v * 1000.0).round() / 1000.0).clamp(0.0, 1.0);
             self.lesson.picked_xy = Some([pick(xy.x), pick(xy.y)]);
@@ -412,7 +412,7 @@ impl ColourUi {
         for (nm, xy) in locus_labels() {
             // Outward from the white point, so labels sit outside the locus.
             let out = (xy - D65_XY).normalize_or_zero();
-            let at = area.screen_from_pixmap(view.screen_from_xy(xy + 0.035 * out));
+            let at = area.screen_from_pixmap(view.canvas_from_xy(xy + 0.035 * out));
             let align = egui::Align2([
                 if out.x < 0.0 {
                     egui::Align::Max
@@ -429,7 +429,7 @@ impl ColourUi {
         }
         axis_numbers_ui(ui, &area, &view, &mut placed);
         if let Some(xy) = report.xy {
-            area.label(ui, view.screen_from_xy(xy), "current", text);
+            area.label(ui, view.canvas_from_xy(xy), "current", text);
         }
         area.describe(&format!(
             "chromaticity diagram, current colour at {}",
@@ -730,7 +730,7 @@ fn axis_numbers_ui(
     let number = |i: u32, xy: DVec2, align: egui::Align2, outward: Vec2| {
         let text = num::kept(f64::from(i) / 10.0, 1);
         let galley = diagram_galley(ui, &text, AXIS_FONT);
-        let at = area.screen_from_pixmap(view.screen_from_xy(xy)) + 4.0 * outward;
+        let at = area.screen_from_pixmap(view.canvas_from_xy(xy)) + 4.0 * outward;
         (text, align.anchor_size(at, galley.size()), galley)
     };
     let mut numbers = Vec::new();

@@ -22,7 +22,7 @@ use crate::app::widgets::layout::{
 use crate::app::widgets::matrix::{cell_text, matrix_edit_ui, matrix_ui};
 use crate::canvas::affine::AffineCanvas;
 use crate::canvas::palette::Palette;
-use crate::canvas::transforms::{TransformCanvas, render, screen_from_world};
+use crate::canvas::transforms::{TransformCanvas, canvas_from_world, render};
 use crate::lessons::Check;
 use crate::lessons::explain::Explanation;
 use crate::lessons::explain::transform::product_readings;
@@ -637,7 +637,7 @@ impl TransformsUi {
                 );
                 let p = DVec3::from_array(self.lesson.point);
                 let image = matrix * DVec4::new(p.x, p.y, p.z, 1.0);
-                if let Some(at) = screen_from_world(&canvas, image.truncate()) {
+                if let Some(at) = canvas_from_world(&canvas, image.truncate()) {
                     ui.painter().circle_filled(
                         area.screen_from_pixmap(at),
                         5.0,
@@ -707,7 +707,7 @@ impl TransformsUi {
             let at = area.pixmap_from_screen(pos);
             self.handle = handles
                 .iter()
-                .map(|(h, p, _)| (*h, view.screen_from_world(*p).distance(at)))
+                .map(|(h, p, _)| (*h, view.canvas_from_world(*p).distance(at)))
                 .filter(|(_, d)| *d < 24.0 * f64::from(area.pixels_per_point))
                 .min_by(|a, b| a.1.total_cmp(&b.1))
                 .map(|(h, _)| h);
@@ -715,7 +715,7 @@ impl TransformsUi {
         if area.response.dragged()
             && let (Some(handle), Some(pos)) = (self.handle, area.response.interact_pointer_pos())
         {
-            let world = view.world_from_screen(area.pixmap_from_screen(pos));
+            let world = view.world_from_canvas(area.pixmap_from_screen(pos));
             let world = (world * 4.0).round() / 4.0;
             let target = match handle {
                 Handle::P => &mut self.lesson.p,
@@ -736,12 +736,12 @@ impl TransformsUi {
         }
         let text = ui.visuals().text_color();
         for (_, p, name) in handles {
-            area.label(ui, view.screen_from_world(p), name, text);
+            area.label(ui, view.canvas_from_world(p), name, text);
         }
         let a = p + canvas.alpha * (q - p);
         area.label(
             ui,
-            view.screen_from_world(a),
+            view.canvas_from_world(a),
             &format!("P + {}(Q − P)", cell_text(canvas.alpha)),
             text,
         );

@@ -316,8 +316,8 @@ impl ViewingUi {
         {
             let at = area.pixmap_from_screen(pos);
             let reach = 24.0 * f64::from(area.pixels_per_point);
-            let to_p = view.screen_from_diagram(fig.p).distance(at);
-            let to_eye = view.screen_from_diagram(fig.eye).distance(at);
+            let to_p = view.canvas_from_diagram(fig.p).distance(at);
+            let to_eye = view.canvas_from_diagram(fig.eye).distance(at);
             self.handle = if to_p < reach && to_p <= to_eye {
                 Some(Handle::Point)
             } else if to_eye < reach {
@@ -329,7 +329,7 @@ impl ViewingUi {
         if area.response.dragged()
             && let (Some(handle), Some(pos)) = (self.handle, area.response.interact_pointer_pos())
         {
-            let at = view.diagram_from_screen(area.pixmap_from_screen(pos));
+            let at = view.diagram_from_canvas(area.pixmap_from_screen(pos));
             match handle {
                 // The diagram's horizontal axis is z, its vertical axis y.
                 Handle::Point => self.lesson.figure_point = [round(at.y), round(at.x)],
@@ -346,7 +346,7 @@ impl ViewingUi {
             area.paint(ui, texture);
         }
         let text = ui.visuals().text_color();
-        let s = |p: DVec2| view.screen_from_diagram(p);
+        let s = |p: DVec2| view.canvas_from_diagram(p);
         area.label(ui, s(fig.eye), "E", text);
         area.label(
             ui,

@@ -84,7 +84,7 @@ impl PixelGrid {
 
     /// The screen position of grid point `p`.
     pub fn screen(&self, view: &GridView, p: DVec2) -> Pos2 {
-        let s = view.screen_from_grid(self.size(), p);
+        let s = view.canvas_from_grid(self.size(), p);
         self.rect.min + Vec2::new(s.x as f32, s.y as f32)
     }
 
@@ -122,7 +122,7 @@ impl PixelGrid {
                 let nearest = handles
                     .iter()
                     .enumerate()
-                    .map(|(i, h)| (i, view.screen_from_grid(size, h.as_dvec2()).distance(start)))
+                    .map(|(i, h)| (i, view.canvas_from_grid(size, h.as_dvec2()).distance(start)))
                     .filter(|(_, d)| *d <= grab_radius)
                     .min_by(|a, b| a.1.total_cmp(&b.1));
                 if let Some((i, _)) = nearest {
@@ -156,7 +156,7 @@ impl PixelGrid {
                 let p = self.local(p);
                 handles
                     .iter()
-                    .any(|h| view.screen_from_grid(size, h.as_dvec2()).distance(p) <= 12.0)
+                    .any(|h| view.canvas_from_grid(size, h.as_dvec2()).distance(p) <= 12.0)
             });
             if over_handle {
                 ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
