@@ -31,8 +31,8 @@ fn canvas_point(harness: &Harness<'static, RasterlabApp>, p: IVec2) -> Pos2 {
     rect.min + Vec2::new(s.x as f32, s.y as f32)
 }
 
-/// The cells of the step table's row `k` as drawn, left to right: the labels level with the
-/// label `k` nearest below the table's "k" header, in its column.
+/// The cells of the step table's row `k` as drawn, left to right: the labels between the k and
+/// choice headers level with the label `k` nearest below the k header, in its column.
 fn step_table_row(harness: &Harness<'static, RasterlabApp>, k: &str) -> Vec<String> {
     let text = |n: &egui_kittest::Node<'_>| n.accesskit_node().value().unwrap_or_default();
     let labels: Vec<_> = harness.query_all_by_role(Role::Label).collect();
@@ -51,14 +51,16 @@ fn step_table_row(harness: &Harness<'static, RasterlabApp>, k: &str) -> Vec<Stri
         .iter()
         .filter(|n| text(n) == k)
         .map(|n| n.rect())
-        .filter(|r| {
-            r.center().y > k_header.max.y && (r.center().x - k_header.center().x).abs() < 1.0
-        })
+        .filter(|r| r.center().y > k_header.max.y && k_header.x_range().contains(r.center().x))
         .min_by(|a, b| a.center().y.total_cmp(&b.center().y))
         .unwrap_or_else(|| panic!("row k = {k} in the step table"));
     let mut row: Vec<_> = labels
         .iter()
-        .filter(|n| (n.rect().center().y - cell.center().y).abs() < 1.0)
+        .filter(|n| {
+            let r = n.rect();
+            (r.center().y - cell.center().y).abs() < 1.0
+                && (k_header.min.x..=choice.max.x).contains(&r.center().x)
+        })
         .map(|n| (n.rect().min.x, text(n)))
         .collect();
     row.sort_by(|a, b| a.0.total_cmp(&b.0));
