@@ -888,7 +888,6 @@ impl eframe::App for RasterlabApp {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -237,7 +237,6 @@ pub fn normal_segments(
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::colour::rgb::srgb8_from_linear;

@@ -1,8 +1,6 @@
 //! The explanations read headless: the substituted numbers are the algorithm's, quiz mode hides
 //! what gives the answer away, and the shown numbers evaluate to the shown result.
 
-#![allow(clippy::unwrap_used)]
-
 use glam::{DVec3, IVec2};
 use proptest::prelude::*;
 use rasterlab::lessons::circles::{CircleSetup, compare_variants};
@@ -23,6 +21,7 @@ fn shown(e: &Explanation, quiz: bool) -> String {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     #[test]
     fn line_explanations_carry_the_trace_s_numbers(
         from in prop::array::uniform2(-50i32..50),
@@ -343,7 +342,7 @@ fn check_substitutions(e: &Explanation) -> Result<(), String> {
                 continue;
             }
             let parts: Vec<&str> = text.split(" = ").collect();
-            let shown = parts.last().unwrap();
+            let shown = parts.last().expect("split yields a part");
             let result: f64 = shown.parse().map_err(|_| format!("no result: {text}"))?;
             let decimals = shown.split_once('.').map_or(0, |(_, f)| f.len());
             let unit = 10f64.powi(-(decimals as i32));
@@ -444,6 +443,7 @@ fn rounded_n_dot_h_under_the_power_40_reproduces_the_result() {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     #[test]
     fn shown_numbers_evaluate_to_the_shown_result(
         technique in prop::sample::select(Technique::ALL.to_vec()),

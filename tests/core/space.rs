@@ -55,6 +55,7 @@ fn basic() -> impl Strategy<Value = Factor> {
 }
 
 proptest! {
+    #![proptest_config(crate::proptest_config())]
     #[test]
     fn rotations_are_orthonormal_with_determinant_1(a in -1e4..1e4f64, b in -1e4..1e4f64, c in -1e4..1e4f64) {
         for r in [rotation_x_deg(a), rotation_y_deg(b), rotation_z_deg(c),
@@ -185,7 +186,7 @@ proptest! {
             yaw_deg: angle, pitch_deg: shift, zoom: d,
         };
         prop_assert!(transforms::render(&t).is_some());
-        let _ = transforms::screen_from_world(&t, DVec3::new(angle, shift, d));
+        let _ = transforms::canvas_from_world(&t, DVec3::new(angle, shift, d));
         let lesson = ViewingLesson { d, picked: 7, figure_point: [angle, shift], yaw_deg: angle, pitch_deg: m[0], scene_z: shift };
         for projection in [Projection::Orthographic, Projection::Perspective] {
             let (pixmap, stats) = render_scene(&ViewCanvas { width: 64, height: 48, style, lesson: lesson.clone(), projection });
@@ -196,7 +197,7 @@ proptest! {
         prop_assert!(render_figure6(&figure).is_some());
         let a = AffineCanvas { width: 64, height: 48, style, p: [m[1], m[2]], q: [m[3], m[4]], alpha: angle, u: [m[5], m[6]], v: [m[7], d] };
         prop_assert!(affine::render(&a).is_some());
-        let _ = a.view().world_from_screen(DVec2::new(shift, d));
+        let _ = a.view().world_from_canvas(DVec2::new(shift, d));
     }
 }
 

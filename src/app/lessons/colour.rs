@@ -14,6 +14,7 @@ use tiny_skia::Pixmap;
 use super::{Lesson, LessonEnv, Linked, snapshot_undo};
 use crate::accuracy::Topic;
 use crate::accuracy::colour::cmf_variant_name;
+use crate::achromatic::halftone::open_picture;
 use crate::app::files::{self, Inbox, OpenField};
 use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
@@ -27,7 +28,7 @@ use crate::app::widgets::matrix::cell_text;
 use crate::app::widgets::readout::Readout;
 use crate::app::widgets::staged::{Pictures, Staged};
 use crate::canvas::chromaticity::{
-    ChromaticityCanvas, ChromaticityView, D65_XY, locus_labels, render,
+    ChromaticityCanvas, ChromaticityLayer, ChromaticityView, D65_XY, locus_labels, render,
 };
 use crate::colour::cie::{Rule, STEPS_NM, cmf_1nm};
 use crate::colour::metamer::metamer_pair;
@@ -38,7 +39,6 @@ use crate::lessons::colour::{
     ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_RANGE, Source, WAVELENGTH_RANGE_NM,
     drawn_wavelength_nm, presets, test_card,
 };
-use crate::light::halftone::open_picture;
 use crate::num;
 use crate::work::{Step, Task};
 
@@ -62,6 +62,8 @@ pub struct ColourUi {
     pub lesson: ColourLesson,
     history: History<ColourLesson>,
     diagram: Preview<ChromaticityCanvas>,
+    /// The diagram's static part, so that moving a point does not refill the locus.
+    diagram_layer: ChromaticityLayer,
     note: Option<String>,
     last_canvas: Option<ChromaticityCanvas>,
     receiver: Receiver,
@@ -94,6 +96,7 @@ impl ColourUi {
             history: History::new(saved.lesson.clone()),
             lesson: saved.lesson,
             diagram: Preview::new("chromaticity-diagram"),
+            diagram_layer: ChromaticityLayer::default(),
             note: None,
             last_canvas: None,
             receiver: Receiver::default(),
@@ -392,12 +395,15 @@ impl ColourUi {
         if (area.response.dragged() || area.response.clicked())
             && let Some(pos) = area.response.interact_pointer_pos()
         {
-            let xy = view.xy_from_screen(area.pixmap_from_screen(pos));
+            let xy = view.xy_from_canvas(area.pixmap_from_screen(pos));
             // A chromaticity is 0–1 in x and y; a click on the margin picks the nearest edge.
             let pick = |v: f64| ((v * 1000.0).round() / 1000.0).clamp(0.0, 1.0);
             self.lesson.picked_xy = Some([pick(xy.x), pick(xy.y)]);
         }
-        if let Some(texture) = self.diagram.texture(ui.ctx(), &canvas, render) {
+        if let Some(texture) = self
+            .diagram
+            .texture(ui.ctx(), &canvas, |c| self.diagram_layer.render(c))
+        {
             area.paint(ui, texture);
         }
         let text = ui.visuals().text_color();
@@ -405,7 +411,7 @@ impl ColourUi {
         for (nm, xy) in locus_labels() {
             // Outward from the white point, so labels sit outside the locus.
             let out = (xy - D65_XY).normalize_or_zero();
-            let at = area.screen_from_pixmap(view.screen_from_xy(xy + 0.035 * out));
+            let at = area.screen_from_pixmap(view.canvas_from_xy(xy + 0.035 * out));
             let align = egui::Align2([
                 if out.x < 0.0 {
                     egui::Align::Max
@@ -422,7 +428,7 @@ impl ColourUi {
         }
         axis_numbers_ui(ui, &area, &view, &mut placed);
         if let Some(xy) = report.xy {
-            area.label(ui, view.screen_from_xy(xy), "current", text);
+            area.label(ui, view.canvas_from_xy(xy), "current", text);
         }
         area.describe(&format!(
             "chromaticity diagram, current colour at {}",
@@ -723,7 +729,7 @@ fn axis_numbers_ui(
     let number = |i: u32, xy: DVec2, align: egui::Align2, outward: Vec2| {
         let text = num::kept(f64::from(i) / 10.0, 1);
         let galley = diagram_galley(ui, &text, AXIS_FONT);
-        let at = area.screen_from_pixmap(view.screen_from_xy(xy)) + 4.0 * outward;
+        let at = area.screen_from_pixmap(view.canvas_from_xy(xy)) + 4.0 * outward;
         (text, align.anchor_size(at, galley.size()), galley)
     };
     let mut numbers = Vec::new();

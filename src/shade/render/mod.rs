@@ -107,7 +107,6 @@ pub fn render(scene: &Scene, width: u32, height: u32) -> Result<Render, Error> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::scene::preset;

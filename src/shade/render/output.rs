@@ -9,8 +9,8 @@ use glam::DVec3;
 
 use super::counters::Counters;
 use super::setup::Lighting;
+use crate::achromatic::halftone::{clustered_order, level_boundary};
 use crate::error::Error;
-use crate::light::halftone::{clustered_order, level_boundary};
 use crate::shade::encode::{Encoder, encoder};
 use crate::shade::lanes::LANES;
 use crate::shade::lighting::luminance;
@@ -116,7 +116,7 @@ impl Sink<'_> {
 
 /// The clustered-dot thresholds of the Halftoning lesson for an `n × n` cell (row-major): a
 /// pixel is white where its intensity reaches its cell's threshold, so ties take the lighter
-/// level, exactly as [`crate::light::halftone::halftone`] draws `Method::ClusteredDot`.
+/// level, exactly as [`crate::achromatic::halftone::halftone`] draws `Method::ClusteredDot`.
 pub(super) fn clustered_dot_thresholds(n: u32) -> Result<Vec<f32>, Error> {
     let top = n * n;
     Ok(clustered_order(n)?
@@ -126,7 +126,6 @@ pub(super) fn clustered_dot_thresholds(n: u32) -> Result<Vec<f32>, Error> {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::scene::{Output, Scene, preset};
@@ -134,7 +133,7 @@ mod tests {
 
     #[test]
     fn bilevel_output_is_the_halftone_lessons_clustered_dot() {
-        use crate::light::halftone::{GreyImage, Method, N_RANGE, halftone};
+        use crate::achromatic::halftone::{GreyImage, Method, N_RANGE, halftone};
         let (w, h) = (24u32, 16u32);
         for n in N_RANGE {
             let levels = (0..=n * n).map(|j| f64::from(level_boundary(n, j)));

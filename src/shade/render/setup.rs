@@ -303,7 +303,6 @@ pub(super) fn sane_max(c: DVec3) -> f64 {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::scene::preset;

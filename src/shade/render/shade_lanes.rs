@@ -268,7 +268,6 @@ impl ColourPlanes {
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -218,7 +218,6 @@ pub(super) fn runs_of(seen: &[u32]) -> impl Iterator<Item = (usize, usize, usize
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 
