@@ -35,7 +35,7 @@
 
 use crate::error::Error;
 use crate::num::count;
-use crate::scene::{Scene, Shape};
+use crate::shape::{MAX_TESSELLATION, Shape};
 
 /// The most triangles a scene may have, summed over its objects: a sphere of 1024 stacks by
 /// 488 slices, or 500 spheres of the default 32 × 32. Measured natively, a million triangles
@@ -79,21 +79,20 @@ pub fn shape_triangles(shape: &Shape) -> Option<u64> {
     }
 }
 
-/// The cost of `scene` without reading any file.
-pub fn scene_cost(scene: &Scene) -> SceneCost {
+/// The cost of a scene whose objects have `shapes`, without reading any file. (The shapes, not
+/// the scene: the scene's own validation calls this, and the budget needs nothing else of it.)
+pub fn scene_cost<'a>(shapes: impl ExactSizeIterator<Item = &'a Shape>) -> SceneCost {
     SceneCost {
-        objects: scene.objects.len(),
-        triangles: scene
-            .objects
-            .iter()
-            .filter_map(|o| shape_triangles(&o.shape))
+        objects: shapes.len(),
+        triangles: shapes
+            .filter_map(shape_triangles)
             .fold(0u64, u64::saturating_add),
     }
 }
 
-/// Refuses a scene whose cost is past the budget, in one line.
-pub fn check_scene(scene: &Scene) -> Result<(), Error> {
-    let cost = scene_cost(scene);
+/// Refuses a scene whose objects' `shapes` cost more than the budget, in one line.
+pub fn check_scene<'a>(shapes: impl ExactSizeIterator<Item = &'a Shape>) -> Result<(), Error> {
+    let cost = scene_cost(shapes);
     if cost.objects > MAX_OBJECTS {
         return Err(Error::Input(format!(
             "the scene has {} objects; at most {} (the work budget, docs/ranges.md)",
@@ -116,11 +115,11 @@ pub fn check_triangles(triangles: u64) -> Result<(), Error> {
     Ok(())
 }
 
-/// The largest tessellation count from `min` to [`crate::scene::MAX_TESSELLATION`] whose
+/// The largest tessellation count from `min` to [`MAX_TESSELLATION`] whose
 /// `triangles` stay within `room` (at least `min`, which an edit may always choose): the top of
 /// a tessellation field's range, so that dragging it stops at the budget.
 pub fn largest_count(room: u64, min: u32, triangles: impl Fn(u32) -> u64) -> u32 {
-    let (mut lo, mut hi) = (min, crate::scene::MAX_TESSELLATION);
+    let (mut lo, mut hi) = (min, MAX_TESSELLATION);
     // The triangles grow with the count: the largest within room, by bisection.
     while lo < hi {
         let mid = lo + (hi - lo).div_ceil(2);
@@ -159,7 +158,7 @@ pub fn try_filled<T: Clone>(value: T, n: usize, what: &str) -> Result<Vec<T>, Er
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::scene::Object;
+    use crate::scene::{Object, Scene};
     use crate::shade::mesh::Mesh;
 
     #[test]
@@ -204,9 +203,9 @@ mod tests {
             objects: vec![sphere(1024, 488)],
             ..Scene::default()
         };
-        assert!(check_scene(&scene).is_ok());
+        assert!(check_scene(scene.shapes()).is_ok());
         scene.objects[0] = sphere(1024, 1024);
-        let e = check_scene(&scene).unwrap_err().to_string();
+        let e = check_scene(scene.shapes()).unwrap_err().to_string();
         assert_eq!(
             e,
             "the scene has 2,095,104 triangles; at most 1,000,000 (the work budget, \
@@ -216,7 +215,7 @@ mod tests {
         // single one made.
         scene.objects = vec![sphere(1024, 1024); 200];
         assert!(
-            check_scene(&scene)
+            check_scene(scene.shapes())
                 .unwrap_err()
                 .to_string()
                 .contains("419,020,800")
@@ -231,7 +230,7 @@ mod tests {
                 let cost = 2 * u64::from(other) * u64::from(stacks - 1);
                 assert!(stacks == 2 || cost <= room, "{room} {other}: {stacks}");
                 let next = 2 * u64::from(other) * u64::from(stacks);
-                assert!(stacks == crate::scene::MAX_TESSELLATION || next > room);
+                assert!(stacks == MAX_TESSELLATION || next > room);
             }
         }
     }
@@ -248,7 +247,7 @@ mod tests {
             ],
             ..Scene::default()
         };
-        let e = check_scene(&scene).unwrap_err().to_string();
+        let e = check_scene(scene.shapes()).unwrap_err().to_string();
         assert!(
             e.starts_with("the scene has 257 objects; at most 256"),
             "{e}"

@@ -32,16 +32,13 @@ use crate::space::{ANGLE_RANGE_DEG, COORDINATE_RANGE};
 
 // The shapes live in their own module, below both this one and the mesh builder; they stay
 // reachable here because a scene is where readers look for them.
-pub use crate::shape::{Normals, Shape};
+pub use crate::shape::{MAX_TESSELLATION, Normals, Shape};
 
 /// The scene file format written by this version of rasterlab.
 pub const SCENE_VERSION: u32 = 1;
 
 /// At most this many lights, as OpenGL 1.x guarantees (`GL_MAX_LIGHTS` ≥ 8).
 pub const MAX_LIGHTS: usize = 8;
-
-/// Largest tessellation count of a sphere or torus, per direction.
-pub const MAX_TESSELLATION: u32 = 1024;
 
 /// Largest shininess σ or spot exponent accepted (OpenGL stops at 128; the lessons go to 10⁴
 /// and beyond to show pow underflow).
@@ -557,6 +554,11 @@ impl Scene {
         Ok(scene)
     }
 
+    /// Each object's shape, in order.
+    pub fn shapes(&self) -> impl ExactSizeIterator<Item = &Shape> {
+        self.objects.iter().map(|o| &o.shape)
+    }
+
     /// Writes the scene to `path` atomically (a temporary file renamed into place).
     pub fn save(&self, path: &Path) -> Result<(), Error> {
         crate::export::write_atomic(path, self.to_ron().as_bytes())
@@ -567,7 +569,7 @@ impl Scene {
     /// and the file.
     pub fn validate(&self) -> Result<(), Error> {
         self.validate_values()?;
-        let mut triangles = crate::budget::scene_cost(self).triangles;
+        let mut triangles = crate::budget::scene_cost(self.shapes()).triangles;
         for (i, object) in self.objects.iter().enumerate() {
             if let Shape::Obj { asset } = &object.shape
                 && !is_built_in_asset(asset)
@@ -585,7 +587,7 @@ impl Scene {
     /// anyway and reports a bad file then: the work budget ([`crate::budget`]) first, so that
     /// a scene far too big is refused before anything is made from it.
     pub(crate) fn validate_values(&self) -> Result<(), Error> {
-        crate::budget::check_scene(self)?;
+        crate::budget::check_scene(self.shapes())?;
         if self.lights.len() > MAX_LIGHTS {
             return Err(Error::Input(format!(
                 "the scene has {} lights; at most {MAX_LIGHTS} are allowed (as in OpenGL)",

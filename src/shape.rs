@@ -8,6 +8,9 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Largest tessellation count of a sphere or torus, per direction.
+pub const MAX_TESSELLATION: u32 = 1024;
+
 /// Where vertex normals come from (notes §5.5, Gouraud shading step 1).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Normals {

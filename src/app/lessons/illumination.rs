@@ -499,7 +499,7 @@ impl Lesson for IlluminationUi {
                 }
                 self.object = self.object.min(count.saturating_sub(1));
                 let cost = |o: &crate::scene::Object| shape_triangles(&o.shape).unwrap_or(0);
-                let all = crate::budget::scene_cost(&self.lesson.scene).triangles;
+                let all = crate::budget::scene_cost(self.lesson.scene.shapes()).triangles;
                 if let Some(object) = self.lesson.scene.objects.get_mut(self.object) {
                     let room = MAX_TRIANGLES.saturating_sub(all - cost(object));
                     shape_ui(ui, &mut object.shape, room);
