@@ -168,7 +168,7 @@ impl Rendering {
     fn advance(&mut self) -> Step<Result<Render, Error>> {
         let start = Instant::now();
         if let Some(request) = self.request.take() {
-            match Frame::new(request, self.parallel) {
+            match Frame::new(request) {
                 Ok(frame) => self.frame = Some(frame),
                 Err(e) => return Step::Done(Err(e)),
             }
@@ -180,11 +180,11 @@ impl Rendering {
             return Step::Pending(1.0);
         };
         let done = match self.fixed_rows {
-            Some(rows) => frame.rows(rows),
+            Some(rows) => frame.rows(rows, self.parallel),
             // A few rows at a time until the step's time is up: a row's cost varies too much
             // (background above a sphere, then the sphere) to predict a band's from the last.
             None => loop {
-                let done = frame.rows(ROWS_PER_CHECK);
+                let done = frame.rows(ROWS_PER_CHECK, self.parallel);
                 if done || start.elapsed() >= STEP_TARGET {
                     break done;
                 }
@@ -250,13 +250,11 @@ struct Frame {
     overflow: Vec<bool>,
     counters: Counters,
     next_row: usize,
-    /// Whether bands go to other threads (natively; a browser tab has one thread).
-    parallel: bool,
     kept: Kept,
 }
 
 impl Frame {
-    fn new(request: Request, parallel: bool) -> Result<Frame, Error> {
+    fn new(request: Request) -> Result<Frame, Error> {
         let Request {
             scene,
             width,
@@ -273,12 +271,10 @@ impl Frame {
         } else {
             Plan::compile(&scene).with_precision(precision)
         };
-        let mut frame = match reuse {
-            Some(visibility) => Frame::reshade(scene, plan, visibility, spare, factors)?,
-            None => Frame::full(scene, width, height, plan, &meshes, spare)?,
-        };
-        frame.parallel = parallel;
-        Ok(frame)
+        match reuse {
+            Some(visibility) => Frame::reshade(scene, plan, visibility, spare, factors),
+            None => Frame::full(scene, width, height, plan, &meshes, spare),
+        }
     }
 
     fn full(
@@ -310,7 +306,6 @@ impl Frame {
             overflow: buffers.overflow,
             counters,
             next_row: 0,
-            parallel: true,
             kept: Kept::Unused,
         })
     }
@@ -353,7 +348,6 @@ impl Frame {
             overflow: buffers.overflow,
             counters,
             next_row: 0,
-            parallel: true,
             kept,
         })
     }
@@ -362,8 +356,9 @@ impl Frame {
         self.pixmap.height() as usize
     }
 
-    /// Renders up to `rows` more rows; true when every row is done.
-    fn rows(&mut self, rows: usize) -> bool {
+    /// Renders up to `rows` more rows, handing bands to other threads when `parallel`; true
+    /// when every row is done.
+    fn rows(&mut self, rows: usize, parallel: bool) -> bool {
         let (w, h) = (self.pixmap.width() as usize, self.height());
         let (y0, y1) = (self.next_row, (self.next_row + rows).min(h));
         let pixels = Pixels {
@@ -396,7 +391,7 @@ impl Frame {
             Seen::Reused(v) => (&v.geometry, SeenRows::Reused(&v.runs[y0..y1])),
         };
         let band = Band { pixels, seen, kept };
-        let counters = run_bands(geometry, &self.lighting, band, self.parallel);
+        let counters = run_bands(geometry, &self.lighting, band, parallel);
         self.counters.add(&counters);
         self.next_row = y1;
         y1 == h
