@@ -5,7 +5,9 @@
 //! Two engines give the same behaviour (progress, cancel, one result):
 //!
 //! - **Native**: a thread runs the task's steps one after another, storing the fraction done
-//!   and checking for a cancel between steps.
+//!   and checking for a cancel between steps. Renders ([`Job::start_render`]) share one
+//!   long-lived thread, one after another: the renderer makes its helper threads once per
+//!   thread that renders, and a render superseded while it waited (a drag's) is skipped.
 //! - **Browser** (wasm32, where a tab has no threads): [`Job::poll`], called by the lesson once
 //!   per frame, runs steps and then asks for another frame. All the jobs polled in one frame
 //!   share one [`SLICE_BUDGET`]: the first poll of a frame starts it, each poll runs steps while
@@ -62,6 +64,22 @@ impl<T: Send + 'static> Job<T> {
         }
     }
 
+    /// [`Job::start`] for a render, which natively runs on the app's render thread.
+    pub fn start_render(
+        ctx: &egui::Context,
+        label: impl Into<String>,
+        task: impl Task<Output = T> + Send + 'static,
+    ) -> Job<T> {
+        #[cfg(not(target_arch = "wasm32"))]
+        let engine = Engine::start_render(ctx, task);
+        #[cfg(target_arch = "wasm32")]
+        let engine = Engine::start(ctx, task);
+        Job {
+            engine,
+            label: label.into(),
+        }
+    }
+
     /// Checks whether the job has finished; in the browser this is where its steps run.
     pub fn poll(&mut self) -> Poll<T> {
         self.engine.poll()
@@ -92,9 +110,9 @@ impl<T: Send + 'static> Job<T> {
 
 #[cfg(not(target_arch = "wasm32"))]
 mod threaded {
-    use std::sync::Arc;
     use std::sync::atomic::{AtomicBool, AtomicU32, Ordering};
-    use std::sync::mpsc::{self, Receiver, RecvTimeoutError, TryRecvError};
+    use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender, TryRecvError};
+    use std::sync::{Arc, OnceLock};
     use std::time::Duration;
 
     use super::Poll;
@@ -113,34 +131,79 @@ mod threaded {
         result: Receiver<Outcome<T>>,
     }
 
+    /// A job's whole life on a thread.
+    type Work = Box<dyn FnOnce() + Send>;
+
+    /// Where renders run, one after another: a thread kept for the app's life, started by the
+    /// first render (`None` if it could not be).
+    fn render_thread() -> Option<&'static Sender<Work>> {
+        static THREAD: OnceLock<Option<Sender<Work>>> = OnceLock::new();
+        THREAD
+            .get_or_init(|| {
+                let (sender, work) = mpsc::channel::<Work>();
+                std::thread::Builder::new()
+                    .name("rasterlab-render".to_owned())
+                    .spawn(move || work.into_iter().for_each(|job| job()))
+                    .ok()?;
+                Some(sender)
+            })
+            .as_ref()
+    }
+
     impl<T: Send + 'static> Threaded<T> {
-        pub fn start(
+        /// Starts `task` on a thread of its own.
+        pub fn start(ctx: &egui::Context, task: impl Task<Output = T> + Send + 'static) -> Self {
+            Self::begin(ctx, task, false)
+        }
+
+        /// Starts `task` on the render thread.
+        pub fn start_render(
+            ctx: &egui::Context,
+            task: impl Task<Output = T> + Send + 'static,
+        ) -> Self {
+            Self::begin(ctx, task, true)
+        }
+
+        fn begin(
             ctx: &egui::Context,
             mut task: impl Task<Output = T> + Send + 'static,
+            render: bool,
         ) -> Threaded<T> {
             let fraction = Arc::new(AtomicU32::new(0));
             let cancelled = Arc::new(AtomicBool::new(false));
             let (sender, result) = mpsc::channel();
             let (f, c, ctx) = (fraction.clone(), cancelled.clone(), ctx.clone());
-            // If no thread could be started, the sender is gone with the closure and the first
-            // poll says Stopped.
-            let _ = std::thread::Builder::new()
-                .name("rasterlab-job".to_owned())
-                .spawn(move || {
-                    // The task is dropped with the thread whatever happens, so unwinding out of
-                    // it leaves nothing half-changed behind for anyone to see.
-                    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
-                        run(&mut task, |done| {
-                            f.store(done.clamp(0.0, 1.0).to_bits(), Ordering::Relaxed);
-                            ctx.request_repaint();
-                            !c.load(Ordering::Relaxed)
-                        })
-                    }))
-                    .map_err(|payload| panic_message(payload.as_ref()));
-                    // The receiver is gone only if the lesson dropped the job: nobody wants it.
-                    let _ = sender.send(outcome);
-                    ctx.request_repaint();
-                });
+            let work: Work = Box::new(move || {
+                // Cancelled while it waited for the render thread: nothing to do.
+                if c.load(Ordering::Relaxed) {
+                    let _ = sender.send(Ok(None));
+                    return;
+                }
+                // The task is dropped when this ends whatever happens, so unwinding out of it
+                // leaves nothing half-changed behind for anyone to see.
+                let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+                    run(&mut task, |done| {
+                        f.store(done.clamp(0.0, 1.0).to_bits(), Ordering::Relaxed);
+                        ctx.request_repaint();
+                        !c.load(Ordering::Relaxed)
+                    })
+                }))
+                .map_err(|payload| panic_message(payload.as_ref()));
+                // The receiver is gone only if the lesson dropped the job: nobody wants it.
+                let _ = sender.send(outcome);
+                ctx.request_repaint();
+            });
+            let work = match render.then(render_thread).flatten() {
+                Some(thread) => thread.send(work).err().map(|unsent| unsent.0),
+                None => Some(work),
+            };
+            if let Some(work) = work {
+                // If no thread could be started, the sender is gone with the work and the
+                // first poll says Stopped.
+                let _ = std::thread::Builder::new()
+                    .name("rasterlab-job".to_owned())
+                    .spawn(work);
+            }
             Threaded {
                 fraction,
                 cancelled,
@@ -359,6 +422,46 @@ mod tests {
         job.cancel();
         let _ = go.send(());
         assert!(matches!(wait(&mut job), Poll::Stopped));
+    }
+
+    /// The name of the thread a step runs on.
+    fn thread_name() -> Option<String> {
+        std::thread::current().name().map(str::to_owned)
+    }
+
+    #[test]
+    fn renders_share_one_thread_and_one_cancelled_while_waiting_never_runs() {
+        let ctx = egui::Context::default();
+        let (started, busy) = mpsc::channel::<()>();
+        let (go, gate) = mpsc::channel::<()>();
+        let mut first = Job::start_render(
+            &ctx,
+            "first",
+            once(move || {
+                let _ = started.send(());
+                let _ = gate.recv();
+                thread_name()
+            }),
+        );
+        busy.recv().unwrap();
+        let ran = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+        let r = ran.clone();
+        let mut superseded = Job::start_render(
+            &ctx,
+            "superseded",
+            once(move || r.store(true, std::sync::atomic::Ordering::Relaxed)),
+        );
+        superseded.cancel();
+        let mut third = Job::start_render(&ctx, "third", once(thread_name));
+        go.send(()).unwrap();
+        let render = Some("rasterlab-render".to_owned());
+        assert!(matches!(wait(&mut first), Poll::Done(name) if name == render));
+        assert!(matches!(wait(&mut superseded), Poll::Stopped));
+        assert!(matches!(wait(&mut third), Poll::Done(name) if name == render));
+        assert!(
+            !ran.load(std::sync::atomic::Ordering::Relaxed),
+            "a cancelled render waiting for the thread runs no step"
+        );
     }
 
     /// Panics in its first step.

@@ -106,7 +106,7 @@ impl SceneView {
             rendering = rendering.recycling(spare);
         }
         let rendering = map(rendering, |r| r.map_err(|e| e.to_string()));
-        let job = Job::start(ctx, "Rendering…", rendering);
+        let job = Job::start_render(ctx, "Rendering…", rendering);
         self.job = Some((job, request, web_time::SystemTime::now()));
         if quick {
             self.collect(ctx, QUICK);

@@ -7,11 +7,19 @@
 //! Natively the bands, eight per thread, sit in one queue that each thread takes the next band
 //! from, so a core slowed by other programs does fewer bands instead of holding the frame back.
 //!
-//! The renderer's threads are rayon's pool, which waits for the next frame instead of ending
-//! with this one: a render step runs on one of its threads ([`on_render_threads`]), and the
-//! halves ([`both`]) and the bands hand work to the others. Starting a thread costs about
-//! 45 µs here, a hand-off between the pool's waiting threads a few. A browser tab has no
-//! threads: everything runs where it is called, and a step renders a few rows at a time.
+//! **The caller works.** The thread that asks for a frame renders it itself, with helper
+//! threads taking only what they can start at once: natively the asking thread is the first
+//! of its own rayon pool ([`on_render_threads`]), so the halves ([`both`]) and the bands it
+//! offers stay in its own queue until a running helper takes them, and whatever no helper has
+//! taken when it gets there it does itself. A frame therefore never waits for the scheduler to
+//! wake a thread: on a machine whose cores are busy with other programs (a build, a browser, a
+//! video call), a frame handed to sleeping threads would wait for the next scheduler tick, 4 to
+//! 8 ms, however little work it held. The pool is made when a thread first renders in parallel
+//! and kept for the thread's life (its helpers wait for the next frame instead of ending with
+//! this one: starting a thread costs about 45 µs here), so the threads that render should be
+//! long-lived: the CLI's and the bench's main thread, the app's one render thread. A browser
+//! tab has no threads: everything runs where it is called, and a step renders a few rows at a
+//! time.
 
 use super::counters::Counters;
 use super::front::Geometry;
@@ -22,15 +30,16 @@ use super::visibility::Run;
 /// Below this many items, a second thread costs more than it saves.
 pub(super) const PARALLEL_ITEMS: usize = 2048;
 
-/// `a()` and `b()`: natively on two of the renderer's threads when there are `n` items (at
-/// least [`PARALLEL_ITEMS`]), else one after the other on this one (a browser tab has no
-/// threads). Either way the same results; a panic in either is the caller's.
+/// `a()` and `b()`: natively on this thread and a helper when there are `n` items (at least
+/// [`PARALLEL_ITEMS`]) and this thread renders in parallel ([`on_render_threads`]), else one
+/// after the other here (a browser tab has no threads). Either way the same results; a panic
+/// in either is the caller's.
 pub(super) fn both<A: Send, B: Send>(
     n: usize,
     a: impl FnOnce() -> A + Send,
     b: impl FnOnce() -> B + Send,
 ) -> (A, B) {
-    if n >= PARALLEL_ITEMS {
+    if n >= PARALLEL_ITEMS && threads() > 1 {
         #[cfg(not(target_arch = "wasm32"))]
         return rayon::join(a, b);
     }
@@ -43,14 +52,39 @@ pub(super) fn halves<T: Send>(n: usize, work: impl Fn(usize, usize) -> T + Sync)
     both(n, || work(0, mid), || work(mid, n))
 }
 
-/// Runs `f` natively on one of the renderer's threads (rayon's pool, whose threads wait for
-/// the next frame instead of ending with this one): a frame's hand-offs between them then
-/// cost a few microseconds, where starting a thread costs about 45. In a browser tab, here.
-pub(super) fn on_render_threads<R: Send>(f: impl FnOnce() -> R + Send) -> R {
+#[cfg(not(target_arch = "wasm32"))]
+thread_local! {
+    /// This thread's pool, with it as the first thread (see the module's notes); `None` if no
+    /// helper thread could be started, and then it renders alone.
+    static POOL: Option<rayon::ThreadPool> = {
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get().min(8));
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .thread_name(|i| format!("rasterlab-render-{i}"))
+            .use_current_thread()
+            .build()
+            .ok()
+    };
+}
+
+/// Runs `f` with this thread rendering in parallel: natively as the first thread of its own
+/// pool, made on the first call; in a browser tab as it is.
+pub(super) fn on_render_threads<R>(f: impl FnOnce() -> R) -> R {
     #[cfg(not(target_arch = "wasm32"))]
-    return rayon::scope(|_| f());
-    #[cfg(target_arch = "wasm32")]
+    if rayon::current_thread_index().is_none() {
+        POOL.with(|_| ());
+    }
     f()
+}
+
+/// The threads a frame's work is shared among: this thread's pool's (including it), 1 outside
+/// [`on_render_threads`] and in a browser tab.
+fn threads() -> usize {
+    #[cfg(not(target_arch = "wasm32"))]
+    if rayon::current_thread_index().is_some() {
+        return rayon::current_num_threads();
+    }
+    1
 }
 
 /// Rows a step of a render renders: natively every row, in parallel bands; in a browser tab
@@ -95,7 +129,7 @@ fn band(geometry: &Geometry, lighting: &Lighting, band: Band, c: &mut Counters) 
 /// Threads and rows per band for `height` rows.
 #[cfg(not(target_arch = "wasm32"))]
 fn band_rows(height: usize) -> (usize, usize) {
-    let threads = rayon::current_num_threads().clamp(1, 8);
+    let threads = threads().clamp(1, 8);
     // Eight bands a thread, so that the threads' shares even out as they take them.
     let band = height.div_ceil(threads * 8).max(8);
     (threads, band)
@@ -165,7 +199,9 @@ pub(super) fn run_bands(
     if threads == 1 {
         return work();
     }
-    // A band panicking would be a bug in this module: it is the caller's panic too.
+    // A band panicking would be a bug in this module: it is the caller's panic too. The
+    // helpers' shares wait in this thread's queue for a running helper to take them; one still
+    // there when this thread has no band left is run here, finds the queue empty and ends.
     let shares = std::sync::Mutex::new(Counters::default());
     rayon::scope(|scope| {
         for _ in 1..threads {
