@@ -9,13 +9,19 @@
 //! **Method.** Each topic builds its input from a fixed seed ([`crate::random::SplitMix64`]), so
 //! every variant and every run sees the same data. A variant is run once to compute its error; then
 //! its [`Timer`] runs it once more untimed (warm-up: first-call initialisation, thread start-up,
-//! caches), finds how many runs make a batch of at least [`MIN_SAMPLE_NS`] (10 ms, so that even a
-//! browser's coarse clock resolves a sample to 1 % or better), and times several such batches
-//! (`quick`: 5; otherwise 15; the lesson's readout: 3). A row reports the median, fastest and
-//! slowest sample, per item, with the number of samples and runs, and the clock's measured
-//! resolution. Two rows whose min–max intervals overlap are tied: [`speed_ranks`] gives them the
-//! same place and [`pareto_front`] does not let either dominate the other on time. The times are
-//! wall-clock on the user's machine and vary with its load; the errors are deterministic.
+//! caches), finds how many runs make a batch of at least [`sample_ns`] (1 ms, or 100 of a coarse
+//! clock's ticks), and times many such batches (`quick`: 15; otherwise 45; the lesson's
+//! readout: 9). A row reports the lower quartile, fastest and slowest sample, per item, with the
+//! number of samples and runs, and the clock's measured resolution. The lower quartile, of short
+//! samples, because on a busy machine (a student's laptop with a browser and a video call) other
+//! programs take the core from the timed thread for milliseconds at a time: they lengthen the
+//! samples they interrupt, often most of them, while a short sample often runs whole between two
+//! interruptions; the quarter of the samples least slowed says what the work itself costs. Where the platform
+//! has one, the samples are also timed on the thread's own CPU clock ([`clock`]), which other
+//! programs do not advance. Two rows whose min–max intervals overlap are tied: [`speed_ranks`]
+//! gives them the same place and [`pareto_front`] does not let either dominate the other on
+//! time. The times vary with the machine and (less) with its load; the errors are
+//! deterministic.
 //!
 //! **Invariant.** Every error value is finite and non-negative (counts are whole numbers stored
 //! as `f64`), and rows come out in a fixed order per topic.
@@ -28,6 +34,7 @@
 //! as soon as its callback returns `false`.
 
 pub mod circles;
+pub mod clock;
 pub mod colour;
 pub mod halftone;
 pub mod lines;
@@ -38,6 +45,9 @@ use std::fmt::Write as _;
 use std::hint::black_box;
 
 use serde::{Serialize, Serializer};
+
+pub use clock::Clock;
+use clock::resolution_ns;
 
 use crate::work::{self, Step, Task};
 
@@ -50,7 +60,7 @@ pub struct Row {
     pub variant: String,
     /// Items in one run of the workload, in the topic's [`Topic::item_unit`].
     pub items: u64,
-    /// Wall-clock nanoseconds per item: the median sample.
+    /// Wall-clock nanoseconds per item: the samples' lower quartile (see the module's notes).
     pub ns_per_item: f64,
     /// Nanoseconds per item in the fastest sample.
     pub ns_min: f64,
@@ -62,6 +72,8 @@ pub struct Row {
     pub runs_per_sample: u64,
     /// The clock's resolution as measured before timing, in nanoseconds.
     pub clock_ns: f64,
+    /// The clock: [`Clock::name`].
+    pub clock: &'static str,
     /// Error metrics, in a fixed order: `(name, value)`, each finite and ≥ 0.
     #[serde(serialize_with = "errors_as_map")]
     pub error: Vec<(&'static str, f64)>,
@@ -82,6 +94,18 @@ impl Row {
     /// fastest.
     pub fn faster_than(&self, other: &Row) -> bool {
         self.ns_max < other.ns_min
+    }
+
+    /// How [`Row::ns_per_item`] was taken, for the notes under a table.
+    pub fn method(&self) -> String {
+        format!(
+            "lower quartile of {} samples on {}, each a batch of runs lasting at least {} ms, \
+             after one untimed warm-up run; clock resolution {} ns",
+            self.samples,
+            self.clock,
+            sample_ns(self.clock_ns as u64) as f64 / 1e6,
+            crate::num::ns(self.clock_ns)
+        )
     }
 
     /// The spread and the count, for tables: `min–max, samples × runs`.
@@ -211,7 +235,7 @@ pub fn readout(topic: Topic, variant: &str) -> Option<Row> {
 
 /// [`measure`] as a [`Task`] that can stop between any two timed samples: a step prepares the
 /// next variant (builds its input and runs it once for its error), or runs its warm-up, or times
-/// one batch (see [`Timer`]), so no step lasts much longer than [`MIN_SAMPLE_NS`] or one run of
+/// one batch (see [`Timer`]), so no step lasts much longer than [`sample_ns`] or one run of
 /// the workload, whichever is longer. Yields `None` if a variant could not be prepared.
 pub struct Measurement {
     topic: Topic,
@@ -239,7 +263,7 @@ impl Measurement {
 
     /// The quick measurement of the one variant of `topic` named `variant` (a [`Row::variant`]
     /// name as [`measure`] reports it; see each topic module): its error run, a warm-up run and
-    /// [`READOUT_SAMPLES`] samples of at least 10 ms each. Yields no row for an unknown name.
+    /// [`READOUT_SAMPLES`] samples. Yields no row for an unknown name.
     pub fn readout(topic: Topic, variant: &str) -> Measurement {
         let mut offers = offers(topic, true);
         offers.retain(|o| o.name == variant);
@@ -253,14 +277,14 @@ impl Measurement {
             offers: offers.into_iter(),
             finished: 0,
             samples,
-            clock: Box::new(WallClock::new()),
+            clock: clock::best(),
             clock_resolution_ns: None,
             current: None,
             rows: Vec::new(),
         }
     }
 
-    /// The same measurement timed by `clock` instead of the wall clock.
+    /// The same measurement timed by `clock` instead of [`clock::best`].
     #[cfg(test)]
     fn with_clock(mut self, clock: Box<dyn Clock>) -> Measurement {
         self.clock = clock;
@@ -301,7 +325,7 @@ impl Task for Measurement {
                     Some(r) => r,
                     None => *self
                         .clock_resolution_ns
-                        .insert(clock_resolution_ns(self.clock.as_mut())),
+                        .insert(resolution_ns(self.clock.as_mut())),
                 };
                 match timer.step(self.clock.as_mut(), &mut variant.work, resolution) {
                     None => {
@@ -405,7 +429,7 @@ impl Variant {
 /// strictly better in one. "At least as fast" is measurably faster or tied
 /// ([`Row::tied_with`]), and "strictly better" in time means measurably faster, so of two tied
 /// rows only a lower error can decide; the front does not flip between them from run to run.
-/// Sorted by median time, fastest first; rows with a non-finite value are left out.
+/// Sorted by time ([`Row::ns_per_item`]), fastest first; rows with a non-finite value are left out.
 pub fn pareto_front(rows: &[Row], error: &str) -> Vec<usize> {
     let points: Vec<(usize, &Row, f64)> = rows
         .iter()
@@ -436,7 +460,7 @@ pub fn pareto_front(rows: &[Row], error: &str) -> Vec<usize> {
 }
 
 /// The rows as CSV: `topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,
-/// clock_ns` and then one column per error metric (the union over the rows, in first-seen
+/// clock_ns,clock` and then one column per error metric (the union over the rows, in first-seen
 /// order), empty where a row lacks it.
 pub fn to_csv(rows: &[Row]) -> String {
     let mut names: Vec<&'static str> = Vec::new();
@@ -446,7 +470,7 @@ pub fn to_csv(rows: &[Row]) -> String {
         }
     }
     let mut out = String::from(
-        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns",
+        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns,clock",
     );
     for name in &names {
         out.push(',');
@@ -457,7 +481,7 @@ pub fn to_csv(rows: &[Row]) -> String {
         // Writing to a String cannot fail.
         let _ = write!(
             out,
-            "{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{}",
             row.topic,
             csv_field(&row.variant),
             row.items,
@@ -466,7 +490,8 @@ pub fn to_csv(rows: &[Row]) -> String {
             row.ns_max,
             row.samples,
             row.runs_per_sample,
-            row.clock_ns
+            row.clock_ns,
+            csv_field(row.clock)
         );
         for name in &names {
             out.push(',');
@@ -488,82 +513,39 @@ fn csv_field(s: &str) -> String {
     }
 }
 
-/// The shortest timed sample: long enough that a clock of 100 µs (a browser's, coarsened against
-/// timing attacks) measures it to 1 %, and that a short variant is not timed by the clock's tick.
-pub const MIN_SAMPLE_NS: u64 = 10_000_000;
+/// The shortest timed sample with a fine clock: short enough that most samples on a busy
+/// machine run whole between two of the scheduler's interruptions (a few milliseconds apart).
+pub const MIN_SAMPLE_NS: u64 = 1_000_000;
 
-/// Samples per variant in a quick run, a full run and the lesson's readout.
-const QUICK_SAMPLES: u32 = 5;
-const FULL_SAMPLES: u32 = 15;
-const READOUT_SAMPLES: u32 = 3;
-
-/// A monotonic clock in nanoseconds from an arbitrary start. The timing routine takes it as a
-/// parameter so that a test can give it a deterministic cost model.
-pub trait Clock: Send {
-    /// Nanoseconds since this clock's start; never decreases.
-    fn now_ns(&mut self) -> u64;
+/// The shortest timed sample with a clock of `clock_ns` resolution: [`MIN_SAMPLE_NS`], or 100
+/// ticks of a coarse clock (10 ms for a browser's, coarsened to 100 µs against timing attacks),
+/// so that the clock measures it to 1 % and a short variant is not timed by the clock's tick.
+pub fn sample_ns(clock_ns: u64) -> u64 {
+    MIN_SAMPLE_NS.max(clock_ns.saturating_mul(100))
 }
 
-/// The wall clock: `web_time::Instant`, which is std's natively and `performance.now()` in a
-/// browser (where std's `Instant::now` panics).
-pub struct WallClock(web_time::Instant);
-
-impl WallClock {
-    /// A clock starting now.
-    pub fn new() -> WallClock {
-        WallClock(web_time::Instant::now())
-    }
-}
-
-impl Default for WallClock {
-    fn default() -> Self {
-        WallClock::new()
-    }
-}
-
-impl Clock for WallClock {
-    fn now_ns(&mut self) -> u64 {
-        // u64 nanoseconds last 584 years.
-        self.0.elapsed().as_nanos() as u64
-    }
-}
-
-/// The smallest step of `clock` seen in three ticks, in nanoseconds (0 if it never moved in
-/// 10⁷ reads).
-fn clock_resolution_ns(clock: &mut dyn Clock) -> u64 {
-    let mut best = u64::MAX;
-    for _ in 0..3 {
-        let start = clock.now_ns();
-        let mut now = start;
-        for _ in 0..10_000_000 {
-            now = clock.now_ns();
-            if now != start {
-                break;
-            }
-        }
-        if now > start {
-            best = best.min(now - start);
-        }
-    }
-    if best == u64::MAX { 0 } else { best }
-}
+/// Samples per variant in a quick run, a full run and the lesson's readout: enough that a
+/// quarter of them is several samples.
+const QUICK_SAMPLES: u32 = 15;
+const FULL_SAMPLES: u32 = 45;
+const READOUT_SAMPLES: u32 = 9;
 
 /// What a [`Timer`] measured for one variant, per item.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Timing {
-    median_ns: f64,
+    quartile_ns: f64,
     min_ns: f64,
     max_ns: f64,
     samples: u32,
     runs_per_sample: u64,
     clock_ns: f64,
+    clock: &'static str,
 }
 
 /// The timing of one variant, a batch per step: one untimed warm-up run (first-call
-/// initialisation, caches); batches grown until one takes [`MIN_SAMPLE_NS`], which is the first
-/// sample; then more batches of that size, `wanted` in all. The result is the median, fastest and
-/// slowest sample per item: the median, because another program's burst on a shared machine
-/// lengthens a few samples, not all.
+/// initialisation, caches); batches grown until one takes [`sample_ns`], which is the first
+/// sample; then more batches of that size, `wanted` in all. The result is the lower quartile,
+/// fastest and slowest sample per item (see the module's notes for why the lower quartile).
 struct Timer {
     items: u64,
     wanted: u32,
@@ -603,11 +585,12 @@ impl Timer {
             work();
         }
         let elapsed = clock.now_ns().saturating_sub(start);
-        if self.samples.is_empty() && elapsed < MIN_SAMPLE_NS {
+        let target = sample_ns(resolution);
+        if self.samples.is_empty() && elapsed < target {
             // Aim a fifth past the target; grow at most 100-fold a round, so that a batch the
             // clock saw as 0 ns cannot jump to an absurd size.
             let per_run = elapsed.max(1) as f64 / self.runs as f64;
-            let wanted = (1.2 * MIN_SAMPLE_NS as f64 / per_run).ceil() as u64;
+            let wanted = (1.2 * target as f64 / per_run).ceil() as u64;
             self.runs = wanted.clamp(self.runs + 1, self.runs.saturating_mul(100));
             return None;
         }
@@ -619,12 +602,13 @@ impl Timer {
         let mut samples = std::mem::take(&mut self.samples);
         samples.sort_by(f64::total_cmp);
         Some(Timing {
-            median_ns: samples[samples.len() / 2],
+            quartile_ns: samples[(samples.len() - 1) / 4],
             min_ns: samples[0],
             max_ns: samples[samples.len() - 1],
             samples: self.wanted,
             runs_per_sample: self.runs,
             clock_ns: resolution as f64,
+            clock: clock.name(),
         })
     }
 }
@@ -641,12 +625,13 @@ fn row(
         topic: topic.name(),
         variant: variant.into(),
         items,
-        ns_per_item: timing.median_ns,
+        ns_per_item: timing.quartile_ns,
         ns_min: timing.min_ns,
         ns_max: timing.max_ns,
         samples: timing.samples,
         runs_per_sample: timing.runs_per_sample,
         clock_ns: timing.clock_ns,
+        clock: timing.clock,
         error,
     }
 }
@@ -678,11 +663,28 @@ mod tests {
             let t = self.now.fetch_add(1, Ordering::Relaxed);
             t / self.tick * self.tick
         }
+
+        fn name(&self) -> &'static str {
+            "a test's clock"
+        }
     }
 
     /// Times work whose first call costs `first` ns and every later call `steady` ns, through a
     /// whole [`Measurement`] of one variant; the row, and the most fake time one step took.
     fn time_fake(tick: u64, first: u64, steady: u64, items: u64) -> (Timing, u64) {
+        time_costs(
+            tick,
+            move |call| if call == 0 { first } else { steady },
+            items,
+        )
+    }
+
+    /// [`time_fake`] with the `n`th run (0 the warm-up) costing `cost(n)` ns.
+    fn time_costs(
+        tick: u64,
+        cost: impl Fn(u64) -> u64 + Send + 'static,
+        items: u64,
+    ) -> (Timing, u64) {
         let now = Arc::new(AtomicU64::new(0));
         let clock = FakeClock {
             now: Arc::clone(&now),
@@ -690,11 +692,7 @@ mod tests {
         };
         let (spend, calls) = (Arc::clone(&now), AtomicU64::new(0));
         let work = move || {
-            let cost = if calls.fetch_add(1, Ordering::Relaxed) == 0 {
-                first
-            } else {
-                steady
-            };
+            let cost = cost(calls.fetch_add(1, Ordering::Relaxed));
             spend.fetch_add(cost, Ordering::Relaxed);
         };
         let offer = Offer::new(
@@ -713,12 +711,13 @@ mod tests {
             }
         };
         let timing = Timing {
-            median_ns: row.ns_per_item,
+            quartile_ns: row.ns_per_item,
             min_ns: row.ns_min,
             max_ns: row.ns_max,
             samples: row.samples,
             runs_per_sample: row.runs_per_sample,
             clock_ns: row.clock_ns,
+            clock: row.clock,
         };
         (timing, longest)
     }
@@ -739,12 +738,22 @@ mod tests {
     fn a_slow_first_call_does_not_reach_the_reported_cost() {
         // First call 50 ms (initialisation), then 2 µs a run of 10 items: 200 ns per item.
         let (t, _) = time_fake(1, 50_000_000, 2_000, 10);
-        for v in [t.median_ns, t.min_ns, t.max_ns] {
+        for v in [t.quartile_ns, t.min_ns, t.max_ns] {
             assert!((v - 200.0).abs() < 0.01, "{t:?}");
         }
         assert_eq!(t.samples, QUICK_SAMPLES);
         assert!(t.runs_per_sample * 2_000 >= MIN_SAMPLE_NS, "{t:?}");
         assert_eq!(t.clock_ns, 1.0);
+    }
+
+    #[test]
+    fn samples_another_program_slowed_do_not_reach_the_reported_cost() {
+        // Runs of 2 ms, one a sample; three samples in five interrupted for 4 ms more, as
+        // another program on a busy core does: the median sample would be 6 ms.
+        let (t, _) = time_costs(1, |n| if n % 5 < 3 { 6_000_000 } else { 2_000_000 }, 1);
+        // (The fake clock moves a tick each time it is read.)
+        assert!((t.quartile_ns - 2e6).abs() < 10.0, "{t:?}");
+        assert!((t.max_ns - 6e6).abs() < 10.0, "{t:?}");
     }
 
     #[test]
@@ -758,29 +767,30 @@ mod tests {
         );
     }
 
-    fn timed(variant: &str, min: f64, median: f64, max: f64, e: f64) -> Row {
+    fn timed(variant: &str, min: f64, typical: f64, max: f64, e: f64) -> Row {
         Row {
             topic: "lines",
             variant: variant.to_owned(),
             items: 1,
-            ns_per_item: median,
+            ns_per_item: typical,
             ns_min: min,
             ns_max: max,
             samples: 5,
             runs_per_sample: 1,
             clock_ns: 1.0,
+            clock: "a test's clock",
             error: vec![("e", e)],
         }
     }
 
     #[test]
     fn overlapping_intervals_are_tied_and_do_not_flip_the_front() {
-        // b's median is below a's, but the intervals overlap: a is as fast and more accurate,
-        // and b drops off the front whichever median happens to be lower.
-        for (a_median, b_median) in [(10.0, 9.5), (9.5, 10.0)] {
+        // b's time is below a's, but the intervals overlap: a is as fast and more accurate,
+        // and b drops off the front whichever time happens to be lower.
+        for (a_time, b_time) in [(10.0, 9.5), (9.5, 10.0)] {
             let rows = [
-                timed("a", 9.0, a_median, 11.0, 0.0),
-                timed("b", 9.2, b_median, 10.5, 1.0),
+                timed("a", 9.0, a_time, 11.0, 0.0),
+                timed("b", 9.2, b_time, 10.5, 1.0),
                 timed("c", 20.0, 21.0, 22.0, 0.0),
             ];
             assert_eq!(pareto_front(&rows, "e"), [0]);

@@ -1,6 +1,6 @@
 //! `rasterlab bench`: the cost-of-accuracy measurements ([`crate::accuracy`]) as aligned tables,
 //! CSV, or a JSON array of rows `{"topic", "variant", "items", "ns_per_item", "ns_min",
-//! "ns_max", "samples", "runs_per_sample", "clock_ns", "error": {…}}`.
+//! "ns_max", "samples", "runs_per_sample", "clock_ns", "clock", "error": {…}}`.
 
 use std::io::Write;
 
@@ -57,18 +57,13 @@ pub(super) fn run(args: BenchArgs, out: &mut impl Write) -> Result<(), Failure> 
     Ok(())
 }
 
-/// One topic's rows, in runs of rows that share their error metrics: the median time, its spread
+/// One topic's rows, in runs of rows that share their error metrics: the time, its spread
 /// and count, the place by time (`=` where intervals overlap: tied, not ranked), and `*` for
 /// the rows on the Pareto front of time against the run's first metric.
 fn write_table(topic: Topic, rows: &[Row], out: &mut impl Write) -> Result<(), Failure> {
     writeln!(out, "{} (time per {})", topic.name(), topic.item_unit())?;
     if let Some(first) = rows.first() {
-        writeln!(
-            out,
-            "  ns: median of samples of at least {} ms each; clock resolution {} ns",
-            accuracy::MIN_SAMPLE_NS / 1_000_000,
-            crate::num::ns(first.clock_ns)
-        )?;
+        writeln!(out, "  ns: the {}", first.method())?;
     }
     let ranks = accuracy::speed_ranks(rows);
     let mut start = 0;

@@ -289,6 +289,7 @@ fn hand_row(variant: &str, ns: f64, e: f64) -> Row {
         samples: 5,
         runs_per_sample: 1,
         clock_ns: 1.0,
+        clock: "the wall clock",
         error: vec![("e", e)],
     }
 }
@@ -319,13 +320,14 @@ fn csv_has_a_column_per_metric() {
     let lines: Vec<&str> = csv.lines().collect();
     assert_eq!(
         lines[0],
-        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns,e,other"
+        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns,clock,e,\
+         other"
     );
     assert_eq!(
         lines[1],
-        "lines,\"a, with comma\",1,1.5,1.5,1.5,5,1,1,0.25,"
+        "lines,\"a, with comma\",1,1.5,1.5,1.5,5,1,1,the wall clock,0.25,"
     );
-    assert_eq!(lines[2], "lines,b,1,2,2,2,5,1,1,,2");
+    assert_eq!(lines[2], "lines,b,1,2,2,2,5,1,1,the wall clock,,2");
 }
 
 #[test]
@@ -335,7 +337,8 @@ fn json_rows_have_the_documented_shape() {
         v,
         serde_json::json!({"topic": "lines", "variant": "midpoint", "items": 1,
             "ns_per_item": 2.5, "ns_min": 2.5, "ns_max": 2.5, "samples": 5,
-            "runs_per_sample": 1, "clock_ns": 1.0, "error": {"e": 0.5}})
+            "runs_per_sample": 1, "clock_ns": 1.0, "clock": "the wall clock",
+            "error": {"e": 0.5}})
     );
 }
 

@@ -38,6 +38,7 @@ fn quick_lines_json_is_an_array_of_documented_rows() {
         assert_eq!(
             keys,
             [
+                "clock",
                 "clock_ns",
                 "error",
                 "items",
@@ -57,9 +58,12 @@ fn quick_lines_json_is_an_array_of_documented_rows() {
         assert!(ns("ns_per_item") <= ns("ns_max"));
         assert!(row["samples"].as_u64().is_some_and(|n| n >= 3));
         let runs = row["runs_per_sample"].as_u64().expect("runs");
-        // Calibrated to 10 ms; the machine's noise may shorten a later sample a little.
+        // Calibrated to 1 ms; the machine's noise may shorten a later sample a little.
         let sample_ns = ns("ns_per_item") * runs as f64 * row["items"].as_f64().expect("items");
-        assert!(sample_ns >= 0.5e7, "a median sample of {sample_ns} ns");
+        assert!(
+            sample_ns >= 0.5e6,
+            "a lower-quartile sample of {sample_ns} ns"
+        );
         let error = row["error"].as_object().expect("an error object");
         let names: Vec<&str> = error.keys().map(String::as_str).collect();
         assert_eq!(names.len(), 3);
@@ -78,7 +82,7 @@ fn csv_and_table_list_every_variant() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns,\
+        "topic,variant,items,ns_per_item,ns_min,ns_max,samples,runs_per_sample,clock_ns,clock,\
          rmse_blurred,mean_error"
     );
     assert_eq!(lines.len(), 1 + 4);

@@ -16,7 +16,7 @@ use serde::{Deserialize, Serialize};
 use tiny_skia::Pixmap;
 
 use super::{Lesson, LessonEnv, Linked};
-use crate::accuracy::{MIN_SAMPLE_NS, Measurement, Row, Topic, pareto_front, speed_ranks, to_csv};
+use crate::accuracy::{Measurement, Row, Topic, pareto_front, speed_ranks, to_csv};
 use crate::app::files;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::widgets::layout::labelled;
@@ -232,7 +232,7 @@ impl AccuracyUi {
                         ui.label(
                             RichText::new(format!("ns per {}", self.topic.item_unit())).strong(),
                         )
-                        .on_hover_text("The median sample");
+                        .on_hover_text("The lower quartile of the samples: the quarter least slowed by other programs");
                         ui.label(RichText::new("min–max, samples × runs").strong());
                         ui.label(RichText::new("place").strong()).on_hover_text(
                             "1 + the variants measurably faster (their slowest sample beats this \
@@ -278,15 +278,7 @@ impl AccuracyUi {
         if env.timings
             && let Some(first) = rows.first()
         {
-            ui.label(
-                RichText::new(format!(
-                    "Each sample times a batch of runs lasting at least {} ms, after one untimed \
-                     warm-up run; the clock's measured resolution is {} ns.",
-                    MIN_SAMPLE_NS / 1_000_000,
-                    crate::num::ns(first.clock_ns)
-                ))
-                .weak(),
-            );
+            ui.label(RichText::new(format!("Time: the {}.", first.method())).weak());
         }
     }
 

@@ -71,7 +71,7 @@ impl Readout {
                     .map(|(n, v)| format!("{} {}", n.replace('_', " "), crate::num::sig(*v, 3)))
                     .collect();
                 format!(
-                    "Measured here: {} ns per {} (median; {}; clock {} ns); {}",
+                    "Measured here: {} ns per {} (lower quartile; {}; clock {} ns); {}",
                     crate::num::ns(row.ns_per_item),
                     self.topic.item_unit(),
                     row.spread(),
