@@ -301,11 +301,11 @@ mod tests {
             .into_iter()
             .find(|p| p.name == "Behind the eye")
             .expect("preset");
-        let (_, stats) = render_scene(&view(behind.lesson.clone(), Projection::Perspective));
+        let (_, stats) = render_scene(&view(behind.case.clone(), Projection::Perspective));
         assert!(stats.dropped >= 12, "{stats:?}");
         assert!(stats.clipped > 0, "{stats:?}");
         assert_eq!(stats.whole + stats.clipped + stats.dropped, stats.edges);
-        let (_, ortho) = render_scene(&view(behind.lesson, Projection::Orthographic));
+        let (_, ortho) = render_scene(&view(behind.case, Projection::Orthographic));
         assert_eq!(ortho.whole, ortho.edges);
     }
 

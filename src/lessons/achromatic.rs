@@ -115,7 +115,7 @@ fn preset(
     Preset {
         name,
         description,
-        lesson,
+        case: lesson,
     }
 }
 
@@ -357,7 +357,7 @@ mod tests {
     #[test]
     fn every_preset_is_a_valid_lesson() {
         for preset in presets() {
-            let lesson = &preset.lesson;
+            let lesson = &preset.case;
             assert!(lesson.levels().is_ok(), "{}", preset.name);
             assert!(lesson.check_crt().is_ok(), "{}", preset.name);
             assert!(lesson.check_n().is_ok(), "{}", preset.name);

@@ -9,8 +9,8 @@
 use glam::IVec2;
 use serde::{Deserialize, Serialize};
 
-use super::CodeLine;
 use super::quiz::{Quiz, QuizFeedback};
+use super::{CodeLine, Preset};
 use crate::error::Error;
 use crate::raster::circle::{
     CIRCLEPOINTS_CODE, CircleChoice, CircleStep, CircleTrace, CircleVariant, DecisionValue,
@@ -114,13 +114,14 @@ impl CircleLesson {
     }
 
     /// Loads a preset: its circle, its variant if it names one, its overlay, and a fresh start.
-    pub fn apply(&mut self, preset: &CirclePreset) {
-        self.center = preset.center;
-        self.radius = preset.radius;
-        if let Some(variant) = preset.variant {
+    pub fn apply(&mut self, preset: &Preset<CircleCase>) {
+        let case = &preset.case;
+        self.center = case.center;
+        self.radius = case.radius;
+        if let Some(variant) = case.variant {
             self.variant = variant;
         }
-        self.show_duplicates = preset.show_duplicates;
+        self.show_duplicates = case.show_duplicates;
         self.stepper.reset();
     }
 
@@ -168,13 +169,10 @@ impl CircleLesson {
     }
 }
 
-/// A prepared case, one click away.
-#[derive(Clone, Debug, PartialEq)]
-pub struct CirclePreset {
-    /// The button's label.
-    pub name: &'static str,
-    /// What the case shows, for the tooltip and the lesson text.
-    pub why: &'static str,
+/// What a preset sets: a circle, its overlay, and a variant only when the case is about one
+/// (otherwise the student's variant stays, so a case can be compared under each).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CircleCase {
     /// The centre.
     pub center: IVec2,
     /// `R`.
@@ -185,14 +183,16 @@ pub struct CirclePreset {
     pub show_duplicates: bool,
 }
 
-const fn preset(name: &'static str, why: &'static str, radius: i64) -> CirclePreset {
-    CirclePreset {
+const fn preset(name: &'static str, description: &'static str, radius: i64) -> Preset<CircleCase> {
+    Preset {
         name,
-        why,
-        center: IVec2::ZERO,
-        radius,
-        variant: None,
-        show_duplicates: false,
+        description,
+        case: CircleCase {
+            center: IVec2::ZERO,
+            radius,
+            variant: None,
+            show_duplicates: false,
+        },
     }
 }
 
@@ -203,7 +203,7 @@ pub const DIAGONAL_END_RADIUS: i64 = 7;
 pub const DIAGONAL_CROSSING_RADIUS: i64 = 5;
 
 /// The hard cases of the lesson.
-pub fn presets() -> Vec<CirclePreset> {
+pub fn presets() -> Vec<Preset<CircleCase>> {
     let max = i32::MAX;
     let min = i32::MIN;
     vec![
@@ -233,24 +233,20 @@ pub fn presets() -> Vec<CirclePreset> {
             10,
         ),
         preset("Odd R = 11", "One more pixel of radius than R = 10.", 11),
-        CirclePreset {
-            show_duplicates: true,
-            ..preset(
-                "x = y boundary",
-                "The last first-octant pixel is (5, 5), on the diagonal: circlepoints plots its \
-                 four mirrors twice each.",
-                DIAGONAL_END_RADIUS,
-            )
-        },
-        CirclePreset {
-            show_duplicates: true,
-            ..preset(
-                "Crossing the diagonal",
-                "The last step is SE from (3, 4) to (4, 3), the mirror of the pixel before it: \
-                 circlepoints plots the same eight pixels again.",
-                DIAGONAL_CROSSING_RADIUS,
-            )
-        },
+        preset(
+            "x = y boundary",
+            "The last first-octant pixel is (5, 5), on the diagonal: circlepoints plots its \
+             four mirrors twice each.",
+            DIAGONAL_END_RADIUS,
+        )
+        .with(|c| c.show_duplicates = true),
+        preset(
+            "Crossing the diagonal",
+            "The last step is SE from (3, 4) to (4, 3), the mirror of the pixel before it: \
+             circlepoints plots the same eight pixels again.",
+            DIAGONAL_CROSSING_RADIUS,
+        )
+        .with(|c| c.show_duplicates = true),
         preset(
             "R = 10⁶",
             "707,107 decisions; any step is computed directly by an integer square root.",
@@ -261,31 +257,25 @@ pub fn presets() -> Vec<CirclePreset> {
             "The largest radius: R² = 2⁶⁰, squares formed in 128 bits; 7.6·10⁸ decisions.",
             MAX_RADIUS,
         ),
-        CirclePreset {
-            variant: Some(CircleVariant::F32),
-            ..preset(
-                "f32 breaks",
-                "The first radius where single precision picks different pixels: d reaches \
-                 2²⁴ right after the first SE step and starts losing units.",
-                F32_FIRST_DIVERGENT_RADIUS,
-            )
-        },
-        CirclePreset {
-            center: IVec2::new(max - 20, max - 20),
-            ..preset(
-                "Near +2³¹",
-                "The top-right corner of the i32 grid: the circle touches the last column.",
-                20,
-            )
-        },
-        CirclePreset {
-            center: IVec2::new(min + 15, min + 15),
-            ..preset(
-                "Near −2³¹",
-                "The bottom-left corner: the circle touches the first column and row.",
-                15,
-            )
-        },
+        preset(
+            "f32 breaks",
+            "The first radius where single precision picks different pixels: d reaches \
+             2²⁴ right after the first SE step and starts losing units.",
+            F32_FIRST_DIVERGENT_RADIUS,
+        )
+        .with(|c| c.variant = Some(CircleVariant::F32)),
+        preset(
+            "Near +2³¹",
+            "The top-right corner of the i32 grid: the circle touches the last column.",
+            20,
+        )
+        .with(|c| c.center = IVec2::new(max - 20, max - 20)),
+        preset(
+            "Near −2³¹",
+            "The bottom-left corner: the circle touches the first column and row.",
+            15,
+        )
+        .with(|c| c.center = IVec2::new(min + 15, min + 15)),
     ]
 }
 
@@ -716,9 +706,9 @@ mod tests {
         assert!(counts.values().all(|&n| n == 4));
         let r1 = presets()
             .into_iter()
-            .find(|p| p.radius == 1)
+            .find(|p| p.case.radius == 1)
             .expect("preset");
-        assert!(r1.why.contains("four times"), "{}", r1.why);
+        assert!(r1.description.contains("four times"), "{}", r1.description);
     }
 
     #[test]
@@ -743,7 +733,7 @@ mod tests {
             .into_iter()
             .find(|p| p.name == "Even R = 10")
             .expect("preset")
-            .why;
+            .description;
         let trace = CircleTrace::new(IVec2::ZERO, 10, CircleVariant::default()).expect("valid");
         let ds: Vec<String> = trace
             .steps()
@@ -841,7 +831,7 @@ mod tests {
             lesson.apply(&preset);
             let variant = lesson.variant;
             assert!(
-                CircleTrace::new(preset.center, preset.radius, variant).is_ok(),
+                CircleTrace::new(preset.case.center, preset.case.radius, variant).is_ok(),
                 "{}",
                 preset.name
             );

@@ -253,10 +253,10 @@ impl ColourLesson {
     /// Loads a preset's light, keeping the student's step, rule and drawing unless the preset
     /// is a drawing itself.
     pub fn apply(&mut self, preset: &Preset<ColourLesson>) {
-        let keep_drawing = preset.lesson.source != Source::Drawn;
+        let keep_drawing = preset.case.source != Source::Drawn;
         let drawn = std::mem::take(&mut self.drawn);
         let (step_nm, rule) = (self.step_nm, self.rule);
-        *self = preset.lesson.clone();
+        *self = preset.case.clone();
         self.step_nm = step_nm;
         self.rule = rule;
         if keep_drawing {
@@ -273,7 +273,7 @@ fn preset(
     Preset {
         name,
         description,
-        lesson,
+        case: lesson,
     }
 }
 
@@ -555,9 +555,9 @@ mod tests {
     #[test]
     fn preset_temperatures_fit_the_slider() {
         for preset in presets() {
-            if preset.lesson.source == Source::BlackBody {
+            if preset.case.source == Source::BlackBody {
                 assert!(
-                    KELVIN_RANGE.contains(&preset.lesson.kelvin),
+                    KELVIN_RANGE.contains(&preset.case.kelvin),
                     "{}",
                     preset.name
                 );

@@ -7,8 +7,8 @@
 use glam::IVec2;
 use serde::{Deserialize, Serialize};
 
-use super::CodeLine;
 use super::quiz::{Quiz, QuizFeedback};
+use super::{CodeLine, Preset};
 use crate::error::Error;
 use crate::raster::line::{Choice, LineStep, LineTrace, TieRule};
 use crate::raster::stepper::Stepper;
@@ -85,13 +85,14 @@ impl LineLesson {
     }
 
     /// Loads a preset: its endpoints, its tie rule if it names one, and a fresh start.
-    pub fn apply(&mut self, preset: &LinePreset) {
-        self.from = preset.from;
-        self.to = preset.to;
-        if let Some(tie) = preset.tie {
+    pub fn apply(&mut self, preset: &Preset<LineCase>) {
+        let case = &preset.case;
+        self.from = case.from;
+        self.to = case.to;
+        if let Some(tie) = case.tie {
             self.tie = tie;
         }
-        self.show_reverse = preset.show_reverse;
+        self.show_reverse = case.show_reverse;
         self.stepper.reset();
     }
 
@@ -131,13 +132,10 @@ impl LineLesson {
     }
 }
 
-/// A prepared case, one click away.
-#[derive(Clone, Debug, PartialEq)]
-pub struct LinePreset {
-    /// The button's label.
-    pub name: &'static str,
-    /// What the case shows, for the tooltip and the lesson text.
-    pub why: &'static str,
+/// What a preset sets: a line, and a tie rule only when the case is about one (otherwise the
+/// student's rule stays, so a case can be compared under both).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LineCase {
     /// First endpoint.
     pub from: IVec2,
     /// Last endpoint.
@@ -148,54 +146,59 @@ pub struct LinePreset {
     pub show_reverse: bool,
 }
 
-const fn preset(name: &'static str, why: &'static str, from: IVec2, to: IVec2) -> LinePreset {
-    LinePreset {
+const fn preset(
+    name: &'static str,
+    description: &'static str,
+    from: IVec2,
+    to: IVec2,
+) -> Preset<LineCase> {
+    Preset {
         name,
-        why,
-        from,
-        to,
-        tie: None,
-        show_reverse: false,
+        description,
+        case: LineCase {
+            from,
+            to,
+            tie: None,
+            show_reverse: false,
+        },
     }
 }
 
 /// The hard cases of the lesson.
-pub fn presets() -> Vec<LinePreset> {
+pub fn presets() -> Vec<Preset<LineCase>> {
     let max = i32::MAX;
     let min = i32::MIN;
     vec![
-        LinePreset {
-            tie: Some(TieRule::Diagonal),
-            ..preset(
-                "Figure 1 case",
-                "0 < dy/dx < 1, the case the notes derive: dx = 8, dy = 3, under the notes' \
-                 rule. The tie at k = 3 takes NE to (4, 2), as Figure 1 does.",
-                IVec2::new(0, 0),
-                IVec2::new(8, 3),
-            )
-        },
-        LinePreset {
-            tie: Some(TieRule::Diagonal),
-            show_reverse: true,
-            ..preset(
-                "Slope ½ (ties)",
-                "Every other midpoint lies exactly on the line (d = 0). With the notes' rule \
-                 the line drawn backwards lights different pixels.",
-                IVec2::new(0, 0),
-                IVec2::new(10, 5),
-            )
-        },
-        LinePreset {
-            tie: Some(TieRule::Symmetric),
-            show_reverse: true,
-            ..preset(
-                "Slope ½, symmetric fix",
-                "The same ties under the symmetric rule: every tie rounds toward the smaller \
-                 y, whichever end the line starts from, so both directions light one set.",
-                IVec2::new(0, 0),
-                IVec2::new(10, 5),
-            )
-        },
+        preset(
+            "Figure 1 case",
+            "0 < dy/dx < 1, the case the notes derive: dx = 8, dy = 3, under the notes' \
+             rule. The tie at k = 3 takes NE to (4, 2), as Figure 1 does.",
+            IVec2::new(0, 0),
+            IVec2::new(8, 3),
+        )
+        .with(|c| c.tie = Some(TieRule::Diagonal)),
+        preset(
+            "Slope ½ (ties)",
+            "Every other midpoint lies exactly on the line (d = 0). With the notes' rule \
+             the line drawn backwards lights different pixels.",
+            IVec2::new(0, 0),
+            IVec2::new(10, 5),
+        )
+        .with(|c| {
+            c.tie = Some(TieRule::Diagonal);
+            c.show_reverse = true;
+        }),
+        preset(
+            "Slope ½, symmetric fix",
+            "The same ties under the symmetric rule: every tie rounds toward the smaller \
+             y, whichever end the line starts from, so both directions light one set.",
+            IVec2::new(0, 0),
+            IVec2::new(10, 5),
+        )
+        .with(|c| {
+            c.tie = Some(TieRule::Symmetric);
+            c.show_reverse = true;
+        }),
         preset(
             "Slope 1",
             "dx = dy: d never changes and every step is diagonal.",
@@ -710,7 +713,7 @@ mod tests {
             lesson.apply(&preset);
             let trace = lesson.trace();
             let last = trace.step(trace.decision_count()).expect("last step");
-            assert_eq!(last.pixel, preset.to, "{}", preset.name);
+            assert_eq!(last.pixel, preset.case.to, "{}", preset.name);
         }
     }
 }

@@ -81,16 +81,26 @@ pub fn step_table_title(rows: u64) -> String {
     format!("Step table ({rows} {noun})")
 }
 
-/// A prepared case of a lesson whose case is its whole state `L`, one click away (Transforms,
-/// Viewing, Achromatic light, Colour).
+/// A prepared case of a lesson, one click away: `C` is what it loads, the whole state for
+/// Transforms, Viewing, Achromatic light and Colour, part of a setup for Lines and Circles
+/// ([`lines::LineCase`], [`circles::CircleCase`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Preset<L> {
+pub struct Preset<C> {
     /// The button's label.
     pub name: &'static str,
     /// What the case shows, for the tooltip and the lesson text.
     pub description: &'static str,
-    /// The lesson state it loads.
-    pub lesson: L,
+    /// What it loads.
+    pub case: C,
+}
+
+impl<C> Preset<C> {
+    /// The preset with `edit` applied to its case: a case that differs from the plain one only
+    /// in what it is about (a tie rule, a variant, an overlay).
+    pub fn with(mut self, edit: impl FnOnce(&mut C)) -> Preset<C> {
+        edit(&mut self.case);
+        self
+    }
 }
 
 /// Copying a step table is refused past this many rows (a line may have 2³² of them, a

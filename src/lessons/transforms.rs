@@ -434,7 +434,7 @@ impl TransformLesson {
 
     /// Loads a preset.
     pub fn apply(&mut self, preset: &Preset<TransformLesson>) {
-        *self = preset.lesson.clone();
+        *self = preset.case.clone();
     }
 }
 
@@ -480,7 +480,7 @@ pub fn presets() -> Vec<Preset<TransformLesson>> {
             description: "The notes' example: T translates by d along x, R = Rz(θ). TR·p \
                           rotates p and then translates it; RT·p translates and then rotates, \
                           so the translation itself is turned by θ: (d cos θ, d sin θ).",
-            lesson: TransformLesson {
+            case: TransformLesson {
                 compare_reversed: true,
                 point: [1.0, 0.5, 0.0],
                 ..with_steps(vec![t(TR_D, 0.0, 0.0), rz(TR_THETA_DEG)])
@@ -490,7 +490,7 @@ pub fn presets() -> Vec<Preset<TransformLesson>> {
             name: "Rotate about a point",
             description: "T·R·T⁻¹ turns about (2, 1) instead of the origin: move that point to \
                           the origin, rotate, move it back (read right to left).",
-            lesson: TransformLesson {
+            case: TransformLesson {
                 point: [2.0, 1.0, 0.0],
                 ..with_steps(vec![t(2.0, 1.0, 0.0), rz(90.0), t(-2.0, -1.0, 0.0)])
             },
@@ -499,13 +499,13 @@ pub fn presets() -> Vec<Preset<TransformLesson>> {
             name: "Mirror",
             description: "S(−1, 1, 1) mirrors in the y axis: the F reads backwards, which no \
                           rotation can do (the determinant is −1).",
-            lesson: with_steps(vec![s(-1.0, 1.0, 1.0)]),
+            case: with_steps(vec![s(-1.0, 1.0, 1.0)]),
         },
         Preset {
             name: "Shear",
             description: "A free matrix with 0.5 in row 1, column 2: x′ = x + 0.5y. Not in \
                           Figure 5, but still affine (last row 0 0 0 1).",
-            lesson: with_steps(vec![StepKind::Matrix {
+            case: with_steps(vec![StepKind::Matrix {
                 rows: [
                     [1.0, 0.5, 0.0, 0.0],
                     [0.0, 1.0, 0.0, 0.0],
@@ -519,7 +519,7 @@ pub fn presets() -> Vec<Preset<TransformLesson>> {
             description: "Rz·S with a non-uniform S: the F is stretched along x first, then \
                           turned. Reversed (S·Rz), the stretch acts along the turned shape and \
                           skews it.",
-            lesson: TransformLesson {
+            case: TransformLesson {
                 compare_reversed: true,
                 ..with_steps(vec![rz(45.0), s(2.0, 0.5, 1.0)])
             },
@@ -528,13 +528,13 @@ pub fn presets() -> Vec<Preset<TransformLesson>> {
             name: "Scale by 0",
             description: "S(0, 1, 1) flattens everything onto the y axis; nothing can undo \
                           that, so the product has no inverse.",
-            lesson: with_steps(vec![rz(30.0), s(0.0, 1.0, 1.0)]),
+            case: with_steps(vec![rz(30.0), s(0.0, 1.0, 1.0)]),
         },
         Preset {
             name: "Cube: Rx·Ry",
             description: "The unit cube turned about y and then about x (right to left), with \
                           its own axes carried along.",
-            lesson: TransformLesson {
+            case: TransformLesson {
                 object: Object::Cube,
                 ..with_steps(vec![
                     StepKind::RotateX { angle_deg: 30.0 },
@@ -546,7 +546,7 @@ pub fn presets() -> Vec<Preset<TransformLesson>> {
             name: "The notes' Y rotation",
             description: "Ry(90°) takes z to x (counterclockwise looking down y). Figure 5 \
                           prints the opposite sign, which takes z to −x.",
-            lesson: TransformLesson {
+            case: TransformLesson {
                 object: Object::Cube,
                 point: [0.0, 0.0, 1.0],
                 ..with_steps(vec![StepKind::RotateY { angle_deg: 90.0 }])
@@ -556,7 +556,7 @@ pub fn presets() -> Vec<Preset<TransformLesson>> {
             name: "Points vs vectors",
             description: "T(2, 1, 0) applied to the point (1, 1, 0, 1) and the vector \
                           (1, 1, 0, 0): the point moves, the vector (a direction, w = 0) does not.",
-            lesson: TransformLesson {
+            case: TransformLesson {
                 point: [1.0, 1.0, 0.0],
                 vector: [1.0, 1.0, 0.0],
                 ..with_steps(vec![t(2.0, 1.0, 0.0)])

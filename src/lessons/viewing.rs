@@ -182,7 +182,7 @@ impl ViewingLesson {
 
     /// Loads a preset.
     pub fn apply(&mut self, preset: &Preset<ViewingLesson>) {
-        *self = preset.lesson.clone();
+        *self = preset.case.clone();
     }
 }
 
@@ -256,14 +256,14 @@ pub fn presets() -> Vec<Preset<ViewingLesson>> {
             name: "Default scene",
             description: "Four cubes at depths 1 to 8 behind the screen, eye at d = 4: in \
                           perspective the far cubes shrink, in orthographic they do not.",
-            lesson: base.clone(),
+            case: base.clone(),
         },
         Preset {
             name: "Straddling the eye plane",
             description: "The nearest cube is pushed across z = −d: some of its corners have \
                           w ≤ 0. Dividing by w would fling them to the far side of the screen; \
                           the renderer clips its edges at the near plane instead.",
-            lesson: ViewingLesson {
+            case: ViewingLesson {
                 yaw_deg: 0.0,
                 pitch_deg: 0.0,
                 scene_z: -5.0,
@@ -276,7 +276,7 @@ pub fn presets() -> Vec<Preset<ViewingLesson>> {
             description: "The scene pushed further: the nearest cube is wholly behind the eye \
                           (w < 0 at every corner) and is dropped, the next straddles the eye \
                           plane and is clipped, the far ones are still in front.",
-            lesson: ViewingLesson {
+            case: ViewingLesson {
                 yaw_deg: 0.0,
                 pitch_deg: 0.0,
                 scene_z: -7.0,
@@ -288,7 +288,7 @@ pub fn presets() -> Vec<Preset<ViewingLesson>> {
             name: "Small d: wide angle",
             description: "d = 1: the eye is close to the screen, depth differences dominate and \
                           the near cubes loom large.",
-            lesson: ViewingLesson {
+            case: ViewingLesson {
                 d: 1.0,
                 ..base.clone()
             },
@@ -297,7 +297,7 @@ pub fn presets() -> Vec<Preset<ViewingLesson>> {
             name: "Large d: nearly orthographic",
             description: "d = 200: w = z/d + 1 is close to 1 for every cube, so perspective \
                           differs from the orthographic projection only slightly.",
-            lesson: ViewingLesson { d: 200.0, ..base },
+            case: ViewingLesson { d: 200.0, ..base },
         },
     ]
 }

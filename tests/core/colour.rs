@@ -272,7 +272,7 @@ fn metamers_have_the_same_xyz_and_different_spectra() {
         .into_iter()
         .find(|p| p.name == "Metamers")
         .expect("preset");
-    assert_eq!(preset.lesson.spectrum(), yellow);
+    assert_eq!(preset.case.spectrum(), yellow);
 }
 
 #[test]
@@ -334,7 +334,7 @@ fn the_report_agrees_with_the_pieces() {
     assert_eq!(report.yiq, yiq_from_rgb(DVec3::from_array(encoded)));
     assert_eq!(report.srgb8, srgb8_from_rgb(report.rgb_linear));
     for preset in presets() {
-        let report = preset.lesson.report();
+        let report = preset.case.report();
         assert!(
             report.xyz.is_finite() && report.yiq.is_finite(),
             "{}",

@@ -106,7 +106,7 @@ fn said(trace: &LineTrace, k: u64) -> Option<SaidStep> {
 fn every_line_case_explains_itself_in_the_octant_s_own_x_and_y() {
     let mut lines: Vec<(IVec2, IVec2)> = rasterlab::lessons::lines::presets()
         .into_iter()
-        .map(|p| (p.from, p.to))
+        .map(|p| (p.case.from, p.case.to))
         .collect();
     // Every octant, both axes in both directions, the diagonals, and zero length.
     for x in [-8, -3, 0, 3, 8] {

@@ -13,7 +13,7 @@ fn preset(name: &str) -> TransformLesson {
         .into_iter()
         .find(|p| p.name == name)
         .unwrap_or_else(|| panic!("no preset {name}"))
-        .lesson
+        .case
 }
 
 fn near(a: DVec4, b: DVec4) -> bool {
@@ -146,9 +146,9 @@ fn presets_are_meaningful() {
     assert!(all.len() >= 8);
     for p in &all {
         assert!(!p.description.is_empty());
-        let m = p.lesson.product();
+        let m = p.case.product();
         assert!(m.is_finite(), "{}", p.name);
-        let singular = p.lesson.inverse_report().singular.is_some();
+        let singular = p.case.inverse_report().singular.is_some();
         assert_eq!(singular, p.name == "Scale by 0", "{}", p.name);
     }
     let mirror = preset("Mirror").product();
@@ -237,6 +237,6 @@ fn applying_a_preset_loads_its_whole_state() {
         .find(|p| p.name == "Mirror")
         .expect("preset");
     lesson.apply(&mirror);
-    assert_eq!(lesson, mirror.lesson);
+    assert_eq!(lesson, mirror.case);
     assert_eq!(lesson.product_label(), "S");
 }

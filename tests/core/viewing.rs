@@ -11,7 +11,7 @@ fn preset(name: &str) -> ViewingLesson {
         .into_iter()
         .find(|p| p.name == name)
         .unwrap_or_else(|| panic!("no preset {name}"))
-        .lesson
+        .case
 }
 
 #[test]
@@ -115,5 +115,5 @@ fn applying_a_preset_loads_its_whole_state() {
         .find(|p| p.name == "Behind the eye")
         .expect("preset");
     lesson.apply(&far);
-    assert_eq!(lesson, far.lesson);
+    assert_eq!(lesson, far.case);
 }

@@ -124,7 +124,7 @@ impl ColourUi {
         let names = presets.iter().map(|p| (p.name, p.description));
         if let Some(preset) = preset_buttons_ui(ui, names, &self.note).and_then(|i| presets.get(i))
         {
-            self.lesson = preset.lesson.clone();
+            self.lesson = preset.case.clone();
             self.note = Some(format!("{}: {}", preset.name, preset.description));
         }
     }

@@ -197,10 +197,14 @@ impl LinesUi {
     fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2) {
         ui.horizontal_wrapped(|ui| {
             for preset in presets() {
-                if ui.button(preset.name).on_hover_text(preset.why).clicked() {
+                if ui
+                    .button(preset.name)
+                    .on_hover_text(preset.description)
+                    .clicked()
+                {
                     self.lesson.apply(&preset);
                     self.fit_view(canvas_size);
-                    self.note = Some(format!("{}: {}", preset.name, preset.why));
+                    self.note = Some(format!("{}: {}", preset.name, preset.description));
                 }
             }
         });

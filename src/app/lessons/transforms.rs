@@ -178,7 +178,7 @@ impl TransformsUi {
         let names = presets.iter().map(|p| (p.name, p.description));
         if let Some(preset) = preset_buttons_ui(ui, names, &self.note).and_then(|i| presets.get(i))
         {
-            self.lesson = preset.lesson.clone();
+            self.lesson = preset.case.clone();
             self.animation = None;
             self.page = Page::Matrices;
             self.note = Some(format!("{}: {}", preset.name, preset.description));
