@@ -7,7 +7,7 @@ use tiny_skia::{Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
 
 use super::palette::{CanvasStyle, Palette};
 use crate::colour::rgb::srgb8_from_linear;
-use crate::raster::triangle::{TriangleStepKind, TriangleTrace};
+use crate::raster::triangle::{TraceValues, TriangleStepKind, TriangleTrace};
 
 /// What the canvas shows; the app re-renders only when this changes.
 #[derive(Clone, Debug, PartialEq)]
@@ -16,8 +16,6 @@ pub struct TriangleCanvas {
     pub trace: TriangleTrace,
     /// How many steps are done (0 = none).
     pub position: u64,
-    /// Whether the values are normals (shown as (N + 1)/2) rather than intensities.
-    pub normals: bool,
     /// The grid's size in pixels of the trace.
     pub grid: (u32, u32),
     /// One grid pixel's side on the canvas, in pixmap pixels.
@@ -33,12 +31,11 @@ impl TriangleCanvas {
     }
 }
 
-/// A displayable linear colour for a traced value.
-pub fn colour_of(value: DVec3, normals: bool) -> DVec3 {
-    let v = if normals {
-        (value.normalize_or_zero() + DVec3::ONE) * 0.5
-    } else {
-        value
+/// A displayable linear colour for a traced value: a normal `N` as `(N + 1)/2`.
+pub fn colour_of(value: DVec3, kind: TraceValues) -> DVec3 {
+    let v = match kind {
+        TraceValues::Normals => (value.normalize_or_zero() + DVec3::ONE) * 0.5,
+        TraceValues::Intensities => value,
     };
     v.clamp(DVec3::ZERO, DVec3::ONE)
 }
@@ -55,7 +52,7 @@ pub fn render(canvas: &TriangleCanvas) -> Option<Pixmap> {
     let done = (canvas.position as usize).min(steps.len());
     for step in &steps[..done] {
         if step.kind == TriangleStepKind::Pixel {
-            let [r, g, b] = colour_of(step.value, canvas.normals)
+            let [r, g, b] = colour_of(step.value, canvas.trace.values_kind())
                 .to_array()
                 .map(srgb8_from_linear);
             paint.set_color_rgba8(r, g, b, 255);
@@ -152,13 +149,13 @@ mod tests {
                 DVec2::new(3.0, 7.0),
             ],
             [DVec3::X, DVec3::Y, DVec3::Z],
+            TraceValues::Normals,
             10,
             8,
         );
         TriangleCanvas {
             trace,
             position,
-            normals: false,
             grid: (10, 8),
             cell_px: 8,
             style: CanvasStyle::default(),
@@ -181,8 +178,17 @@ mod tests {
 
     #[test]
     fn normals_are_shown_as_half_plus_half() {
-        assert_eq!(colour_of(DVec3::Z, true), DVec3::new(0.5, 0.5, 1.0));
-        assert_eq!(colour_of(DVec3::ZERO, true), DVec3::splat(0.5));
-        assert_eq!(colour_of(DVec3::splat(2.0), false), DVec3::ONE);
+        assert_eq!(
+            colour_of(DVec3::Z, TraceValues::Normals),
+            DVec3::new(0.5, 0.5, 1.0)
+        );
+        assert_eq!(
+            colour_of(DVec3::ZERO, TraceValues::Normals),
+            DVec3::splat(0.5)
+        );
+        assert_eq!(
+            colour_of(DVec3::splat(2.0), TraceValues::Intensities),
+            DVec3::ONE
+        );
     }
 }

@@ -107,10 +107,10 @@ impl<C> Preset<C> {
 /// circle's octant 7.6·10⁸).
 pub const MAX_CSV_ROWS: u64 = 200_000;
 
-/// The decisions `0..upto` of `trace` as CSV ([`Csv`]); refused past [`MAX_CSV_ROWS`], with
+/// The rows `0..upto` of `trace` as CSV ([`Csv`]); refused past [`MAX_CSV_ROWS`], with
 /// `instead` saying what prints them all.
 pub fn step_table_csv(trace: &impl StepTrace, upto: u64, instead: &str) -> Result<String, Error> {
-    let upto = upto.min(trace.decision_count());
+    let upto = upto.min(trace.step_count());
     if upto > MAX_CSV_ROWS {
         return Err(Error::Input(format!(
             "the table has {upto} rows; copying is limited to {MAX_CSV_ROWS} ({instead})"

@@ -12,7 +12,7 @@ use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
 use crate::raster::stepper::Stepper;
-use crate::raster::triangle::TriangleTrace;
+use crate::raster::triangle::{TraceValues, TriangleTrace};
 use crate::scene::Scene;
 
 /// The Shading lesson as the student left it: the scene shown three ways, the profile's
@@ -57,16 +57,22 @@ impl ShadingLesson {
             DVec2::new(17.7, 5.6),
             DVec2::new(6.2, 12.8),
         ];
-        let values = if self.trace_normals {
-            [
-                DVec3::new(-0.6, 0.5, 0.62),
-                DVec3::new(0.7, 0.2, 0.69),
-                DVec3::new(0.0, -0.7, 0.71),
-            ]
+        let (values, kind) = if self.trace_normals {
+            (
+                [
+                    DVec3::new(-0.6, 0.5, 0.62),
+                    DVec3::new(0.7, 0.2, 0.69),
+                    DVec3::new(0.0, -0.7, 0.71),
+                ],
+                TraceValues::Normals,
+            )
         } else {
-            [DVec3::splat(0.9), DVec3::splat(0.35), DVec3::splat(0.1)]
+            (
+                [DVec3::splat(0.9), DVec3::splat(0.35), DVec3::splat(0.1)],
+                TraceValues::Intensities,
+            )
         };
-        TriangleTrace::new(vertices, values, TRACE_GRID.0, TRACE_GRID.1)
+        TriangleTrace::new(vertices, values, kind, TRACE_GRID.0, TRACE_GRID.1)
     }
 }
 

@@ -1,32 +1,37 @@
-//! The step table of a stepped trace: one row per decision, `k, x, y, d, choice`, as the
-//! app's Copy CSV copies it and `rasterlab trace … --format csv` prints it (one writer,
-//! [`Csv`], for both).
+//! A stepped trace and its step table: the midpoint line's and circle's decisions, the
+//! triangle's edge, span and pixel steps, each trace naming its own columns, one row per step,
+//! as the app's Copy CSV copies it and `rasterlab trace … --format csv` prints it (one writer,
+//! [`Csv`], for all of them).
 
 use std::fmt;
 
-use glam::IVec2;
+use glam::{DVec3, IVec2};
 
-use super::circle::{CircleTrace, DecisionValue};
-use super::line::LineTrace;
+use super::circle::{CircleStep, CircleTrace, DecisionValue};
+use super::line::{LineStep, LineTrace};
+use super::triangle::{TriangleStep, TriangleStepKind, TriangleTrace};
 
-/// The step table's columns, as in the CSV header.
-pub const COLUMNS: [&str; 5] = ["k", "x", "y", "d", "choice"];
-
-/// A scan conversion traced decision by decision (the midpoint line and circle).
+/// A scan conversion traced step by step (the midpoint line and circle, the triangle).
 pub trait StepTrace {
-    /// The decision variable as the table writes it.
-    type D: fmt::Display;
-    /// The number of decisions: the stepper's last position.
-    fn decision_count(&self) -> u64;
-    /// Each decision's row, in order of `k`; the last pixel, with no decision, has none.
-    fn rows(&self) -> impl Iterator<Item = StepRow<Self::D>> + '_;
+    /// The step table's columns as in the CSV header, `k` first.
+    const COLUMNS: &'static [&'static str];
+    /// One step, as the trace yields it.
+    type Step;
+    /// One row of the step table: the cells after `k`, written as CSV.
+    type Row: fmt::Display;
+    /// The stepper's last position: the number of decisions (line, circle) or of steps
+    /// (triangle).
+    fn step_count(&self) -> u64;
+    /// Step `k`; `None` past the last.
+    fn step(&self, k: u64) -> Option<Self::Step>;
+    /// Each row with its `k`, in order of `k`; a line's or circle's last pixel, with no
+    /// decision, has none.
+    fn rows(&self) -> impl Iterator<Item = (u64, Self::Row)> + '_;
 }
 
-/// One decision as the step table shows it.
+/// One decision of a midpoint line or circle as the step table shows it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct StepRow<D> {
-    /// The step index.
-    pub k: u64,
+pub struct DecisionRow<D> {
     /// The pixel the decision is made at, as the trace names it (a line's pixel, a circle's
     /// offset from its centre).
     pub at: IVec2,
@@ -36,70 +41,182 @@ pub struct StepRow<D> {
     pub choice: &'static str,
 }
 
-/// The row as a CSV line, without the line break.
-impl<D: fmt::Display> fmt::Display for StepRow<D> {
+/// The cells `x,y,d,choice`.
+impl<D: fmt::Display> fmt::Display for DecisionRow<D> {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        let StepRow { k, at, d, choice } = self;
-        write!(f, "{k},{},{},{d},{choice}", at.x, at.y)
+        let DecisionRow { at, d, choice } = self;
+        write!(f, "{},{},{d},{choice}", at.x, at.y)
     }
 }
 
-/// The decisions `k < upto` of a trace as CSV, header first: `to_string()` for the app's Copy
-/// CSV, `write!(out, "{csv}")` for the CLI, which streams a table of any length.
+/// One step of a traced triangle as the step table shows it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TriangleRow {
+    /// What the step does: `edge`, `span` or `pixel`.
+    pub step: &'static str,
+    /// The step's pixel (see [`TriangleStep::pixel`]).
+    pub at: IVec2,
+    /// The interpolated value.
+    pub value: DVec3,
+}
+
+/// The cells `step,x,y,value_x,value_y,value_z`; the values in Rust's shortest form that reads
+/// back to the same `f64`, as a table for other programs should.
+impl fmt::Display for TriangleRow {
+    fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
+        let TriangleRow { step, at, value } = self;
+        write!(
+            f,
+            "{step},{},{},{},{},{}",
+            at.x, at.y, value.x, value.y, value.z
+        )
+    }
+}
+
+/// The rows `k < upto` of a trace as CSV, header first: `to_string()` for the app's Copy CSV,
+/// `write!(out, "{csv}")` for the CLI, which streams a table of any length.
 pub struct Csv<'a, T> {
     /// The trace whose rows are written.
     pub trace: &'a T,
-    /// The first decision not written; `u64::MAX` for all of them.
+    /// The first row not written; `u64::MAX` for all of them.
     pub upto: u64,
 }
 
 impl<T: StepTrace> fmt::Display for Csv<'_, T> {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {
-        writeln!(f, "{}", COLUMNS.join(","))?;
-        // Every step before the last has a decision, so the rows' k count up from 0.
-        for row in self.trace.rows().take_while(|row| row.k < self.upto) {
-            writeln!(f, "{row}")?;
+        writeln!(f, "{}", T::COLUMNS.join(","))?;
+        for (k, row) in self.trace.rows().take_while(|(k, _)| *k < self.upto) {
+            writeln!(f, "{k},{row}")?;
         }
         Ok(())
     }
 }
 
-impl StepTrace for LineTrace {
-    type D = i64;
+/// The midpoint line and circle's columns.
+const DECISION_COLUMNS: &[&str] = &["k", "x", "y", "d", "choice"];
 
-    fn decision_count(&self) -> u64 {
-        LineTrace::decision_count(self)
+impl StepTrace for LineTrace {
+    const COLUMNS: &'static [&'static str] = DECISION_COLUMNS;
+    type Step = LineStep;
+    type Row = DecisionRow<i64>;
+
+    fn step_count(&self) -> u64 {
+        self.decision_count()
     }
 
-    fn rows(&self) -> impl Iterator<Item = StepRow<i64>> + '_ {
+    fn step(&self, k: u64) -> Option<LineStep> {
+        LineTrace::step(self, k)
+    }
+
+    fn rows(&self) -> impl Iterator<Item = (u64, DecisionRow<i64>)> + '_ {
         self.steps().filter_map(|step| {
             let decision = step.decision?;
-            Some(StepRow {
-                k: step.k,
+            let row = DecisionRow {
                 at: step.pixel,
                 d: decision.d,
                 choice: self.choice_name(decision.choice),
-            })
+            };
+            Some((step.k, row))
         })
     }
 }
 
 impl StepTrace for CircleTrace {
-    type D = DecisionValue;
+    const COLUMNS: &'static [&'static str] = DECISION_COLUMNS;
+    type Step = CircleStep;
+    type Row = DecisionRow<DecisionValue>;
 
-    fn decision_count(&self) -> u64 {
-        CircleTrace::decision_count(self)
+    fn step_count(&self) -> u64 {
+        self.decision_count()
     }
 
-    fn rows(&self) -> impl Iterator<Item = StepRow<DecisionValue>> + '_ {
+    fn step(&self, k: u64) -> Option<CircleStep> {
+        CircleTrace::step(self, k)
+    }
+
+    fn rows(&self) -> impl Iterator<Item = (u64, DecisionRow<DecisionValue>)> + '_ {
         self.steps().filter_map(|step| {
             let decision = step.decision?;
-            Some(StepRow {
-                k: step.k,
+            let row = DecisionRow {
                 at: step.offset,
                 d: decision.d,
                 choice: decision.choice.name(),
-            })
+            };
+            Some((step.k, row))
         })
+    }
+}
+
+impl StepTrace for TriangleTrace {
+    const COLUMNS: &'static [&'static str] =
+        &["k", "step", "x", "y", "value_x", "value_y", "value_z"];
+    type Step = TriangleStep;
+    type Row = TriangleRow;
+
+    fn step_count(&self) -> u64 {
+        self.len()
+    }
+
+    fn step(&self, k: u64) -> Option<TriangleStep> {
+        TriangleTrace::step(self, k).copied()
+    }
+
+    fn rows(&self) -> impl Iterator<Item = (u64, TriangleRow)> + '_ {
+        (0..).zip(self.steps()).map(|(k, step)| {
+            let name = match step.kind {
+                TriangleStepKind::Edge { .. } => "edge",
+                TriangleStepKind::Span { .. } => "span",
+                TriangleStepKind::Pixel => "pixel",
+            };
+            let row = TriangleRow {
+                step: name,
+                at: step.pixel,
+                value: step.value,
+            };
+            (k, row)
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use glam::DVec2;
+
+    use super::*;
+    use crate::raster::line::TieRule;
+    use crate::raster::triangle::TraceValues;
+
+    #[test]
+    fn each_trace_writes_its_own_columns() {
+        let line = LineTrace::new(IVec2::ZERO, IVec2::new(2, 1), TieRule::Diagonal);
+        let csv = Csv {
+            trace: &line,
+            upto: u64::MAX,
+        };
+        assert_eq!(csv.to_string(), "k,x,y,d,choice\n0,0,0,0,NE\n1,1,1,-2,E\n");
+        let triangle = TriangleTrace::new(
+            [
+                DVec2::new(0.5, 0.5),
+                DVec2::new(7.5, 1.5),
+                DVec2::new(2.5, 6.5),
+            ],
+            [DVec3::splat(0.5); 3],
+            TraceValues::Intensities,
+            8,
+            8,
+        );
+        let csv = Csv {
+            trace: &triangle,
+            upto: 3,
+        }
+        .to_string();
+        let rows: Vec<&str> = csv.lines().collect();
+        assert_eq!(rows[0], "k,step,x,y,value_x,value_y,value_z");
+        assert_eq!(rows.len(), 4, "{csv}");
+        assert!(rows[1].starts_with("0,edge,"), "{csv}");
+        assert!(
+            rows[3].starts_with("2,span,") && rows[3].ends_with(",0.5,0.5,0.5"),
+            "{csv}"
+        );
     }
 }

@@ -531,6 +531,16 @@ pub struct TriangleStep {
     pub value: DVec3,
 }
 
+/// What a traced triangle's vertex values are, which says how they read: Gouraud shading
+/// interpolates intensities, Phong shading normals.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TraceValues {
+    /// Intensities (Gouraud shading).
+    Intensities,
+    /// Normals, interpolated without normalizing (Phong shading).
+    Normals,
+}
+
 /// The scan conversion of one triangle as the notes describe Gouraud shading: along each
 /// scanline, interpolate the vertex values along the two edges it crosses, then along the span
 /// between them, pixel by pixel. The pixels are decided by the same snapped edge functions and
@@ -541,16 +551,25 @@ pub struct TriangleStep {
 pub struct TriangleTrace {
     vertices: [DVec2; 3],
     values: [DVec3; 3],
+    values_kind: TraceValues,
     steps: Vec<TriangleStep>,
 }
 
 impl TriangleTrace {
-    /// Traces the triangle with pixmap-coordinate `vertices` and per-vertex `values`, clipped
-    /// to a `width × height` grid. A zero-area triangle has no steps.
-    pub fn new(vertices: [DVec2; 3], values: [DVec3; 3], width: u32, height: u32) -> TriangleTrace {
+    /// Traces the triangle with pixmap-coordinate `vertices` and per-vertex `values` of
+    /// `values_kind`,
+    /// clipped to a `width × height` grid. A zero-area triangle has no steps.
+    pub fn new(
+        vertices: [DVec2; 3],
+        values: [DVec3; 3],
+        values_kind: TraceValues,
+        width: u32,
+        height: u32,
+    ) -> TriangleTrace {
         let mut trace = TriangleTrace {
             vertices,
             values,
+            values_kind,
             steps: Vec::new(),
         };
         let screen = [0, 1, 2].map(|k| ScreenVertex {
@@ -640,6 +659,11 @@ impl TriangleTrace {
     /// The values at the vertices as given.
     pub fn values(&self) -> [DVec3; 3] {
         self.values
+    }
+
+    /// What the values are.
+    pub fn values_kind(&self) -> TraceValues {
+        self.values_kind
     }
 
     /// Every step, in order.
@@ -864,7 +888,13 @@ mod tests {
             DVec2::new(12.0, 4.0),
             DVec2::new(5.0, 11.0),
         ];
-        let trace = TriangleTrace::new(v, [DVec3::X, DVec3::Y, DVec3::Z], 16, 16);
+        let trace = TriangleTrace::new(
+            v,
+            [DVec3::X, DVec3::Y, DVec3::Z],
+            TraceValues::Normals,
+            16,
+            16,
+        );
         assert!(!trace.is_empty());
         let kinds: Vec<_> = trace.steps().iter().take(3).map(|s| s.kind).collect();
         assert!(matches!(kinds[0], TriangleStepKind::Edge { .. }));
@@ -884,7 +914,7 @@ mod tests {
         ) {
             let v = [DVec2::from(a), DVec2::from(b), DVec2::from(c)];
             let values = [DVec3::new(1.0, 0.0, 0.5), DVec3::new(0.0, 1.0, 0.5), DVec3::new(0.0, 0.0, 2.0)];
-            let trace = TriangleTrace::new(v, values, 24, 24);
+            let trace = TriangleTrace::new(v, values, TraceValues::Intensities, 24, 24);
             let screen_v = [0, 1, 2].map(|k| ScreenVertex {
                 position: v[k],
                 z: 0.0,

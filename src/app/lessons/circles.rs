@@ -31,10 +31,11 @@ use crate::lessons::circles::{
     CircleLesson, CircleSetup, Comparing, ERRATA, VariantRow, figure_3, figure_4,
     figures_3_4_title, presets, table_csv,
 };
-use crate::lessons::explain::circle::circle_step;
+use crate::lessons::explain::ExplainStep;
 use crate::link::CirclesSetup;
 use crate::num;
 use crate::raster::circle::{CircleChoice, CircleTrace, CircleVariant, Octant, max_radius};
+use crate::raster::step_table::StepTrace;
 
 /// What the Circles lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -79,11 +80,6 @@ pub struct CirclesUi {
 }
 
 impl CirclesUi {
-    /// The stepper's last position: the circle's decision count, from the cached trace.
-    fn decision_count(&mut self) -> u64 {
-        self.trace().decision_count()
-    }
-
     /// The lesson as saved.
     pub fn from_saved(saved: CirclesSaved) -> CirclesUi {
         let mut lesson = saved.lesson;
@@ -402,7 +398,8 @@ impl CirclesUi {
         let trace = self.trace();
         let step = self.lesson.current_in(&trace);
         let quiz = self.lesson.quiz.enabled;
-        explanation_ui(ui, &circle_step(&trace, &step), quiz);
+        let explanation = trace.explain_step(step.k, &step).unwrap_or_default();
+        explanation_ui(ui, &explanation, quiz);
         if quiz && step.decision.is_some() {
             ui.label("Work out the sign of F(M), then choose; the answer is revealed after.");
         }
@@ -550,7 +547,7 @@ impl Lesson for CirclesUi {
             ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
                 .on_hover_text("Predict each choice before it is revealed");
         });
-        let len = self.trace().decision_count();
+        let len = self.trace().step_count();
         if self.lesson.quiz.enabled {
             self.quiz_ui(ui);
             ui.horizontal_wrapped(|ui| {

@@ -24,12 +24,14 @@ use crate::app::widgets::stepper::stepper_ui;
 use crate::canvas::grid::GridView;
 use crate::canvas::lines::{LineCanvas, render};
 use crate::lessons::Check;
-use crate::lessons::explain::line::{distance_from_line, line_step};
+use crate::lessons::explain::ExplainStep;
+use crate::lessons::explain::line::distance_from_line;
 use crate::lessons::lines::{
     ERRATA, LineLesson, LineSetup, figure_1, figure_1_title, presets, table_csv,
 };
 use crate::link::LinesSetup;
-use crate::raster::line::{Choice, TieRule};
+use crate::raster::line::{Choice, LineTrace, TieRule};
+use crate::raster::step_table::StepTrace;
 
 /// What the Lines lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -68,9 +70,9 @@ pub struct LinesUi {
 }
 
 impl LinesUi {
-    /// The stepper's last position: the line's decision count.
-    fn decision_count(&self) -> u64 {
-        self.lesson.trace().decision_count()
+    /// The line being drawn.
+    fn trace(&self) -> LineTrace {
+        self.lesson.trace()
     }
 
     /// The lesson as saved.
@@ -263,9 +265,11 @@ impl LinesUi {
     }
 
     fn step_ui(&self, ui: &mut egui::Ui) {
-        let trace = self.lesson.trace();
+        let trace = self.trace();
         let quiz = self.lesson.quiz.enabled;
-        explanation_ui(ui, &line_step(&trace, &self.lesson.current()), quiz);
+        let step = self.lesson.current();
+        let explanation = trace.explain_step(step.k, &step).unwrap_or_default();
+        explanation_ui(ui, &explanation, quiz);
         if quiz && self.lesson.current().decision.is_some() {
             ui.label("Work out the sign of d, then choose; the answer is revealed after.");
         }
@@ -373,7 +377,7 @@ impl Lesson for LinesUi {
             ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
                 .on_hover_text("Predict each choice before it is revealed");
         });
-        let len = self.lesson.trace().decision_count();
+        let len = self.trace().step_count();
         if self.lesson.quiz.enabled {
             self.quiz_ui(ui);
             ui.horizontal_wrapped(|ui| {

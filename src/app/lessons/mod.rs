@@ -44,7 +44,10 @@ pub(crate) use snapshot_undo;
 /// The [`Lesson`] methods the stepped lessons (Lines, Circles) share: the stepper takes the
 /// stepping keys but those a quiz would give away (Space, →, End), and plays; `self.history`
 /// holds the setup only, so undo keeps the stepper position and the quiz score (stepping is
-/// not an edit). The lesson provides `self.decision_count()`, the stepper's last position.
+/// not an edit). The lesson provides `self.trace()`, whose [`StepTrace::step_count`] is the
+/// stepper's last position.
+///
+/// [`StepTrace::step_count`]: crate::raster::step_table::StepTrace::step_count
 macro_rules! stepped_tail {
     () => {
         fn step_key(&mut self, key: egui::Key) {
@@ -52,13 +55,13 @@ macro_rules! stepped_tail {
             let quiz_blocks =
                 self.lesson.quiz.enabled && matches!(key, Key::Space | Key::ArrowRight | Key::End);
             if !quiz_blocks {
-                let len = self.decision_count();
+                let len = $crate::raster::step_table::StepTrace::step_count(&self.trace());
                 $crate::app::widgets::stepper::step_key(&mut self.lesson.stepper, key, len);
             }
         }
 
         fn end_frame(&mut self, ctx: &egui::Context) {
-            let len = self.decision_count();
+            let len = $crate::raster::step_table::StepTrace::step_count(&self.trace());
             let quiz = self.lesson.quiz.enabled;
             $crate::app::widgets::stepper::play(ctx, &mut self.lesson.stepper, len, quiz);
             self.history.commit_finished(ctx, &self.lesson.setup());

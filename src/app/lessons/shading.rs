@@ -21,9 +21,11 @@ use crate::app::widgets::readout::Readout;
 use crate::app::widgets::scene_controls::{plan_ui, presets_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::triangle::{TriangleCanvas, render};
-use crate::lessons::explain::triangle::triangle_step;
+use crate::lessons::explain::ExplainStep;
 use crate::lessons::shading::{APP_NOTES, ERRATA, FLAT_ASSUMPTIONS, ShadingLesson, TRACE_GRID};
+use crate::lessons::step_table_csv;
 use crate::num;
+use crate::raster::step_table::StepTrace;
 use crate::raster::triangle::TriangleTrace;
 use crate::scene::{Normals, Scene, Shading, Shape};
 use crate::shade::mesh::MeshCache;
@@ -172,13 +174,30 @@ impl ShadingUi {
             ui.selectable_value(&mut self.lesson.trace_normals, true, "Phong: normals");
         });
         let trace = self.trace();
-        let len = trace.len();
+        let len = trace.step_count();
         self.lesson.stepper.clamp(len);
         stepper_ui(ui, &mut self.lesson.stepper, len);
         let position = self.lesson.stepper.position;
-        let explanation = position
-            .checked_sub(1)
-            .and_then(|k| triangle_step(&trace, k, self.lesson.trace_normals));
+        if ui
+            .button("Copy CSV")
+            .on_hover_text("Copy the steps made so far, with a header row")
+            .clicked()
+        {
+            // A trace on the lesson's small grid is far below the copy limit.
+            match step_table_csv(
+                &trace,
+                position,
+                "the lesson's triangle never has this many",
+            ) {
+                Ok(csv) => {
+                    ui.ctx().copy_text(csv);
+                    self.note = Some(format!("Copied {position} rows as CSV."));
+                }
+                Err(e) => self.note = Some(e.to_string()),
+            }
+        }
+        // The stepper's position counts the steps done; the last of them is explained.
+        let explanation = position.checked_sub(1).and_then(|k| trace.explain(k));
         let Some(explanation) = explanation else {
             ui.label(
                 "Step to begin: each scanline first interpolates the vertex values along the two \
@@ -196,7 +215,6 @@ impl ShadingUi {
         let canvas = TriangleCanvas {
             trace: self.trace(),
             position: self.lesson.stepper.position,
-            normals: self.lesson.trace_normals,
             grid: TRACE_GRID,
             cell_px,
             style: env.style,

@@ -12,8 +12,14 @@
 //! Both are shown with the current numbers. `F(M)` is an integer plus ¼, printed exactly from
 //! `4F(M)` in `i128`.
 
-use super::{Explanation, LineKind, signed};
+use super::{ExplainStep, Explanation, LineKind, signed};
 use crate::raster::circle::{CircleChoice, CircleStep, CircleTrace, CircleVariant};
+
+impl ExplainStep for CircleTrace {
+    fn explain_step(&self, _k: u64, step: &CircleStep) -> Option<Explanation> {
+        Some(circle_step(self, step))
+    }
+}
 
 /// The explanation of `step` of `trace`: the candidates, `F(M)` with its numbers, what `d` is
 /// in the trace's variant, the updates derived from `F(M′) − F(M)`, and the verdict. Quiz mode

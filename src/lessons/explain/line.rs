@@ -18,9 +18,15 @@
 
 use glam::IVec2;
 
-use super::{Explanation, LineKind, half, signed};
+use super::{ExplainStep, Explanation, LineKind, half, signed};
 use crate::num;
 use crate::raster::line::{Choice, LineStep, LineTrace};
+
+impl ExplainStep for LineTrace {
+    fn explain_step(&self, _k: u64, step: &LineStep) -> Option<Explanation> {
+        Some(line_step(self, step))
+    }
+}
 
 /// The explanation of `step` of `trace`: the candidates, `d = 2F(M)` with its numbers, the
 /// notes' own form in their octant, the updates `L` and `H` derived from `F(M′) − F(M)`, and the

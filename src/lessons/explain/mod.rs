@@ -22,6 +22,21 @@ use std::fmt;
 
 use serde::Serialize;
 
+use crate::raster::step_table::StepTrace;
+
+/// A stepped trace whose steps the lessons explain: the line, the circle, the triangle. An
+/// extension of [`StepTrace`] rather than part of it because an [`Explanation`] is lesson data,
+/// and the raster core imports nothing from the lessons.
+pub trait ExplainStep: StepTrace {
+    /// The explanation of `step`, the trace's step `k`.
+    fn explain_step(&self, k: u64, step: &Self::Step) -> Option<Explanation>;
+
+    /// The explanation of step `k`; `None` past the last step.
+    fn explain(&self, k: u64) -> Option<Explanation> {
+        self.explain_step(k, &self.step(k)?)
+    }
+}
+
 /// What a line of an explanation is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 pub enum LineKind {

@@ -8,13 +8,14 @@
 use glam::DVec3;
 
 use super::lighting::num;
-use super::{Explanation, LineKind};
-use crate::raster::triangle::{TriangleStep, TriangleStepKind, TriangleTrace};
+use super::{ExplainStep, Explanation, LineKind};
+use crate::raster::triangle::{TraceValues, TriangleStep, TriangleStepKind, TriangleTrace};
 
-/// The explanation of step `k` of `trace`; `normals` says the values are normals (Phong
-/// shading) rather than intensities (Gouraud shading). `None` past the last step.
-pub fn triangle_step(trace: &TriangleTrace, k: u64, normals: bool) -> Option<Explanation> {
-    let step = trace.step(k)?;
+/// The explanation of `step`, step `k` of `trace`, in `I` for intensities (Gouraud shading) or
+/// `N` for normals (Phong shading). `None` for a pixel step whose scanline has no crossings,
+/// which a trace does not produce.
+pub fn triangle_step(trace: &TriangleTrace, k: u64, step: &TriangleStep) -> Option<Explanation> {
+    let normals = trace.values_kind() == TraceValues::Normals;
     let symbol = if normals { "N" } else { "I" };
     let mut e = Explanation::new(format!("Step {} of {}", k + 1, trace.len()));
     let y = step.pixel.y;
@@ -133,6 +134,12 @@ pub fn triangle_step(trace: &TriangleTrace, k: u64, normals: bool) -> Option<Exp
     Some(e)
 }
 
+impl ExplainStep for TriangleTrace {
+    fn explain_step(&self, k: u64, step: &TriangleStep) -> Option<Explanation> {
+        triangle_step(self, k, step)
+    }
+}
+
 /// `v = a + t·(b − a)` with the numbers, per component for normals.
 fn interpolation(symbol: &str, a: DVec3, b: DVec3, t: f64, v: DVec3, normals: bool) -> String {
     let one = |i: usize| {
@@ -187,12 +194,13 @@ mod tests {
                 DVec2::new(6.2, 12.8),
             ],
             [DVec3::splat(0.9), DVec3::splat(0.35), DVec3::splat(0.1)],
+            TraceValues::Intensities,
             20,
             14,
         );
         assert!(!trace.is_empty());
         for (k, step) in trace.steps().iter().enumerate() {
-            let e = triangle_step(&trace, k as u64, false).unwrap_or_default();
+            let e = trace.explain(k as u64).unwrap_or_default();
             let text = e.to_string();
             if !matches!(step.kind, TriangleStepKind::Span { .. }) {
                 // The interpolation ends in the trace's value, and its parts give it back.
@@ -207,6 +215,6 @@ mod tests {
                 );
             }
         }
-        assert!(triangle_step(&trace, trace.len(), false).is_none());
+        assert!(trace.explain(trace.len()).is_none());
     }
 }
