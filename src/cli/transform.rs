@@ -80,25 +80,6 @@ fn cell(x: f64) -> String {
     crate::num::general(x, 6)
 }
 
-/// A number as the user could have typed it: the shortest digits that read back as `x`
-/// (`1e-9`, `0.1`, `33`).
-fn echo(x: f64) -> String {
-    crate::num::exact(clean(x))
-}
-
-fn factor_label(factor: &Factor) -> String {
-    let v = |p: DVec3| format!("({}, {}, {})", echo(p.x), echo(p.y), echo(p.z));
-    match factor {
-        Factor::Translate(t) => format!("T{}", v(*t)),
-        Factor::Scale(s) => format!("S{}", v(*s)),
-        Factor::RotateX(a) => format!("Rx({})", echo(*a)),
-        Factor::RotateY(a) => format!("Ry({})", echo(*a)),
-        Factor::RotateZ(a) => format!("Rz({})", echo(*a)),
-        Factor::Perspective(d) => format!("P({})", echo(*d)),
-        Factor::Matrix(_) => "M(…)".to_owned(),
-    }
-}
-
 fn evaluate(args: &TransformArgs) -> Result<Report, Failure> {
     let factors =
         parse(&args.expr).map_err(|e| Failure::Input(format!("cannot read EXPR at {e}")))?;
@@ -139,7 +120,7 @@ fn evaluate(args: &TransformArgs) -> Result<Report, Failure> {
     Ok(Report {
         label: factors
             .iter()
-            .map(factor_label)
+            .map(Factor::to_string)
             .collect::<Vec<_>>()
             .join("·"),
         matrix,
@@ -246,12 +227,13 @@ mod tests {
         assert_eq!(cell(0.5), "0.5");
         assert_eq!(cell(-0.0), "0");
         assert_eq!(cell(1e-4), "0.0001");
-        assert_eq!(echo(1.23456789), "1.23456789");
-        assert_eq!(echo(1e-9), "1e-9");
-        assert_eq!(echo(1e-300), "1e-300");
-        assert_eq!(echo(33.0), "33");
+        let label = |x| Factor::RotateZ(x).to_string();
+        assert_eq!(label(1.23456789), "Rz(1.23456789)");
+        assert_eq!(label(1e-9), "Rz(1e-9)");
+        assert_eq!(label(1e-300), "Rz(1e-300)");
+        assert_eq!(label(33.0), "Rz(33)");
         assert_eq!(
-            factor_label(&Factor::Translate(DVec3::new(1e9, 0.1234567, -0.0))),
+            Factor::Translate(DVec3::new(1e9, 0.1234567, -0.0)).to_string(),
             "T(1000000000, 0.1234567, 0)"
         );
     }

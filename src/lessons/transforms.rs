@@ -16,12 +16,9 @@ use glam::{DMat4, DVec3, DVec4};
 use serde::{Deserialize, Serialize};
 
 use super::{Preset, Reasoning};
-use crate::num;
 use crate::space::affine::{Point, Vector};
-use crate::space::transform::{
-    from_rows, notes_rotation_y_deg, notes_scale, rotation_x_deg, rotation_y_deg, rotation_z_deg,
-    rows, scale, translation, try_inverse,
-};
+use crate::space::expr::Factor;
+use crate::space::transform::{from_rows, notes_rotation_y_deg, notes_scale, rows, try_inverse};
 
 /// One basic transformation, with its parameters.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -59,50 +56,36 @@ pub enum StepKind {
 }
 
 impl StepKind {
+    /// The step as a factor of the product notation: its matrix, symbol and label
+    /// (`format!("{:.3}", kind.factor())`) are the factor's.
+    pub fn factor(&self) -> Factor {
+        match self {
+            StepKind::Translate { t } => Factor::Translate(DVec3::from_array(*t)),
+            StepKind::RotateX { angle_deg } => Factor::RotateX(*angle_deg),
+            StepKind::RotateY { angle_deg } => Factor::RotateY(*angle_deg),
+            StepKind::RotateZ { angle_deg } => Factor::RotateZ(*angle_deg),
+            StepKind::Scale { s } => Factor::Scale(DVec3::from_array(*s)),
+            StepKind::Matrix { rows } => Factor::Matrix(from_rows(*rows)),
+        }
+    }
+
+    /// The step a factor is, or `None` for the one factor that is not a step (`P(d)`, the
+    /// Viewing lesson's).
+    pub fn from_factor(factor: Factor) -> Option<StepKind> {
+        Some(match factor {
+            Factor::Translate(t) => StepKind::Translate { t: t.to_array() },
+            Factor::Scale(s) => StepKind::Scale { s: s.to_array() },
+            Factor::RotateX(angle_deg) => StepKind::RotateX { angle_deg },
+            Factor::RotateY(angle_deg) => StepKind::RotateY { angle_deg },
+            Factor::RotateZ(angle_deg) => StepKind::RotateZ { angle_deg },
+            Factor::Matrix(m) => StepKind::Matrix { rows: rows(&m) },
+            Factor::Perspective(_) => return None,
+        })
+    }
+
     /// The step's 4×4 matrix (right-handed, counterclockwise).
     pub fn matrix(&self) -> DMat4 {
-        match self {
-            StepKind::Translate { t } => translation(DVec3::from_array(*t)),
-            StepKind::RotateX { angle_deg } => rotation_x_deg(*angle_deg),
-            StepKind::RotateY { angle_deg } => rotation_y_deg(*angle_deg),
-            StepKind::RotateZ { angle_deg } => rotation_z_deg(*angle_deg),
-            StepKind::Scale { s } => scale(DVec3::from_array(*s)),
-            StepKind::Matrix { rows } => from_rows(*rows),
-        }
-    }
-
-    /// The symbol in a product: "T", "Rx", "Ry", "Rz", "S" or "M".
-    pub fn symbol(&self) -> &'static str {
-        match self {
-            StepKind::Translate { .. } => "T",
-            StepKind::RotateX { .. } => "Rx",
-            StepKind::RotateY { .. } => "Ry",
-            StepKind::RotateZ { .. } => "Rz",
-            StepKind::Scale { .. } => "S",
-            StepKind::Matrix { .. } => "M",
-        }
-    }
-
-    /// The symbol with its parameters: "T(1, 2, 0)", "Rz(90°)", "S(2, 1, 1)", "M".
-    pub fn label(&self) -> String {
-        let triple = |v: &[f64; 3]| {
-            format!(
-                "({}, {}, {})",
-                num::fixed(v[0], 3),
-                num::fixed(v[1], 3),
-                num::fixed(v[2], 3)
-            )
-        };
-        match self {
-            StepKind::Translate { t } => format!("T{}", triple(t)),
-            StepKind::Scale { s } => format!("S{}", triple(s)),
-            StepKind::RotateX { angle_deg }
-            | StepKind::RotateY { angle_deg }
-            | StepKind::RotateZ { angle_deg } => {
-                format!("{}({}°)", self.symbol(), num::fixed(*angle_deg, 3))
-            }
-            StepKind::Matrix { .. } => "M".to_owned(),
-        }
+        self.factor().matrix()
     }
 
     /// The matrix as Figure 5 prints it, where that differs from [`StepKind::matrix`]: the scale
@@ -126,8 +109,8 @@ impl StepKind {
                 .collect();
             if !zero.is_empty() {
                 return Some(format!(
-                    "{} scales {} by 0: the product is not invertible",
-                    self.label(),
+                    "{:.3} scales {} by 0: the product is not invertible",
+                    self.factor(),
                     zero.join(" and ")
                 ));
             }
@@ -135,8 +118,8 @@ impl StepKind {
         try_inverse(&self.matrix()).is_none().then(|| {
             let det = self.matrix().determinant();
             format!(
-                "{} is singular or nearly so (determinant {}): the product is not invertible",
-                self.label(),
+                "{:.3} is singular or nearly so (determinant {}): the product is not invertible",
+                self.factor(),
                 if det == 0.0 {
                     "0".to_owned()
                 } else {
@@ -283,7 +266,7 @@ pub struct InnerProduct {
 
 fn symbols<'a>(steps: impl Iterator<Item = &'a Step>, suffix: &str) -> Vec<String> {
     steps
-        .map(|s| format!("{}{suffix}", s.kind.symbol()))
+        .map(|s| format!("{}{suffix}", s.kind.factor().symbol()))
         .collect()
 }
 
@@ -346,7 +329,7 @@ impl TransformLesson {
         let mut trace = vec![(label.clone(), h)];
         for step in self.enabled().rev() {
             h = step.kind.matrix() * h;
-            label = format!("{}·{label}", step.kind.symbol());
+            label = format!("{}·{label}", step.kind.factor().symbol());
             trace.push((label.clone(), h));
         }
         trace
@@ -699,7 +682,7 @@ impl super::Check for TransformLesson {
             ));
         }
         for (i, step) in self.steps.iter().enumerate() {
-            let field = format!("step {} {}", i + 1, step.kind.symbol());
+            let field = format!("step {} {}", i + 1, step.kind.factor().symbol());
             match &step.kind {
                 StepKind::Translate { t } => all(&field, t)?,
                 StepKind::Scale { s } => all(&field, s)?,
@@ -747,7 +730,7 @@ mod tests {
     fn every_template_has_a_symbol_and_an_invertible_default() {
         for kind in templates() {
             assert!(try_inverse(&kind.matrix()).is_some(), "{kind:?}");
-            assert!(!kind.symbol().is_empty());
+            assert!(!kind.factor().symbol().is_empty());
         }
     }
 

@@ -29,8 +29,7 @@ use crate::lessons::viewing::{ViewingLesson, scene_vertices};
 use crate::raster::circle::{CircleTrace, CircleVariant};
 use crate::raster::line::{LineTrace, TieRule};
 use crate::scene::Scene;
-use crate::space::expr::{self, Factor};
-use crate::space::transform::rows;
+use crate::space::expr;
 
 /// The fields of a link, in order, as `(key, value)`.
 pub type Out = Vec<(&'static str, String)>;
@@ -215,18 +214,11 @@ impl LinkSetup for CirclesSetup {
 /// A step as a factor of the product notation ([`crate::space::expr`]), `!` before it when it
 /// is left out of the product.
 fn step_text(step: &Step) -> String {
-    let factor = match &step.kind {
-        StepKind::Translate { t } => format!("T({})", coordinates(t)),
-        StepKind::Scale { s } => format!("S({})", coordinates(s)),
-        StepKind::RotateX { angle_deg } => format!("Rx({})", number(*angle_deg)),
-        StepKind::RotateY { angle_deg } => format!("Ry({})", number(*angle_deg)),
-        StepKind::RotateZ { angle_deg } => format!("Rz({})", number(*angle_deg)),
-        StepKind::Matrix { rows } => format!("M({})", numbers(rows.as_flattened())),
-    };
+    let factor = step.kind.factor();
     if step.enabled {
-        factor
+        format!("{factor:#}")
     } else {
-        format!("!{factor}")
+        format!("!{factor:#}")
     }
 }
 
@@ -246,15 +238,12 @@ fn parse_steps(text: &str) -> Result<Vec<Step>, String> {
                 Some(rest) => (false, rest),
                 None => (true, part),
             };
-            let kind = match expr::parse(factor).map_err(|e| format!("step {}: {e}", i + 1))?[..] {
-                [Factor::Translate(t)] => StepKind::Translate { t: t.to_array() },
-                [Factor::Scale(s)] => StepKind::Scale { s: s.to_array() },
-                [Factor::RotateX(a)] => StepKind::RotateX { angle_deg: a },
-                [Factor::RotateY(a)] => StepKind::RotateY { angle_deg: a },
-                [Factor::RotateZ(a)] => StepKind::RotateZ { angle_deg: a },
-                [Factor::Matrix(m)] => StepKind::Matrix { rows: rows(&m) },
-                _ => return Err(format!("step {}: '{factor}' is not one step", i + 1)),
+            let parsed = expr::parse(factor).map_err(|e| format!("step {}: {e}", i + 1))?;
+            let kind = match parsed[..] {
+                [one] => StepKind::from_factor(one),
+                _ => None,
             };
+            let kind = kind.ok_or_else(|| format!("step {}: '{factor}' is not one step", i + 1))?;
             Ok(Step { kind, enabled })
         })
         .collect()

@@ -59,6 +59,51 @@ impl Factor {
             Factor::Matrix(m) => m,
         }
     }
+
+    /// The factor's symbol in a product: "T", "S", "Rx", "Ry", "Rz", "P" or "M".
+    pub fn symbol(&self) -> &'static str {
+        match self {
+            Factor::Translate(_) => "T",
+            Factor::Scale(_) => "S",
+            Factor::RotateX(_) => "Rx",
+            Factor::RotateY(_) => "Ry",
+            Factor::RotateZ(_) => "Rz",
+            Factor::Perspective(_) => "P",
+            Factor::Matrix(_) => "M",
+        }
+    }
+}
+
+/// The factor in the notation [`parse`] reads, `T(1, 2, 3)`, `Rz(90)` (degrees), `P(5)`, with a
+/// free matrix shortened to `M(…)`: the one printer of the notation, for the CLI, the app and
+/// links. Numbers are exact, the shortest digits that read back ([`crate::num::exact`]), so the
+/// CLI echoes what was typed, and `-0` prints as `0`; with a precision, `{:.3}`, they have at
+/// most that many places ([`crate::num::fixed`]), for labels of values a slider set. The
+/// alternate form `{:#}` is a link's: no spaces, a matrix's 16 numbers in full, and every
+/// number reading back bit for bit, `-0` too.
+impl fmt::Display for Factor {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let link = f.alternate();
+        let number = |x: f64| match f.precision() {
+            Some(places) => crate::num::fixed(x, places),
+            None if link => crate::num::exact(x),
+            None => crate::num::exact(x + 0.0),
+        };
+        let list = |xs: &[f64]| {
+            let texts: Vec<String> = xs.iter().map(|&x| number(x)).collect();
+            texts.join(if link { "," } else { ", " })
+        };
+        let arguments = match self {
+            Factor::Translate(v) | Factor::Scale(v) => list(&v.to_array()),
+            Factor::RotateX(a)
+            | Factor::RotateY(a)
+            | Factor::RotateZ(a)
+            | Factor::Perspective(a) => number(*a),
+            Factor::Matrix(m) if link => list(super::transform::rows(m).as_flattened()),
+            Factor::Matrix(_) => "…".to_owned(),
+        };
+        write!(f, "{}({arguments})", self.symbol())
+    }
 }
 
 /// A syntax error, with the 1-based character column where it was found.
@@ -275,6 +320,23 @@ mod tests {
 
     fn column(expr: &str) -> usize {
         parse(expr).expect_err("invalid").column
+    }
+
+    #[test]
+    fn factors_print_in_the_notation_they_parse_from() {
+        let t = Factor::Translate(DVec3::new(1.0, 1.0 / 3.0, -0.0));
+        assert_eq!(t.to_string(), "T(1, 0.3333333333333333, 0)");
+        assert_eq!(format!("{t:.3}"), "T(1, 0.333, 0)");
+        assert_eq!(format!("{t:#}"), "T(1,0.3333333333333333,-0)");
+        assert_eq!(Factor::RotateZ(90.0).to_string(), "Rz(90)");
+        let m = Factor::Matrix(DMat4::from_cols_array(&[2.0; 16]));
+        assert_eq!(m.to_string(), "M(…)");
+        for factor in [t, Factor::RotateY(-1e-9), Factor::Perspective(5.0), m] {
+            let link = format!("{factor:#}");
+            let back = parse(&link).expect("a factor");
+            assert_eq!(back.len(), 1, "{link}");
+            assert_eq!(format!("{:#}", back[0]), link);
+        }
     }
 
     #[test]

@@ -137,7 +137,7 @@ fn scale_by_zero_is_reported_not_inverted() {
         rows: [[1.0; 4]; 4],
     })];
     let singular = lesson.inverse_report().singular.expect("singular");
-    assert!(singular.starts_with("M is singular"), "{singular}");
+    assert!(singular.starts_with("M(…) is singular"), "{singular}");
 }
 
 #[test]

@@ -280,8 +280,8 @@ impl TransformsUi {
             let room = self.lesson.steps.len() < crate::budget::MAX_TRANSFORM_STEPS;
             for kind in templates() {
                 if ui
-                    .add_enabled(room, egui::Button::new(kind.symbol()))
-                    .on_hover_text(format!("Append {} to the product", kind.label()))
+                    .add_enabled(room, egui::Button::new(kind.factor().symbol()))
+                    .on_hover_text(format!("Append {:.3} to the product", kind.factor()))
                     .on_disabled_hover_text(format!(
                         "The product has {} steps, the most it may have",
                         crate::budget::MAX_TRANSFORM_STEPS
@@ -300,14 +300,15 @@ impl TransformsUi {
             .id_salt("step-matrices")
             .show(ui, |ui| {
                 for step in &self.lesson.steps {
-                    ui.label(RichText::new(step.kind.label()).strong());
-                    matrix_ui(ui, &format!("m-{}", step.kind.label()), &step.kind.matrix());
+                    let label = format!("{:.3}", step.kind.factor());
+                    ui.label(RichText::new(&label).strong());
+                    matrix_ui(ui, &format!("m-{label}"), &step.kind.matrix());
                     if let Some(notes) = step.kind.notes_matrix() {
                         ui.colored_label(
                             Color32::from_rgb(0xd5, 0x5e, 0x00),
                             "The notes print this instead (see the errata):",
                         );
-                        matrix_ui(ui, &format!("n-{}", step.kind.label()), &notes);
+                        matrix_ui(ui, &format!("n-{label}"), &notes);
                     }
                     ui.add_space(4.0);
                 }
@@ -763,7 +764,7 @@ impl TransformsUi {
 
 /// The parameter editors of one step, in one row.
 fn step_params_ui(ui: &mut egui::Ui, i: usize, kind: &mut StepKind) {
-    let name = ui.label(RichText::new(kind.symbol()).strong().monospace());
+    let name = ui.label(RichText::new(kind.factor().symbol()).strong().monospace());
     let axes = ["x", "y", "z"];
     match kind {
         StepKind::Translate { t } => {

@@ -16,7 +16,7 @@ pub fn product_readings(lesson: &TransformLesson) -> Explanation {
         .steps
         .iter()
         .filter(|s| s.enabled)
-        .map(|s| s.kind.label())
+        .map(|s| format!("{:.3}", s.kind.factor()))
         .collect();
     e.push(LineKind::Formula, "M·p = S₁(S₂(…(Sₙ·p)))");
     if enabled.len() > 1 {
