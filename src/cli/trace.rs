@@ -9,8 +9,7 @@ use clap::Subcommand;
 use glam::IVec2;
 
 use super::{Failure, Format};
-use crate::lessons::explain::circle::circle_step;
-use crate::lessons::explain::line::line_step;
+use crate::lessons::explain::ExplainStep;
 use crate::raster::circle::{CircleTrace, CircleVariant};
 use crate::raster::line::{LineTrace, TieRule};
 use crate::raster::step_table::Csv;
@@ -112,10 +111,7 @@ pub fn run(command: TraceCommand, out: &mut impl Write) -> Result<(), Failure> {
                 )));
             }
             if explain {
-                for step in trace.steps() {
-                    write!(out, "{}", line_step(&trace, &step))?;
-                }
-                return Ok(());
+                return Ok(write_explanations(out, &trace)?);
             }
             Ok(write_line_trace(out, &trace, format)?)
         }
@@ -135,14 +131,21 @@ pub fn run(command: TraceCommand, out: &mut impl Write) -> Result<(), Failure> {
                 )));
             }
             if explain {
-                for step in trace.steps() {
-                    write!(out, "{}", circle_step(&trace, &step))?;
-                }
-                return Ok(());
+                return Ok(write_explanations(out, &trace)?);
             }
             Ok(write_circle_trace(out, &trace, format)?)
         }
     }
+}
+
+/// Writes every step's explanation, the lesson's lines, in order.
+fn write_explanations(out: &mut impl Write, trace: &impl ExplainStep) -> io::Result<()> {
+    for step in trace.steps() {
+        if let Some(explanation) = trace.explain_step(&step) {
+            write!(out, "{explanation}")?;
+        }
+    }
+    Ok(())
 }
 
 /// Writes the step table of `trace` in `format`.

@@ -24,9 +24,16 @@ pub trait StepTrace {
     fn step_count(&self) -> u64;
     /// Step `k`; `None` past the last.
     fn step(&self, k: u64) -> Option<Self::Step>;
-    /// Each row with its `k`, in order of `k`; a line's or circle's last pixel, with no
-    /// decision, has none.
-    fn rows(&self) -> impl Iterator<Item = (u64, Self::Row)> + '_;
+    /// Every step in order, incrementally (cheaper than `step(k)` for each `k`).
+    fn steps(&self) -> impl Iterator<Item = Self::Step> + '_;
+    /// The row of `step`, with its `k`; a line's or circle's last pixel, with no decision, has
+    /// none.
+    fn row(&self, step: &Self::Step) -> Option<(u64, Self::Row)>;
+
+    /// Each row with its `k`, in order of `k`.
+    fn rows(&self) -> impl Iterator<Item = (u64, Self::Row)> + '_ {
+        self.steps().filter_map(|step| self.row(&step))
+    }
 }
 
 /// One decision of a midpoint line or circle as the step table shows it.
@@ -108,16 +115,18 @@ impl StepTrace for LineTrace {
         LineTrace::step(self, k)
     }
 
-    fn rows(&self) -> impl Iterator<Item = (u64, DecisionRow<i64>)> + '_ {
-        self.steps().filter_map(|step| {
-            let decision = step.decision?;
-            let row = DecisionRow {
-                at: step.pixel,
-                d: decision.d,
-                choice: self.choice_name(decision.choice),
-            };
-            Some((step.k, row))
-        })
+    fn steps(&self) -> impl Iterator<Item = LineStep> + '_ {
+        LineTrace::steps(self)
+    }
+
+    fn row(&self, step: &LineStep) -> Option<(u64, DecisionRow<i64>)> {
+        let decision = step.decision?;
+        let row = DecisionRow {
+            at: step.pixel,
+            d: decision.d,
+            choice: self.choice_name(decision.choice),
+        };
+        Some((step.k, row))
     }
 }
 
@@ -134,16 +143,18 @@ impl StepTrace for CircleTrace {
         CircleTrace::step(self, k)
     }
 
-    fn rows(&self) -> impl Iterator<Item = (u64, DecisionRow<DecisionValue>)> + '_ {
-        self.steps().filter_map(|step| {
-            let decision = step.decision?;
-            let row = DecisionRow {
-                at: step.offset,
-                d: decision.d,
-                choice: decision.choice.name(),
-            };
-            Some((step.k, row))
-        })
+    fn steps(&self) -> impl Iterator<Item = CircleStep> + '_ {
+        CircleTrace::steps(self)
+    }
+
+    fn row(&self, step: &CircleStep) -> Option<(u64, DecisionRow<DecisionValue>)> {
+        let decision = step.decision?;
+        let row = DecisionRow {
+            at: step.offset,
+            d: decision.d,
+            choice: decision.choice.name(),
+        };
+        Some((step.k, row))
     }
 }
 
@@ -161,20 +172,22 @@ impl StepTrace for TriangleTrace {
         TriangleTrace::step(self, k).copied()
     }
 
-    fn rows(&self) -> impl Iterator<Item = (u64, TriangleRow)> + '_ {
-        (0..).zip(self.steps()).map(|(k, step)| {
-            let name = match step.kind {
-                TriangleStepKind::Edge { .. } => "edge",
-                TriangleStepKind::Span { .. } => "span",
-                TriangleStepKind::Pixel => "pixel",
-            };
-            let row = TriangleRow {
-                step: name,
-                at: step.pixel,
-                value: step.value,
-            };
-            (k, row)
-        })
+    fn steps(&self) -> impl Iterator<Item = TriangleStep> + '_ {
+        TriangleTrace::steps(self).iter().copied()
+    }
+
+    fn row(&self, step: &TriangleStep) -> Option<(u64, TriangleRow)> {
+        let name = match step.kind {
+            TriangleStepKind::Edge { .. } => "edge",
+            TriangleStepKind::Span { .. } => "span",
+            TriangleStepKind::Pixel => "pixel",
+        };
+        let row = TriangleRow {
+            step: name,
+            at: step.pixel,
+            value: step.value,
+        };
+        Some((step.k, row))
     }
 }
 

@@ -521,6 +521,8 @@ pub enum TriangleStepKind {
 /// One step of [`TriangleTrace`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct TriangleStep {
+    /// The step index, from 0.
+    pub k: u64,
     /// What the step does.
     pub kind: TriangleStepKind,
     /// The pixel concerned: for an edge, the pixel the crossing falls in; for a span, its first
@@ -612,6 +614,7 @@ impl TriangleTrace {
             };
             for (x, value, from, to) in [left, right] {
                 trace.steps.push(TriangleStep {
+                    k: trace.steps.len() as u64,
                     kind: TriangleStepKind::Edge { from, to, x },
                     pixel: IVec2::new(x.floor() as i32, y),
                     value,
@@ -624,6 +627,7 @@ impl TriangleTrace {
                 _ => (left.0.ceil() as i32, left.0.ceil() as i32 - 1),
             };
             trace.steps.push(TriangleStep {
+                k: trace.steps.len() as u64,
                 kind: TriangleStepKind::Span { first, last },
                 pixel: IVec2::new(first, y),
                 value: left.1,
@@ -636,6 +640,7 @@ impl TriangleTrace {
                     0.0
                 };
                 trace.steps.push(TriangleStep {
+                    k: trace.steps.len() as u64,
                     kind: TriangleStepKind::Pixel,
                     pixel: IVec2::new(x, y),
                     value: left.1 + (right.1 - left.1) * t,

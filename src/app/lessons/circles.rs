@@ -398,7 +398,7 @@ impl CirclesUi {
         let trace = self.trace();
         let step = self.lesson.current_in(&trace);
         let quiz = self.lesson.quiz.enabled;
-        let explanation = trace.explain_step(step.k, &step).unwrap_or_default();
+        let explanation = trace.explain_step(&step).unwrap_or_default();
         explanation_ui(ui, &explanation, quiz);
         if quiz && step.decision.is_some() {
             ui.label("Work out the sign of F(M), then choose; the answer is revealed after.");

@@ -268,7 +268,7 @@ impl LinesUi {
         let trace = self.trace();
         let quiz = self.lesson.quiz.enabled;
         let step = self.lesson.current();
-        let explanation = trace.explain_step(step.k, &step).unwrap_or_default();
+        let explanation = trace.explain_step(&step).unwrap_or_default();
         explanation_ui(ui, &explanation, quiz);
         if quiz && self.lesson.current().decision.is_some() {
             ui.label("Work out the sign of d, then choose; the answer is revealed after.");

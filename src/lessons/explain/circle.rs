@@ -16,7 +16,7 @@ use super::{ExplainStep, Explanation, LineKind, signed};
 use crate::raster::circle::{CircleChoice, CircleStep, CircleTrace, CircleVariant};
 
 impl ExplainStep for CircleTrace {
-    fn explain_step(&self, _k: u64, step: &CircleStep) -> Option<Explanation> {
+    fn explain_step(&self, step: &CircleStep) -> Option<Explanation> {
         Some(circle_step(self, step))
     }
 }

@@ -23,7 +23,7 @@ use crate::num;
 use crate::raster::line::{Choice, LineStep, LineTrace};
 
 impl ExplainStep for LineTrace {
-    fn explain_step(&self, _k: u64, step: &LineStep) -> Option<Explanation> {
+    fn explain_step(&self, step: &LineStep) -> Option<Explanation> {
         Some(line_step(self, step))
     }
 }

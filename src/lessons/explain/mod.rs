@@ -28,12 +28,12 @@ use crate::raster::step_table::StepTrace;
 /// extension of [`StepTrace`] rather than part of it because an [`Explanation`] is lesson data,
 /// and the raster core imports nothing from the lessons.
 pub trait ExplainStep: StepTrace {
-    /// The explanation of `step`, the trace's step `k`.
-    fn explain_step(&self, k: u64, step: &Self::Step) -> Option<Explanation>;
+    /// The explanation of `step`, one of the trace's steps.
+    fn explain_step(&self, step: &Self::Step) -> Option<Explanation>;
 
     /// The explanation of step `k`; `None` past the last step.
     fn explain(&self, k: u64) -> Option<Explanation> {
-        self.explain_step(k, &self.step(k)?)
+        self.explain_step(&self.step(k)?)
     }
 }
 

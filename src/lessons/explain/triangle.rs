@@ -11,10 +11,11 @@ use super::lighting::num;
 use super::{ExplainStep, Explanation, LineKind};
 use crate::raster::triangle::{TraceValues, TriangleStep, TriangleStepKind, TriangleTrace};
 
-/// The explanation of `step`, step `k` of `trace`, in `I` for intensities (Gouraud shading) or
+/// The explanation of `step` of `trace`, in `I` for intensities (Gouraud shading) or
 /// `N` for normals (Phong shading). `None` for a pixel step whose scanline has no crossings,
 /// which a trace does not produce.
-pub fn triangle_step(trace: &TriangleTrace, k: u64, step: &TriangleStep) -> Option<Explanation> {
+pub fn triangle_step(trace: &TriangleTrace, step: &TriangleStep) -> Option<Explanation> {
+    let k = step.k;
     let normals = trace.values_kind() == TraceValues::Normals;
     let symbol = if normals { "N" } else { "I" };
     let mut e = Explanation::new(format!("Step {} of {}", k + 1, trace.len()));
@@ -135,8 +136,8 @@ pub fn triangle_step(trace: &TriangleTrace, k: u64, step: &TriangleStep) -> Opti
 }
 
 impl ExplainStep for TriangleTrace {
-    fn explain_step(&self, k: u64, step: &TriangleStep) -> Option<Explanation> {
-        triangle_step(self, k, step)
+    fn explain_step(&self, step: &TriangleStep) -> Option<Explanation> {
+        triangle_step(self, step)
     }
 }
 
