@@ -48,6 +48,20 @@ pub struct DecisionRow<D> {
     pub choice: &'static str,
 }
 
+impl<D: fmt::Display> DecisionRow<D> {
+    /// The cells of row `k`, `k, x, y, d, choice`, as the app's step table shows them: the
+    /// CSV's, one cell each.
+    pub fn cells(&self, k: u64) -> [String; 5] {
+        [
+            k.to_string(),
+            self.at.x.to_string(),
+            self.at.y.to_string(),
+            self.d.to_string(),
+            self.choice.to_owned(),
+        ]
+    }
+}
+
 /// The cells `x,y,d,choice`.
 impl<D: fmt::Display> fmt::Display for DecisionRow<D> {
     fn fmt(&self, f: &mut fmt::Formatter) -> fmt::Result {

@@ -457,15 +457,8 @@ impl CirclesUi {
         };
         let title = crate::lessons::step_table_title(rows);
         let copy = step_table_ui(ui, "circle-table", &title, shown, &columns, |k| {
-            let step = trace.step(k)?;
-            let decision = step.decision?;
-            Some([
-                step.k.to_string(),
-                step.offset.x.to_string(),
-                step.offset.y.to_string(),
-                decision.d.to_string(),
-                decision.choice.name().to_owned(),
-            ])
+            let (k, row) = trace.row(&trace.step(k)?)?;
+            Some(row.cells(k))
         });
         if copy {
             match table_csv(&trace, rows) {

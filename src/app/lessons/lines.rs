@@ -317,15 +317,8 @@ impl LinesUi {
         };
         let title = crate::lessons::step_table_title(rows);
         let copy = step_table_ui(ui, "step-table", &title, shown, &columns, |k| {
-            let step = trace.step(k)?;
-            let decision = step.decision?;
-            Some([
-                step.k.to_string(),
-                step.pixel.x.to_string(),
-                step.pixel.y.to_string(),
-                decision.d.to_string(),
-                trace.choice_name(decision.choice).to_owned(),
-            ])
+            let (k, row) = trace.row(&trace.step(k)?)?;
+            Some(row.cells(k))
         });
         if copy {
             match table_csv(&trace, rows) {
