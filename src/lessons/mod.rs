@@ -81,26 +81,36 @@ pub fn step_table_title(rows: u64) -> String {
     format!("Step table ({rows} {noun})")
 }
 
-/// A prepared case of a lesson whose case is its whole state `L`, one click away (Transforms,
-/// Viewing, Achromatic light, Colour).
+/// A prepared case of a lesson, one click away: `C` is what it loads, the whole state for
+/// Transforms, Viewing, Achromatic light and Colour, part of a setup for Lines and Circles
+/// ([`lines::LineCase`], [`circles::CircleCase`]).
 #[derive(Clone, Debug, PartialEq)]
-pub struct Preset<L> {
+pub struct Preset<C> {
     /// The button's label.
     pub name: &'static str,
     /// What the case shows, for the tooltip and the lesson text.
     pub description: &'static str,
-    /// The lesson state it loads.
-    pub lesson: L,
+    /// What it loads.
+    pub case: C,
+}
+
+impl<C> Preset<C> {
+    /// The preset with `edit` applied to its case: a case that differs from the plain one only
+    /// in what it is about (a tie rule, a variant, an overlay).
+    pub fn with(mut self, edit: impl FnOnce(&mut C)) -> Preset<C> {
+        edit(&mut self.case);
+        self
+    }
 }
 
 /// Copying a step table is refused past this many rows (a line may have 2³² of them, a
 /// circle's octant 7.6·10⁸).
 pub const MAX_CSV_ROWS: u64 = 200_000;
 
-/// The decisions `0..upto` of `trace` as CSV ([`Csv`]); refused past [`MAX_CSV_ROWS`], with
+/// The rows `0..upto` of `trace` as CSV ([`Csv`]); refused past [`MAX_CSV_ROWS`], with
 /// `instead` saying what prints them all.
 pub fn step_table_csv(trace: &impl StepTrace, upto: u64, instead: &str) -> Result<String, Error> {
-    let upto = upto.min(trace.decision_count());
+    let upto = upto.min(trace.step_count());
     if upto > MAX_CSV_ROWS {
         return Err(Error::Input(format!(
             "the table has {upto} rows; copying is limited to {MAX_CSV_ROWS} ({instead})"

@@ -31,10 +31,11 @@ use crate::lessons::circles::{
     CircleLesson, CircleSetup, Comparing, ERRATA, VariantRow, figure_3, figure_4,
     figures_3_4_title, presets, table_csv,
 };
-use crate::lessons::explain::circle::circle_step;
+use crate::lessons::explain::ExplainStep;
 use crate::link::CirclesSetup;
 use crate::num;
 use crate::raster::circle::{CircleChoice, CircleTrace, CircleVariant, Octant, max_radius};
+use crate::raster::step_table::StepTrace;
 
 /// What the Circles lesson saves between runs.
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -79,11 +80,6 @@ pub struct CirclesUi {
 }
 
 impl CirclesUi {
-    /// The stepper's last position: the circle's decision count, from the cached trace.
-    fn decision_count(&mut self) -> u64 {
-        self.trace().decision_count()
-    }
-
     /// The lesson as saved.
     pub fn from_saved(saved: CirclesSaved) -> CirclesUi {
         let mut lesson = saved.lesson;
@@ -334,11 +330,15 @@ impl CirclesUi {
     fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2) {
         ui.horizontal_wrapped(|ui| {
             for preset in presets() {
-                if ui.button(preset.name).on_hover_text(preset.why).clicked() {
+                if ui
+                    .button(preset.name)
+                    .on_hover_text(preset.description)
+                    .clicked()
+                {
                     self.lesson.apply(&preset);
                     self.lesson.clamp();
                     self.fit_view(canvas_size);
-                    self.note = Some(format!("{}: {}", preset.name, preset.why));
+                    self.note = Some(format!("{}: {}", preset.name, preset.description));
                 }
             }
         });
@@ -398,7 +398,8 @@ impl CirclesUi {
         let trace = self.trace();
         let step = self.lesson.current_in(&trace);
         let quiz = self.lesson.quiz.enabled;
-        explanation_ui(ui, &circle_step(&trace, &step), quiz);
+        let explanation = trace.explain_step(&step).unwrap_or_default();
+        explanation_ui(ui, &explanation, quiz);
         if quiz && step.decision.is_some() {
             ui.label("Work out the sign of F(M), then choose; the answer is revealed after.");
         }
@@ -456,15 +457,8 @@ impl CirclesUi {
         };
         let title = crate::lessons::step_table_title(rows);
         let copy = step_table_ui(ui, "circle-table", &title, shown, &columns, |k| {
-            let step = trace.step(k)?;
-            let decision = step.decision?;
-            Some([
-                step.k.to_string(),
-                step.offset.x.to_string(),
-                step.offset.y.to_string(),
-                decision.d.to_string(),
-                decision.choice.name().to_owned(),
-            ])
+            let (k, row) = trace.row(&trace.step(k)?)?;
+            Some(row.cells(k))
         });
         if copy {
             match table_csv(&trace, rows) {
@@ -546,7 +540,7 @@ impl Lesson for CirclesUi {
             ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
                 .on_hover_text("Predict each choice before it is revealed");
         });
-        let len = self.trace().decision_count();
+        let len = self.trace().step_count();
         if self.lesson.quiz.enabled {
             self.quiz_ui(ui);
             ui.horizontal_wrapped(|ui| {
