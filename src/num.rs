@@ -55,6 +55,10 @@ pub fn sig(x: f64, digits: usize) -> String {
     if !(1e-3..1e6).contains(&a) {
         return scientific(x, digits.min(SCIENTIFIC_DIGITS));
     }
+    if x.fract() == 0.0 {
+        // A count (an error metric's pixels) or another whole number: no ".0" to misread.
+        return plain(x, 0, false);
+    }
     let magnitude = a.log10().floor() as i64;
     let decimals = (digits as i64 - 1 - magnitude).max(0) as usize;
     plain(x, decimals, false)
@@ -203,6 +207,8 @@ mod tests {
         assert_eq!(kept(0.25, 3), "0.250");
         assert_eq!(kept(-0.0, 3), "0.000");
         assert_eq!(sig(4170.4, 3), "4170");
+        assert_eq!(sig(300.0, 4), "300");
+        assert_eq!(sig(2.0, 4), "2");
         assert_eq!(sig(0.012345, 3), "0.0123");
         assert_eq!(sig(12_345_678.0, 3), "1.23e7");
         assert_eq!(sig(1.5e-9, 4), "1.5e-9");

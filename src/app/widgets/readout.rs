@@ -71,9 +71,10 @@ impl Readout {
                     .map(|(n, v)| format!("{} {}", n.replace('_', " "), crate::num::sig(*v, 3)))
                     .collect();
                 format!(
-                    "Measured here: {} ns per {} (lower quartile; {}; clock {} ns); {}",
+                    "Measured here: {} ns per {} (lower quartile on {}; {}; clock {} ns); {}",
                     crate::num::ns(row.ns_per_item),
                     self.topic.item_unit(),
+                    row.clock,
                     row.spread(),
                     crate::num::ns(row.clock_ns),
                     errors.join(", ")
