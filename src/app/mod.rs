@@ -27,6 +27,7 @@ use crate::lessons::Check;
 use crate::lessons::registry::{LessonId, lesson_table};
 use crate::link::{self, Link, Options, Setup};
 use lessons::{Lesson, LessonEnv, Linked};
+use widgets::stepper::TOUCH_TARGET;
 
 /// Opens the app in a native window; with `link`, at that link's setup (see [`crate::link`]).
 #[cfg(not(target_arch = "wasm32"))]
@@ -195,6 +196,8 @@ macro_rules! app_lessons {
             pub notice: Option<String>,
             /// Where the last frame put the lesson's controls and canvas.
             pub layout: Option<lessons::Layout>,
+            /// Whether the styles have been made for touch (see `apply_settings`).
+            touch_sized: bool,
             page: page::Page,
         }
 
@@ -222,6 +225,7 @@ macro_rules! app_lessons {
                     frames: 0,
                     notice: None,
                     layout: None,
+                    touch_sized: false,
                     page: page::Page::default(),
                 }
             }
@@ -503,12 +507,14 @@ impl RasterlabApp {
         let env = LessonEnv {
             style: self.settings.canvas_style(),
             timings: self.settings.show_timings,
+            narrow: ui.max_rect().width() < lessons::NARROW_WIDTH,
         };
 
-        egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui));
+        egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui, env.narrow));
         self.notice_ui(ui);
-        // On a projector every point of width counts: the navigator folds into the top bar.
-        if !self.settings.presentation {
+        // On a projector every point of width counts: the navigator folds into the top bar; on
+        // a narrow screen it is a menu.
+        if !self.settings.presentation && !env.narrow {
             egui::Panel::left("lessons")
                 .resizable(false)
                 .show(ui, |ui| {
@@ -525,7 +531,7 @@ impl RasterlabApp {
         self.export_ui(&ctx);
         self.shortcuts_ui(&ctx);
         if !self.settings.welcomed || self.show_welcome {
-            match welcome::welcome_ui(&ctx, self.current) {
+            match welcome::welcome_ui(&ctx, self.current, env.narrow) {
                 Some(welcome::Choice::Open(lesson)) => {
                     self.current = lesson;
                     self.close_welcome();
@@ -538,8 +544,19 @@ impl RasterlabApp {
         self.log_frame(started.elapsed());
     }
 
-    fn apply_settings(&self, ctx: &Context) {
+    fn apply_settings(&mut self, ctx: &Context) {
         ctx.options_mut(|o| o.zoom_with_keyboard = false);
+        // Once a finger has touched the screen, every control is large enough for one, in
+        // both themes' styles.
+        if !self.touch_sized && ctx.input(|i| i.has_touch_screen()) {
+            self.touch_sized = true;
+            ctx.all_styles_mut(|style| {
+                let spacing = &mut style.spacing;
+                spacing.interact_size.y = spacing.interact_size.y.max(TOUCH_TARGET);
+                spacing.button_padding = spacing.button_padding.max(egui::vec2(10.0, 8.0));
+                spacing.item_spacing.y = spacing.item_spacing.y.max(6.0);
+            });
+        }
         let zoom = self.settings.effective_zoom();
         if (ctx.zoom_factor() - zoom).abs() > 1e-4 {
             ctx.set_zoom_factor(zoom);
@@ -613,8 +630,20 @@ impl RasterlabApp {
         }
     }
 
-    fn menu_ui(&mut self, ui: &mut egui::Ui) {
+    /// The menu bar; on a `narrow` screen the lesson list is its first menu and the toggles
+    /// beside the menus, which are also under View, are left out.
+    fn menu_ui(&mut self, ui: &mut egui::Ui, narrow: bool) {
         egui::MenuBar::new().ui(ui, |ui| {
+            if narrow {
+                let current = format!("☰ {}", self.current.section());
+                ui.menu_button(current, |ui| {
+                    let before = self.current;
+                    self.navigator_ui(ui, false);
+                    if self.current != before {
+                        ui.close();
+                    }
+                });
+            }
             ui.menu_button("File", |ui| {
                 if ui.button("Export PNG…  (Ctrl+E)").clicked() {
                     self.export.open = true;
@@ -713,6 +742,9 @@ impl RasterlabApp {
                     ui.close();
                 }
             });
+            if narrow {
+                return;
+            }
             ui.separator();
             ui.toggle_value(&mut self.settings.presentation, "Presentation")
                 .on_hover_text("Larger text and thicker lines for a projector (F5)");

@@ -16,14 +16,18 @@ pub enum Choice {
 }
 
 /// Shows the first page over the app; `current` is the lesson whose things to try are listed.
-pub fn welcome_ui(ctx: &egui::Context, current: LessonId) -> Option<Choice> {
+/// On a `narrow` screen it fills the width, says how to step by touch, and puts each lesson's
+/// summary under its button.
+pub fn welcome_ui(ctx: &egui::Context, current: LessonId, narrow: bool) -> Option<Choice> {
     let mut choice = None;
     let mut open = true;
+    let width = ctx.content_rect().width();
     egui::Window::new("Welcome to rasterlab")
         .open(&mut open)
         .collapsible(false)
-        .resizable(true)
-        .default_width(640.0)
+        .resizable(!narrow)
+        .default_width(640.0_f32.min(width - 24.0))
+        .max_width(width - 24.0)
         .max_height(ctx.content_rect().height() * 0.85)
         .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
         .show(ctx, |ui| {
@@ -36,27 +40,43 @@ pub fn welcome_ui(ctx: &egui::Context, current: LessonId) -> Option<Choice> {
                 );
                 ui.add_space(6.0);
                 ui.label(RichText::new("Stepping").strong());
-                ui.label(
+                ui.label(if narrow {
+                    "Step makes the next decision, Back undoes it exactly, Play runs the steps \
+                     and Reset goes back to the start: the four buttons under the picture. The \
+                     bar below them opens the lesson's controls and explanations; ☰ at the top \
+                     opens another lesson. Edit → Copy link gives a link that opens the lesson \
+                     exactly as it is."
+                } else {
                     "→ steps, ← steps back, Space plays and pauses, Home and End go to the start \
                      and the end. Ctrl+Z undoes any edit, Ctrl+1 … 9 opens a lesson, F5 is \
                      presentation mode for a projector, F1 lists every shortcut. Edit → Copy link \
-                     gives a link that opens the lesson exactly as it is.",
-                );
+                     gives a link that opens the lesson exactly as it is."
+                });
                 ui.add_space(6.0);
                 ui.label(RichText::new("The lessons").strong());
-                egui::Grid::new("welcome-lessons")
-                    .num_columns(2)
-                    .spacing([12.0, 6.0])
-                    .show(ui, |ui| {
-                        for lesson in LessonId::ALL {
-                            let name = format!("{}  {}", lesson.section(), lesson.title());
-                            if ui.button(name).clicked() {
-                                choice = Some(Choice::Open(lesson));
+                let mut lesson_ui = |ui: &mut egui::Ui, lesson: LessonId| {
+                    let name = format!("{}  {}", lesson.section(), lesson.title());
+                    if ui.button(name).clicked() {
+                        choice = Some(Choice::Open(lesson));
+                    }
+                    ui.add(egui::Label::new(guide::summary(lesson)).wrap());
+                };
+                if narrow {
+                    for lesson in LessonId::ALL {
+                        lesson_ui(ui, lesson);
+                        ui.add_space(4.0);
+                    }
+                } else {
+                    egui::Grid::new("welcome-lessons")
+                        .num_columns(2)
+                        .spacing([12.0, 6.0])
+                        .show(ui, |ui| {
+                            for lesson in LessonId::ALL {
+                                lesson_ui(ui, lesson);
+                                ui.end_row();
                             }
-                            ui.add(egui::Label::new(guide::summary(lesson)).wrap());
-                            ui.end_row();
-                        }
-                    });
+                        });
+                }
                 ui.add_space(6.0);
                 ui.label(RichText::new(format!("Things to try in {}", current.title())).strong());
                 for item in guide::things_to_try(current) {

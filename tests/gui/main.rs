@@ -10,6 +10,7 @@ mod illumination;
 mod input;
 mod lessons;
 mod links;
+mod narrow;
 mod shading;
 mod transforms;
 mod viewing;

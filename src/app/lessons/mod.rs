@@ -14,9 +14,11 @@ pub mod viewing;
 use egui::Key;
 use tiny_skia::Pixmap;
 
+use crate::app::widgets::stepper::thumb_bar_ui;
 use crate::canvas::palette::CanvasStyle;
 #[cfg(doc)]
 use crate::link::Setup;
+use crate::raster::stepper::Stepper;
 
 /// The four undo methods of [`Lesson`] for a lesson whose undoable state is one field (given as
 /// a path from `self`) snapshotted in `self.history`.
@@ -86,6 +88,15 @@ macro_rules! stepped_tail {
         fn can_redo(&self) -> bool {
             self.history.can_redo()
         }
+
+        fn stepper(&mut self) -> Option<(&mut $crate::raster::stepper::Stepper, u64)> {
+            // A quiz asks for each choice before it is made: no button steps past it.
+            if self.lesson.quiz.enabled {
+                return None;
+            }
+            let len = $crate::raster::step_table::StepTrace::step_count(&self.trace());
+            Some((&mut self.lesson.stepper, len))
+        }
     };
 }
 pub(crate) use stepped_tail;
@@ -126,6 +137,14 @@ pub const CONTROLS_MIN: f32 = 260.0;
 /// The widest the controls panel gets, as a share of the width beside the navigator.
 pub const CONTROLS_SHARE: f32 = 0.38;
 
+/// Below this width in points (a phone, or a tablet held upright at a large zoom) the lessons
+/// are laid out for a narrow screen: the canvas first at full width, the controls in a sheet
+/// under it opened and closed with one tap, the lesson list as a menu.
+pub const NARROW_WIDTH: f32 = 700.0;
+
+/// The share of the height the controls sheet opens to on a narrow screen.
+const SHEET_SHARE: f32 = 0.5;
+
 /// Where the last frame put a lesson's two areas, in points.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Layout {
@@ -142,6 +161,8 @@ pub struct LessonEnv {
     pub style: CanvasStyle,
     /// Whether measured times are shown.
     pub timings: bool,
+    /// Whether the screen is narrow ([`NARROW_WIDTH`]).
+    pub narrow: bool,
 }
 
 /// One lesson of the app: its panels, its canvas, and what the shell's shortcuts ask of it.
@@ -152,6 +173,9 @@ pub trait Lesson {
     /// width left by the navigator, whatever it holds: text wraps, and what cannot wrap scrolls
     /// sideways inside it, so no value can push the canvas off screen.
     fn show(&mut self, ui: &mut egui::Ui, env: &LessonEnv) -> Layout {
+        if env.narrow {
+            return self.show_narrow(ui, env);
+        }
         let max = (ui.available_width() * CONTROLS_SHARE).max(CONTROLS_MIN);
         let controls = egui::Panel::right("controls")
             .default_size(380.0_f32.min(max))
@@ -174,6 +198,59 @@ pub trait Lesson {
             .response
             .rect;
         Layout { controls, canvas }
+    }
+    /// [`Lesson::show`] on a narrow screen: the canvas at full width; under it the step
+    /// buttons, large, for a thumb (a lesson with a [`Lesson::stepper`]), and the controls
+    /// sheet, which one tap opens to half the height and closes again.
+    fn show_narrow(&mut self, ui: &mut egui::Ui, env: &LessonEnv) -> Layout {
+        let open_id = egui::Id::unique("controls-sheet-open");
+        let mut open = ui
+            .ctx()
+            .data(|d| d.get_temp::<bool>(open_id))
+            .unwrap_or(false);
+        if let Some((stepper, len)) = self.stepper() {
+            egui::Panel::bottom("step-bar").show(ui, |ui| thumb_bar_ui(ui, stepper, len));
+        }
+        let toggle = |ui: &mut egui::Ui, open: &mut bool| {
+            let text = if *open {
+                "▾  Hide the controls"
+            } else {
+                "▴  Controls and explanations"
+            };
+            let button = egui::Button::new(text).min_size(egui::vec2(ui.available_width(), 0.0));
+            if ui.add(button).clicked() {
+                *open = !*open;
+            }
+        };
+        // Two panels, not one that changes size: each keeps its own height.
+        let controls = if open {
+            let height = ui.available_height();
+            egui::Panel::bottom("controls-sheet")
+                .resizable(true)
+                .default_size(height * SHEET_SHARE)
+                .size_range(height * 0.2..=height * 0.85)
+                .show(ui, |ui| {
+                    toggle(ui, &mut open);
+                    egui::ScrollArea::vertical()
+                        .auto_shrink([false, false])
+                        .show(ui, |ui| self.controls_ui(ui, env));
+                })
+        } else {
+            egui::Panel::bottom("controls-tab").show(ui, |ui| toggle(ui, &mut open))
+        }
+        .response
+        .rect;
+        ui.ctx().data_mut(|d| d.insert_temp(open_id, open));
+        let canvas = egui::CentralPanel::default()
+            .show(ui, |ui| self.canvas_ui(ui, env))
+            .response
+            .rect;
+        Layout { controls, canvas }
+    }
+    /// The stepper and its number of steps, for the step buttons a narrow screen keeps in
+    /// reach; `None` for a lesson without one, or while no button should step it.
+    fn stepper(&mut self) -> Option<(&mut Stepper, u64)> {
+        None
     }
     /// The side panel: parameters, presets, step controls, explanations.
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv);

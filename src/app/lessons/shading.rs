@@ -429,6 +429,11 @@ impl Lesson for ShadingUi {
 
     snapshot_undo!(lesson.scene);
 
+    fn stepper(&mut self) -> Option<(&mut crate::raster::stepper::Stepper, u64)> {
+        let len = self.trace().len();
+        Some((&mut self.lesson.stepper, len))
+    }
+
     fn export_pixmap(&self) -> Option<Pixmap> {
         self.views[2]
             .shown

@@ -77,6 +77,42 @@ pub fn stepper_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
     });
 }
 
+/// The least height of a control touched by a finger, in points (the 44 px of the platforms'
+/// touch guidelines).
+pub const TOUCH_TARGET: f32 = 44.0;
+
+/// Reset, back, play and step as four large buttons across the width, for a thumb on a narrow
+/// screen, with the position under them.
+pub fn thumb_bar_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
+    let at_start = stepper.position == 0;
+    let at_end = stepper.position >= len;
+    let play = if stepper.playing { "Pause" } else { "Play" };
+    let buttons = [
+        ("Reset", !at_start),
+        ("Back", !at_start),
+        (play, len > 0),
+        ("Step", !at_end),
+    ];
+    let mut clicked = None;
+    ui.columns(buttons.len(), |columns| {
+        for (i, (column, (text, enabled))) in columns.iter_mut().zip(buttons).enumerate() {
+            let size = egui::vec2(column.available_width(), TOUCH_TARGET);
+            let button = egui::Button::new(egui::RichText::new(text).size(18.0)).min_size(size);
+            if column.add_enabled(enabled, button).clicked() {
+                clicked = Some(i);
+            }
+        }
+    });
+    match clicked {
+        Some(0) => stepper.reset(),
+        Some(1) => stepper.back(),
+        Some(2) => stepper.toggle_play(len),
+        Some(3) => stepper.step(len),
+        _ => {}
+    }
+    ui.vertical_centered(|ui| ui.label(format!("step {} of {len}", stepper.position)));
+}
+
 /// Applies a stepping shortcut to `stepper`.
 pub fn step_key(stepper: &mut Stepper, key: Key, len: u64) {
     match key {

@@ -1,0 +1,114 @@
+//! A phone's screen (390 × 844 points): every lesson with its canvas first at full width, the
+//! controls in a sheet one tap opens and closes, the step buttons in reach of a thumb, the
+//! lesson list as a menu, and controls a finger can hit once the screen reports touch.
+
+use egui::{Pos2, Vec2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use rasterlab::app::RasterlabApp;
+use rasterlab::lessons::registry::LessonId;
+
+const PHONE: Vec2 = Vec2::new(390.0, 844.0);
+
+fn phone(lesson: LessonId) -> Harness<'static, RasterlabApp> {
+    crate::common::harness_at(lesson, PHONE)
+}
+
+fn tap(harness: &mut Harness<'static, RasterlabApp>, label: &str) {
+    harness.get_by_label(label).click();
+    let _ = harness.try_run();
+}
+
+fn layout(harness: &Harness<'static, RasterlabApp>) -> rasterlab::app::lessons::Layout {
+    harness.state().layout.expect("a frame was laid out")
+}
+
+#[test]
+fn every_lesson_on_a_phone_puts_its_canvas_first_at_full_width() {
+    for lesson in LessonId::ALL {
+        let harness = phone(lesson);
+        let canvas = layout(&harness).canvas;
+        assert!(canvas.width() >= PHONE.x - 20.0, "{lesson:?}: {canvas:?}");
+        assert!(canvas.height() >= PHONE.y * 0.5, "{lesson:?}: {canvas:?}");
+        // No navigator column: the lesson list is the ☰ menu.
+        assert!(harness.query_by_label("Lessons").is_none(), "{lesson:?}");
+        assert!(harness.query_by_label_contains("☰").is_some(), "{lesson:?}");
+        let handle = harness.get_by_label("▴  Controls and explanations").rect();
+        assert!(handle.width() >= PHONE.x * 0.9, "{lesson:?}: {handle:?}");
+    }
+}
+
+#[test]
+fn one_tap_opens_the_controls_sheet_and_one_closes_it() {
+    let mut harness = phone(LessonId::Lines);
+    assert!(harness.query_by_label("The midpoint line").is_none());
+    tap(&mut harness, "▴  Controls and explanations");
+    let open = layout(&harness);
+    assert!(open.controls.height() >= PHONE.y * 0.3, "{open:?}");
+    assert!(open.controls.width() >= PHONE.x - 20.0, "{open:?}");
+    assert!(harness.query_by_label("The midpoint line").is_some());
+    tap(&mut harness, "▾  Hide the controls");
+    let closed = layout(&harness);
+    assert!(closed.controls.height() < 80.0, "{closed:?}");
+    assert!(harness.query_by_label("The midpoint line").is_none());
+    assert!(closed.canvas.height() > open.canvas.height());
+}
+
+#[test]
+fn the_thumb_bar_steps_lines_as_the_stepper_does() {
+    let mut harness = phone(LessonId::Lines);
+    for _ in 0..3 {
+        tap(&mut harness, "Step");
+    }
+    assert_eq!(harness.state().lines.lesson.stepper.position, 3);
+    assert!(harness.query_by_label("step 3 of 8").is_some());
+    tap(&mut harness, "Back");
+    assert_eq!(harness.state().lines.lesson.stepper.position, 2);
+    tap(&mut harness, "Reset");
+    assert_eq!(harness.state().lines.lesson.stepper.position, 0);
+    // The quiz asks before each decision: no button steps past it.
+    harness.state_mut().lines.lesson.quiz.enabled = true;
+    let _ = harness.try_run();
+    assert!(harness.query_by_label("step 0 of 8").is_none());
+}
+
+#[test]
+fn the_lesson_menu_opens_another_lesson() {
+    let mut harness = phone(LessonId::Lines);
+    tap(&mut harness, "☰ §1");
+    tap(&mut harness, "§2  Circles");
+    assert_eq!(harness.state().current, LessonId::Circles);
+    assert!(
+        harness.query_by_label("§2  Circles").is_none(),
+        "the menu closed"
+    );
+}
+
+#[test]
+fn controls_are_large_enough_for_a_finger_once_the_screen_reports_touch() {
+    let mut harness = phone(LessonId::Lines);
+    tap(&mut harness, "▴  Controls and explanations");
+    let before = harness.get_by_label("Quiz mode").rect().height();
+    assert!(before < 40.0, "{before}");
+    let touch = |phase| egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(1),
+        phase,
+        pos: Pos2::new(200.0, 200.0),
+        force: None,
+    };
+    harness.event(touch(egui::TouchPhase::Start));
+    harness.event(touch(egui::TouchPhase::End));
+    let _ = harness.try_run();
+    for label in ["Quiz mode", "Fit line", "▾  Hide the controls"] {
+        let height = harness.get_by_label(label).rect().height();
+        assert!(height >= 44.0, "{label}: {height}");
+    }
+    // The thumb bar's and the sheet's stepper's.
+    let steps: Vec<f32> = harness
+        .query_all_by_label("Step")
+        .map(|n| n.rect().height())
+        .collect();
+    assert_eq!(steps.len(), 2);
+    assert!(steps.iter().all(|&h| h >= 44.0), "{steps:?}");
+}
