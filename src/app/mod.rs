@@ -507,7 +507,7 @@ impl RasterlabApp {
         let env = LessonEnv {
             style: self.settings.canvas_style(),
             timings: self.settings.show_timings,
-            narrow: ui.max_rect().width() < lessons::NARROW_WIDTH,
+            narrow: lessons::narrow(&ctx),
         };
 
         egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui, env.narrow));

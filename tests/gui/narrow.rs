@@ -47,6 +47,12 @@ fn one_tap_opens_the_controls_sheet_and_one_closes_it() {
     assert!(open.controls.height() >= PHONE.y * 0.3, "{open:?}");
     assert!(open.controls.width() >= PHONE.x - 20.0, "{open:?}");
     assert!(harness.query_by_label("The midpoint line").is_some());
+    // The listing under the figure gives way: the grid keeps most of what is left.
+    let grid = harness.get_by_label_contains("line from").rect();
+    assert!(
+        grid.height() >= open.canvas.height() * 0.4,
+        "{grid:?} in {open:?}"
+    );
     tap(&mut harness, "▾  Hide the controls");
     let closed = layout(&harness);
     assert!(closed.controls.height() < 80.0, "{closed:?}");

@@ -16,6 +16,7 @@ import {
   dropFile,
   framesWhile,
   pressMeasure,
+  settle,
 } from "./harness.mjs";
 
 const LINES_STEP_3 = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=3/theme=dark");
@@ -58,9 +59,8 @@ function union(shot, rgb, min = 150) {
   }));
 }
 
-test("a link to step 3 of (0,0)→(8,3) shows the current pixel at (3,1)", async () => {
-  const { page, errors } = await open(browser, server.base + LINES_STEP_3);
-  const shot = await pixels(browser, page);
+/** Asserts that `shot` shows step 3 of (0,0)→(8,3): the current pixel at (3,1). */
+function assertStep3(shot) {
   // Steps 0–2 lit (0,0), (1,0), (2,1); step 3's pixel, (3,1), is the current one. Pixels are
   // squares of side s, a pitch p apart (the grid's lines between them), y up on the screen.
   const current = union(shot, CURRENT);
@@ -74,8 +74,42 @@ test("a link to step 3 of (0,0)→(8,3) shows the current pixel at (3,1)", async
   const near = (a, b) => Math.abs(a - b) <= 2;
   assert.ok(near(current.x0, lit.x0 + 3 * p), `current pixel at x ${current.x0}, expected ${lit.x0 + 3 * p}`);
   assert.ok(near(current.y1, lit.y1 - p), `current pixel bottom at y ${current.y1}, expected ${lit.y1 - p}`);
+}
+
+test("a link to step 3 of (0,0)→(8,3) shows the current pixel at (3,1)", async () => {
+  const { page, errors } = await open(browser, server.base + LINES_STEP_3);
+  assertStep3(await pixels(browser, page));
   assert.deepEqual(errors, []);
   await page.close();
+});
+
+const PHONE = { width: 390, height: 844 };
+
+test("on a phone, three taps of Step show the current pixel at (3,1), as on the desktop", async () => {
+  const start = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=0/theme=dark");
+  const { page, errors } = await open(browser, server.base + start, PHONE, true);
+  // Step is the last of the four large buttons across the bottom (src/app/widgets/stepper.rs).
+  for (let i = 0; i < 3; i++) {
+    await page.touchscreen.tap(PHONE.width * 7 / 8, PHONE.height - 42);
+    await settle(page);
+  }
+  assertStep3(await pixels(browser, page));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("on a phone, every lesson draws with no error in the console", async () => {
+  for (const lesson of ["lines", "circles", "transforms", "viewing", "achromatic", "colour",
+    "illumination", "shading", "accuracy"]) {
+    const { page, errors } = await open(browser, server.base + link(`v1/${lesson}`), PHONE, true);
+    // A tap, so that the app has seen a touch screen and sized its controls for it.
+    await page.touchscreen.tap(PHONE.width / 2, PHONE.height / 3);
+    await settle(page);
+    const shot = await pixels(browser, page);
+    assert.ok(distinctColours(shot) >= 16, `${lesson}: ${distinctColours(shot)} colours`);
+    assert.deepEqual(errors, [], lesson);
+    await page.close();
+  }
 });
 
 test("Ctrl+2 switches to Circles", async () => {

@@ -71,10 +71,15 @@ export function launch() {
  * Opens the app at `url`, collecting console errors and timing every frame the app draws (in a
  * requestAnimationFrame callback). Resolves once the app drew and went idle; `loadedMs` is the
  * time from navigation to the first frame the app drew, `messages` every console message so far
- * and after.
+ * and after. With `touch`, the page is a touch screen's.
  */
-export async function open(browser, url, viewport = { width: 1280, height: 800 }) {
-  const page = await browser.newPage({ viewport });
+export async function open(browser, url, viewport = { width: 1280, height: 800 }, touch = false) {
+  // A touch screen (a phone, a tablet) at a device scale of 1: this Chromium, emulating more,
+  // reports ResizeObserver's devicePixelContentBoxSize in CSS pixels and eframe would draw
+  // everything that many times too large.
+  const page = await browser.newPage(
+    touch ? { viewport, hasTouch: true, isMobile: true, deviceScaleFactor: 1 } : { viewport },
+  );
   const errors = [], messages = [];
   page.on("console", (m) => {
     messages.push(m.text());

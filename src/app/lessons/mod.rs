@@ -142,6 +142,11 @@ pub const CONTROLS_SHARE: f32 = 0.38;
 /// under it opened and closed with one tap, the lesson list as a menu.
 pub const NARROW_WIDTH: f32 = 700.0;
 
+/// Whether `ctx`'s screen is narrow ([`NARROW_WIDTH`]).
+pub fn narrow(ctx: &egui::Context) -> bool {
+    ctx.content_rect().width() < NARROW_WIDTH
+}
+
 /// The share of the height the controls sheet opens to on a narrow screen.
 const SHEET_SHARE: f32 = 0.5;
 

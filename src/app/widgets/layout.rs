@@ -16,7 +16,9 @@ pub enum ViewRequest {
 }
 
 /// The bottom panel: the notes' listing on the larger left share (its comments carry the
-/// values), the step table on the right; both draw from `lesson`.
+/// values), the step table on the right; both draw from `lesson`. On a narrow screen it takes
+/// at most 40 % of the canvas area's height, so the figure above keeps the rest when the
+/// controls sheet shortens the area.
 pub fn bottom_split_ui<T>(
     ui: &mut egui::Ui,
     id: &str,
@@ -24,9 +26,16 @@ pub fn bottom_split_ui<T>(
     listing: impl FnOnce(&mut T, &mut egui::Ui),
     table: impl FnOnce(&mut T, &mut egui::Ui),
 ) {
+    let height = ui.available_height();
+    let most = if crate::app::lessons::narrow(ui.ctx()) {
+        height * 0.4
+    } else {
+        height
+    };
     egui::Panel::bottom(id.to_owned())
         .resizable(true)
-        .default_size(ui.available_height() * 0.36)
+        .default_size(height * 0.36)
+        .size_range(20.0..=most.max(20.0))
         .show(ui, |ui| {
             let size = ui.available_size();
             ui.horizontal_top(|ui| {
