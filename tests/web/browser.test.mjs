@@ -3,6 +3,8 @@
 // while frames keep coming. Run by scripts/test-web.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
+import { readFile } from "node:fs/promises";
+import { join } from "node:path";
 import { deflateRawSync } from "node:zlib";
 import {
   serve,
@@ -17,6 +19,7 @@ import {
   framesWhile,
   pressMeasure,
   settle,
+  DIST,
 } from "./harness.mjs";
 
 const LINES_STEP_3 = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=3/theme=dark");
@@ -110,6 +113,52 @@ test("on a phone, every lesson draws with no error in the console", async () => 
     assert.deepEqual(errors, [], lesson);
     await page.close();
   }
+});
+
+/** Polls `page` until `probe` (run in the page) gives a value other than null. */
+async function until(page, probe, arg, what, timeoutMs = 60_000) {
+  const end = Date.now() + timeoutMs;
+  for (;;) {
+    const value = await page.evaluate(probe, arg);
+    if (value !== null) return value;
+    assert.ok(Date.now() < end, `timed out waiting for ${what}`);
+    await new Promise((ok) => setTimeout(ok, 200));
+  }
+}
+
+/** Run in the page: its caches once the offline worker controls it and they are `want` (or, for
+ *  null, any one cache); else null. */
+const cachesOnce = async (want) => {
+  if (!navigator.serviceWorker.controller) return null;
+  const keys = await caches.keys();
+  if (want === null ? keys.length !== 1 : keys.join() !== want) return null;
+  return keys;
+};
+
+test("after one visit the app opens offline, and the next build's worker replaces its cache", async () => {
+  const { page, errors } = await open(browser, server.base);
+  const [first] = await until(page, cachesOnce, null, "the offline worker's cache");
+  const sw = await readFile(join(DIST, "sw.js"), "utf8");
+  const build = first.replace("rasterlab-", "");
+  assert.ok(sw.includes(`"${build}"`), `the cache ${first} is not this build's (${build})`);
+
+  await page.context().setOffline(true);
+  await page.reload();
+  await page.waitForFunction(() => !document.getElementById("rasterlab_status"), null, {
+    timeout: 60_000,
+  });
+  await settle(page);
+  const shot = await pixels(browser, page);
+  assert.ok(distinctColours(shot) >= 16, `offline: only ${distinctColours(shot)} colours`);
+
+  // A new build: its worker, a different file, installs and deletes the old build's cache.
+  await page.context().setOffline(false);
+  const next = "0123456789abcdef";
+  server.replace("sw.js", sw.replace(`"${build}"`, `"${next}"`));
+  await page.reload();
+  await until(page, cachesOnce, `rasterlab-${next}`, "the next build's cache alone");
+  assert.deepEqual(errors, []);
+  await page.close();
 });
 
 test("Ctrl+2 switches to Circles", async () => {

@@ -15,6 +15,7 @@ const TYPES = {
   ".js": "text/javascript",
   ".wasm": "application/wasm",
   ".svg": "image/svg+xml",
+  ".webmanifest": "application/manifest+json",
 };
 
 /**
@@ -27,8 +28,12 @@ export function link(body) {
   return `#${body}/check=${(h & 0xffffff).toString(16).padStart(6, "0")}`;
 }
 
-/** Serves dist/ on an ephemeral localhost port; resolves to {base, close}. */
+/**
+ * Serves dist/ on an ephemeral localhost port; resolves to {base, close, replace}.
+ * `replace(name, text)` serves `text` for dist/`name` from then on (a later build's file).
+ */
 export async function serve() {
+  const replaced = new Map();
   const server = createServer(async (req, res) => {
     const path = normalize(decodeURIComponent(new URL(req.url, "http://x").pathname));
     const file = join(DIST, path === "/" ? "index.html" : path);
@@ -37,7 +42,7 @@ export async function serve() {
       return;
     }
     try {
-      const body = await readFile(file);
+      const body = replaced.get(file) ?? await readFile(file);
       res.writeHead(200, { "content-type": TYPES[extname(file)] ?? "application/octet-stream" });
       res.end(body);
     } catch {
@@ -48,6 +53,7 @@ export async function serve() {
   return {
     base: `http://127.0.0.1:${server.address().port}/`,
     close: () => new Promise((ok) => server.close(ok)),
+    replace: (name, text) => replaced.set(join(DIST, name), Buffer.from(text)),
   };
 }
 
