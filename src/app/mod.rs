@@ -415,6 +415,28 @@ const LESSON_KEYS: [Key; 9] = [
 // A lesson past the last key would have no shortcut, while its tooltip names one.
 const _: () = assert!(LessonId::ALL.len() <= LESSON_KEYS.len());
 
+/// Presentation mode and the lessons again, on keys no browser keeps for itself (F5 reloads
+/// the page, Ctrl+digit switches its tabs): P, and the digits alone, while no field is being
+/// typed in. Both sets work everywhere.
+const PRESENT_ALONE: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::P);
+
+/// The presentation key as the texts name it: the one that works where the app runs.
+pub const PRESENT_KEY: &str = if cfg!(target_arch = "wasm32") {
+    "P"
+} else {
+    "F5"
+};
+
+/// The key of the lesson at `position` (0 the first) as the texts name it, as [`PRESENT_KEY`].
+pub fn lesson_key(position: usize) -> String {
+    let digit = position + 1;
+    if cfg!(target_arch = "wasm32") {
+        digit.to_string()
+    } else {
+        format!("Ctrl+{digit}")
+    }
+}
+
 impl RasterlabApp {
     /// The app as saved last time, or fresh.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
@@ -623,6 +645,14 @@ impl RasterlabApp {
         if typing {
             return;
         }
+        if consume(&PRESENT_ALONE) {
+            self.settings.presentation = !self.settings.presentation;
+        }
+        for (lesson, key) in LessonId::ALL.into_iter().zip(LESSON_KEYS) {
+            if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+                self.current = lesson;
+            }
+        }
         for key in STEP_KEYS {
             if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
                 self.lesson().step_key(key);
@@ -718,7 +748,10 @@ impl RasterlabApp {
                 }
             });
             ui.menu_button("View", |ui| {
-                ui.checkbox(&mut self.settings.presentation, "Presentation mode  (F5)");
+                ui.checkbox(
+                    &mut self.settings.presentation,
+                    format!("Presentation mode  ({PRESENT_KEY})"),
+                );
                 ui.checkbox(&mut self.settings.dark, "Dark theme");
                 ui.checkbox(&mut self.settings.show_timings, "Show measured times");
                 ui.separator();
@@ -747,7 +780,9 @@ impl RasterlabApp {
             }
             ui.separator();
             ui.toggle_value(&mut self.settings.presentation, "Presentation")
-                .on_hover_text("Larger text and thicker lines for a projector (F5)");
+                .on_hover_text(format!(
+                    "Larger text and thicker lines for a projector ({PRESENT_KEY})"
+                ));
             // A toggle, like Presentation: lit when on, so it reads as a state, not an action.
             ui.toggle_value(&mut self.settings.dark, "Dark theme")
                 .on_hover_text("Dark background for a dim room; off is the light theme");
@@ -773,7 +808,7 @@ impl RasterlabApp {
             };
             let response = ui
                 .selectable_label(current, text)
-                .on_hover_text(format!("{title} (Ctrl+{})", index + 1));
+                .on_hover_text(format!("{title} ({})", lesson_key(index)));
             if response.clicked() {
                 self.current = lesson;
             }
@@ -872,9 +907,10 @@ impl RasterlabApp {
                 egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
                     let last = LessonId::ALL.len();
                     let (lesson_keys, lesson_what) = (
-                        format!("Ctrl+1 … {last}"),
+                        format!("{} … {last}, or 1 … {last}", lesson_key(0)),
                         format!("go to lesson 1 … {last}"),
                     );
+                    let present_keys = "F5, or P";
                     let keys = [
                         ("Space", "play / pause"),
                         ("→", "step"),
@@ -884,7 +920,7 @@ impl RasterlabApp {
                         ("Ctrl+Z", "undo an edit"),
                         ("Ctrl+Shift+Z, Ctrl+Y", "redo"),
                         ("Ctrl + / − / 0", "UI zoom in / out / reset"),
-                        ("F5", "presentation mode"),
+                        (present_keys, "presentation mode"),
                         ("Ctrl+E", "export the canvas as PNG"),
                         ("Ctrl+Q", "quit (the lessons are saved)"),
                         (lesson_keys.as_str(), lesson_what.as_str()),

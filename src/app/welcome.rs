@@ -40,6 +40,15 @@ pub fn welcome_ui(ctx: &egui::Context, current: LessonId, narrow: bool) -> Optio
                 );
                 ui.add_space(6.0);
                 ui.label(RichText::new("Stepping").strong());
+                let keys = format!(
+                    "→ steps, ← steps back, Space plays and pauses, Home and End go to the start \
+                     and the end. Ctrl+Z undoes any edit, {} … {} opens a lesson, {} is \
+                     presentation mode for a projector, F1 lists every shortcut. Edit → Copy link \
+                     gives a link that opens the lesson exactly as it is.",
+                    crate::app::lesson_key(0),
+                    LessonId::ALL.len(),
+                    crate::app::PRESENT_KEY
+                );
                 ui.label(if narrow {
                     "Step makes the next decision, Back undoes it exactly, Play runs the steps \
                      and Reset goes back to the start: the four buttons under the picture. The \
@@ -47,10 +56,7 @@ pub fn welcome_ui(ctx: &egui::Context, current: LessonId, narrow: bool) -> Optio
                      opens another lesson. Edit → Copy link gives a link that opens the lesson \
                      exactly as it is."
                 } else {
-                    "→ steps, ← steps back, Space plays and pauses, Home and End go to the start \
-                     and the end. Ctrl+Z undoes any edit, Ctrl+1 … 9 opens a lesson, F5 is \
-                     presentation mode for a projector, F1 lists every shortcut. Edit → Copy link \
-                     gives a link that opens the lesson exactly as it is."
+                    &keys
                 });
                 ui.add_space(6.0);
                 ui.label(RichText::new("The lessons").strong());

@@ -142,3 +142,22 @@ fn a_tessellation_field_stops_at_the_work_budget() {
     assert_eq!(*shape, sphere(489, 1024));
     harness.get_by_label_contains("the work budget");
 }
+
+#[test]
+fn p_and_the_digits_alone_do_what_f5_and_ctrl_digits_do_where_a_browser_keeps_those() {
+    let mut harness = harness_at(LessonId::Lines, Vec2::new(1280.0, 1400.0));
+    harness.key_press(Key::Num2);
+    harness.run();
+    assert_eq!(harness.state().current, LessonId::Circles);
+    harness.key_press(Key::P);
+    harness.run();
+    assert!(harness.state().settings.presentation);
+    harness.key_press(Key::P);
+    harness.run();
+    assert!(!harness.state().settings.presentation);
+    // While a number is being typed, its digits are the number's.
+    type_keys(&mut harness, "R =", 0, "3");
+    assert_eq!(harness.state().current, LessonId::Circles);
+    enter(&mut harness);
+    assert_eq!(harness.state().circles.lesson.radius, 3);
+}
