@@ -82,7 +82,7 @@ impl SceneView {
     /// re-shade during a drag then lands in the frame of the input that asked for it, instead
     /// of one frame later. A slower render finishes in the background as before.
     pub fn request(&mut self, ctx: &egui::Context, scene: &Scene, width: u32, height: u32) {
-        let wanted = (framed(scene, width, height), width, height);
+        let wanted = (scene.clone(), width, height);
         self.collect(ctx, Duration::ZERO);
         let current = self.shown.as_ref().is_some_and(|s| s.request == wanted)
             || self.failed.as_ref() == Some(&wanted);
@@ -206,40 +206,9 @@ impl SceneView {
     }
 }
 
-/// `scene` as a `width × height` picture shows it. OpenGL's field of view is vertical, so a
-/// canvas taller than wide (a phone held upright) would cut a centred sphere at both sides: such
-/// a picture gets the scene's field of view across its width instead, and shows more above and
-/// below.
-fn framed(scene: &Scene, width: u32, height: u32) -> Scene {
-    let mut scene = scene.clone();
-    if height > width {
-        let stretch = f64::from(height) / f64::from(width.max(1));
-        let half = (scene.camera.fov_y_deg.to_radians() / 2.0).tan() * stretch;
-        scene.camera.fov_y_deg = (2.0 * half.atan()).to_degrees().min(179.0);
-    }
-    scene
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn a_tall_picture_keeps_the_field_of_view_across_its_width() {
-        let scene = Scene::default();
-        let square = scene.camera.clip_from_view(300, 300);
-        let tall = framed(&scene, 300, 600).camera.clip_from_view(300, 600);
-        assert!(
-            (tall.x_axis.x - square.x_axis.x).abs() < 1e-12,
-            "{tall} {square}"
-        );
-        assert!(tall.y_axis.y < square.y_axis.y);
-        assert_eq!(
-            framed(&scene, 600, 300),
-            scene,
-            "a wide picture is as OpenGL frames it"
-        );
-    }
 
     #[test]
     fn the_views_of_a_lesson_share_its_meshes() {
