@@ -533,7 +533,6 @@ impl RasterlabApp {
         };
 
         egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui, env.narrow));
-        self.notice_ui(ui);
         // On a projector every point of width counts: the navigator folds into the top bar; on
         // a narrow screen it is a menu.
         if !self.settings.presentation && !env.narrow {
@@ -546,6 +545,7 @@ impl RasterlabApp {
                 });
         }
         self.layout = Some(self.lesson().show(ui, &env));
+        self.notice_ui(&ctx);
         if let Some(refusal) = widgets::field::take_refusal(&ctx) {
             self.notice = Some(refusal);
             ctx.request_repaint();
@@ -815,14 +815,17 @@ impl RasterlabApp {
         }
     }
 
-    /// The notice, one line under the menu, with a button to dismiss it: at most
-    /// [`NOTICE_CHARS`] characters of it, the whole text on hover.
-    fn notice_ui(&mut self, ui: &mut egui::Ui) {
-        let Some(message) = &self.notice else {
+    /// The notice, one line over the foot of the canvas area, with a button to dismiss it: at
+    /// most [`NOTICE_CHARS`] characters of it, the whole text on hover. Over the lesson, not
+    /// in a bar above it, so that nothing moves under the pointer when a notice comes or goes;
+    /// at the foot, where it covers the end of the listing rather than the canvas's buttons.
+    fn notice_ui(&mut self, ctx: &Context) {
+        let (Some(message), Some(area)) = (&self.notice, self.layout.map(|l| l.canvas)) else {
             return;
         };
         let mut dismiss = false;
-        egui::Panel::top("link-message").show(ui, |ui| {
+        let line = |ui: &mut egui::Ui| {
+            ui.set_width(area.width() - 40.0);
             ui.horizontal(|ui| {
                 dismiss = ui.small_button("✕").on_hover_text("Dismiss").clicked();
                 let short = notice_line(message);
@@ -832,7 +835,12 @@ impl RasterlabApp {
                     label.on_hover_text(message.as_str());
                 }
             });
-        });
+        };
+        egui::Area::new(egui::Id::unique("notice"))
+            .order(egui::Order::Foreground)
+            .pivot(egui::Align2::LEFT_BOTTOM)
+            .fixed_pos(area.left_bottom() + egui::vec2(8.0, -8.0))
+            .show(ctx, |ui| egui::Frame::popup(ui.style()).show(ui, line));
         if dismiss {
             self.notice = None;
         }

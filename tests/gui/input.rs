@@ -161,3 +161,24 @@ fn p_and_the_digits_alone_do_what_f5_and_ctrl_digits_do_where_a_browser_keeps_th
     enter(&mut harness);
     assert_eq!(harness.state().circles.lesson.radius, 3);
 }
+
+#[test]
+fn a_notice_coming_and_going_moves_nothing_under_the_pointer() {
+    let mut harness = harness_at(LessonId::Lines, Vec2::new(1280.0, 820.0));
+    let controls = ["Fit line", "Step", "Quiz mode"];
+    let before: Vec<_> = controls.map(|c| harness.get_by_label(c).rect()).into();
+    harness.state_mut().notice = Some("Copied: rasterlab:#v1/lines".to_owned());
+    harness.run();
+    assert!(
+        harness
+            .query_by_label("Copied: rasterlab:#v1/lines")
+            .is_some()
+    );
+    let during: Vec<_> = controls.map(|c| harness.get_by_label(c).rect()).into();
+    assert_eq!(during, before);
+    harness.get_by_label("✕").click();
+    harness.run();
+    assert_eq!(harness.state().notice, None);
+    let after: Vec<_> = controls.map(|c| harness.get_by_label(c).rect()).into();
+    assert_eq!(after, before);
+}
