@@ -198,6 +198,12 @@ macro_rules! app_lessons {
             pub layout: Option<lessons::Layout>,
             /// Whether the styles have been made for touch (see `apply_settings`).
             touch_sized: bool,
+            /// Embedded in a course page by a link's `embed=on`: for this visit only.
+            pub embed: bool,
+            /// The lessons a link's `lessons=` offers; `None` offers all. For this visit only.
+            pub offered: Option<link::LessonSet>,
+            /// Whether View → Embed this setup is open.
+            show_embed: bool,
             page: page::Page,
         }
 
@@ -226,6 +232,9 @@ macro_rules! app_lessons {
                     notice: None,
                     layout: None,
                     touch_sized: false,
+                    embed: false,
+                    offered: None,
+                    show_embed: false,
                     page: page::Page::default(),
                 }
             }
@@ -477,9 +486,16 @@ impl RasterlabApp {
                 let opened = parsed.open(self.link_setup(lesson));
                 self.current = lesson;
                 self.open_setup(opened.link.setup);
-                let Options { presentation, dark } = opened.link.options;
+                let Options {
+                    presentation,
+                    dark,
+                    embed,
+                    lessons,
+                } = opened.link.options;
                 self.settings.presentation = presentation.unwrap_or(self.settings.presentation);
                 self.settings.dark = dark.unwrap_or(self.settings.dark);
+                self.embed = embed.unwrap_or(self.embed);
+                self.offered = lessons.or(self.offered).map(|set| set.with(lesson));
                 if let Some(problem) = &opened.problem {
                     trace::notice(problem);
                 }
@@ -498,16 +514,23 @@ impl RasterlabApp {
         self.open_setup(Setup::default_of(id));
     }
 
-    /// The link to the current lesson's setup; presentation mode and the dark theme are
-    /// carried only when on, so a link never turns them off for its reader.
+    /// The link to the current lesson's setup; presentation mode, the dark theme and the
+    /// embedding are carried only when on, so a link never turns them off for its reader.
     pub fn link(&mut self) -> Link {
         Link {
             setup: self.link_setup(self.current),
             options: Options {
                 presentation: self.settings.presentation.then_some(true),
                 dark: self.settings.dark.then_some(true),
+                embed: self.embed.then_some(true),
+                lessons: self.offered,
             },
         }
+    }
+
+    /// Whether `lesson` is one the list offers.
+    fn offers(&self, lesson: LessonId) -> bool {
+        self.offered.is_none_or(|set| set.contains(lesson))
     }
 
     /// The link as copied: the base address and the fragment.
@@ -532,10 +555,15 @@ impl RasterlabApp {
             narrow: lessons::narrow(&ctx),
         };
 
-        egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui, env.narrow));
+        // Embedded in a course page, the lesson is alone: no menu, and a list only when the
+        // link offers several lessons.
+        let several = self.offered.is_none_or(|set| set.iter().nth(1).is_some());
+        if !self.embed {
+            egui::Panel::top("menu").show(ui, |ui| self.menu_ui(ui, env.narrow));
+        }
         // On a projector every point of width counts: the navigator folds into the top bar; on
         // a narrow screen it is a menu.
-        if !self.settings.presentation && !env.narrow {
+        if !self.settings.presentation && !env.narrow && (!self.embed || several) {
             egui::Panel::left("lessons")
                 .resizable(false)
                 .show(ui, |ui| {
@@ -551,6 +579,7 @@ impl RasterlabApp {
             ctx.request_repaint();
         }
         self.export_ui(&ctx);
+        self.embed_ui(&ctx);
         self.shortcuts_ui(&ctx);
         if !self.settings.welcomed || self.show_welcome {
             match welcome::welcome_ui(&ctx, self.current, env.narrow) {
@@ -638,7 +667,7 @@ impl RasterlabApp {
             self.show_shortcuts = !self.show_shortcuts;
         }
         for (lesson, key) in LessonId::ALL.into_iter().zip(LESSON_KEYS) {
-            if consume(&KeyboardShortcut::new(Modifiers::COMMAND, key)) {
+            if consume(&KeyboardShortcut::new(Modifiers::COMMAND, key)) && self.offers(lesson) {
                 self.current = lesson;
             }
         }
@@ -649,7 +678,7 @@ impl RasterlabApp {
             self.settings.presentation = !self.settings.presentation;
         }
         for (lesson, key) in LessonId::ALL.into_iter().zip(LESSON_KEYS) {
-            if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+            if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) && self.offers(lesson) {
                 self.current = lesson;
             }
         }
@@ -764,6 +793,15 @@ impl RasterlabApp {
                 if ui.button("Actual size  (Ctrl 0)").clicked() {
                     self.settings.ui_zoom = 1.0;
                 }
+                ui.separator();
+                if ui
+                    .button("Embed this setup…")
+                    .on_hover_text("The HTML that shows this lesson, alone, in a course page")
+                    .clicked()
+                {
+                    self.show_embed = true;
+                    ui.close();
+                }
             });
             ui.menu_button("Help", |ui| {
                 if ui.button("Welcome and things to try").clicked() {
@@ -799,6 +837,9 @@ impl RasterlabApp {
     /// the current lesson in full and the others by their section, with the title on hover.
     fn navigator_ui(&mut self, ui: &mut egui::Ui, compact: bool) {
         for (index, lesson) in LessonId::ALL.into_iter().enumerate() {
+            if !self.offers(lesson) {
+                continue;
+            }
             let (title, section) = (lesson.title(), lesson.section());
             let current = self.current == lesson;
             let text = if compact && !current {
@@ -844,6 +885,51 @@ impl RasterlabApp {
         if dismiss {
             self.notice = None;
         }
+    }
+
+    /// View → Embed this setup: an iframe of the current setup with `embed=on`, to paste into
+    /// a course page (an LMS's HTML editor), and a button that copies it.
+    fn embed_ui(&mut self, ctx: &Context) {
+        if !self.show_embed {
+            return;
+        }
+        let was = self.embed;
+        self.embed = true;
+        let src = self.link_text();
+        self.embed = was;
+        let mut html = embed_html(&src);
+        let mut open = true;
+        egui::Window::new("Embed this setup")
+            .open(&mut open)
+            .collapsible(false)
+            .default_width(520.0)
+            .show(ctx, |ui| {
+                ui.label(
+                    "Paste this into a course page's HTML: the lesson shows alone, as it is now, \
+                     without the menu or the first page. Students can still step and edit it; \
+                     nothing they do changes the page.",
+                );
+                ui.add(
+                    egui::TextEdit::multiline(&mut html)
+                        .code_editor()
+                        .desired_width(f32::INFINITY)
+                        .desired_rows(4),
+                );
+                if ui.button("Copy").clicked() {
+                    ctx.copy_text(html.clone());
+                    self.notice = Some("Copied the HTML that embeds this setup.".to_owned());
+                }
+                if !self.page.has_address() && self.settings.link_base.is_empty() {
+                    ui.label(
+                        egui::RichText::new(
+                            "Set Edit → Link address to the web version's address first: a \
+                             course page needs it.",
+                        )
+                        .weak(),
+                    );
+                }
+            });
+        self.show_embed = open;
     }
 
     fn export_ui(&mut self, ctx: &Context) {
@@ -950,6 +1036,16 @@ impl RasterlabApp {
         self.frames += 1;
         trace::frame(self.frames, update);
     }
+}
+
+/// The iframe that embeds the app at `src`: a size that suits a course page's column, no
+/// border, and leave to use the clipboard (Copy link, Copy CSV).
+fn embed_html(src: &str) -> String {
+    let src = src.replace('&', "&amp;").replace('"', "&quot;");
+    format!(
+        "<iframe src=\"{src}\" width=\"800\" height=\"520\" style=\"border: 0; max-width: 100%\" \
+         allow=\"clipboard-write\" title=\"rasterlab\"></iframe>"
+    )
 }
 
 impl eframe::App for RasterlabApp {

@@ -16,8 +16,9 @@
 //! they can be: integers, numbers written so they read back bit for bit ([`text::number`]),
 //! the names the CLI takes, the transform stack in the notes' product notation (`!` marks a step
 //! left out of the product); a scene is a shipped preset's name plus a compact patch
-//! ([`scene`]). The options `present=on|off` (presentation mode) and `theme=light|dark` may
-//! follow any lesson. The last field, `check=`, is a short hash of the rest: a link changed on
+//! ([`scene`]). The options `present=on|off` (presentation mode), `theme=light|dark`,
+//! `embed=on|off` (the lesson alone, for a course page's iframe) and `lessons=lines,circles`
+//! (the lessons the list offers) may follow any lesson. The last field, `check=`, is a short hash of the rest: a link changed on
 //! the way still opens, but says so. Percent-encoding, which some mail and chat programs add
 //! to the whole link, `#` included, is undone before anything else is read; anything before the
 //! `#` (the page's address, or `rasterlab:` on the desktop) is ignored.
@@ -154,6 +155,61 @@ pub struct Options {
     pub presentation: Option<bool>,
     /// The dark theme (`true`) or the light one.
     pub dark: Option<bool>,
+    /// Embedded in a course page (`embed=on`): the lesson alone, without the menu bar, the
+    /// lesson list or the first page.
+    pub embed: Option<bool>,
+    /// The lessons the list offers (`lessons=lines,circles`); `None` offers all.
+    pub lessons: Option<LessonSet>,
+}
+
+/// A set of lessons, as a link's `lessons=` names them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LessonSet(u16);
+
+const _: () = assert!(LessonId::ALL.len() <= 16, "a LessonSet holds 16 lessons");
+
+impl LessonSet {
+    /// The set of `lessons`.
+    pub fn of(lessons: impl IntoIterator<Item = LessonId>) -> LessonSet {
+        LessonSet(
+            lessons
+                .into_iter()
+                .fold(0, |set, l| set | 1 << l.position()),
+        )
+    }
+
+    /// Whether `lesson` is in the set.
+    pub fn contains(self, lesson: LessonId) -> bool {
+        self.0 & 1 << lesson.position() != 0
+    }
+
+    /// The set with `lesson` in it too.
+    pub fn with(self, lesson: LessonId) -> LessonSet {
+        LessonSet(self.0 | 1 << lesson.position())
+    }
+
+    /// The lessons in the set, in the navigator's order.
+    pub fn iter(self) -> impl Iterator<Item = LessonId> {
+        LessonId::ALL.into_iter().filter(move |&l| self.contains(l))
+    }
+
+    /// `lines,circles`, as a link writes it.
+    fn write(self) -> String {
+        self.iter().map(LessonId::id).collect::<Vec<_>>().join(",")
+    }
+
+    /// Reads `lines,circles`: at least one lesson, each by its id.
+    fn parse(text: &str) -> Result<LessonSet, String> {
+        let mut set = LessonSet(0);
+        for id in text.split(',') {
+            let lesson = LessonId::from_id(id).ok_or_else(|| {
+                let ids: Vec<&str> = LessonId::ALL.iter().map(|l| l.id()).collect();
+                format!("'{id}' is not one of {}", ids.join(", "))
+            })?;
+            set = set.with(lesson);
+        }
+        Ok(set)
+    }
 }
 
 /// A lesson's setup and the options to open it with.
@@ -175,6 +231,12 @@ impl Link {
         }
         if let Some(dark) = self.options.dark {
             out.push(("theme", if dark { "dark" } else { "light" }.to_owned()));
+        }
+        if let Some(on) = self.options.embed {
+            out.push(("embed", flag(on).to_owned()));
+        }
+        if let Some(lessons) = self.options.lessons {
+            out.push(("lessons", lessons.write()));
         }
         let mut body = format!("v{LINK_VERSION}/{}", self.setup.lesson().id());
         for (key, value) in out {
@@ -287,6 +349,19 @@ pub fn parse(text: &str) -> Result<Parsed, String> {
         match parse_name(&text, &[("light", false), ("dark", true)]) {
             Ok(dark) => options.dark = Some(dark),
             Err(why) => fields.refuse("theme", &why),
+        }
+    }
+    if let Some(text) = fields.take("embed") {
+        match parse_flag(&text) {
+            Ok(on) => options.embed = Some(on),
+            Err(why) => fields.refuse("embed", &why),
+        }
+    }
+    if let Some(text) = fields.take("lessons") {
+        match LessonSet::parse(&text) {
+            // The lesson the link opens is always offered.
+            Ok(set) => options.lessons = Some(set.with(lesson)),
+            Err(why) => fields.refuse("lessons", &why),
         }
     }
     Ok(Parsed {

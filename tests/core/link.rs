@@ -16,7 +16,7 @@ use rasterlab::lessons::shading::ShadingLesson;
 use rasterlab::lessons::transforms::{Camera, Object, Step, StepKind, TransformLesson};
 use rasterlab::lessons::viewing::ViewingLesson;
 use rasterlab::link::{
-    CirclesSetup, LinesSetup, Link, Options, Setup, TransformsSetup, decode, parse,
+    CirclesSetup, LessonSet, LinesSetup, Link, Options, Setup, TransformsSetup, decode, parse,
 };
 use rasterlab::raster::circle::{CircleTrace, CircleVariant};
 use rasterlab::raster::line::{LineTrace, TieRule};
@@ -49,9 +49,21 @@ fn angle() -> impl Strategy<Value = f64> {
     prop_oneof![-360.0..=360.0f64, Just(360.0), Just(-0.0)]
 }
 
+/// Any options; the lessons offered are any set, to which a link adds the lesson it opens.
 fn options() -> impl Strategy<Value = Options> {
-    (any::<Option<bool>>(), any::<Option<bool>>())
-        .prop_map(|(presentation, dark)| Options { presentation, dark })
+    let lessons = prop::option::of(prop::sample::subsequence(LessonId::ALL.to_vec(), 1..=9));
+    (
+        any::<Option<bool>>(),
+        any::<Option<bool>>(),
+        any::<Option<bool>>(),
+        lessons,
+    )
+        .prop_map(|(presentation, dark, embed, lessons)| Options {
+            presentation,
+            dark,
+            embed,
+            lessons: lessons.map(LessonSet::of),
+        })
 }
 
 fn lines() -> impl Strategy<Value = Setup> {
@@ -303,7 +315,9 @@ proptest! {
     #![proptest_config(crate::proptest_config_with_cases(400))]
 
     #[test]
-    fn every_setup_round_trips_through_its_link(setup in setup(), options in options()) {
+    fn every_setup_round_trips_through_its_link(setup in setup(), mut options in options()) {
+        // A link always offers the lesson it opens.
+        options.lessons = options.lessons.map(|set| set.with(setup.lesson()));
         let link = Link { setup, options };
         prop_assert_eq!(round_trip(&link), link);
     }
@@ -512,10 +526,33 @@ fn a_link_that_names_no_lesson_is_refused() {
 }
 
 #[test]
+fn a_course_page_link_embeds_the_lesson_and_offers_only_its_lessons() {
+    let text = "#v1/circles/embed=on/lessons=lines,circles";
+    let opened = decode(text).expect("a lesson");
+    assert_eq!(opened.problem, None, "typed by hand, without a check");
+    let options = opened.link.options;
+    assert_eq!(options.embed, Some(true));
+    let offered: Vec<LessonId> = options.lessons.expect("a set").iter().collect();
+    assert_eq!(offered, [LessonId::Lines, LessonId::Circles]);
+    // The lesson opened is offered even when the list leaves it out.
+    let opened = decode("#v1/shading/lessons=lines").expect("a lesson");
+    let offered: Vec<LessonId> = opened.link.options.lessons.expect("a set").iter().collect();
+    assert_eq!(offered, [LessonId::Lines, LessonId::Shading]);
+    let refused = decode("#v1/lines/lessons=lines,painting").expect("a lesson");
+    let problem = refused.problem.expect("a problem");
+    assert!(
+        problem.contains("'painting' is not one of lines, circles"),
+        "{problem}"
+    );
+    assert_eq!(refused.link.options.lessons, None);
+}
+
+#[test]
 fn options_travel_with_any_lesson() {
     let options = Options {
         presentation: Some(true),
         dark: Some(false),
+        ..Options::default()
     };
     let link = Link {
         setup: Setup::Accuracy(Topic::Colour),

@@ -224,3 +224,30 @@ fn resetting_a_lesson_cancels_the_render_under_way() {
         "the render of the replaced scene was cancelled"
     );
 }
+
+#[test]
+fn an_embedding_link_shows_the_lesson_alone_and_offers_only_its_lessons() {
+    let mut harness = harness_at(LessonId::Lines, Vec2::new(1280.0, 820.0));
+    harness
+        .state_mut()
+        .open_link("#v1/circles/embed=on/lessons=lines,circles");
+    harness.run();
+    assert_eq!(harness.state().current, LessonId::Circles);
+    assert!(harness.query_by_label("File").is_none(), "no menu bar");
+    assert!(harness.query_by_label("§1  Lines").is_some());
+    assert!(harness.query_by_label("§3  Transforms").is_none());
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Num3);
+    harness.run();
+    assert_eq!(harness.state().current, LessonId::Circles, "not offered");
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Num1);
+    harness.run();
+    assert_eq!(harness.state().current, LessonId::Lines);
+    // One lesson: no list at all.
+    harness
+        .state_mut()
+        .open_link("#v1/lines/embed=on/lessons=lines");
+    harness.run();
+    assert!(harness.query_by_label("§1  Lines").is_none());
+    let link = harness.state_mut().link().fragment();
+    assert!(link.contains("/embed=on/lessons=lines/"), "{link}");
+}
