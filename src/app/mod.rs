@@ -535,8 +535,14 @@ impl RasterlabApp {
 
     /// The link as copied: the base address and the fragment.
     pub fn link_text(&mut self) -> String {
+        let link = self.link();
+        self.address(&link)
+    }
+
+    /// `link` as copied: the base address (the page's, or Edit → Link address) and its fragment.
+    fn address(&self, link: &Link) -> String {
         let base = self.page.base(&self.settings.link_base);
-        format!("{base}{}", self.link().fragment())
+        format!("{base}{}", link.fragment())
     }
 
     /// Draws one frame: call from `eframe::App::ui` or a test harness.
@@ -893,11 +899,9 @@ impl RasterlabApp {
         if !self.show_embed {
             return;
         }
-        let was = self.embed;
-        self.embed = true;
-        let src = self.link_text();
-        self.embed = was;
-        let mut html = embed_html(&src);
+        let mut link = self.link();
+        link.options.embed = Some(true);
+        let mut html = embed_html(&self.address(&link));
         let mut open = true;
         egui::Window::new("Embed this setup")
             .open(&mut open)

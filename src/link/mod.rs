@@ -162,6 +162,12 @@ pub struct Options {
     pub lessons: Option<LessonSet>,
 }
 
+/// Every lesson's id, for the line that says a link's lesson is not one: `lines, circles, …`.
+fn lesson_ids() -> String {
+    let ids: Vec<&str> = LessonId::ALL.iter().map(|l| l.id()).collect();
+    ids.join(", ")
+}
+
 /// A set of lessons, as a link's `lessons=` names them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct LessonSet(u16);
@@ -202,10 +208,8 @@ impl LessonSet {
     fn parse(text: &str) -> Result<LessonSet, String> {
         let mut set = LessonSet(0);
         for id in text.split(',') {
-            let lesson = LessonId::from_id(id).ok_or_else(|| {
-                let ids: Vec<&str> = LessonId::ALL.iter().map(|l| l.id()).collect();
-                format!("'{id}' is not one of {}", ids.join(", "))
-            })?;
+            let lesson = LessonId::from_id(id)
+                .ok_or_else(|| format!("'{id}' is not one of {}", lesson_ids()))?;
             set = set.with(lesson);
         }
         Ok(set)
@@ -327,14 +331,19 @@ pub fn parse(text: &str) -> Result<Parsed, String> {
             ));
         }
     }
-    let known = || {
-        let ids: Vec<&str> = LessonId::ALL.iter().map(|l| l.id()).collect();
-        ids.join(", ")
-    };
     let lesson = match segments.next() {
-        None => return Err(format!("the link names no lesson (one of {})", known())),
-        Some(id) => LessonId::from_id(id)
-            .ok_or_else(|| format!("the link names no lesson: '{id}' is not one of {}", known()))?,
+        None => {
+            return Err(format!(
+                "the link names no lesson (one of {})",
+                lesson_ids()
+            ));
+        }
+        Some(id) => LessonId::from_id(id).ok_or_else(|| {
+            format!(
+                "the link names no lesson: '{id}' is not one of {}",
+                lesson_ids()
+            )
+        })?,
     };
     let mut fields = Fields::new(segments);
     fields.problems.splice(0..0, problems);

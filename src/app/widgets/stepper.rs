@@ -7,46 +7,71 @@ use crate::app::widgets::field;
 use crate::app::widgets::layout::labelled;
 use crate::raster::stepper::Stepper;
 
+/// What a step button or key does: one place for its label, its hint, when it can act, and
+/// the act, shared by the panel's buttons, the thumb bar and the keys.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Action {
+    Reset,
+    Back,
+    Play,
+    Step,
+    End,
+}
+
+impl Action {
+    fn label(self, stepper: &Stepper) -> &'static str {
+        match self {
+            Action::Reset => "Reset",
+            Action::Back => "Back",
+            Action::Play if stepper.playing => "Pause",
+            Action::Play => "Play",
+            Action::Step => "Step",
+            Action::End => "End",
+        }
+    }
+
+    fn hint(self) -> &'static str {
+        match self {
+            Action::Reset => "Back to the first pixel (Home)",
+            Action::Back => "Undo one decision exactly (←)",
+            Action::Play => "Play or pause (Space)",
+            Action::Step => "Make the next decision (→)",
+            Action::End => "Run to the last pixel (End)",
+        }
+    }
+
+    fn enabled(self, stepper: &Stepper, len: u64) -> bool {
+        match self {
+            Action::Reset | Action::Back => stepper.position > 0,
+            Action::Play => len > 0,
+            Action::Step | Action::End => stepper.position < len,
+        }
+    }
+
+    fn apply(self, stepper: &mut Stepper, len: u64) {
+        match self {
+            Action::Reset => stepper.reset(),
+            Action::Back => stepper.back(),
+            Action::Play => stepper.toggle_play(len),
+            Action::Step => stepper.step(len),
+            Action::End => stepper.run_to_end(len),
+        }
+    }
+}
+
 /// The step buttons and timeline for an algorithm with `len` decisions.
 pub fn stepper_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
     ui.horizontal_wrapped(|ui| {
-        let at_start = stepper.position == 0;
-        let at_end = stepper.position >= len;
-        if ui
-            .add_enabled(!at_start, egui::Button::new("Reset"))
-            .on_hover_text("Back to the first pixel (Home)")
-            .clicked()
-        {
-            stepper.reset();
-        }
-        if ui
-            .add_enabled(!at_start, egui::Button::new("Back"))
-            .on_hover_text("Undo one decision exactly (←)")
-            .clicked()
-        {
-            stepper.back();
-        }
-        let play_label = if stepper.playing { "Pause" } else { "Play" };
-        if ui
-            .add_enabled(len > 0, egui::Button::new(play_label))
-            .on_hover_text("Play or pause (Space)")
-            .clicked()
-        {
-            stepper.toggle_play(len);
-        }
-        if ui
-            .add_enabled(!at_end, egui::Button::new("Step"))
-            .on_hover_text("Make the next decision (→)")
-            .clicked()
-        {
-            stepper.step(len);
-        }
-        if ui
-            .add_enabled(!at_end, egui::Button::new("End"))
-            .on_hover_text("Run to the last pixel (End)")
-            .clicked()
-        {
-            stepper.run_to_end(len);
+        use Action::*;
+        for action in [Reset, Back, Play, Step, End] {
+            let button = egui::Button::new(action.label(stepper));
+            if ui
+                .add_enabled(action.enabled(stepper, len), button)
+                .on_hover_text(action.hint())
+                .clicked()
+            {
+                action.apply(stepper, len);
+            }
         }
     });
     ui.horizontal_wrapped(|ui| {
@@ -84,45 +109,39 @@ pub const TOUCH_TARGET: f32 = 44.0;
 /// Reset, back, play and step as four large buttons across the width, for a thumb on a narrow
 /// screen, with the position under them.
 pub fn thumb_bar_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
-    let at_start = stepper.position == 0;
-    let at_end = stepper.position >= len;
-    let play = if stepper.playing { "Pause" } else { "Play" };
-    let buttons = [
-        ("Reset", !at_start),
-        ("Back", !at_start),
-        (play, len > 0),
-        ("Step", !at_end),
-    ];
+    use Action::*;
+    let actions = [Reset, Back, Play, Step];
     let mut clicked = None;
-    ui.columns(buttons.len(), |columns| {
-        for (i, (column, (text, enabled))) in columns.iter_mut().zip(buttons).enumerate() {
+    ui.columns(actions.len(), |columns| {
+        for (column, action) in columns.iter_mut().zip(actions) {
             let size = egui::vec2(column.available_width(), TOUCH_TARGET);
-            let button = egui::Button::new(egui::RichText::new(text).size(18.0)).min_size(size);
-            if column.add_enabled(enabled, button).clicked() {
-                clicked = Some(i);
+            let text = egui::RichText::new(action.label(stepper)).size(18.0);
+            let button = egui::Button::new(text).min_size(size);
+            if column
+                .add_enabled(action.enabled(stepper, len), button)
+                .clicked()
+            {
+                clicked = Some(action);
             }
         }
     });
-    match clicked {
-        Some(0) => stepper.reset(),
-        Some(1) => stepper.back(),
-        Some(2) => stepper.toggle_play(len),
-        Some(3) => stepper.step(len),
-        _ => {}
+    if let Some(action) = clicked {
+        action.apply(stepper, len);
     }
     ui.vertical_centered(|ui| ui.label(format!("step {} of {len}", stepper.position)));
 }
 
 /// Applies a stepping shortcut to `stepper`.
 pub fn step_key(stepper: &mut Stepper, key: Key, len: u64) {
-    match key {
-        Key::Space => stepper.toggle_play(len),
-        Key::ArrowRight => stepper.step(len),
-        Key::ArrowLeft => stepper.back(),
-        Key::Home => stepper.reset(),
-        Key::End => stepper.run_to_end(len),
-        _ => {}
-    }
+    let action = match key {
+        Key::Space => Action::Play,
+        Key::ArrowRight => Action::Step,
+        Key::ArrowLeft => Action::Back,
+        Key::Home => Action::Reset,
+        Key::End => Action::End,
+        _ => return,
+    };
+    action.apply(stepper, len);
 }
 
 /// Advances playback by this frame's time and asks for a repaint when the next step is due.
