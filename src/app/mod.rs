@@ -901,7 +901,10 @@ impl RasterlabApp {
         }
         let mut link = self.link();
         link.options.embed = Some(true);
-        let mut html = embed_html(&self.address(&link));
+        let src = self.address(&link);
+        // An iframe needs the web version's address, not the desktop's `rasterlab:`.
+        let on_the_web = src.starts_with("https://") || src.starts_with("http://");
+        let mut html = embed_html(&src);
         let mut open = true;
         egui::Window::new("Embed this setup")
             .open(&mut open)
@@ -923,7 +926,7 @@ impl RasterlabApp {
                     ctx.copy_text(html.clone());
                     self.notice = Some("Copied the HTML that embeds this setup.".to_owned());
                 }
-                if !self.page.has_address() && self.settings.link_base.is_empty() {
+                if !on_the_web {
                     ui.label(
                         egui::RichText::new(
                             "Set Edit → Link address to the web version's address first: a \
