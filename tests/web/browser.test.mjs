@@ -115,6 +115,32 @@ test("on a phone, every lesson draws with no error in the console", async () => 
   }
 });
 
+test("where the page may keep nothing (an iframe refused storage), the app works without saving", async () => {
+  // As in a third-party iframe whose storage the browser refuses: every use of localStorage
+  // and of a service worker throws a SecurityError.
+  const refuse = () => {
+    const denied = () => {
+      throw new DOMException("The operation is insecure.", "SecurityError");
+    };
+    Object.defineProperty(window, "localStorage", { get: denied });
+    Object.defineProperty(window, "sessionStorage", { get: denied });
+    Object.defineProperty(navigator, "serviceWorker", { get: denied });
+  };
+  const start = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=0/theme=dark");
+  const { page, errors } = await open(browser, server.base + start, PHONE, true, refuse);
+  for (let i = 0; i < 3; i++) {
+    await page.touchscreen.tap(PHONE.width * 7 / 8, PHONE.height - 42);
+    await settle(page);
+  }
+  assertStep3(await pixels(browser, page));
+  // eframe saves every 30 s and when the page is hidden: hiding it must not break it either.
+  await page.evaluate(() => document.dispatchEvent(new Event("visibilitychange")));
+  await settle(page);
+  assertStep3(await pixels(browser, page));
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 /** Polls `page` until `probe` (run in the page) gives a value other than null. */
 async function until(page, probe, arg, what, timeoutMs = 60_000) {
   const end = Date.now() + timeoutMs;

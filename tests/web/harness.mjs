@@ -79,7 +79,13 @@ export function launch() {
  * time from navigation to the first frame the app drew, `messages` every console message so far
  * and after. With `touch`, the page is a touch screen's.
  */
-export async function open(browser, url, viewport = { width: 1280, height: 800 }, touch = false) {
+export async function open(
+  browser,
+  url,
+  viewport = { width: 1280, height: 800 },
+  touch = false,
+  init = null,
+) {
   // A touch screen (a phone, a tablet) at a device scale of 1: this Chromium, emulating more,
   // reports ResizeObserver's devicePixelContentBoxSize in CSS pixels and eframe would draw
   // everything that many times too large.
@@ -114,6 +120,8 @@ export async function open(browser, url, viewport = { width: 1280, height: 800 }
         if (window.__drew) window.__frames.push({ at: start, ms: performance.now() - start });
       });
   });
+  // A script of the test's, run before the page's own (for example one that refuses storage).
+  if (init) await page.addInitScript(init);
   await page.goto(url);
   await page.waitForFunction(() => !document.getElementById("rasterlab_status"), null, {
     timeout: 120_000,
