@@ -5,6 +5,7 @@
 //! hand bytes to the core's readers (`picture_from_bytes`, `Scene::from_ron_bytes`) and get
 //! the same messages everywhere.
 
+use crate::app::widgets::hint::Hint;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
@@ -214,15 +215,11 @@ pub fn open_ui(
             label,
             egui::TextEdit::singleline(path_text).desired_width(width),
         )
-        .on_hover_text(hint);
+        .hint(hint);
         if ui.button(button).clicked() {
             clicked = Some(PathBuf::from(path_text.trim()));
         }
-    } else if ui
-        .button(format!("{button}…"))
-        .on_hover_text(hint)
-        .clicked()
-    {
+    } else if ui.button(format!("{button}…")).hint(hint).clicked() {
         #[cfg(target_arch = "wasm32")]
         inbox.pick(ui.ctx(), accept);
     }

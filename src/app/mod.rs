@@ -17,6 +17,7 @@ pub mod web;
 pub mod welcome;
 pub mod widgets;
 
+use crate::app::widgets::hint::Hint;
 use std::path::PathBuf;
 
 use egui::{Context, Key, KeyboardShortcut, Modifiers, ThemePreference};
@@ -202,6 +203,9 @@ macro_rules! app_lessons {
             pub embed: bool,
             /// The lessons a link's `lessons=` offers; `None` offers all. For this visit only.
             pub offered: Option<link::LessonSet>,
+            /// A link's `lock=` and the setup it holds the locked fields to. For this visit
+            /// only.
+            pub locked: Option<(link::Lock, Setup)>,
             /// Whether View → Embed this setup is open.
             show_embed: bool,
             page: page::Page,
@@ -234,6 +238,7 @@ macro_rules! app_lessons {
                     touch_sized: false,
                     embed: false,
                     offered: None,
+                    locked: None,
                     show_embed: false,
                     page: page::Page::default(),
                 }
@@ -485,13 +490,16 @@ impl RasterlabApp {
                 let lesson = parsed.lesson();
                 let opened = parsed.open(self.link_setup(lesson));
                 self.current = lesson;
-                self.open_setup(opened.link.setup);
                 let Options {
                     presentation,
                     dark,
                     embed,
                     lessons,
+                    lock,
                 } = opened.link.options;
+                // A new link brings its own lock, or none.
+                self.locked = lock.map(|lock| (lock, opened.link.setup.clone()));
+                self.open_setup(opened.link.setup);
                 self.settings.presentation = presentation.unwrap_or(self.settings.presentation);
                 self.settings.dark = dark.unwrap_or(self.settings.dark);
                 self.embed = embed.unwrap_or(self.embed);
@@ -524,7 +532,36 @@ impl RasterlabApp {
                 dark: self.settings.dark.then_some(true),
                 embed: self.embed.then_some(true),
                 lessons: self.offered,
+                lock: self.lock(),
             },
+        }
+    }
+
+    /// The current lesson's lock, if a link locked it.
+    fn lock(&self) -> Option<link::Lock> {
+        self.locked
+            .as_ref()
+            .map(|(lock, _)| *lock)
+            .filter(|lock| lock.lesson() == self.current)
+    }
+
+    /// Puts back the locked fields an edit, undo or preset changed, with a notice naming them.
+    fn hold_lock(&mut self) {
+        let Some((lock, linked)) = self
+            .locked
+            .as_ref()
+            .filter(|(l, _)| l.lesson() == self.current)
+        else {
+            return;
+        };
+        let now = self.link_setup(self.current);
+        if let Some(held) = lock.hold(linked, &now) {
+            let notice = format!(
+                "The link locks {}: they stay as it set them.",
+                lock.keys().join(", ")
+            );
+            self.open_setup(held);
+            self.notice = Some(notice);
         }
     }
 
@@ -559,6 +596,7 @@ impl RasterlabApp {
             style: self.settings.canvas_style(),
             timings: self.settings.show_timings,
             narrow: lessons::narrow(&ctx),
+            lock: self.lock(),
         };
 
         // Embedded in a course page, the lesson is alone: no menu, and a list only when the
@@ -597,6 +635,7 @@ impl RasterlabApp {
                 None => {}
             }
         }
+        self.hold_lock();
         self.lesson().end_frame(&ctx);
         self.log_frame(started.elapsed());
     }
@@ -738,7 +777,7 @@ impl RasterlabApp {
                 ui.separator();
                 if ui
                     .button("Reset this lesson")
-                    .on_hover_text("Back to the lesson as it first opens (Ctrl+Z undoes it)")
+                    .hint("Back to the lesson as it first opens (Ctrl+Z undoes it)")
                     .clicked()
                 {
                     self.reset(self.current);
@@ -746,7 +785,7 @@ impl RasterlabApp {
                 }
                 if ui
                     .button("Reset all lessons")
-                    .on_hover_text(
+                    .hint(
                         "Every lesson back to how it first opens; Ctrl+Z in a lesson undoes it \
                          there",
                     )
@@ -760,7 +799,7 @@ impl RasterlabApp {
                 ui.separator();
                 if ui
                     .button("Copy link to this setup")
-                    .on_hover_text("A link that opens this lesson as it is now")
+                    .hint("A link that opens this lesson as it is now")
                     .clicked()
                 {
                     let text = self.link_text();
@@ -775,7 +814,7 @@ impl RasterlabApp {
                             egui::TextEdit::singleline(&mut self.settings.link_base)
                                 .desired_width(220.0),
                         )
-                        .on_hover_text(
+                        .hint(
                             "Put before the # of a copied link: the web version's address, or \
                          rasterlab: for rasterlab open",
                         );
@@ -802,7 +841,7 @@ impl RasterlabApp {
                 ui.separator();
                 if ui
                     .button("Embed this setup…")
-                    .on_hover_text("The HTML that shows this lesson, alone, in a course page")
+                    .hint("The HTML that shows this lesson, alone, in a course page")
                     .clicked()
                 {
                     self.show_embed = true;
@@ -824,14 +863,14 @@ impl RasterlabApp {
             }
             ui.separator();
             ui.toggle_value(&mut self.settings.presentation, "Presentation")
-                .on_hover_text(format!(
+                .hint(format!(
                     "Larger text and thicker lines for a projector ({PRESENT_KEY})"
                 ));
             // A toggle, like Presentation: lit when on, so it reads as a state, not an action.
             ui.toggle_value(&mut self.settings.dark, "Dark theme")
-                .on_hover_text("Dark background for a dim room; off is the light theme");
+                .hint("Dark background for a dim room; off is the light theme");
             ui.label(format!("UI zoom {:.0}%", self.settings.ui_zoom * 100.0))
-                .on_hover_text("Ctrl + / Ctrl − / Ctrl 0");
+                .hint("Ctrl + / Ctrl − / Ctrl 0");
             if self.settings.presentation {
                 ui.separator();
                 self.navigator_ui(ui, true);
@@ -855,7 +894,7 @@ impl RasterlabApp {
             };
             let response = ui
                 .selectable_label(current, text)
-                .on_hover_text(format!("{title} ({})", lesson_key(index)));
+                .hint(format!("{title} ({})", lesson_key(index)));
             if response.clicked() {
                 self.current = lesson;
             }
@@ -874,12 +913,12 @@ impl RasterlabApp {
         let line = |ui: &mut egui::Ui| {
             ui.set_width(area.width() - 40.0);
             ui.horizontal(|ui| {
-                dismiss = ui.small_button("✕").on_hover_text("Dismiss").clicked();
+                dismiss = ui.small_button("✕").hint("Dismiss").clicked();
                 let short = notice_line(message);
                 // One line, whatever the window's width.
                 let label = ui.add(egui::Label::new(short.as_str()).truncate());
                 if short != *message {
-                    label.on_hover_text(message.as_str());
+                    label.hint(message.as_str());
                 }
             });
         };

@@ -17,8 +17,9 @@
 //! the names the CLI takes, the transform stack in the notes' product notation (`!` marks a step
 //! left out of the product); a scene is a shipped preset's name plus a compact patch
 //! ([`scene`]). The options `present=on|off` (presentation mode), `theme=light|dark`,
-//! `embed=on|off` (the lesson alone, for a course page's iframe) and `lessons=lines,circles`
-//! (the lessons the list offers) may follow any lesson. The last field, `check=`, is a short hash of the rest: a link changed on
+//! `embed=on|off` (the lesson alone, for a course page's iframe), `lessons=lines,circles`
+//! (the lessons the list offers) and `lock=from,to` (fields its readers cannot change, see
+//! [`Lock`]) may follow any lesson. The last field, `check=`, is a short hash of the rest: a link changed on
 //! the way still opens, but says so. Percent-encoding, which some mail and chat programs add
 //! to the whole link, `#` included, is undone before anything else is read; anything before the
 //! `#` (the page's address, or `rasterlab:` on the desktop) is ignored.
@@ -42,9 +43,12 @@
 //! Writing then reading gives back the same setup ([`Link::fragment`], tested by property over
 //! generated setups in `tests/core/link.rs`).
 
+mod lock;
+pub use lock::Lock;
 pub mod scene;
 mod setups;
 pub use setups::LinkSetup;
+use setups::Out;
 pub mod text;
 pub mod v1;
 
@@ -142,6 +146,12 @@ macro_rules! setups {
                     $(Setup::$lesson(s) => s.read(fields),)+
                 }
             }
+
+            fn keys(&self) -> Vec<&'static str> {
+                match self {
+                    $(Setup::$lesson(s) => s.keys(),)+
+                }
+            }
         }
     };
 }
@@ -160,6 +170,8 @@ pub struct Options {
     pub embed: Option<bool>,
     /// The lessons the list offers (`lessons=lines,circles`); `None` offers all.
     pub lessons: Option<LessonSet>,
+    /// The fields of the setup that its readers cannot change (`lock=from,to`).
+    pub lock: Option<Lock>,
 }
 
 /// Every lesson's id, for the line that says a link's lesson is not one: `lines, circles, …`.
@@ -241,6 +253,9 @@ impl Link {
         }
         if let Some(lessons) = self.options.lessons {
             out.push(("lessons", lessons.write()));
+        }
+        if let Some(lock) = self.options.lock {
+            out.push(("lock", lock.write()));
         }
         let mut body = format!("v{LINK_VERSION}/{}", self.setup.lesson().id());
         for (key, value) in out {
@@ -371,6 +386,12 @@ pub fn parse(text: &str) -> Result<Parsed, String> {
             // The lesson the link opens is always offered.
             Ok(set) => options.lessons = Some(set.with(lesson)),
             Err(why) => fields.refuse("lessons", &why),
+        }
+    }
+    if let Some(text) = fields.take("lock") {
+        match Lock::parse(&text, lesson) {
+            Ok(lock) => options.lock = Some(lock),
+            Err(why) => fields.refuse("lock", &why),
         }
     }
     Ok(Parsed {

@@ -54,6 +54,13 @@ pub trait LinkSetup: Clone {
     fn read(&mut self, fields: &mut Fields) {
         self.fields(&mut Pass::Read(fields));
     }
+
+    /// Every key the lesson's links may hold, in the order they are written.
+    fn keys(&self) -> Vec<&'static str> {
+        let mut keys = Vec::new();
+        self.clone().fields(&mut Pass::Keys(&mut keys));
+        keys
+    }
 }
 
 /// One walk over a setup's fields: writing a link, or reading one.
@@ -62,6 +69,8 @@ pub enum Pass<'a> {
     Write(&'a mut Out),
     /// Reading: each field present is parsed over the value it has.
     Read(&'a mut Fields),
+    /// Listing the keys, written or not.
+    Keys(&'a mut Vec<&'static str>),
 }
 
 impl Pass<'_> {
@@ -89,6 +98,7 @@ impl Pass<'_> {
             Pass::Read(fields) => {
                 fields.read(key, value, parse);
             }
+            Pass::Keys(keys) => keys.push(key),
         }
     }
 

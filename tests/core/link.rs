@@ -49,7 +49,7 @@ fn angle() -> impl Strategy<Value = f64> {
     prop_oneof![-360.0..=360.0f64, Just(360.0), Just(-0.0)]
 }
 
-/// Any options; the lessons offered are any set, to which a link adds the lesson it opens.
+/// Any options but a lock; the lessons offered are any set, to which a link adds the lesson it opens.
 fn options() -> impl Strategy<Value = Options> {
     let lessons = prop::option::of(prop::sample::subsequence(LessonId::ALL.to_vec(), 1..=9));
     (
@@ -63,6 +63,8 @@ fn options() -> impl Strategy<Value = Options> {
             dark,
             embed,
             lessons: lessons.map(LessonSet::of),
+            // A lock names its lesson's keys; `link::lock`'s tests round-trip it.
+            lock: None,
         })
 }
 

@@ -251,3 +251,50 @@ fn an_embedding_link_shows_the_lesson_alone_and_offers_only_its_lessons() {
     let link = harness.state_mut().link().fragment();
     assert!(link.contains("/embed=on/lessons=lines/"), "{link}");
 }
+
+#[test]
+fn a_locking_link_shows_its_locked_fields_disabled_and_holds_them_through_undo() {
+    let mut harness = harness_at(LessonId::Lines, SIZE);
+    harness
+        .state_mut()
+        .open_link("#v1/lines/from=2,1/to=9,4/lock=from,to");
+    harness.run();
+    assert!(
+        harness
+            .query_by_label("Locked by the link: from, to")
+            .is_some()
+    );
+    // The first field labelled "x =" is From x.
+    let from_x = |harness: &Harness<'static, RasterlabApp>| {
+        let field = harness.query_all_by_label("x =").next().unwrap();
+        field.accesskit_node().is_disabled()
+    };
+    assert!(from_x(&harness), "the locked endpoint's field");
+    assert!(
+        !harness
+            .get_by_label("Overlay the line drawn backwards (to → from)")
+            .accesskit_node()
+            .is_disabled(),
+        "a field left free"
+    );
+    // Undo reaches back to the setup before the link; the lock puts the endpoints back.
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    harness.run();
+    let lesson = &harness.state().lines.lesson;
+    assert_eq!(
+        (lesson.from, lesson.to),
+        (IVec2::new(2, 1), IVec2::new(9, 4))
+    );
+    let notice = harness.state().notice.clone().unwrap_or_default();
+    assert!(notice.contains("The link locks from, to"), "{notice}");
+    // Stepping is free, and a copied link keeps the lock.
+    click(&mut harness, "Step");
+    assert_eq!(harness.state().lines.lesson.stepper.position, 1);
+    let link = harness.state_mut().link().fragment();
+    assert!(link.contains("/lock=from,to/"), "{link}");
+    // Another link brings its own lock, or none.
+    harness.state_mut().open_link("#v1/lines/from=0,0/to=3,3");
+    harness.run();
+    assert!(!from_x(&harness));
+}

@@ -3,6 +3,7 @@
 //! error-versus-time scatter plot with the Pareto front marked. Measuring runs in the
 //! background with a progress bar and Cancel; results export as CSV, the plot as PNG.
 
+use crate::app::widgets::hint::Hint;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex};
@@ -232,9 +233,9 @@ impl AccuracyUi {
                         ui.label(
                             RichText::new(format!("ns per {}", self.topic.item_unit())).strong(),
                         )
-                        .on_hover_text("The lower quartile of the samples: the quarter least slowed by other programs");
+                        .hint("The lower quartile of the samples: the quarter least slowed by other programs");
                         ui.label(RichText::new("min–max, samples × runs").strong());
-                        ui.label(RichText::new("place").strong()).on_hover_text(
+                        ui.label(RichText::new("place").strong()).hint(
                             "1 + the variants measurably faster (their slowest sample beats this \
                              one's fastest); = marks a tie: another variant's interval overlaps",
                         );
@@ -427,7 +428,7 @@ impl Lesson for AccuracyUi {
         let asked = std::mem::take(&mut self.measure_requested);
         let clicked = ui
             .add_enabled(!measuring, egui::Button::new("Measure"))
-            .on_hover_text("Space measures, and cancels a running measurement")
+            .hint("Space measures, and cancels a running measurement")
             .clicked();
         if (clicked || asked) && !measuring {
             self.start(&ctx);

@@ -3,6 +3,7 @@
 //! halftoning — the pattern table and four methods side by side with their measured time and
 //! error, computed in the background so the panel never waits.
 
+use crate::app::widgets::hint::Hint;
 use std::borrow::Cow;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -323,7 +324,7 @@ impl AchromaticUi {
                     .decimals(4)
                     .name("I0"),
             )
-            .on_hover_text("The darkest level the display can show, as a fraction of white");
+            .hint("The darkest level the display can show, as a fraction of white");
             ui.end_row();
             labelled(
                 ui,
@@ -372,7 +373,7 @@ impl AchromaticUi {
                     .speed(0.01)
                     .name("K"),
             )
-            .on_hover_text("The intensity at full voltage V = 1");
+            .hint("The intensity at full voltage V = 1");
             ui.end_row();
         });
         ui.monospace(format!(

@@ -2,6 +2,7 @@
 //! presets, stepping and quiz, the current decision with the notes' formulas substituted, the
 //! eight mirrors, Figures 3 and 4, and the step table.
 
+use crate::app::widgets::hint::Hint;
 use egui::{Color32, RichText};
 use glam::{DVec2, IVec2, UVec2};
 use serde::{Deserialize, Serialize};
@@ -245,7 +246,7 @@ impl CirclesUi {
         }
     }
 
-    fn circle_ui(&mut self, ui: &mut egui::Ui) {
+    fn circle_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         let mut center = self.lesson.center;
         let mut radius = self.lesson.radius;
         egui::Grid::new("circle-params")
@@ -253,25 +254,29 @@ impl CirclesUi {
             .show(ui, |ui| {
                 ui.label("Centre");
                 for (axis, value) in [("x", &mut center.x), ("y", &mut center.y)] {
-                    ui.add(
+                    ui.add_enabled(
+                        !env.locked("center"),
                         field::drag(value, i32::MIN..=i32::MAX)
                             .prefix(format!("{axis} = "))
                             .name(format!("Centre {axis}")),
                     )
-                    .on_hover_text("Drag, or click and type any 32-bit integer");
+                    .hint("Drag, or click and type any 32-bit integer");
                 }
                 ui.end_row();
                 ui.label("Radius");
                 let limit = max_radius(center, self.lesson.variant);
-                ui.add(field::drag(&mut radius, 0..=limit).prefix("R = "))
-                    .on_hover_text(format!(
-                        "0 to {limit}: the circle must stay inside the 32-bit grid{}",
-                        if self.lesson.variant == CircleVariant::F32 {
-                            " (and f32 stops at 2²⁴)"
-                        } else {
-                            ""
-                        }
-                    ));
+                ui.add_enabled(
+                    !env.locked("r"),
+                    field::drag(&mut radius, 0..=limit).prefix("R = "),
+                )
+                .hint(format!(
+                    "0 to {limit}: the circle must stay inside the 32-bit grid{}",
+                    if self.lesson.variant == CircleVariant::F32 {
+                        " (and f32 stops at 2²⁴)"
+                    } else {
+                        ""
+                    }
+                ));
                 ui.end_row();
             });
         if (center, radius) != (self.lesson.center, self.lesson.radius) {
@@ -285,8 +290,11 @@ impl CirclesUi {
         ));
     }
 
-    fn variant_ui(&mut self, ui: &mut egui::Ui, timings: bool) {
+    fn variant_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.horizontal_wrapped(|ui| {
+            if env.locked("variant") {
+                ui.disable();
+            }
             let label = ui.label("Variant");
             let before = self.lesson.variant;
             egui::ComboBox::from_id_salt("circle-variant")
@@ -308,12 +316,16 @@ impl CirclesUi {
             }
         });
         ui.label(RichText::new(self.lesson.variant.describe()).weak());
-        self.readout.ui(ui, self.lesson.variant.cli_name(), timings);
-        ui.checkbox(
-            &mut self.lesson.show_duplicates,
-            "Show the notes' circlepoints duplicates",
+        self.readout
+            .ui(ui, self.lesson.variant.cli_name(), env.timings);
+        ui.add_enabled(
+            !env.locked("duplicates"),
+            egui::Checkbox::new(
+                &mut self.lesson.show_duplicates,
+                "Show the notes' circlepoints duplicates",
+            ),
         )
-        .on_hover_text("Rings mark pixels that circlepoints plots more than once");
+        .hint("Rings mark pixels that circlepoints plots more than once");
         egui::CollapsingHeader::new(section_title(ui, "Why duplicates matter"))
             .id_salt("why-duplicates")
             .show(ui, |ui| {
@@ -327,14 +339,14 @@ impl CirclesUi {
             });
     }
 
-    fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2) {
+    fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2, env: &LessonEnv) {
         ui.horizontal_wrapped(|ui| {
+            // A prepared case replaces the whole setup, locked fields too.
+            if env.lock.is_some() {
+                ui.disable();
+            }
             for preset in presets() {
-                if ui
-                    .button(preset.name)
-                    .on_hover_text(preset.description)
-                    .clicked()
-                {
+                if ui.button(preset.name).hint(preset.description).clicked() {
                     self.lesson.apply(&preset);
                     self.lesson.clamp();
                     self.fit_view(canvas_size);
@@ -382,7 +394,7 @@ impl CirclesUi {
                     let name = choice.name();
                     if ui
                         .button(RichText::new(name).size(18.0))
-                        .on_hover_text(format!("Predict {name}"))
+                        .hint(format!("Predict {name}"))
                         .clicked()
                     {
                         self.lesson.answer(choice);
@@ -538,7 +550,7 @@ impl Lesson for CirclesUi {
         ui.horizontal_wrapped(|ui| {
             ui.strong("Stepping");
             ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
-                .on_hover_text("Predict each choice before it is revealed");
+                .hint("Predict each choice before it is revealed");
         });
         let len = self.trace().step_count();
         if self.lesson.quiz.enabled {
@@ -569,7 +581,7 @@ impl Lesson for CirclesUi {
             .id_salt("circle-presets")
             .default_open(true)
             .show(ui, |ui| {
-                self.presets_ui(ui, canvas_size);
+                self.presets_ui(ui, canvas_size, env);
                 if let Some(note) = &self.note {
                     ui.label(RichText::new(note).italics());
                 }
@@ -577,11 +589,11 @@ impl Lesson for CirclesUi {
         egui::CollapsingHeader::new(section_title(ui, "Centre and radius"))
             .id_salt("circle-params")
             .default_open(true)
-            .show(ui, |ui| self.circle_ui(ui));
+            .show(ui, |ui| self.circle_ui(ui, env));
         egui::CollapsingHeader::new(section_title(ui, "Variants and duplicates"))
             .id_salt("circle-variants")
             .default_open(true)
-            .show(ui, |ui| self.variant_ui(ui, env.timings));
+            .show(ui, |ui| self.variant_ui(ui, env));
         egui::CollapsingHeader::new(section_title(ui, "Variants side by side"))
             .id_salt("circle-compare")
             .show(ui, |ui| self.compare_ui(ui));
@@ -625,9 +637,9 @@ impl Lesson for CirclesUi {
             if let Some((i, pixel)) =
                 grid.interact(ui, &mut self.view, &[center, rim], &mut self.drag)
             {
-                if i == 0 {
+                if i == 0 && !env.locked("center") {
                     self.set_circle(pixel, self.lesson.radius);
-                } else {
+                } else if i == 1 && !env.locked("r") {
                     let r = (pixel.as_dvec2() - center.as_dvec2()).length().round() as i64;
                     self.set_circle(center, r);
                 }
@@ -654,13 +666,9 @@ impl Lesson for CirclesUi {
             let label = self.canvas_label();
             grid.response
                 .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
-            if self.drag.is_none()
-                && let Some(pixel) = grid.hovered_pixel(&self.view)
-            {
-                grid.response
-                    .clone()
-                    .on_hover_ui_at_pointer(|ui| self.hover_ui(ui, pixel));
-            }
+            let dragging = self.drag.is_some();
+            let view = self.view;
+            grid.inspect(&view, dragging, |ui, pixel| self.hover_ui(ui, pixel));
         });
     }
 

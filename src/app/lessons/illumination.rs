@@ -4,6 +4,7 @@
 //! (Figure 7) and takes the colour apart term by term, Phong (R·V) versus Blinn–Phong (N·H) side
 //! by side, and the clamp versus scale-to-max overflow view.
 
+use crate::app::widgets::hint::Hint;
 use egui::{Color32, Key, Pos2, RichText, Stroke, Vec2};
 use glam::{DMat4, DVec2, IVec2};
 use tiny_skia::Pixmap;
@@ -169,12 +170,12 @@ impl IlluminationUi {
             &mut self.lesson.scene.clamp_attenuation,
             "Clamp the attenuation: min(1/(C + Ld + Qd²), 1), as Foley does",
         )
-        .on_hover_text(
+        .hint(
             "The notes write no clamp, so with C < 1 a near light brightens the surface; \
              #4–#7 only (OpenGL's equation has none)",
         );
         ui.checkbox(&mut self.lesson.scene.local_viewer, "Local viewer")
-            .on_hover_text("V from the point to the eye; off: V = (0, 0, 1), OpenGL's default");
+            .hint("V from the point to the eye; off: V = (0, 0, 1), OpenGL's default");
         ui.checkbox(
             &mut self.lesson.compare_specular,
             "Phong and Blinn–Phong side by side (n_Blinn = 4·n_Phong)",

@@ -1,6 +1,7 @@
 //! The Lines lesson's panels: endpoints, tie rule, presets, stepping, quiz, the current decision
 //! with the notes' formulas substituted, the Figure 1 listing and the step table.
 
+use crate::app::widgets::hint::Hint;
 use egui::{Color32, RichText};
 use glam::{DVec2, IVec2, UVec2};
 use serde::{Deserialize, Serialize};
@@ -130,18 +131,22 @@ impl LinesUi {
         self.view = GridView::fit(self.lesson.from, self.lesson.to, size);
     }
 
-    fn endpoints_ui(&mut self, ui: &mut egui::Ui) {
+    fn endpoints_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         egui::Grid::new("endpoints").num_columns(3).show(ui, |ui| {
-            let ends = [("From", &mut self.lesson.from), ("To", &mut self.lesson.to)];
-            for (name, end) in ends {
+            let ends = [
+                ("From", "from", &mut self.lesson.from),
+                ("To", "to", &mut self.lesson.to),
+            ];
+            for (name, key, end) in ends {
                 ui.label(name);
                 for (axis, value) in [("x", &mut end.x), ("y", &mut end.y)] {
-                    ui.add(
+                    ui.add_enabled(
+                        !env.locked(key),
                         field::drag(value, i32::MIN..=i32::MAX)
                             .prefix(format!("{axis} = "))
                             .name(format!("{name} {axis}")),
                     )
-                    .on_hover_text("Drag, or click and type any 32-bit integer");
+                    .hint("Drag, or click and type any 32-bit integer");
                 }
                 ui.end_row();
             }
@@ -158,9 +163,12 @@ impl LinesUi {
         ));
     }
 
-    fn tie_ui(&mut self, ui: &mut egui::Ui, timings: bool) {
-        self.readout.ui(ui, "midpoint", timings);
+    fn tie_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+        self.readout.ui(ui, "midpoint", env.timings);
         ui.horizontal_wrapped(|ui| {
+            if env.locked("tie") {
+                ui.disable();
+            }
             let label = ui.label("Tie rule (d = 0)");
             egui::ComboBox::from_id_salt("tie")
                 .selected_text(self.lesson.tie.cli_name())
@@ -172,11 +180,14 @@ impl LinesUi {
                 .response
                 .labelled_by(label.id);
         });
-        ui.checkbox(
-            &mut self.lesson.show_reverse,
-            "Overlay the line drawn backwards (to → from)",
+        ui.add_enabled(
+            !env.locked("reverse"),
+            egui::Checkbox::new(
+                &mut self.lesson.show_reverse,
+                "Overlay the line drawn backwards (to → from)",
+            ),
         )
-        .on_hover_text("Rings mark the reversed line's pixels; thick rings mark where it differs");
+        .hint("Rings mark the reversed line's pixels; thick rings mark where it differs");
         egui::CollapsingHeader::new(section_title(
             ui,
             "Why the notes' rule is not reversible, and the fix",
@@ -196,14 +207,14 @@ impl LinesUi {
         });
     }
 
-    fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2) {
+    fn presets_ui(&mut self, ui: &mut egui::Ui, canvas_size: DVec2, env: &LessonEnv) {
         ui.horizontal_wrapped(|ui| {
+            // A prepared case replaces the whole setup, locked fields too.
+            if env.lock.is_some() {
+                ui.disable();
+            }
             for preset in presets() {
-                if ui
-                    .button(preset.name)
-                    .on_hover_text(preset.description)
-                    .clicked()
-                {
+                if ui.button(preset.name).hint(preset.description).clicked() {
                     self.lesson.apply(&preset);
                     self.fit_view(canvas_size);
                     self.note = Some(format!("{}: {}", preset.name, preset.description));
@@ -252,7 +263,7 @@ impl LinesUi {
                     let name = trace.choice_name(choice);
                     if ui
                         .button(RichText::new(name).size(18.0))
-                        .on_hover_text(format!("Predict {name}"))
+                        .hint(format!("Predict {name}"))
                         .clicked()
                     {
                         self.lesson.answer(choice);
@@ -363,12 +374,12 @@ impl Lesson for LinesUi {
             "Choose each pixel with integer additions only: the sign of d = 2F(M) at the \
              midpoint M between the two candidates says which side of M the line passes.",
         )
-        .on_hover_text(crate::lessons::lines::FIRST_OCTANT);
+        .hint(crate::lessons::lines::FIRST_OCTANT);
         ui.separator();
         ui.horizontal_wrapped(|ui| {
             ui.strong("Stepping");
             ui.checkbox(&mut self.lesson.quiz.enabled, "Quiz mode")
-                .on_hover_text("Predict each choice before it is revealed");
+                .hint("Predict each choice before it is revealed");
         });
         let len = self.trace().step_count();
         if self.lesson.quiz.enabled {
@@ -395,7 +406,7 @@ impl Lesson for LinesUi {
             .id_salt("lines-presets")
             .default_open(true)
             .show(ui, |ui| {
-                self.presets_ui(ui, canvas_size);
+                self.presets_ui(ui, canvas_size, env);
                 if let Some(note) = &self.note {
                     ui.label(RichText::new(note).italics());
                 }
@@ -403,11 +414,11 @@ impl Lesson for LinesUi {
         egui::CollapsingHeader::new(section_title(ui, "Endpoints"))
             .id_salt("lines-endpoints")
             .default_open(true)
-            .show(ui, |ui| self.endpoints_ui(ui));
+            .show(ui, |ui| self.endpoints_ui(ui, env));
         egui::CollapsingHeader::new(section_title(ui, "Ties and reversibility"))
             .id_salt("lines-ties")
             .default_open(true)
-            .show(ui, |ui| self.tie_ui(ui, env.timings));
+            .show(ui, |ui| self.tie_ui(ui, env));
         reasoning_ui(ui, &crate::lessons::lines::HISTORY, |_| {});
         errata_ui(
             ui,
@@ -439,10 +450,10 @@ impl Lesson for LinesUi {
             }
             let handles = [self.lesson.from, self.lesson.to];
             if let Some((i, pixel)) = grid.interact(ui, &mut self.view, &handles, &mut self.drag) {
-                if i == 0 {
-                    self.lesson.from = pixel;
-                } else {
-                    self.lesson.to = pixel;
+                match i {
+                    0 if !env.locked("from") => self.lesson.from = pixel,
+                    1 if !env.locked("to") => self.lesson.to = pixel,
+                    _ => {}
                 }
             }
             self.lesson.clamp();
@@ -465,13 +476,9 @@ impl Lesson for LinesUi {
             let label = self.canvas_label();
             grid.response
                 .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
-            if self.drag.is_none()
-                && let Some(pixel) = grid.hovered_pixel(&self.view)
-            {
-                grid.response
-                    .clone()
-                    .on_hover_ui_at_pointer(|ui| self.hover_ui(ui, pixel));
-            }
+            grid.inspect(&self.view, self.drag.is_some(), |ui, pixel| {
+                self.hover_ui(ui, pixel)
+            });
         });
     }
 

@@ -168,6 +168,25 @@ pub struct LessonEnv {
     pub timings: bool,
     /// Whether the screen is narrow ([`NARROW_WIDTH`]).
     pub narrow: bool,
+    /// The fields a link locked in this lesson.
+    pub lock: Option<crate::link::Lock>,
+}
+
+impl LessonEnv {
+    /// Whether the link's field `key` is locked: its controls are shown disabled.
+    pub fn locked(&self, key: &str) -> bool {
+        self.lock.is_some_and(|lock| lock.holds(key))
+    }
+}
+
+/// Says above a lesson's controls which fields its link locked.
+fn lock_ui(ui: &mut egui::Ui, env: &LessonEnv) {
+    if let Some(lock) = env.lock {
+        ui.label(
+            egui::RichText::new(format!("Locked by the link: {}", lock.keys().join(", "))).strong(),
+        );
+        ui.separator();
+    }
 }
 
 /// One lesson of the app: its panels, its canvas, and what the shell's shortcuts ask of it.
@@ -193,6 +212,7 @@ pub trait Lesson {
                         // Text wraps at the visible width even when one row is wider and
                         // scrolls.
                         ui.set_max_width(visible);
+                        lock_ui(ui, env);
                         self.controls_ui(ui, env)
                     });
             })
@@ -238,7 +258,10 @@ pub trait Lesson {
                     toggle(ui, &mut open);
                     egui::ScrollArea::vertical()
                         .auto_shrink([false, false])
-                        .show(ui, |ui| self.controls_ui(ui, env));
+                        .show(ui, |ui| {
+                            lock_ui(ui, env);
+                            self.controls_ui(ui, env)
+                        });
                 })
         } else {
             egui::Panel::bottom("controls-tab").show(ui, |ui| toggle(ui, &mut open))

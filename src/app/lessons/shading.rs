@@ -2,6 +2,7 @@
 //! mesh and lights, the tessellation slider and the vertex normals, Mach bands with an intensity
 //! profile along a scanline, and the scan conversion of one triangle stepped pixel by pixel.
 
+use crate::app::widgets::hint::Hint;
 use egui::{Color32, Key, RichText, Stroke, Vec2};
 use egui_plot::{Line, Plot, PlotPoints};
 use glam::DVec2;
@@ -102,7 +103,7 @@ impl ShadingUi {
             reasoning_ui(ui, &reasoning, |ui| {
                 load = ui
                     .button("Show where it fails")
-                    .on_hover_text("Load the scene in all three shadings")
+                    .hint("Load the scene in all three shadings")
                     .clicked();
             });
             if load && let Some(preset) = crate::scene::preset(scene) {
@@ -180,7 +181,7 @@ impl ShadingUi {
         let position = self.lesson.stepper.position;
         if ui
             .button("Copy CSV")
-            .on_hover_text("Copy the steps made so far, with a header row")
+            .hint("Copy the steps made so far, with a header row")
             .clicked()
         {
             // A trace on the lesson's small grid is far below the copy limit.

@@ -2,6 +2,7 @@
 //! its two readings and an animation in either, the inverse, points versus vectors, the notes'
 //! TR vs RT side by side, and the affine-space page (affine combination, inner product, angle).
 
+use crate::app::widgets::hint::Hint;
 use std::time::Duration;
 
 use egui::{Color32, Key, RichText, Vec2};
@@ -204,27 +205,27 @@ impl TransformsUi {
                 let handle_id = egui::Id::unique(("transform-step-drag", i));
                 ui.dnd_drag_source(handle_id, i, |ui| {
                     ui.label(RichText::new("≡").size(20.0))
-                        .on_hover_text("Drag to move this step");
+                        .hint("Drag to move this step");
                 });
                 ui.checkbox(&mut step.enabled, "")
-                    .on_hover_text("Include this step in the product")
+                    .hint("Include this step in the product")
                     .accessible_name(format!("Use step {}", i + 1));
                 step_params_ui(ui, i, &mut step.kind);
                 if ui
                     .add_enabled(i > 0, egui::Button::new("↑"))
-                    .on_hover_text("Move this step left in the product")
+                    .hint("Move this step left in the product")
                     .clicked()
                 {
                     swap = Some((i - 1, i));
                 }
                 if ui
                     .add_enabled(i + 1 < count, egui::Button::new("↓"))
-                    .on_hover_text("Move this step right in the product")
+                    .hint("Move this step right in the product")
                     .clicked()
                 {
                     swap = Some((i, i + 1));
                 }
-                if ui.button("✕").on_hover_text("Remove this step").clicked() {
+                if ui.button("✕").hint("Remove this step").clicked() {
                     remove = Some(i);
                 }
             });
@@ -281,7 +282,7 @@ impl TransformsUi {
             for kind in templates() {
                 if ui
                     .add_enabled(room, egui::Button::new(kind.factor().symbol()))
-                    .on_hover_text(format!("Append {:.3} to the product", kind.factor()))
+                    .hint(format!("Append {:.3} to the product", kind.factor()))
                     .on_disabled_hover_text(format!(
                         "The product has {} steps, the most it may have",
                         crate::budget::MAX_TRANSFORM_STEPS
@@ -332,7 +333,7 @@ impl TransformsUi {
         let mut on = self.animation.is_some();
         if ui
             .add_enabled(n > 0, egui::Checkbox::new(&mut on, "Animate the product"))
-            .on_hover_text("Apply the factors one at a time (Space plays, ← → step)")
+            .hint("Apply the factors one at a time (Space plays, ← → step)")
             .changed()
         {
             self.animation = on.then_some(Animation {
@@ -770,7 +771,7 @@ fn step_params_ui(ui: &mut egui::Ui, i: usize, kind: &mut StepKind) {
         StepKind::Translate { t } => {
             for (axis, value) in axes.iter().zip(t.iter_mut()) {
                 ui.add(field::drag(value, ENTRY_RANGE).prefix(format!("t{axis} ")))
-                    .on_hover_text(format!("Step {}: translation along {axis}", i + 1));
+                    .hint(format!("Step {}: translation along {axis}", i + 1));
             }
         }
         StepKind::Scale { s } => {
@@ -780,7 +781,7 @@ fn step_params_ui(ui: &mut egui::Ui, i: usize, kind: &mut StepKind) {
                         .speed(0.02)
                         .prefix(format!("s{axis} ")),
                 )
-                .on_hover_text(format!("Step {}: scale factor along {axis}", i + 1));
+                .hint(format!("Step {}: scale factor along {axis}", i + 1));
             }
         }
         StepKind::RotateX { angle_deg }
@@ -789,11 +790,12 @@ fn step_params_ui(ui: &mut egui::Ui, i: usize, kind: &mut StepKind) {
             ui.add(
                 field::drag(angle_deg, ANGLE_RANGE_DEG)
                     .speed(1.0)
+                    .step(15.0)
                     .suffix("°")
                     .prefix("θ "),
             )
             .labelled_by(name.id)
-            .on_hover_text(format!(
+            .hint(format!(
                 "Step {}: angle, counterclockwise looking down the axis",
                 i + 1
             ));
@@ -864,7 +866,7 @@ impl Lesson for TransformsUi {
                     &mut self.lesson.compare_reversed,
                     "Side by side with the reversed product",
                 )
-                .on_hover_text("The notes' TR versus RT: same factors, opposite order");
+                .hint("The notes' TR versus RT: same factors, opposite order");
                 ui.separator();
                 self.product_ui(ui);
                 ui.separator();

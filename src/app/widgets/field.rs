@@ -9,6 +9,8 @@
 //! - Text that is not a finite number in the field's range (`NaN`, `1e308`, letters, a pasted
 //!   page) is refused: the value stays as it was and [`take_refusal`] gives a one-line notice.
 //!   Dragging is clamped to the range.
+//! - On a touch screen every field has − and + buttons beside it, a step each: a finger's drag
+//!   is coarse, and a phone's keyboard in the app is text only.
 
 use std::cell::RefCell;
 use std::ops::RangeInclusive;
@@ -16,6 +18,7 @@ use std::ops::RangeInclusive;
 use egui::emath::Numeric;
 use egui::{DragValue, Response, Slider, Ui, Widget};
 
+use super::hint::{self, Hint};
 use crate::num;
 
 const REFUSAL: &str = "rasterlab-field-refusal";
@@ -29,6 +32,7 @@ pub fn drag<N: Numeric>(value: &mut N, range: RangeInclusive<N>) -> Field<'_, N>
         value,
         range,
         speed: 0.05,
+        step: None,
         decimals: 3,
         prefix: String::new(),
         suffix: String::new(),
@@ -58,6 +62,7 @@ pub struct Field<'a, N: Numeric> {
     value: &'a mut N,
     range: RangeInclusive<N>,
     speed: f64,
+    step: Option<f64>,
     decimals: usize,
     prefix: String,
     suffix: String,
@@ -69,6 +74,12 @@ impl<N: Numeric> Field<'_, N> {
     /// Change per point dragged.
     pub fn speed(mut self, speed: f64) -> Self {
         self.speed = speed;
+        self
+    }
+
+    /// Change per tap of − or +; by default a round number near ten points' drag.
+    pub fn step(mut self, step: f64) -> Self {
+        self.step = Some(step);
         self
     }
 
@@ -104,7 +115,68 @@ impl<N: Numeric> Field<'_, N> {
 }
 
 impl<N: Numeric> Widget for Field<'_, N> {
-    fn ui(self, ui: &mut Ui) -> Response {
+    fn ui(mut self, ui: &mut Ui) -> Response {
+        if !hint::touch(ui.ctx()) {
+            return self.value_ui(ui);
+        }
+        let (low, high) = (self.range.start().to_f64(), self.range.end().to_f64());
+        let step = self.step.unwrap_or_else(|| round_step(self.speed * 10.0));
+        let step = if N::INTEGRAL {
+            step.round().max(1.0)
+        } else {
+            step
+        };
+        ui.horizontal(|ui| {
+            let minus = ui.button("−").hint(format!("− {}", num::exact(step)));
+            let mut response = self.value_ui(ui);
+            let plus = ui.button("+").hint(format!("+ {}", num::exact(step)));
+            let up = match (minus.clicked(), plus.clicked()) {
+                (true, false) => false,
+                (false, true) => true,
+                _ => return response,
+            };
+            let next = stepped(self.value.to_f64(), step, up).clamp(low, high);
+            if next != self.value.to_f64() {
+                *self.value = N::from_f64(next);
+                response.mark_changed();
+            }
+            response
+        })
+        .inner
+    }
+}
+
+/// The next multiple of `step` above `x` (or below it), so that taps land on round values.
+fn stepped(x: f64, step: f64, up: bool) -> f64 {
+    // Within a millionth of a step, `x` is on a multiple already.
+    let k = x / step;
+    let k = if up {
+        (k + 1e-6).floor() + 1.0
+    } else {
+        (k - 1e-6).ceil() - 1.0
+    };
+    // k / 10 is the nearest double to a tenth of k; k × 0.1 often is not.
+    let inverse = (1.0 / step).round();
+    if step < 1.0 && (inverse * step - 1.0).abs() < 1e-9 {
+        k / inverse
+    } else {
+        k * step
+    }
+}
+
+/// The number of 1, 2, 5, 10, 20, 50, … × 10ⁿ nearest to `x` from above.
+fn round_step(x: f64) -> f64 {
+    let scale = 10f64.powf(x.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * scale)
+        .find(|s| *s >= x * (1.0 - 1e-9))
+        .unwrap_or(10.0 * scale)
+}
+
+impl<N: Numeric> Field<'_, N> {
+    /// The value box or slider alone.
+    fn value_ui(&mut self, ui: &mut Ui) -> Response {
         let (low, high) = (self.range.start().to_f64(), self.range.end().to_f64());
         let decimals = if N::INTEGRAL { 0 } else { self.decimals };
         let before = self.value.to_f64();
@@ -118,11 +190,11 @@ impl<N: Numeric> Widget for Field<'_, N> {
         };
         let formatter = |x: f64, _: RangeInclusive<usize>| num::fixed(x, decimals);
         let response = match self.slider {
-            None => DragValue::new(self.value)
-                .range(self.range)
+            None => DragValue::new(&mut *self.value)
+                .range(self.range.clone())
                 .speed(self.speed)
                 .prefix(self.prefix.clone())
-                .suffix(self.suffix)
+                .suffix(self.suffix.clone())
                 .update_while_editing(false)
                 .clip_text(true)
                 .custom_formatter(formatter)
@@ -137,9 +209,9 @@ impl<N: Numeric> Widget for Field<'_, N> {
                     - 2.0 * ui.spacing().interact_size.x
                     - ui.spacing().item_spacing.x;
                 ui.spacing_mut().slider_width = asked.min(room).max(MIN_TRACK);
-                let slider = Slider::new(self.value, self.range)
+                let slider = Slider::new(&mut *self.value, self.range.clone())
                     .prefix(self.prefix.clone())
-                    .suffix(self.suffix)
+                    .suffix(self.suffix.clone())
                     .update_while_editing(false)
                     .custom_formatter(formatter)
                     .custom_parser(parser);
@@ -155,12 +227,12 @@ impl<N: Numeric> Widget for Field<'_, N> {
             }
         };
         // The shown text is rounded to fit; the hover gives the value itself.
-        let response = response.on_hover_text(format!("= {}", num::exact(before)));
+        let response = response.hint(format!("= {}", num::exact(before)));
         if let Some(why) = refused.into_inner() {
             let name = if self.name.is_empty() {
                 self.prefix.trim().trim_end_matches('=').trim().to_owned()
             } else {
-                self.name
+                self.name.clone()
             };
             let name = if name.is_empty() {
                 "the field".to_owned()
@@ -205,6 +277,42 @@ fn read(text: &str, low: f64, high: f64, integral: bool) -> Result<f64, String> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_touch_screen_gives_every_field_minus_and_plus() {
+        use egui_kittest::Harness;
+        use egui_kittest::kittest::Queryable;
+        let mut harness = Harness::new_ui_state(
+            |ui, x: &mut f64| {
+                ui.add(drag(x, -1.0..=1.0).prefix("x = "));
+            },
+            0.9,
+        );
+        assert!(harness.query_by_label("+").is_none(), "a mouse gets none");
+        super::super::hint::tests::touched(&mut harness);
+        harness.get_by_label("+").click();
+        harness.run();
+        assert_eq!(*harness.state(), 1.0, "+ stops at the range's end");
+        harness.get_by_label("−").click();
+        harness.run();
+        harness.get_by_label("−").click();
+        harness.run();
+        assert_eq!(*harness.state(), 0.0);
+    }
+
+    #[test]
+    fn taps_land_on_round_multiples_of_the_step() {
+        assert_eq!(stepped(0.2, 0.1, true), 0.3);
+        assert_eq!(stepped(0.33, 0.1, true), 0.4);
+        assert_eq!(stepped(0.33, 0.1, false), 0.3);
+        assert_eq!(stepped(-3.0, 1.0, false), -4.0);
+        assert_eq!(stepped(45.0, 15.0, true), 60.0);
+        assert_eq!(round_step(0.5), 0.5);
+        assert_eq!(round_step(0.1), 0.1);
+        assert_eq!(round_step(0.2), 0.2);
+        assert_eq!(round_step(3.0), 5.0);
+        assert_eq!(round_step(10.0), 10.0);
+    }
 
     #[test]
     fn typed_text_is_read_within_the_range_or_refused_with_why() {

@@ -1,6 +1,7 @@
 //! Layout pieces every stepped lesson shares: the bottom split of listing and table, the canvas
 //! toolbar, the errata section and the notes' reasoning.
 
+use crate::app::widgets::hint::Hint;
 use egui::RichText;
 
 use crate::canvas::grid::GridView;
@@ -65,22 +66,14 @@ pub fn view_toolbar_ui(
             request = Some(ViewRequest::GoToCurrent);
         }
         let (low, high) = (*GridView::CELL_RANGE.start(), *GridView::CELL_RANGE.end());
-        if ui
-            .button("−")
-            .on_hover_text("Zoom out (or use the wheel)")
-            .clicked()
-        {
+        if ui.button("−").hint("Zoom out (or use the wheel)").clicked() {
             view.cell = (view.cell / 1.25).max(low);
         }
-        if ui
-            .button("+")
-            .on_hover_text("Zoom in (or use the wheel)")
-            .clicked()
-        {
+        if ui.button("+").hint("Zoom in (or use the wheel)").clicked() {
             view.cell = (view.cell * 1.25).min(high);
         }
         ui.label(format!("{:.0} pt per pixel", view.cell))
-            .on_hover_text("The size of one pixel cell on screen; the wheel zooms");
+            .hint("The size of one pixel cell on screen; the wheel zooms");
     });
     request
 }
@@ -146,7 +139,7 @@ pub fn preset_buttons_ui<'a>(
     let mut clicked = None;
     ui.horizontal_wrapped(|ui| {
         for (i, (name, description)) in presets.into_iter().enumerate() {
-            if ui.button(name).on_hover_text(description).clicked() {
+            if ui.button(name).hint(description).clicked() {
                 clicked = Some(i);
             }
         }

@@ -88,9 +88,66 @@ impl PixelGrid {
         self.rect.min + Vec2::new(s.x as f32, s.y as f32)
     }
 
-    /// The pixel under the pointer, if it hovers the grid.
-    pub fn hovered_pixel(&self, view: &GridView) -> Option<IVec2> {
-        let pos = self.response.hover_pos()?;
+    /// Shows `add_contents` for the pixel under the mouse beside the pointer; on a touch screen,
+    /// where nothing hovers, for the pixel last tapped, beside it, until the next tap or drag.
+    pub fn inspect(
+        &self,
+        view: &GridView,
+        dragging: bool,
+        add_contents: impl FnOnce(&mut egui::Ui, IVec2),
+    ) {
+        let ctx = &self.response.ctx;
+        if !super::hint::touch(ctx) {
+            let pixel = self
+                .response
+                .hover_pos()
+                .and_then(|p| self.pixel_at(view, p));
+            if let (false, Some(pixel)) = (dragging, pixel) {
+                self.response
+                    .clone()
+                    .on_hover_ui_at_pointer(|ui| add_contents(ui, pixel));
+            }
+            return;
+        }
+        let key = self.response.id.with("tapped");
+        let tapped = self
+            .response
+            .interact_pointer_pos()
+            .filter(|_| self.response.clicked())
+            .and_then(|p| self.pixel_at(view, p));
+        let put_away = dragging || self.response.drag_started();
+        let pinned = ctx.data_mut(|d| {
+            let before = d.get_temp::<IVec2>(key);
+            match tapped {
+                // A second tap on the same pixel puts its values away.
+                Some(pixel) if before == Some(pixel) => d.remove::<IVec2>(key),
+                Some(pixel) => {
+                    d.insert_temp(key, pixel);
+                }
+                None if put_away => d.remove::<IVec2>(key),
+                None => {}
+            }
+            d.get_temp::<IVec2>(key)
+        });
+        let Some(pixel) = pinned else { return };
+        let at = self.screen(view, pixel.as_dvec2());
+        if !self.rect.contains(at) {
+            return;
+        }
+        egui::Area::new(key.with("values"))
+            .order(egui::Order::Tooltip)
+            .fixed_pos(at + Vec2::splat(12.0))
+            .constrain(true)
+            .interactable(false)
+            .show(ctx, |ui| {
+                egui::Frame::popup(ui.style()).show(ui, |ui| {
+                    ui.set_max_width(ui.spacing().tooltip_width);
+                    add_contents(ui, pixel);
+                });
+            });
+    }
+
+    fn pixel_at(&self, view: &GridView, pos: Pos2) -> Option<IVec2> {
         view.pixel_at(self.size(), self.local(pos))
     }
 

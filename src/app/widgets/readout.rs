@@ -2,6 +2,7 @@
 //! item and error, measured on this machine in the background by the same code as the Cost of
 //! accuracy lesson and `rasterlab bench`.
 
+use crate::app::widgets::hint::Hint;
 use egui::RichText;
 
 use crate::accuracy::{Measurement, Row, Topic};
@@ -86,7 +87,7 @@ impl Readout {
             _ => "Measuring this variant's time and error…".to_owned(),
         };
         // Weak, not small: it must stay legible from the back row in presentation mode.
-        ui.label(RichText::new(text).weak()).on_hover_text(
+        ui.label(RichText::new(text).weak()).hint(
             "The same measurement as the Cost of accuracy lesson, quick inputs: min–max of \
                  the samples, samples × runs in each",
         );

@@ -1,6 +1,7 @@
 //! Editors for a scene, shared by the Illumination and Shading lessons: presets, the scene file,
 //! a material, a light, output and gamma, and the plan the renderer compiled.
 
+use crate::app::widgets::hint::Hint;
 use std::path::Path;
 
 use egui::RichText;
@@ -30,7 +31,7 @@ pub fn presets_ui(ui: &mut egui::Ui, id: &str, scene: &mut Scene) -> Option<Stri
             ui.horizontal_wrapped(|ui| {
                 for (name, description, preset) in presets() {
                     let label = display_name(name);
-                    if ui.button(&label).on_hover_text(description).clicked() {
+                    if ui.button(&label).hint(description).clicked() {
                         *scene = preset;
                         chosen = Some(format!("{label}: {description}"));
                     }

@@ -1,6 +1,7 @@
 //! The step table shared by stepped lessons: one row per decision made, following the current
 //! step, virtualized so a table of 2³² rows costs only its visible rows.
 
+use crate::app::widgets::hint::Hint;
 use egui::RichText;
 
 /// One column: header, tooltip, and width in characters.
@@ -28,7 +29,7 @@ pub fn step_table_ui<const N: usize>(
         ui.strong(title);
         copy = ui
             .button("Copy CSV")
-            .on_hover_text("Copy the decisions made so far, with a header row")
+            .hint("Copy the decisions made so far, with a header row")
             .clicked();
     });
     let char_w =
@@ -44,7 +45,7 @@ pub fn step_table_ui<const N: usize>(
                 column.chars,
                 RichText::new(column.name).monospace().strong(),
             )
-            .on_hover_text(column.help);
+            .hint(column.help);
         }
     });
     let current = rows.saturating_sub(1);

@@ -1,6 +1,7 @@
 //! Step controls shared by every stepped lesson: reset, back, play/pause, step, run to end, speed
 //! and a timeline slider.
 
+use crate::app::widgets::hint::Hint;
 use egui::Key;
 
 use crate::app::widgets::field;
@@ -67,7 +68,7 @@ pub fn stepper_ui(ui: &mut egui::Ui, stepper: &mut Stepper, len: u64) {
             let button = egui::Button::new(action.label(stepper));
             if ui
                 .add_enabled(action.enabled(stepper, len), button)
-                .on_hover_text(action.hint())
+                .hint(action.hint())
                 .clicked()
             {
                 action.apply(stepper, len);
