@@ -126,14 +126,17 @@ impl Settings {
     /// The range of [`Settings::ui_zoom`].
     pub const ZOOM_RANGE: std::ops::RangeInclusive<f32> = 0.5..=3.0;
 
-    /// The zoom factor egui should use.
-    pub fn effective_zoom(&self) -> f32 {
-        let presentation = if self.presentation {
-            Self::PRESENTATION_ZOOM
-        } else {
-            1.0
-        };
-        self.ui_zoom * presentation
+    /// The narrowest presentation mode makes a screen, in points: it enlarges less on a
+    /// small screen rather than turn a wide layout into the narrow one.
+    pub const PRESENTATION_MIN_WIDTH: f32 = lessons::NARROW_WIDTH + 60.0;
+
+    /// The zoom factor egui should use on a screen `width` points wide at zoom 1.
+    pub fn effective_zoom(&self, width: f32) -> f32 {
+        if !self.presentation {
+            return self.ui_zoom;
+        }
+        let fits = width / Self::PRESENTATION_MIN_WIDTH;
+        (self.ui_zoom * Self::PRESENTATION_ZOOM).min(fits.max(self.ui_zoom))
     }
 
     /// How canvases should look.
@@ -653,7 +656,8 @@ impl RasterlabApp {
                 spacing.item_spacing.y = spacing.item_spacing.y.max(6.0);
             });
         }
-        let zoom = self.settings.effective_zoom();
+        let width = ctx.content_rect().width() * ctx.zoom_factor();
+        let zoom = self.settings.effective_zoom(width);
         if (ctx.zoom_factor() - zoom).abs() > 1e-4 {
             ctx.set_zoom_factor(zoom);
         }

@@ -354,3 +354,40 @@ fn reset_is_an_undoable_edit() {
     let first = rasterlab::lessons::illumination::IlluminationLesson::default().scene;
     assert_eq!(harness.state().illumination.lesson.scene, first);
 }
+
+/// The Lines grid's size in screen pixels (points × zoom).
+fn grid_pixels(harness: &Harness<'static, RasterlabApp>) -> Vec2 {
+    harness.get_by_label_contains("line from").rect().size() * harness.ctx.zoom_factor()
+}
+
+#[test]
+fn presentation_mode_never_shrinks_the_canvas_and_gives_back_the_panels_as_they_were() {
+    for size in [
+        Vec2::new(1024.0, 700.0),
+        Vec2::new(1366.0, 768.0),
+        Vec2::new(1920.0, 1080.0),
+    ] {
+        let mut harness = harness_of_size(size);
+        harness.run();
+        let normal = grid_pixels(&harness);
+        let controls = harness.state().layout.unwrap().controls;
+        harness.key_press(Key::P);
+        harness.run();
+        harness.run();
+        assert!(harness.state().settings.presentation);
+        let presented = grid_pixels(&harness);
+        assert!(
+            presented.min_elem() >= normal.min_elem(),
+            "at {size:?} presentation mode shows a {presented:?} grid, normal mode {normal:?}"
+        );
+        harness.key_press(Key::P);
+        harness.run();
+        harness.run();
+        assert_eq!(
+            harness.state().layout.unwrap().controls,
+            controls,
+            "at {size:?} the controls panel is as it was"
+        );
+        assert_eq!(grid_pixels(&harness), normal, "at {size:?}");
+    }
+}

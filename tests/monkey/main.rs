@@ -147,7 +147,7 @@ fn laid_out(harness: &Harness<'static, RasterlabApp>) -> Result<(), String> {
             "the controls panel is {controls} wide, over {limit}"
         ));
     }
-    if app.settings.effective_zoom() <= 1.5 && layout.canvas.width() < width * 0.25 {
+    if harness.ctx.zoom_factor() <= 1.5 && layout.canvas.width() < width * 0.25 {
         return Err(format!(
             "the canvas is {} wide in a window of {width}",
             layout.canvas.width()

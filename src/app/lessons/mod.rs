@@ -147,6 +147,14 @@ pub fn narrow(ctx: &egui::Context) -> bool {
     ctx.content_rect().width() < NARROW_WIDTH
 }
 
+/// A resizable panel's id, one per zoom: egui keeps a panel's size in points, so a size dragged
+/// at one zoom (presentation mode's, Ctrl +) would be too large or too small at another, and
+/// would stay so after it. Each zoom keeps its own, and going back finds the panel as it was.
+pub fn per_zoom(ctx: &egui::Context, name: &'static str) -> egui::Id {
+    let zoom = (ctx.zoom_factor() * 100.0).round() as i32;
+    egui::Id::unique((name, zoom))
+}
+
 /// The share of the height the controls sheet opens to on a narrow screen.
 const SHEET_SHARE: f32 = 0.5;
 
@@ -201,7 +209,7 @@ pub trait Lesson {
             return self.show_narrow(ui, env);
         }
         let max = (ui.available_width() * CONTROLS_SHARE).max(CONTROLS_MIN);
-        let controls = egui::Panel::right("controls")
+        let controls = egui::Panel::right(per_zoom(ui.ctx(), "controls"))
             .default_size(380.0_f32.min(max))
             .size_range(CONTROLS_MIN..=max)
             .show(ui, |ui| {

@@ -19,10 +19,12 @@ pub enum ViewRequest {
 /// The bottom panel: the notes' listing on the larger left share (its comments carry the
 /// values), the step table on the right; both draw from `lesson`. On a narrow screen it takes
 /// at most 40 % of the canvas area's height, so the figure above keeps the rest when the
-/// controls sheet shortens the area.
+/// controls sheet shortens the area. It opens at 36 % of it, or 28 % when the UI is enlarged
+/// (presentation mode, Ctrl +): larger text makes every bar around the figure taller, and the
+/// figure must not come out smaller on the projector than on the laptop.
 pub fn bottom_split_ui<T>(
     ui: &mut egui::Ui,
-    id: &str,
+    id: &'static str,
     lesson: &mut T,
     listing: impl FnOnce(&mut T, &mut egui::Ui),
     table: impl FnOnce(&mut T, &mut egui::Ui),
@@ -33,9 +35,14 @@ pub fn bottom_split_ui<T>(
     } else {
         height
     };
-    egui::Panel::bottom(id.to_owned())
+    let share = if ui.ctx().zoom_factor() > 1.0 {
+        0.28
+    } else {
+        0.36
+    };
+    egui::Panel::bottom(crate::app::lessons::per_zoom(ui.ctx(), id))
         .resizable(true)
-        .default_size(height * 0.36)
+        .default_size(height * share)
         .size_range(20.0..=most.max(20.0))
         .show(ui, |ui| {
             let size = ui.available_size();
