@@ -209,6 +209,8 @@ macro_rules! app_lessons {
             /// A link's `lock=` and the setup it holds the locked fields to. For this visit
             /// only.
             pub locked: Option<(link::Lock, Setup)>,
+            /// The UI zoom a pinch outside the canvases has reached, unrounded, while it lasts.
+            pinch: Option<f32>,
             /// Whether View → Embed this setup is open.
             show_embed: bool,
             page: page::Page,
@@ -242,6 +244,7 @@ macro_rules! app_lessons {
                     embed: false,
                     offered: None,
                     locked: None,
+                    pinch: None,
                     show_embed: false,
                     page: page::Page::default(),
                 }
@@ -620,6 +623,7 @@ impl RasterlabApp {
                 });
         }
         self.layout = Some(self.lesson().show(ui, &env));
+        self.pinch_zoom(&ctx);
         self.notice_ui(&ctx);
         if let Some(refusal) = widgets::field::take_refusal(&ctx) {
             self.notice = Some(refusal);
@@ -669,6 +673,23 @@ impl RasterlabApp {
         if ctx.options(|o| o.theme_preference) != theme {
             ctx.set_theme(theme);
         }
+    }
+
+    /// A two-finger pinch that no canvas took zooms the whole UI, as pinching a web page
+    /// would; the page itself never zooms (web/index.html), so nothing else is lost.
+    fn pinch_zoom(&mut self, ctx: &Context) {
+        let taken = widgets::canvas::pinch_taken(ctx);
+        let Some(touch) = ctx.input(|i| i.multi_touch()) else {
+            self.pinch = None;
+            return;
+        };
+        if taken || touch.zoom_delta == 1.0 {
+            return;
+        }
+        let zoom = self.pinch.unwrap_or(self.settings.ui_zoom) * touch.zoom_delta;
+        let (low, high) = (*Settings::ZOOM_RANGE.start(), *Settings::ZOOM_RANGE.end());
+        self.pinch = Some(zoom.clamp(low, high));
+        self.set_zoom(zoom);
     }
 
     fn set_zoom(&mut self, zoom: f32) {

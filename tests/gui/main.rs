@@ -12,5 +12,6 @@ mod lessons;
 mod links;
 mod narrow;
 mod shading;
+mod touch;
 mod transforms;
 mod viewing;

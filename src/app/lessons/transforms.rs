@@ -674,9 +674,10 @@ impl TransformsUi {
         }
         if area.response.hovered() {
             let scroll = area.response.ctx.input(|i| i.smooth_scroll_delta.y);
-            if scroll != 0.0 {
-                self.camera.zoom =
-                    (self.camera.zoom * (1.0 + f64::from(scroll) * 0.002)).clamp(0.2, 8.0);
+            let pinch = f64::from(crate::app::widgets::canvas::take_zoom(&area.response));
+            let factor = pinch * (1.0 + f64::from(scroll) * 0.002);
+            if factor != 1.0 {
+                self.camera.zoom = (self.camera.zoom * factor).clamp(0.2, 8.0);
             }
         }
     }

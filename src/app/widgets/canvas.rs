@@ -26,6 +26,31 @@ pub fn texels_per_point(ctx: &egui::Context, size: Vec2) -> f32 {
     ctx.pixels_per_point().min(max_side / longest)
 }
 
+/// The temp-data key saying a canvas took this frame's pinch.
+const PINCH_TAKEN: &str = "rasterlab-pinch-taken";
+
+/// This frame's zoom over `response` (a pinch, or Ctrl and the wheel; 1 when none), taken by
+/// the canvas: a pinch no canvas takes zooms the whole UI instead ([`pinch_taken`]).
+pub fn take_zoom(response: &Response) -> f32 {
+    if !response.hovered() {
+        return 1.0;
+    }
+    let zoom = response.ctx.input(|i| i.zoom_delta());
+    if zoom != 1.0 {
+        response
+            .ctx
+            .data_mut(|d| d.insert_temp(egui::Id::unique(PINCH_TAKEN), true));
+    }
+    zoom
+}
+
+/// Whether a canvas took this frame's pinch ([`take_zoom`]); asked once a frame, after the
+/// lesson is drawn.
+pub fn pinch_taken(ctx: &egui::Context) -> bool {
+    ctx.data_mut(|d| d.remove_temp::<bool>(egui::Id::unique(PINCH_TAKEN)))
+        .unwrap_or(false)
+}
+
 impl CanvasArea {
     /// Takes `size` points (clamped to what is available) for a canvas sensing clicks and drags.
     pub fn allocate(ui: &mut egui::Ui, size: Vec2) -> CanvasArea {

@@ -161,7 +161,8 @@ impl PixelGrid {
     ) -> Option<(usize, IVec2)> {
         let size = self.size();
         if let Some(pos) = self.response.hover_pos() {
-            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            let pinch = super::canvas::take_zoom(&self.response);
+            let scroll = ui.input(|i| i.smooth_scroll_delta.y);
             let factor = f64::from(pinch) * (f64::from(scroll) * 0.004).exp();
             if (factor - 1.0).abs() > 1e-6 {
                 view.zoom_about(size, self.local(pos), factor);
