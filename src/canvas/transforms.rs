@@ -93,6 +93,32 @@ impl TransformCanvas {
     }
 }
 
+/// The largest zoom at which the object and its image under `canvas.matrix` lie inside the
+/// canvas, a tenth of each half left as margin: how far a view that follows an edit zooms out.
+/// `None` when no vertex of either is in front of the eye.
+pub fn zoom_to_show(canvas: &TransformCanvas) -> Option<f64> {
+    let at_one = TransformCanvas {
+        zoom: 1.0,
+        ..*canvas
+    }
+    .pixels_per_unit();
+    let half = DVec2::new(f64::from(canvas.width), f64::from(canvas.height)) * 0.45;
+    let view = canvas.view_from_world();
+    let mut most = f64::INFINITY;
+    for m in [DMat4::IDENTITY, canvas.matrix] {
+        for a in edges(canvas.object).into_iter().flat_map(|(a, b)| [a, b]) {
+            let Ok(p) = homogenize(m * a.extend(1.0)) else {
+                continue;
+            };
+            let v = (view * p).truncate().abs() * at_one;
+            if v.is_finite() {
+                most = most.min(half.x / v.x).min(half.y / v.y);
+            }
+        }
+    }
+    most.is_finite().then_some(most)
+}
+
 /// The pixmap position of the world point `p` (after any transformation: pass `M·p`), for the
 /// GUI's labels; `None` if it is not finite. The F's view ignores z.
 pub fn canvas_from_world(canvas: &TransformCanvas, p: DVec3) -> Option<DVec2> {
@@ -293,6 +319,35 @@ mod tests {
             (px.red(), px.green(), px.blue()),
             (want.red(), want.green(), want.blue())
         );
+    }
+
+    #[test]
+    fn the_zoom_to_show_puts_the_object_and_its_far_image_inside_the_canvas() {
+        for object in [Object::LetterF, Object::Cube] {
+            let mut c = canvas(object, translation(DVec3::new(250.0, -40.0, 3.0)));
+            let zoom = zoom_to_show(&c).expect("in front of the eye");
+            assert!(zoom < 0.05, "{object:?}: {zoom}");
+            c.zoom = zoom;
+            let inside = |c: &TransformCanvas, p: DVec3| {
+                let s = canvas_from_world(c, p).expect("finite");
+                (0.0..=240.0).contains(&s.x) && (0.0..=200.0).contains(&s.y)
+            };
+            for (a, b) in edges(object) {
+                for p in [a, b] {
+                    assert!(inside(&c, p), "{object:?}: original {p}");
+                    let image = c.matrix.transform_point3(p);
+                    assert!(inside(&c, image), "{object:?}: image of {p}");
+                }
+            }
+            // Half again as much, and the far image leaves the canvas.
+            c.zoom = zoom * 1.5;
+            let far = edges(object)
+                .into_iter()
+                .any(|(a, _)| !inside(&c, c.matrix.transform_point3(a)));
+            assert!(far, "{object:?}: the zoom is the largest that shows it");
+        }
+        let behind = canvas(Object::LetterF, DMat4::ZERO);
+        assert_eq!(zoom_to_show(&behind).map(f64::is_finite), Some(true));
     }
 
     #[test]

@@ -4,7 +4,7 @@
 use crate::common::harness_at;
 use egui::{Key, Modifiers, Vec2};
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use rasterlab::app::RasterlabApp;
 use rasterlab::lessons::registry::LessonId;
 
@@ -181,4 +181,93 @@ fn a_notice_coming_and_going_moves_nothing_under_the_pointer() {
     assert_eq!(harness.state().notice, None);
     let after: Vec<_> = controls.map(|c| harness.get_by_label(c).rect()).into();
     assert_eq!(after, before);
+}
+
+/// The cells the Lines or Circles canvas (the image labelled `canvas`) shows.
+fn visible(
+    harness: &Harness<'static, RasterlabApp>,
+    canvas: &str,
+    view: rasterlab::canvas::grid::GridView,
+) -> (glam::IVec2, glam::IVec2) {
+    let size = harness
+        .query_all_by_label_contains(canvas)
+        .find(|n| n.accesskit_node().role() == egui::accesskit::Role::Image)
+        .unwrap_or_else(|| panic!("no canvas labelled {canvas}"))
+        .rect()
+        .size();
+    view.visible_cells(glam::DVec2::new(f64::from(size.x), f64::from(size.y)))
+}
+
+#[test]
+fn a_typed_value_that_leaves_the_figure_off_the_canvas_brings_it_into_view() {
+    let mut harness = harness_at(LessonId::Lines, Vec2::new(1280.0, 900.0));
+    // Short enough to be shown whole (a longer one is fitted to its start, as Fit does).
+    type_keys(&mut harness, "x =", 1, "100");
+    enter(&mut harness);
+    harness.run();
+    let (low, high) = visible(&harness, "line from", harness.state().lines.view);
+    assert!(
+        low.x <= 0 && high.x >= 100,
+        "the line to x = 100 is in view: cells {low} to {high}"
+    );
+    // Back to x = 8 and fitted to it: an undo that brings x = 100 back brings it into view.
+    type_keys(&mut harness, "x =", 1, "8");
+    enter(&mut harness);
+    harness.get_by_label("Fit line").click();
+    harness.run();
+    let (_, high) = visible(&harness, "line from", harness.state().lines.view);
+    assert!(high.x < 100, "fitted to x = 8");
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.to.x, 100);
+    let (low, high) = visible(&harness, "line from", harness.state().lines.view);
+    assert!(
+        low.x <= 0 && high.x >= 100,
+        "undo brought x = 100 into view: cells {low} to {high}"
+    );
+
+    let mut harness = harness_at(LessonId::Circles, Vec2::new(1280.0, 1400.0));
+    type_keys(&mut harness, "R =", 0, "40");
+    enter(&mut harness);
+    harness.run();
+    let circle = &harness.state().circles.lesson;
+    let (center, r) = (circle.center, circle.radius as i32);
+    let (low, high) = visible(&harness, "circle", harness.state().circles.view);
+    assert!(
+        low.cmple(center - r).all() && high.cmpge(center + r).all(),
+        "the circle of R = 40 is in view: cells {low} to {high}"
+    );
+}
+
+/// The Transforms view's zoom, as its link writes it (`view=yaw,pitch,zoom`; 0.75 when left out).
+fn transforms_zoom(harness: &mut Harness<'static, RasterlabApp>) -> f64 {
+    let link = harness.state_mut().link().fragment();
+    link.split('/')
+        .find_map(|f| f.strip_prefix("view="))
+        .map_or(0.75, |v| {
+            let zoom = v.split(',').nth(2).expect("view=yaw,pitch,zoom");
+            zoom.parse().expect("a number")
+        })
+}
+
+#[test]
+fn a_typed_translation_far_off_the_canvas_zooms_out_to_show_it_and_undo_zooms_back() {
+    let mut harness = harness_at(LessonId::Transforms, Vec2::new(1280.0, 800.0));
+    harness.get_by_label("TR vs RT").click();
+    harness.run();
+    let zoom = transforms_zoom(&mut harness);
+    type_keys(&mut harness, "tx", 0, "250");
+    enter(&mut harness);
+    harness.run();
+    let far = transforms_zoom(&mut harness);
+    assert!(far < zoom / 10.0, "zoomed out from {zoom} to {far}");
+    harness.key_press_modifiers(Modifiers::COMMAND, Key::Z);
+    harness.run();
+    harness.run();
+    assert_eq!(
+        transforms_zoom(&mut harness),
+        zoom,
+        "back to the zoom chosen"
+    );
 }

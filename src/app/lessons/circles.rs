@@ -76,6 +76,8 @@ pub struct CirclesUi {
     drag: Option<GridDrag>,
     note: Option<String>,
     followed_position: u64,
+    /// The centre and radius the view last followed ([`CirclesUi::follow_edit`]).
+    followed_circle: (IVec2, i64),
     last_canvas: Option<CircleCanvas>,
     readout: Readout,
 }
@@ -100,6 +102,7 @@ impl CirclesUi {
             compare_failure: None,
             history: History::new(lesson.setup()),
             followed_position: lesson.stepper.position,
+            followed_circle: (lesson.center, lesson.radius),
             lesson,
             view,
             preview: Preview::new("circles-canvas"),
@@ -218,10 +221,41 @@ impl CirclesUi {
         )
     }
 
+    /// Whether a circle of radius `r` fits a canvas of `size` at a readable size.
+    fn fits(r: i64, size: DVec2) -> bool {
+        (2.0 * r as f64 + 3.0) * 6.0 <= size.min_element()
+    }
+
+    /// Fits the view again after an edit that left what Fit shows off the canvas (a typed
+    /// value, an undo, a link): the whole circle, or where stepping begins on one too large.
+    /// A drag and a pan are the student's own, and are not followed.
+    fn follow_edit(&mut self, size: DVec2) {
+        let circle = (self.lesson.center, self.lesson.radius);
+        if circle == self.followed_circle {
+            return;
+        }
+        self.followed_circle = circle;
+        if self.drag.is_some() {
+            return;
+        }
+        let (c, r) = (circle.0.as_i64vec2(), circle.1);
+        let (low, high) = self.view.visible_cells(size);
+        let (low, high) = (low.as_i64vec2(), high.as_i64vec2());
+        let seen = |p: glam::I64Vec2| p.cmpge(low).all() && p.cmple(high).all();
+        let shown = if Self::fits(r, size) {
+            let r = glam::I64Vec2::splat(r);
+            seen(c - r) && seen(c + r)
+        } else {
+            seen(c + glam::I64Vec2::new(0, r))
+        };
+        if !shown {
+            self.fit_view(size);
+        }
+    }
+
     fn fit_view(&mut self, size: DVec2) {
         let (c, r) = (self.lesson.center, self.lesson.radius);
-        let span = 2.0 * r as f64 + 3.0;
-        if span * 6.0 <= size.min_element() {
+        if Self::fits(r, size) {
             let r = r as i32;
             self.view = GridView::fit(
                 c.saturating_sub(IVec2::splat(r)),
@@ -645,6 +679,7 @@ impl Lesson for CirclesUi {
                 }
             }
             self.lesson.clamp();
+            self.follow_edit(grid.size());
             self.follow_current(grid.size());
 
             let ppp = texels_per_point(ui.ctx(), grid.rect.size());

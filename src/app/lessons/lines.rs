@@ -66,6 +66,8 @@ pub struct LinesUi {
     drag: Option<GridDrag>,
     note: Option<String>,
     followed_position: u64,
+    /// The endpoints the view last followed ([`LinesUi::follow_edit`]).
+    followed_ends: (IVec2, IVec2),
     last_canvas: Option<LineCanvas>,
     readout: Readout,
 }
@@ -92,6 +94,7 @@ impl LinesUi {
             fit_pending,
             history: History::new(lesson.setup()),
             followed_position: lesson.stepper.position,
+            followed_ends: (lesson.from, lesson.to),
             lesson,
             view,
             preview: Preview::new("lines-canvas"),
@@ -457,6 +460,7 @@ impl Lesson for LinesUi {
                 }
             }
             self.lesson.clamp();
+            self.follow_edit(grid.size());
             self.follow_current(grid.size());
 
             let ppp = texels_per_point(ui.ctx(), grid.rect.size());
@@ -490,6 +494,25 @@ impl Lesson for LinesUi {
 }
 
 impl LinesUi {
+    /// Fits the view again after an edit that left an endpoint off the canvas (a typed value,
+    /// an undo, a link); a drag keeps its endpoint under the pointer, and a pan is the
+    /// student's own, so neither is followed.
+    fn follow_edit(&mut self, size: DVec2) {
+        let ends = (self.lesson.from, self.lesson.to);
+        if ends == self.followed_ends {
+            return;
+        }
+        self.followed_ends = ends;
+        if self.drag.is_some() {
+            return;
+        }
+        let (low, high) = self.view.visible_cells(size);
+        let seen = |p: IVec2| p.cmpge(low).all() && p.cmple(high).all();
+        if !seen(ends.0) || !seen(ends.1) {
+            self.fit_view(size);
+        }
+    }
+
     /// Keeps the current pixel on screen while stepping, without fighting a pan.
     fn follow_current(&mut self, size: DVec2) {
         let position = self.lesson.stepper.position;

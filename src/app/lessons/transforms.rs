@@ -23,7 +23,7 @@ use crate::app::widgets::layout::{
 use crate::app::widgets::matrix::{cell_text, matrix_edit_ui, matrix_ui};
 use crate::canvas::affine::AffineCanvas;
 use crate::canvas::palette::Palette;
-use crate::canvas::transforms::{TransformCanvas, canvas_from_world, render};
+use crate::canvas::transforms::{TransformCanvas, canvas_from_world, render, zoom_to_show};
 use crate::lessons::Check;
 use crate::lessons::explain::Explanation;
 use crate::lessons::explain::transform::product_readings;
@@ -103,6 +103,10 @@ pub struct TransformsUi {
     note: Option<String>,
     last_pixmap_key: Option<Exported>,
     drift: Drift,
+    /// The zoom the student chose (the wheel, a pinch, a link); an edit may zoom out from it.
+    chosen_zoom: f64,
+    /// The product the view last followed ([`TransformsUi::follow_edit`]).
+    followed_product: Option<DMat4>,
 }
 
 /// The numerical-drift experiment: many small rotations composed, with and without
@@ -135,6 +139,8 @@ impl TransformsUi {
     pub fn from_saved(saved: TransformsSaved) -> TransformsUi {
         TransformsUi {
             history: History::new(saved.lesson.clone()),
+            followed_product: Some(saved.lesson.product()),
+            chosen_zoom: saved.camera.zoom,
             lesson: saved.lesson,
             camera: saved.camera,
             page: saved.page,
@@ -594,6 +600,25 @@ impl TransformsUi {
         ui.label("Drag P, Q and the tips of u and v on the canvas.");
     }
 
+    /// After an edit of the product (a typed value, an undo, a link), zooms out as far as the
+    /// object and its image need to be on the canvas, or back to the student's own zoom when
+    /// that shows them; an orbit or a zoom of the student's own is not followed.
+    fn follow_edit(&mut self, canvas: &TransformCanvas) {
+        let product = self.lesson.product();
+        if self.followed_product == Some(product) {
+            return;
+        }
+        self.followed_product = Some(product);
+        let whole = TransformCanvas {
+            matrix: product,
+            ..*canvas
+        };
+        if let Some(fit) = zoom_to_show(&whole) {
+            // The link's range of zooms.
+            self.camera.zoom = self.chosen_zoom.min(fit).clamp(1e-3, 8.0);
+        }
+    }
+
     fn object_canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         let (matrix, label) = self.shown_matrix();
         let compare = self.lesson.compare_reversed && self.animation.is_none();
@@ -617,7 +642,7 @@ impl TransformsUi {
             for (i, (matrix, label)) in panels.into_iter().enumerate() {
                 let area = CanvasArea::allocate(ui, size);
                 let (w, h) = area.pixel_size();
-                let canvas = TransformCanvas {
+                let mut canvas = TransformCanvas {
                     width: w,
                     height: h,
                     style: env.style,
@@ -627,6 +652,10 @@ impl TransformsUi {
                     pitch_deg: self.camera.pitch_deg,
                     zoom: self.camera.zoom,
                 };
+                if i == 0 {
+                    self.follow_edit(&canvas);
+                    canvas.zoom = self.camera.zoom;
+                }
                 if let Some(texture) = self.previews[i].texture(ui.ctx(), &canvas, render) {
                     area.paint(ui, texture);
                 }
@@ -677,7 +706,10 @@ impl TransformsUi {
             let pinch = f64::from(crate::app::widgets::canvas::take_zoom(&area.response));
             let factor = pinch * (1.0 + f64::from(scroll) * 0.002);
             if factor != 1.0 {
-                self.camera.zoom = (self.camera.zoom * factor).clamp(0.2, 8.0);
+                // Not below 0.2 by the wheel, unless an edit zoomed out further already.
+                let least = self.camera.zoom.min(0.2);
+                self.camera.zoom = (self.camera.zoom * factor).clamp(least, 8.0);
+                self.chosen_zoom = self.camera.zoom;
             }
         }
     }
@@ -845,6 +877,8 @@ impl Linked for TransformsUi {
     fn open_setup(&mut self, TransformsSetup { lesson, camera }: TransformsSetup) {
         self.history.replace(&mut self.lesson, lesson);
         self.camera = camera;
+        self.chosen_zoom = camera.zoom;
+        self.followed_product = None;
         self.animation = None;
         self.note = None;
     }
