@@ -284,7 +284,8 @@ pub struct Camera {
     pub target: [f64; 3],
     /// Which way is up; must not be parallel to the line of sight.
     pub up: [f64; 3],
-    /// Vertical field of view in degrees, 1–179.
+    /// Field of view in degrees, 1–179: vertical for a wide picture, across the smaller side
+    /// for a tall one ([`Camera::clip_from_view`]).
     pub fov_y_deg: f64,
     /// Distance to the near clipping plane, world units, > 0.
     pub near: f64,
@@ -696,11 +697,21 @@ impl Camera {
     }
 
     /// The camera's `clip_from_view` for a `width × height` picture: OpenGL's perspective
-    /// with the vertical field of view and the picture's aspect ratio, the near plane at
-    /// z = −near mapping to NDC z = −1.
+    /// with the picture's aspect ratio, the near plane at z = −near mapping to NDC z = −1.
+    ///
+    /// The field of view spans the picture's smaller side: the vertical one, as OpenGL's
+    /// `gluPerspective` takes it, for a picture as wide as it is tall or wider; the horizontal
+    /// one for a taller picture (a phone held upright), so that what a wide picture frames is
+    /// never cut at the sides of a narrow one.
     pub fn clip_from_view(&self, width: u32, height: u32) -> glam::DMat4 {
         let aspect = f64::from(width.max(1)) / f64::from(height.max(1));
-        glam::DMat4::perspective_rh_gl(self.fov_y_deg.to_radians(), aspect, self.near, self.far)
+        let fov = self.fov_y_deg.to_radians();
+        let fov_y = if aspect < 1.0 {
+            2.0 * ((fov / 2.0).tan() / aspect).atan()
+        } else {
+            fov
+        };
+        glam::DMat4::perspective_rh_gl(fov_y, aspect, self.near, self.far)
     }
 
     fn validate(&self) -> Result<(), Error> {
@@ -966,6 +977,32 @@ pub fn preset(name: &str) -> Option<Scene> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_field_of_view_spans_the_smaller_side_of_the_picture() {
+        let camera = Camera::default();
+        let half = (camera.fov_y_deg.to_radians() / 2.0).tan();
+        // A point on the edge of the field of view, 5 units in front of the eye.
+        let ndc = |width, height, p: glam::DVec3| {
+            let c = camera.clip_from_view(width, height) * p.extend(1.0);
+            c.truncate() / c.w
+        };
+        let up = glam::DVec3::new(0.0, 5.0 * half, -5.0);
+        let side = glam::DVec3::new(5.0 * half, 0.0, -5.0);
+        assert!((ndc(400, 200, up).y - 1.0).abs() < 1e-12, "wide: vertical");
+        assert!(
+            (ndc(200, 200, up).y - 1.0).abs() < 1e-12,
+            "square: vertical"
+        );
+        assert!(
+            (ndc(200, 400, side).x - 1.0).abs() < 1e-12,
+            "tall: horizontal"
+        );
+        assert!(
+            ndc(200, 400, up).y < 1.0,
+            "tall: more shown above and below"
+        );
+    }
 
     #[test]
     fn every_preset_parses_and_validates() {

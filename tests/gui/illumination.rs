@@ -184,7 +184,9 @@ fn the_probe_stays_on_its_spot_when_presentation_mode_resizes_the_picture() {
     let mut harness = harness_at(ILLUMINATION, Vec2::new(1600.0, 2400.0));
     settle(&mut harness, illumination_busy);
     let rect = harness.get_by_label_contains("rendered scene").rect();
-    let at = rect.center() + Vec2::new(rect.height() * 0.12, -rect.height() * 0.1);
+    // The field of view spans the picture's smaller side, and the sphere with it.
+    let side = rect.width().min(rect.height());
+    let at = rect.center() + Vec2::new(side * 0.12, -side * 0.1);
     click_at(&harness, at);
     settle(&mut harness, illumination_busy);
     let n_dot_l = |harness: &Harness<'static, RasterlabApp>| -> f64 {
