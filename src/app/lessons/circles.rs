@@ -456,19 +456,46 @@ impl CirclesUi {
         let step = self.lesson.current_in(&trace);
         let palette = Palette::for_style(env.style);
         ui.label("circlepoints(x, y) plots these eight, one colour per octant:");
-        egui::Grid::new("mirrors").num_columns(4).show(ui, |ui| {
-            for (i, octant) in Octant::ALL.into_iter().enumerate() {
-                let c = palette.octants[octant.index()].to_color_u8();
-                let color = Color32::from_rgb(c.red(), c.green(), c.blue());
+        let entries: Vec<_> = Octant::ALL
+            .into_iter()
+            .map(|octant| {
                 let p = octant.mirror(step.offset);
-                ui.colored_label(color, "■");
-                ui.label(RichText::new(octant.formula()).monospace());
-                ui.label(RichText::new(format!("= ({}, {})", p.x, p.y)).monospace());
-                if i % 2 == 1 {
-                    ui.end_row();
+                (octant, format!("= ({}, {})", p.x, p.y))
+            })
+            .collect();
+        // Two mirrors a row where the panel has room for them, else one: never cut off.
+        let font = egui::TextStyle::Monospace.resolve(ui.style());
+        let widest = entries
+            .iter()
+            .map(|(octant, value)| {
+                let text = format!("■ {} {value}", octant.formula());
+                ui.fonts_mut(|f| {
+                    f.layout_no_wrap(text, font.clone(), Color32::WHITE)
+                        .size()
+                        .x
+                })
+            })
+            .fold(0.0, f32::max);
+        let gaps = 4.0 * ui.spacing().item_spacing.x;
+        let per_row = if 2.0 * widest + gaps <= ui.available_width() {
+            2
+        } else {
+            1
+        };
+        egui::Grid::new("mirrors")
+            .num_columns(3 * per_row)
+            .show(ui, |ui| {
+                for (i, (octant, value)) in entries.into_iter().enumerate() {
+                    let c = palette.octants[octant.index()].to_color_u8();
+                    let color = Color32::from_rgb(c.red(), c.green(), c.blue());
+                    ui.colored_label(color, "■");
+                    ui.label(RichText::new(octant.formula()).monospace());
+                    ui.label(RichText::new(value).monospace());
+                    if (i + 1) % per_row == 0 {
+                        ui.end_row();
+                    }
                 }
-            }
-        });
+            });
     }
 
     fn code_ui(&mut self, ui: &mut egui::Ui) {
