@@ -685,7 +685,10 @@ impl RasterlabApp {
     }
 
     fn shortcuts(&mut self, ctx: &Context) {
-        let typing = ctx.egui_wants_keyboard_input();
+        // A focused canvas takes only the arrows (it moves its handles with them): the other
+        // single keys act as if nothing had focus.
+        let canvas = widgets::handles::canvas_focused(ctx);
+        let typing = ctx.egui_wants_keyboard_input() && !canvas;
         let consume = |s: &KeyboardShortcut| ctx.input_mut(|i| i.consume_shortcut(s));
         if !typing {
             if consume(&REDO) || consume(&REDO_Y) {
@@ -732,7 +735,8 @@ impl RasterlabApp {
             }
         }
         for key in STEP_KEYS {
-            if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+            let arrow = matches!(key, Key::ArrowLeft | Key::ArrowRight);
+            if !(canvas && arrow) && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
                 self.lesson().step_key(key);
             }
         }
@@ -1070,6 +1074,16 @@ impl RasterlabApp {
                         (lesson_keys.as_str(), lesson_what.as_str()),
                         ("Mouse wheel", "zoom the canvas"),
                         ("Drag", "move an endpoint, or pan the canvas"),
+                        ("Tab", "reach the canvas (and every control)"),
+                        (
+                            "N, Shift+N",
+                            "on the canvas: pick the next / previous handle",
+                        ),
+                        (
+                            "Arrows, Shift+arrows",
+                            "on the canvas: move the handle by 1 / 10",
+                        ),
+                        ("Esc", "leave the canvas: the arrows step again"),
                         ("F1", "this list"),
                     ];
                     for (key, what) in keys {

@@ -14,8 +14,9 @@ use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::texels_per_point;
-use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::explanation::{explanation_text, explanation_ui};
 use crate::app::widgets::field;
+use crate::app::widgets::handles::{Handle, describe_ui, pixel_text};
 use crate::app::widgets::layout::{
     ViewRequest, bottom_split_ui, errata_ui, section_title, view_toolbar_ui,
 };
@@ -216,6 +217,31 @@ impl CirclesUi {
             step.offset.x,
             step.offset.y
         )
+    }
+
+    /// The radius handle: the pixel R to the right of the centre.
+    fn rim(&self) -> IVec2 {
+        let center = self.lesson.center;
+        let r = self.lesson.radius.min(i64::from(i32::MAX)) as i32;
+        IVec2::new(center.x.saturating_add(r), center.y)
+    }
+
+    /// The centre and the radius handle as the keys pick them, in the order the grid takes
+    /// them.
+    fn handles(&self, env: &LessonEnv) -> [Handle; 2] {
+        let rim = format!("{}, R = {}", pixel_text(self.rim()), self.lesson.radius);
+        [
+            Handle::new("centre", pixel_text(self.lesson.center)).locked(env.locked("center")),
+            Handle::new("radius handle", rim).locked(env.locked("r")),
+        ]
+    }
+
+    /// The current step's explanation as the panel shows it, for a screen reader.
+    fn step_text(&mut self) -> String {
+        let trace = self.trace();
+        let step = self.lesson.current_in(&trace);
+        let explanation = trace.explain_step(&step).unwrap_or_default();
+        explanation_text(&explanation, self.lesson.quiz.enabled)
     }
 
     fn fit_view(&mut self, size: DVec2) {
@@ -623,17 +649,11 @@ impl Lesson for CirclesUi {
                 }
                 None => {}
             }
-            let grid = PixelGrid::allocate(ui, &self.view);
+            let mut grid = PixelGrid::allocate(ui, &self.view);
             if std::mem::take(&mut self.fit_pending) {
                 self.fit_view(grid.size());
             }
-            let center = self.lesson.center;
-            let rim = IVec2::new(
-                center
-                    .x
-                    .saturating_add(self.lesson.radius.min(i64::from(i32::MAX)) as i32),
-                center.y,
-            );
+            let (center, rim) = (self.lesson.center, self.rim());
             if let Some((i, pixel)) =
                 grid.interact(ui, &mut self.view, &[center, rim], &mut self.drag)
             {
@@ -663,9 +683,9 @@ impl Lesson for CirclesUi {
             }
             self.last_canvas = Some(canvas);
             grid.paint_ticks(ui, &self.view);
+            let step = self.step_text();
             let label = self.canvas_label();
-            grid.response
-                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
+            describe_ui(ui, &grid.response, &label, &self.handles(env), Some(&step));
             let dragging = self.drag.is_some();
             let view = self.view;
             grid.inspect(&view, dragging, |ui, pixel| self.hover_ui(ui, pixel));

@@ -12,8 +12,9 @@ use crate::accuracy::Topic;
 use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::texels_per_point;
-use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::explanation::{explanation_text, explanation_ui};
 use crate::app::widgets::field;
+use crate::app::widgets::handles::{Handle, describe_ui, pixel_text};
 use crate::app::widgets::layout::{
     ViewRequest, bottom_split_ui, errata_ui, reasoning_ui, section_title, view_toolbar_ui,
 };
@@ -125,6 +126,23 @@ impl LinesUi {
             current.pixel.x,
             current.pixel.y
         )
+    }
+
+    /// The endpoints as the keys pick them, in the order the grid takes them.
+    fn handles(&self, env: &LessonEnv) -> [Handle; 2] {
+        [
+            Handle::new("endpoint From", pixel_text(self.lesson.from)).locked(env.locked("from")),
+            Handle::new("endpoint To", pixel_text(self.lesson.to)).locked(env.locked("to")),
+        ]
+    }
+
+    /// The current step's explanation as the panel shows it, for a screen reader.
+    fn step_text(&self) -> String {
+        let trace = self.trace();
+        let explanation = trace
+            .explain_step(&self.lesson.current())
+            .unwrap_or_default();
+        explanation_text(&explanation, self.lesson.quiz.enabled)
     }
 
     fn fit_view(&mut self, size: DVec2) {
@@ -444,7 +462,7 @@ impl Lesson for LinesUi {
                 }
                 None => {}
             }
-            let grid = PixelGrid::allocate(ui, &self.view);
+            let mut grid = PixelGrid::allocate(ui, &self.view);
             if std::mem::take(&mut self.fit_pending) {
                 self.fit_view(grid.size());
             }
@@ -473,9 +491,14 @@ impl Lesson for LinesUi {
             }
             self.last_canvas = Some(canvas);
             grid.paint_ticks(ui, &self.view);
-            let label = self.canvas_label();
-            grid.response
-                .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Image, true, &label));
+            let step = self.step_text();
+            describe_ui(
+                ui,
+                &grid.response,
+                &self.canvas_label(),
+                &self.handles(env),
+                Some(&step),
+            );
             grid.inspect(&self.view, self.drag.is_some(), |ui, pixel| {
                 self.hover_ui(ui, pixel)
             });

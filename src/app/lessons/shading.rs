@@ -15,7 +15,7 @@ use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
-use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::explanation::{describe_step, explanation_text, explanation_ui};
 use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_ui, labelled, reasoning_ui};
 use crate::app::widgets::readout::Readout;
@@ -257,6 +257,13 @@ impl ShadingUi {
             canvas.position,
             canvas.trace.len()
         ));
+        let explanation = canvas
+            .position
+            .checked_sub(1)
+            .and_then(|k| canvas.trace.explain(k));
+        if let Some(explanation) = explanation {
+            describe_step(&area.response, &explanation_text(&explanation, false));
+        }
     }
 
     fn views_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv, size: Vec2) {

@@ -1,6 +1,7 @@
 //! Draws any [`Explanation`] from the core: formulas and substituted lines in monospace, the
 //! verdict strong, notes weak, and in quiz mode only the lines the quiz may show. An empty
-//! title is left out, for a caller that draws it its own way.
+//! title is left out, for a caller that draws it its own way. The same lines, as one text,
+//! describe the canvas to a screen reader.
 
 use egui::RichText;
 
@@ -21,4 +22,22 @@ pub fn explanation_ui(ui: &mut egui::Ui, explanation: &Explanation, quiz: bool) 
         };
         ui.add(egui::Label::new(text).wrap());
     }
+}
+
+/// What [`explanation_ui`] shows, as one text for a screen reader: the title, then each line
+/// quiz mode shows, one sentence after another.
+pub fn explanation_text(explanation: &Explanation, quiz: bool) -> String {
+    std::iter::once(explanation.title.as_str())
+        .chain(explanation.shown(quiz).map(|line| line.text.as_str()))
+        .filter(|text| !text.is_empty())
+        .collect::<Vec<_>>()
+        .join(". ")
+}
+
+/// Gives the canvas `response`'s AccessKit node `text` (an [`explanation_text`]) as its
+/// description, so a screen reader hears the step the panel explains.
+pub fn describe_step(response: &egui::Response, text: &str) {
+    response
+        .ctx
+        .accesskit_node_builder(response.id, |node| node.set_description(text));
 }

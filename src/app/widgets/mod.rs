@@ -3,6 +3,7 @@
 pub mod canvas;
 pub mod explanation;
 pub mod field;
+pub mod handles;
 pub mod hint;
 pub mod layout;
 pub mod listing;

@@ -1,5 +1,6 @@
 //! The interactive pixel grid: pan by dragging, zoom with the wheel or pinch, drag handles that
-//! snap to pixels, and coordinate labels drawn in screen space so text stays crisp at any zoom.
+//! snap to pixels (or pick and move them with the keys of [`super::handles`]), and coordinate
+//! labels drawn in screen space so text stays crisp at any zoom.
 //!
 //! The picture itself is a texture the lesson rendered with `crate::canvas`; this widget only
 //! turns input into changes of the [`GridView`] and of handle positions.
@@ -7,6 +8,7 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Response, Sense, Stroke, TextureHandle, Vec2};
 use glam::{DVec2, IVec2};
 
+use super::handles;
 use crate::canvas::grid::GridView;
 
 /// What is being dragged on the grid.
@@ -151,9 +153,10 @@ impl PixelGrid {
         view.pixel_at(self.size(), self.local(pos))
     }
 
-    /// Applies zoom, pan and handle drags; returns a handle moved this frame and its new pixel.
+    /// Applies zoom, pan, handle drags and handle keys; returns a handle moved this frame and
+    /// its new pixel.
     pub fn interact(
-        &self,
+        &mut self,
         ui: &egui::Ui,
         view: &mut GridView,
         handles: &[IVec2],
@@ -207,6 +210,11 @@ impl PixelGrid {
         }
         if self.response.drag_stopped() {
             *drag = None;
+        }
+        let keys = handles::keys(&mut self.response, handles.len());
+        if let (Some(i), Some(by)) = (keys.selected, keys.moved) {
+            // The grid's y axis points up the screen.
+            moved = Some((i, handles[i].saturating_add(IVec2::new(by.x, -by.y))));
         }
         if self.response.hovered() && drag.is_none() {
             let over_handle = self.response.hover_pos().is_some_and(|p| {
