@@ -14,8 +14,9 @@ use crate::app::files::Inbox;
 use crate::app::history::History;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
-use crate::app::widgets::explanation::explanation_ui;
+use crate::app::widgets::explanation::{explanation_text, explanation_ui};
 use crate::app::widgets::field;
+use crate::app::widgets::handles::{self, pixel_text};
 use crate::app::widgets::layout::{errata_ui, labelled, reasoning_ui, section_title};
 use crate::app::widgets::scene_controls::{
     file_ui, light_ui, material_ui, orbit, output_ui, plan_ui, presets_ui, shading_ui, shape_ui,
@@ -264,7 +265,7 @@ impl IlluminationUi {
         which: usize,
         scene: &Scene,
     ) {
-        let area = CanvasArea::allocate(ui, size);
+        let mut area = CanvasArea::allocate(ui, size);
         let (w, h) = area.pixel_size();
         self.views[which].request(ui.ctx(), scene, w, h);
         let view = &self.views[which];
@@ -311,6 +312,11 @@ impl IlluminationUi {
             {
                 self.clicked = Some(view_offset(area.pixmap_from_screen(pos), w, h));
             }
+            // The keys move the probe a pixel at a time; the first press puts it at the centre.
+            if let Some(by) = handles::keys(&mut area.response, 1).moved {
+                let half = 0.5 * f64::from(h).max(1.0);
+                *self.clicked.get_or_insert(DVec2::ZERO) += by.as_dvec2() / half;
+            }
             // The probe reads the shown picture's visibility buffer: it describes what is on
             // screen, and costs no rendering on the UI thread.
             if let Some(at) = self.clicked
@@ -329,7 +335,7 @@ impl IlluminationUi {
             if let Some((_, Some(p), _)) = &self.probe {
                 draw_vectors(ui, &area, p);
             }
-            area.describe(&format!(
+            let summary = format!(
                 "rendered scene, {} objects, {} lights, {}",
                 self.lesson.scene.objects.len(),
                 self.lesson
@@ -339,7 +345,19 @@ impl IlluminationUi {
                     .filter(|l| l.enabled)
                     .count(),
                 self.lesson.scene.technique.label()
-            ));
+            );
+            let at = self.probe.as_ref().map_or_else(
+                || "(not placed: an arrow puts it at the centre)".to_owned(),
+                |(pixel, _, _)| pixel_text(*pixel),
+            );
+            let explained = match &self.probe {
+                Some((_, Some(p), (scene, _, _))) => {
+                    Some(explanation_text(&point_explanation(scene, p), false))
+                }
+                _ => None,
+            };
+            let probe = [handles::Handle::new("probe", at)];
+            handles::describe_ui(ui, &area.response, &summary, &probe, explained.as_deref());
         }
     }
 }

@@ -17,6 +17,7 @@ use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
+use crate::app::widgets::handles;
 use crate::app::widgets::layout::{
     errata_notes_ui, labelled, preset_buttons_ui, reasoning_ui, section_title,
 };
@@ -86,6 +87,24 @@ enum Handle {
     U,
     V,
 }
+
+impl Handle {
+    /// The order N picks them in.
+    const ALL: [Handle; 4] = [Handle::P, Handle::Q, Handle::U, Handle::V];
+
+    /// The name the readout gives it.
+    fn name(self) -> &'static str {
+        match self {
+            Handle::P => "point P",
+            Handle::Q => "point Q",
+            Handle::U => "vector u",
+            Handle::V => "vector v",
+        }
+    }
+}
+
+/// The grid affine points snap to when dragged, and one arrow press moves them, in plane units.
+const AFFINE_STEP: f64 = 0.25;
 
 /// The Transforms lesson in the app.
 pub struct TransformsUi {
@@ -662,6 +681,16 @@ impl TransformsUi {
         });
     }
 
+    /// The lesson's point or vector `handle` stands for.
+    fn point_mut(&mut self, handle: Handle) -> &mut [f64; 2] {
+        match handle {
+            Handle::P => &mut self.lesson.p,
+            Handle::Q => &mut self.lesson.q,
+            Handle::U => &mut self.lesson.u,
+            Handle::V => &mut self.lesson.v,
+        }
+    }
+
     fn orbit(&mut self, area: &CanvasArea) {
         if self.lesson.object != Object::Cube {
             return;
@@ -682,7 +711,7 @@ impl TransformsUi {
     }
 
     fn affine_canvas_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
-        let area = CanvasArea::allocate(ui, ui.available_size());
+        let mut area = CanvasArea::allocate(ui, ui.available_size());
         let (w, h) = area.pixel_size();
         let l = &self.lesson;
         let canvas = AffineCanvas {
@@ -718,17 +747,18 @@ impl TransformsUi {
             && let (Some(handle), Some(pos)) = (self.handle, area.response.interact_pointer_pos())
         {
             let world = view.world_from_canvas(area.pixmap_from_screen(pos));
-            let world = (world * 4.0).round() / 4.0;
-            let target = match handle {
-                Handle::P => &mut self.lesson.p,
-                Handle::Q => &mut self.lesson.q,
-                Handle::U => &mut self.lesson.u,
-                Handle::V => &mut self.lesson.v,
-            };
-            *target = world.to_array();
+            let world = (world / AFFINE_STEP).round() * AFFINE_STEP;
+            *self.point_mut(handle) = world.to_array();
         }
         if area.response.drag_stopped() {
             self.handle = None;
+        }
+        let keys = handles::keys(&mut area.response, Handle::ALL.len());
+        if let (Some(i), Some(by)) = (keys.selected, keys.moved) {
+            let target = self.point_mut(Handle::ALL[i]);
+            // The plane's y axis points up the screen.
+            target[0] += f64::from(by.x) * AFFINE_STEP;
+            target[1] -= f64::from(by.y) * AFFINE_STEP;
         }
         if let Some(texture) =
             self.affine_preview
@@ -747,7 +777,7 @@ impl TransformsUi {
             &format!("P + {}(Q − P)", cell_text(canvas.alpha)),
             text,
         );
-        area.describe(&format!(
+        let summary = format!(
             "affine space: P ({}, {}), Q ({}, {}), alpha {}, u ({}, {}), v ({}, {})",
             cell_text(p.x),
             cell_text(p.y),
@@ -758,7 +788,13 @@ impl TransformsUi {
             cell_text(u.y),
             cell_text(v.x),
             cell_text(v.y)
-        ));
+        );
+        let keyed = Handle::ALL.map(|h| {
+            let [x, y] = *self.point_mut(h);
+            let at = format!("({}, {})", cell_text(x), cell_text(y));
+            handles::Handle::new(h.name(), at)
+        });
+        handles::describe_ui(ui, &area.response, &summary, &keyed, None);
         self.last_pixmap_key = Some(Exported::Affine(canvas));
     }
 }

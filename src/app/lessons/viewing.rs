@@ -14,6 +14,7 @@ use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
+use crate::app::widgets::handles;
 use crate::app::widgets::layout::{errata_notes_ui, labelled, preset_buttons_ui, reasoning_ui};
 use crate::app::widgets::matrix::{cell_text, matrix_ui};
 use crate::canvas::viewing::{Figure6Canvas, SceneStats, ViewCanvas, render_figure6, render_scene};
@@ -50,6 +51,15 @@ enum Handle {
     /// The eye E, which sets d.
     Eye,
 }
+
+impl Handle {
+    /// The order N picks them in.
+    const ALL: [Handle; 2] = [Handle::Point, Handle::Eye];
+}
+
+/// How far one arrow press moves P or the eye on Figure 6, in the diagram's units: the
+/// tenth a drag rounds to.
+const FIGURE_STEP: f64 = 0.1;
 
 /// The Viewing lesson in the app.
 pub struct ViewingUi {
@@ -300,7 +310,7 @@ impl ViewingUi {
 
     fn figure6_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.label(RichText::new("Figure 6: similar triangles (drag P, or E to change d)").strong());
-        let area = CanvasArea::allocate(ui, ui.available_size());
+        let mut area = CanvasArea::allocate(ui, ui.available_size());
         let (w, h) = area.pixel_size();
         let canvas = Figure6Canvas {
             width: w,
@@ -338,6 +348,18 @@ impl ViewingUi {
         if area.response.drag_stopped() {
             self.handle = None;
         }
+        let keys = handles::keys(&mut area.response, Handle::ALL.len());
+        if let (Some(i), Some(by)) = (keys.selected, keys.moved) {
+            let by = by.as_dvec2() * FIGURE_STEP;
+            match Handle::ALL[i] {
+                // Right is +z, up is +y; the eye sits at z = −d.
+                Handle::Point => {
+                    let [y, z] = self.lesson.figure_point;
+                    self.lesson.figure_point = [round(y - by.y), round(z + by.x)];
+                }
+                Handle::Eye => self.lesson.d = round(self.lesson.d - by.x).clamp(0.25, 40.0),
+            }
+        }
         if let Some(texture) = self
             .figure_preview
             .texture(ui.ctx(), &canvas, render_figure6)
@@ -374,14 +396,23 @@ impl ViewingUi {
             "screen",
             text,
         );
-        area.describe(&format!(
+        let summary = format!(
             "Figure 6: eye at z = {}, P at y {} z {}, image y′ {}",
             cell_text(fig.eye.x),
             cell_text(fig.p.y),
             cell_text(fig.p.x),
             fig.p_image
                 .map_or("undefined".to_owned(), |p| cell_text(p.y))
-        ));
+        );
+        let [y, z] = self.lesson.figure_point;
+        let keyed = [
+            handles::Handle::new(
+                "point P",
+                format!("(y = {}, z = {})", cell_text(y), cell_text(z)),
+            ),
+            handles::Handle::new("eye E", format!("(d = {})", cell_text(self.lesson.d))),
+        ];
+        handles::describe_ui(ui, &area.response, &summary, &keyed, None);
     }
 
     fn similar_triangles_ui(&self, ui: &mut egui::Ui) {
