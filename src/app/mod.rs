@@ -100,6 +100,10 @@ pub struct Settings {
     /// What Edit → Copy link puts before the `#`: on the desktop [`DESKTOP_LINK_BASE`] unless
     /// the teacher gives the address of the web version; on the web, the page's own address.
     pub link_base: String,
+    /// Whether the web version speaks what gains focus or changes (egui's screen reader,
+    /// through the browser's speech synthesis); the desktop has AccessKit and the system's
+    /// own screen reader instead.
+    pub read_aloud: bool,
 }
 
 /// The desktop's link address: `rasterlab:#v1/lines/…` opens with `rasterlab open` (or as the
@@ -116,6 +120,7 @@ impl Default for Settings {
             show_timings: true,
             welcomed: false,
             link_base: DESKTOP_LINK_BASE.to_owned(),
+            read_aloud: false,
         }
     }
 }
@@ -644,7 +649,11 @@ impl RasterlabApp {
     }
 
     fn apply_settings(&mut self, ctx: &Context) {
-        ctx.options_mut(|o| o.zoom_with_keyboard = false);
+        let read_aloud = cfg!(target_arch = "wasm32") && self.settings.read_aloud;
+        ctx.options_mut(|o| {
+            o.zoom_with_keyboard = false;
+            o.screen_reader = read_aloud;
+        });
         // Once a finger has touched the screen, every control is large enough for one, in
         // both themes' styles.
         if !self.touch_sized && ctx.input(|i| i.has_touch_screen()) {
@@ -836,6 +845,10 @@ impl RasterlabApp {
                 );
                 ui.checkbox(&mut self.settings.dark, "Dark theme");
                 ui.checkbox(&mut self.settings.show_timings, "Show measured times");
+                if cfg!(target_arch = "wasm32") {
+                    ui.checkbox(&mut self.settings.read_aloud, "Read aloud")
+                        .hint("Speaks each control as it gains focus or changes");
+                }
                 ui.separator();
                 if ui.button("Zoom in  (Ctrl +)").clicked() {
                     self.set_zoom(self.settings.ui_zoom + 0.1);
