@@ -8,6 +8,7 @@ mod colour;
 mod common;
 mod illumination;
 mod input;
+mod keyboard;
 mod lessons;
 mod links;
 mod narrow;
