@@ -100,6 +100,10 @@ pub struct Settings {
     /// What Edit → Copy link puts before the `#`: on the desktop [`DESKTOP_LINK_BASE`] unless
     /// the teacher gives the address of the web version; on the web, the page's own address.
     pub link_base: String,
+    /// Whether the web version speaks what gains focus or changes (egui's screen reader,
+    /// through the browser's speech synthesis); the desktop has AccessKit and the system's
+    /// own screen reader instead.
+    pub read_aloud: bool,
 }
 
 /// The desktop's link address: `rasterlab:#v1/lines/…` opens with `rasterlab open` (or as the
@@ -116,6 +120,7 @@ impl Default for Settings {
             show_timings: true,
             welcomed: false,
             link_base: DESKTOP_LINK_BASE.to_owned(),
+            read_aloud: false,
         }
     }
 }
@@ -648,7 +653,11 @@ impl RasterlabApp {
     }
 
     fn apply_settings(&mut self, ctx: &Context) {
-        ctx.options_mut(|o| o.zoom_with_keyboard = false);
+        let read_aloud = cfg!(target_arch = "wasm32") && self.settings.read_aloud;
+        ctx.options_mut(|o| {
+            o.zoom_with_keyboard = false;
+            o.screen_reader = read_aloud;
+        });
         // Once a finger has touched the screen, every control is large enough for one, in
         // both themes' styles.
         if !self.touch_sized && ctx.input(|i| i.has_touch_screen()) {
@@ -706,7 +715,10 @@ impl RasterlabApp {
     }
 
     fn shortcuts(&mut self, ctx: &Context) {
-        let typing = ctx.egui_wants_keyboard_input();
+        // A focused canvas takes only the arrows (it moves its handles with them): the other
+        // single keys act as if nothing had focus.
+        let canvas = widgets::handles::canvas_focused(ctx);
+        let typing = ctx.egui_wants_keyboard_input() && !canvas;
         let consume = |s: &KeyboardShortcut| ctx.input_mut(|i| i.consume_shortcut(s));
         if !typing {
             if consume(&REDO) || consume(&REDO_Y) {
@@ -753,7 +765,8 @@ impl RasterlabApp {
             }
         }
         for key in STEP_KEYS {
-            if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+            let arrow = matches!(key, Key::ArrowLeft | Key::ArrowRight);
+            if !(canvas && arrow) && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
                 self.lesson().step_key(key);
             }
         }
@@ -853,6 +866,10 @@ impl RasterlabApp {
                 );
                 ui.checkbox(&mut self.settings.dark, "Dark theme");
                 ui.checkbox(&mut self.settings.show_timings, "Show measured times");
+                if cfg!(target_arch = "wasm32") {
+                    ui.checkbox(&mut self.settings.read_aloud, "Read aloud")
+                        .hint("Speaks each control as it gains focus or changes");
+                }
                 ui.separator();
                 if ui.button("Zoom in  (Ctrl +)").clicked() {
                     self.set_zoom(self.settings.ui_zoom + 0.1);
@@ -1091,6 +1108,16 @@ impl RasterlabApp {
                         (lesson_keys.as_str(), lesson_what.as_str()),
                         ("Mouse wheel", "zoom the canvas"),
                         ("Drag", "move an endpoint, or pan the canvas"),
+                        ("Tab", "reach the canvas (and every control)"),
+                        (
+                            "N, Shift+N",
+                            "on the canvas: pick the next / previous handle",
+                        ),
+                        (
+                            "Arrows, Shift+arrows",
+                            "on the canvas: move the handle by 1 / 10",
+                        ),
+                        ("Esc", "leave the canvas: the arrows step again"),
                         ("F1", "this list"),
                     ];
                     for (key, what) in keys {
