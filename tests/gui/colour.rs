@@ -2,7 +2,7 @@
 
 use crate::common::harness_at;
 use egui::Vec2;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use rasterlab::lessons::registry::LessonId;
 
 const COLOUR: LessonId = LessonId::Colour;
@@ -53,6 +53,39 @@ fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
                 window.contains_rect(rect),
                 "{caption} at {rect:?} is inside the window at {size:?}"
             );
+        }
+    }
+}
+
+/// On a phone the diagram is a third of a desktop's, and its wavelengths and axis numbers
+/// were drawn over one another: now none covers another, and each stays on the canvas.
+#[test]
+fn the_chromaticity_diagram_text_does_not_overlap_on_a_phone() {
+    let harness = harness_at(COLOUR, Vec2::new(390.0, 844.0));
+    let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
+    let text: Vec<(String, egui::Rect)> = harness
+        .query_all_by_role(egui::Role::Label)
+        .filter_map(|n| {
+            let node = n.accesskit_node();
+            Some((node.label().or(node.value())?, n.rect()))
+        })
+        .filter(|(label, rect)| {
+            let number = label.ends_with(" nm") || label.starts_with("0.");
+            number && diagram.expand(40.0).contains(rect.center())
+        })
+        .collect();
+    let wavelengths = text.iter().filter(|(label, _)| label.ends_with(" nm"));
+    assert!(
+        wavelengths.count() >= 4,
+        "some wavelengths are kept: {text:?}"
+    );
+    for (i, (a, ra)) in text.iter().enumerate() {
+        assert!(
+            diagram.contains_rect(*ra),
+            "{a} at {ra:?} is inside {diagram:?}"
+        );
+        for (b, rb) in &text[i + 1..] {
+            assert!(!ra.intersects(*rb), "{a} at {ra:?} covers {b} at {rb:?}");
         }
     }
 }

@@ -406,29 +406,52 @@ impl ColourUi {
         {
             area.paint(ui, texture);
         }
-        let text = ui.visuals().text_color();
-        let mut placed = Vec::new();
-        for (nm, xy) in locus_labels() {
-            // Outward from the white point, so labels sit outside the locus.
-            let out = (xy - D65_XY).normalize_or_zero();
-            let at = area.screen_from_pixmap(view.canvas_from_xy(xy + 0.035 * out));
-            let align = egui::Align2([
-                if out.x < 0.0 {
-                    egui::Align::Max
-                } else {
-                    egui::Align::Min
-                },
-                egui::Align::Center,
-            ]);
-            let at = at + Vec2::new(if out.x < 0.0 { -6.0 } else { 6.0 }, 0.0);
-            let galley = diagram_galley(ui, &num::kept(nm, 0), WAVELENGTH_FONT);
-            let rect = align.anchor_size(at, galley.size());
-            paint_diagram_text(ui, rect, galley);
-            placed.push(rect);
-        }
-        axis_numbers_ui(ui, &area, &view, &mut placed);
-        if let Some(xy) = report.xy {
-            area.label(ui, view.canvas_from_xy(xy), "current", text);
+        let locus = locus_labels();
+        // A phone's diagram is a third of a desktop's: smaller wavelengths let more of them fit.
+        let font = if env.narrow {
+            AXIS_FONT
+        } else {
+            WAVELENGTH_FONT
+        };
+        let wavelengths: Vec<DiagramText> = locus
+            .iter()
+            .map(|&(nm, xy)| wavelength_label(ui, &area, &view, (nm, xy), font))
+            .collect();
+        let (mut row, mut column) = axis_numbers(ui, &area, &view);
+        if env.narrow {
+            // The current point's label and the axis numbers first: they say where things are.
+            let mut placed: Vec<egui::Rect> = Vec::new();
+            if let Some(xy) = report.xy {
+                let at = area.screen_from_pixmap(view.canvas_from_xy(xy)) + Vec2::new(6.0, -6.0);
+                let galley = diagram_galley(ui, "current", WAVELENGTH_FONT);
+                let rect = egui::Align2::LEFT_BOTTOM.anchor_size(at, galley.size());
+                paint_diagram_text(ui, rect, galley);
+                placed.push(rect);
+            }
+            placed.extend(row.iter().chain(&column).map(|n| n.rect));
+            let nm = locus.iter().map(|&(nm, _)| nm);
+            let kept = thinned(&wavelengths, nm, &mut placed, area.rect);
+            for (i, (label, keep)) in wavelengths.into_iter().zip(kept).enumerate() {
+                if keep {
+                    label.ui(ui, &area, i);
+                }
+            }
+            for (i, number) in row.into_iter().chain(column).enumerate() {
+                number.ui(ui, &area, i);
+            }
+        } else {
+            let mut placed: Vec<egui::Rect> = wavelengths.iter().map(|l| l.rect).collect();
+            for (i, label) in wavelengths.into_iter().enumerate() {
+                label.ui(ui, &area, i);
+            }
+            make_room(&mut placed, &mut row, &mut column);
+            for (i, number) in row.into_iter().chain(column).enumerate() {
+                number.ui(ui, &area, i);
+            }
+            if let Some(xy) = report.xy {
+                let text = ui.visuals().text_color();
+                area.label(ui, view.canvas_from_xy(xy), "current", text);
+            }
         }
         area.describe(&format!(
             "chromaticity diagram, current colour at {}",
@@ -712,17 +735,80 @@ fn paint_diagram_text(ui: &egui::Ui, rect: egui::Rect, galley: Arc<egui::Galley>
     ui.painter().galley(rect.min, galley, color);
 }
 
-/// The numbers on the diagram's axes, in screen space: x every 0.1 below y = 0, each moved down
-/// past any text already `placed` it would cover (the wavelengths crowd the lower left), and y
-/// every 0.1 from 0.1 in one column right of x = 0.8, moved right as a whole past the
-/// wavelengths there (the left edge is where 480–520 nm sit). Each number is a label for screen
-/// readers and tests. On a canvas too small for every number, every other one.
-fn axis_numbers_ui(
+/// A piece of the diagram's text, in screen space: a wavelength or an axis number, each a label
+/// for screen readers and tests.
+struct DiagramText {
+    text: String,
+    rect: egui::Rect,
+    galley: Arc<egui::Galley>,
+}
+
+impl DiagramText {
+    /// Paints it and gives it its label; `i` tells apart numbers that read the same.
+    fn ui(self, ui: &egui::Ui, area: &CanvasArea, i: usize) {
+        let id = area
+            .response
+            .id
+            .with(("diagram text", self.text.as_str(), i));
+        ui.interact(self.rect, id, egui::Sense::hover())
+            .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &self.text));
+        paint_diagram_text(ui, self.rect, self.galley);
+    }
+}
+
+/// The label of the locus at `nm`, `font` points high, outward from the white point, so it sits outside the locus.
+fn wavelength_label(
     ui: &egui::Ui,
     area: &CanvasArea,
     view: &ChromaticityView,
+    (nm, xy): (f64, DVec2),
+    font: f32,
+) -> DiagramText {
+    let out = (xy - D65_XY).normalize_or_zero();
+    let at = area.screen_from_pixmap(view.canvas_from_xy(xy + 0.035 * out));
+    let (align, nudge) = if out.x < 0.0 {
+        (egui::Align::Max, -6.0)
+    } else {
+        (egui::Align::Min, 6.0)
+    };
+    let text = format!("{} nm", num::kept(nm, 0));
+    let galley = diagram_galley(ui, &num::kept(nm, 0), font);
+    let rect = egui::Align2([align, egui::Align::Center])
+        .anchor_size(at + Vec2::new(nudge, 0.0), galley.size());
+    DiagramText { text, rect, galley }
+}
+
+/// Which of `labels` (at wavelengths `nm`) a narrow diagram keeps: every 20 nm first, then the
+/// 10 nm between them, each only where it covers nothing `placed` and stays on the canvas
+/// `bounds` (its tick stays either way). Spacing by the measured text, not by a count, keeps
+/// as many as fit.
+fn thinned(
+    labels: &[DiagramText],
+    nm: impl Iterator<Item = f64>,
     placed: &mut Vec<egui::Rect>,
-) {
+    bounds: egui::Rect,
+) -> Vec<bool> {
+    let mut order: Vec<(bool, usize)> = nm.map(|nm| nm % 20.0 != 0.0).zip(0..).collect();
+    order.sort();
+    let mut kept = vec![false; labels.len()];
+    for (_, i) in order {
+        let rect = labels[i].rect;
+        if bounds.contains_rect(rect) && !placed.iter().any(|r| r.intersects(rect)) {
+            placed.push(rect);
+            kept[i] = true;
+        }
+    }
+    kept
+}
+
+/// The numbers on the diagram's axes, in screen space: x every 0.1 below y = 0 (the `row`),
+/// and y every 0.1 from 0.1 in one `column` right of x = 0.8. On a canvas too small for every
+/// number, every other one.
+fn axis_numbers(
+    ui: &egui::Ui,
+    area: &CanvasArea,
+    view: &ChromaticityView,
+) -> (Vec<DiagramText>, Vec<DiagramText>) {
     let widest = diagram_galley(ui, "0.0", AXIS_FONT).size();
     let spacing = 0.1 * view.scale as f32 / area.pixels_per_point;
     let every = if spacing >= widest.x + 4.0 { 1 } else { 2 };
@@ -730,41 +816,47 @@ fn axis_numbers_ui(
         let text = num::kept(f64::from(i) / 10.0, 1);
         let galley = diagram_galley(ui, &text, AXIS_FONT);
         let at = area.screen_from_pixmap(view.canvas_from_xy(xy)) + 4.0 * outward;
-        (text, align.anchor_size(at, galley.size()), galley)
+        let rect = align.anchor_size(at, galley.size());
+        DiagramText { text, rect, galley }
     };
-    let mut numbers = Vec::new();
-    for i in (0..=8).step_by(every) {
-        let down = Vec2::new(0.0, 1.0);
-        let xy = DVec2::new(f64::from(i) / 10.0, 0.0);
-        let (text, mut rect, galley) = number(i, xy, egui::Align2::CENTER_TOP, down);
-        while let Some(other) = placed.iter().find(|r| r.intersects(rect)) {
-            rect = rect.translate(down * (other.bottom() - rect.top() + 1.0));
-        }
-        placed.push(rect);
-        numbers.push((text, rect, galley));
-    }
-    let right = Vec2::new(1.0, 0.0);
-    let column: Vec<_> = (1..=9)
+    let row = (0..=8)
+        .step_by(every)
+        .map(|i| {
+            let xy = DVec2::new(f64::from(i) / 10.0, 0.0);
+            number(i, xy, egui::Align2::CENTER_TOP, Vec2::new(0.0, 1.0))
+        })
+        .collect();
+    let column = (1..=9)
         .step_by(every)
         .map(|i| {
             let xy = DVec2::new(ChromaticityView::XY_MAX.x, f64::from(i) / 10.0);
-            number(i, xy, egui::Align2::LEFT_CENTER, right)
+            number(i, xy, egui::Align2::LEFT_CENTER, Vec2::new(1.0, 0.0))
         })
         .collect();
+    (row, column)
+}
+
+/// Moves the axis numbers past the text already `placed`, as a wide diagram has room to: each
+/// x number down past what it would cover (the wavelengths crowd the lower left), and the y
+/// column right as a whole past the wavelengths there (the left edge is where 480–520 nm sit).
+fn make_room(placed: &mut Vec<egui::Rect>, row: &mut [DiagramText], column: &mut [DiagramText]) {
+    let down = Vec2::new(0.0, 1.0);
+    for number in row.iter_mut() {
+        while let Some(other) = placed.iter().find(|r| r.intersects(number.rect)) {
+            number.rect = number
+                .rect
+                .translate(down * (other.bottom() - number.rect.top() + 1.0));
+        }
+        placed.push(number.rect);
+    }
     let shift = column
         .iter()
-        .flat_map(|(_, rect, _)| placed.iter().filter(|r| r.intersects(*rect)))
+        .flat_map(|n| placed.iter().filter(|r| r.intersects(n.rect)))
         .map(|other| other.right() + 1.0)
         .fold(f32::NEG_INFINITY, f32::max)
-        - column.first().map_or(0.0, |(_, rect, _)| rect.left());
-    for (text, rect, galley) in column {
-        numbers.push((text, rect.translate(right * shift.max(0.0)), galley));
-    }
-    for (i, (text, rect, galley)) in numbers.into_iter().enumerate() {
-        paint_diagram_text(ui, rect, galley);
-        let id = area.response.id.with(("axis number", text.as_str(), i));
-        ui.interact(rect, id, egui::Sense::hover())
-            .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &text));
+        - column.first().map_or(0.0, |n| n.rect.left());
+    for number in column {
+        number.rect = number.rect.translate(Vec2::new(shift.max(0.0), 0.0));
     }
 }
 
@@ -832,7 +924,13 @@ impl Lesson for ColourUi {
             let plot_height = (available.y * 0.28).max(120.0);
             ui.horizontal_top(|ui| {
                 let report = self.report();
-                swatch_ui(ui, report.srgb8, plot_height);
+                // On a phone a swatch as high as the plot would leave the plot no width.
+                let swatch = if env.narrow {
+                    plot_height.min(0.25 * available.x)
+                } else {
+                    plot_height
+                };
+                swatch_ui(ui, report.srgb8, swatch);
                 ui.vertical(|ui| {
                     ui.set_width(ui.available_width());
                     self.spectrum_plot_ui(ui, plot_height);
