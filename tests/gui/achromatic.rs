@@ -177,3 +177,58 @@ fn every_halftoning_result_fits_the_width_and_can_be_scrolled_to() {
         );
     }
 }
+
+/// On a phone each ramp's caption sat beside its band in a column too narrow for it, and the
+/// band's own label ran out of the band into it: now the bands are the page's width, their
+/// labels fit them, and the captions are under the ramps, one after another, the page
+/// scrolling to each.
+#[test]
+fn the_ramp_captions_are_apart_and_can_be_scrolled_to_on_a_phone() {
+    let mut harness = harness_at(ACHROMATIC, Vec2::new(390.0, 844.0));
+    let starts = [
+        "Uncorrected: V = x",
+        "Corrected: V = (x/K)",
+        "sRGB: the display",
+    ];
+    for start in starts {
+        harness.get_by_label_contains(start).scroll_to_me();
+        harness.run();
+        let page = harness.state().layout.expect("a frame was laid out").canvas;
+        let rect = harness.get_by_label_contains(start).rect();
+        assert!(
+            page.contains_rect(rect),
+            "{start}… at {rect:?} is in {page:?}"
+        );
+        let ramps = harness
+            .get_by_label_contains("gradient ramps at gamma")
+            .rect();
+        assert!(
+            !rect.intersects(ramps),
+            "{start}… at {rect:?} is off the ramps"
+        );
+    }
+    // The canvas writes each band's label in 15-point text, 6 points right of 8 pixels in.
+    let ramps = harness
+        .get_by_label_contains("gradient ramps at gamma")
+        .rect();
+    for ramp in rasterlab::achromatic::gamma::Ramp::ALL {
+        let font = egui::FontId::proportional(15.0);
+        let width = harness.ctx.fonts_mut(|f| {
+            let galley = f.layout_no_wrap(ramp.name().to_owned(), font, egui::Color32::BLACK);
+            galley.size().x
+        });
+        assert!(
+            14.0 + width <= ramps.width(),
+            "{} fits {ramps:?}",
+            ramp.name()
+        );
+    }
+    let rect = |start: &str| harness.get_by_label_contains(start).rect();
+    for pair in starts.windows(2) {
+        let (above, below) = (rect(pair[0]), rect(pair[1]));
+        assert!(
+            above.bottom() <= below.top(),
+            "{above:?} ends above {below:?}"
+        );
+    }
+}

@@ -77,6 +77,11 @@ const BUILT_IN_SIZE: (u32, u32) = (256, 192);
 
 /// What the ladder canvas is rendered from.
 type LadderKey = (Levels, u32, u32, CanvasStyle);
+/// The height of each plot on a narrow screen's Levels page, which scrolls, in points.
+const NARROW_PLOT_HEIGHT: f32 = 200.0;
+/// The height of the ramps canvas there: a band a little taller than a finger is wide.
+const NARROW_RAMPS_HEIGHT: f32 = 210.0;
+
 /// What the ramps canvas is rendered from: γ, K, size, style.
 type RampsKey = (f64, f64, u32, u32, CanvasStyle);
 /// What the pattern table is rendered from: n, dot size, style.
@@ -580,65 +585,97 @@ impl AchromaticUi {
             cell_text(levels.i0()),
             num::kept(levels.ratio(), 4)
         ));
+        if env.narrow {
+            // Side by side, the gamma plot's legend lay over the ladder plot, and beside the
+            // ramps their captions ran into each other: one under another, and the page scrolls.
+            self.ladder_plot_ui(ui, &levels, NARROW_PLOT_HEIGHT);
+            self.gamma_plot_ui(ui, NARROW_PLOT_HEIGHT, egui_plot::Corner::LeftTop);
+            ui.label(RichText::new("Ramps: the same request, three ways to the screen").strong());
+            self.ramps_ui(ui, env, Vec2::new(width, NARROW_RAMPS_HEIGHT), None);
+            return;
+        }
         let plot_height = (ui.available_height() - 150.0) / 2.0;
         ui.columns(2, |columns| {
-            let ladder_points: Vec<[f64; 2]> = levels
-                .ladder()
-                .iter()
-                .enumerate()
-                .map(|(j, i)| [j as f64, i.log10()])
-                .collect();
-            Plot::new("ladder-plot")
-                .height(plot_height.max(120.0))
-                .x_axis_label("level j")
-                .y_axis_label("log₁₀ I")
-                .allow_scroll(false)
-                .show(&mut columns[0], |plot| {
-                    plot.line(Line::new(
-                        "log₁₀(I0·r^j)",
-                        PlotPoints::from(ladder_points.clone()),
-                    ));
-                    plot.add(
-                        Points::new("levels", ladder_points)
-                            .radius(2.5)
-                            .color(Color32::from_rgb(0x00, 0x72, 0xb2)),
-                    );
-                });
-            let (k_crt, gamma) = (self.lesson.k_crt, self.lesson.gamma);
-            let samples = |f: &dyn Fn(f64) -> f64| -> Vec<[f64; 2]> {
-                (0..=100)
-                    .map(|i| f64::from(i) / 100.0)
-                    .map(|x| [x, f(x)])
-                    .collect()
-            };
-            Plot::new("gamma-plot")
-                .height(plot_height.max(120.0))
-                .x_axis_label("V (or encoded value)")
-                .y_axis_label("I")
-                .allow_scroll(false)
-                .legend(egui_plot::Legend::default())
-                .show(&mut columns[1], |plot| {
-                    plot.line(Line::new(
-                        "CRT: I = K·V^γ",
-                        PlotPoints::from(samples(&|v| crt_intensity(v, k_crt, gamma))),
-                    ));
-                    plot.line(Line::new(
-                        "correction: V = (I/K)^(1/γ)",
-                        PlotPoints::from(samples(&|i| voltage(i, k_crt, gamma))),
-                    ));
-                    plot.line(Line::new(
-                        "sRGB decode",
-                        PlotPoints::from(samples(&crate::colour::rgb::srgb_decode)),
-                    ));
-                });
+            self.ladder_plot_ui(&mut columns[0], &levels, plot_height.max(120.0));
+            self.gamma_plot_ui(
+                &mut columns[1],
+                plot_height.max(120.0),
+                egui_plot::Corner::RightTop,
+            );
         });
         ui.label(RichText::new("Ramps: the same request, three ways to the screen").strong());
         // The ramps on the left, each band's caption beside it on the right.
         let captions_width = (0.38 * width).clamp(160.0, 420.0);
-        let area = CanvasArea::allocate(
-            ui,
-            Vec2::new(width - captions_width - 8.0, ui.available_height()),
-        );
+        let size = Vec2::new(width - captions_width - 8.0, ui.available_height());
+        self.ramps_ui(ui, env, size, Some(captions_width));
+    }
+
+    fn ladder_plot_ui(&self, ui: &mut egui::Ui, levels: &Levels, height: f32) {
+        let ladder_points: Vec<[f64; 2]> = levels
+            .ladder()
+            .iter()
+            .enumerate()
+            .map(|(j, i)| [j as f64, i.log10()])
+            .collect();
+        Plot::new("ladder-plot")
+            .height(height)
+            .x_axis_label("level j")
+            .y_axis_label("log₁₀ I")
+            .allow_scroll(false)
+            .show(ui, |plot| {
+                plot.line(Line::new(
+                    "log₁₀(I0·r^j)",
+                    PlotPoints::from(ladder_points.clone()),
+                ));
+                plot.add(
+                    Points::new("levels", ladder_points)
+                        .radius(2.5)
+                        .color(Color32::from_rgb(0x00, 0x72, 0xb2)),
+                );
+            });
+    }
+
+    /// The CRT's curve, its correction and sRGB's, with the legend in `corner`.
+    fn gamma_plot_ui(&self, ui: &mut egui::Ui, height: f32, corner: egui_plot::Corner) {
+        let (k_crt, gamma) = (self.lesson.k_crt, self.lesson.gamma);
+        let samples = |f: &dyn Fn(f64) -> f64| -> Vec<[f64; 2]> {
+            (0..=100)
+                .map(|i| f64::from(i) / 100.0)
+                .map(|x| [x, f(x)])
+                .collect()
+        };
+        Plot::new("gamma-plot")
+            .height(height)
+            .x_axis_label("V (or encoded value)")
+            .y_axis_label("I")
+            .allow_scroll(false)
+            .legend(egui_plot::Legend::default().position(corner))
+            .show(ui, |plot| {
+                plot.line(Line::new(
+                    "CRT: I = K·V^γ",
+                    PlotPoints::from(samples(&|v| crt_intensity(v, k_crt, gamma))),
+                ));
+                plot.line(Line::new(
+                    "correction: V = (I/K)^(1/γ)",
+                    PlotPoints::from(samples(&|i| voltage(i, k_crt, gamma))),
+                ));
+                plot.line(Line::new(
+                    "sRGB decode",
+                    PlotPoints::from(samples(&crate::colour::rgb::srgb_decode)),
+                ));
+            });
+    }
+
+    /// The ramps canvas of `size` and each band's caption: in a column `captions_width` wide
+    /// beside its band, or, without one, all under the canvas.
+    fn ramps_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        env: &LessonEnv,
+        size: Vec2,
+        captions_width: Option<f32>,
+    ) {
+        let area = CanvasArea::allocate(ui, size);
         let (w, h) = area.pixel_size();
         let key = (self.lesson.gamma, self.lesson.k_crt, w, h, env.style);
         if let Some(texture) = self.ramps_preview.texture(ui.ctx(), &key, render_ramps) {
@@ -656,6 +693,9 @@ impl AchromaticUi {
                 ramp.name(),
                 ui.visuals().text_color(),
             );
+            let Some(captions_width) = captions_width else {
+                continue;
+            };
             let beside = egui::Rect::from_min_max(
                 egui::pos2(
                     area.rect.right() + 8.0,
@@ -674,6 +714,12 @@ impl AchromaticUi {
                     ui.add(egui::Label::new(caption).wrap());
                 },
             );
+        }
+        if captions_width.is_none() {
+            for ramp in Ramp::ALL {
+                let caption = ramp_caption(ramp, self.lesson.gamma, self.lesson.k_crt);
+                ui.add(egui::Label::new(caption).wrap());
+            }
         }
         area.describe(&format!(
             "gradient ramps at gamma {}: uncorrected, corrected, sRGB",
@@ -892,6 +938,11 @@ impl Lesson for AchromaticUi {
         self.open_arrived(ui.ctx());
         self.update_job(&ui.ctx().clone());
         egui::CentralPanel::default().show(ui, |ui| match self.page {
+            Page::Levels if env.narrow => {
+                egui::ScrollArea::vertical()
+                    .id_salt("levels-page")
+                    .show(ui, |ui| self.levels_page_ui(ui, env));
+            }
             Page::Levels => self.levels_page_ui(ui, env),
             Page::Halftoning => {
                 egui::ScrollArea::vertical()
