@@ -118,3 +118,54 @@ fn controls_are_large_enough_for_a_finger_once_the_screen_reports_touch() {
     assert_eq!(steps.len(), 2);
     assert!(steps.iter().all(|&h| h >= 44.0), "{steps:?}");
 }
+
+/// A touch that starts and ends at `pos`, as a phone reports a tap.
+fn touch_at(harness: &mut Harness<'static, RasterlabApp>, pos: Pos2) {
+    let touch = |phase| egui::Event::Touch {
+        device_id: egui::TouchDeviceId(1),
+        id: egui::TouchId(1),
+        phase,
+        pos,
+        force: None,
+    };
+    harness.event(touch(egui::TouchPhase::Start));
+    harness.event(touch(egui::TouchPhase::End));
+}
+
+/// Whether a lesson is still rendering a preview in the background.
+fn busy(app: &RasterlabApp) -> bool {
+    match app.current {
+        LessonId::Illumination => {
+            app.illumination.rendering() || app.illumination.shown_render().is_none()
+        }
+        LessonId::Shading => app.shading.rendering() || app.shading.shown() < 3,
+        _ => false,
+    }
+}
+
+/// Every lesson as a phone shows it once the screen reports touch, named `narrow_<lesson id>`;
+/// Lines and Colour also with the controls sheet open, `narrow_<lesson id>_controls`.
+#[test]
+fn snapshots_of_every_lesson_on_a_phone() {
+    let mut failures = Vec::new();
+    for lesson in LessonId::ALL {
+        let mut harness = phone(lesson);
+        // egui makes no pointer events of a touch, so this presses nothing wherever it lands.
+        touch_at(&mut harness, (PHONE / 2.0).to_pos2());
+        crate::common::settle(&mut harness, busy);
+        let name = format!("narrow_{}", lesson.id());
+        if let Err(e) = harness.try_snapshot(&name) {
+            failures.push(e.to_string());
+        }
+        if matches!(lesson, LessonId::Lines | LessonId::Colour) {
+            tap(&mut harness, "▴  Controls and explanations");
+            // A finger lifted leaves no pointer behind to hover what the sheet opened under it.
+            harness.event(egui::Event::PointerGone);
+            crate::common::settle(&mut harness, busy);
+            if let Err(e) = harness.try_snapshot(format!("{name}_controls")) {
+                failures.push(e.to_string());
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
