@@ -391,3 +391,26 @@ fn presentation_mode_never_shrinks_the_canvas_and_gives_back_the_panels_as_they_
         assert_eq!(grid_pixels(&harness), normal, "at {size:?}");
     }
 }
+
+#[test]
+fn a_fitted_view_fits_again_when_the_canvas_changes_size_and_a_panned_one_stays() {
+    let mut harness = harness_of_size(Vec2::new(1280.0, 820.0));
+    harness.run();
+    let wide = harness.state().lines.view;
+    harness.set_size(Vec2::new(900.0, 820.0));
+    harness.run();
+    harness.run();
+    let narrower = harness.state().lines.view;
+    assert!(
+        narrower.cell < wide.cell,
+        "fitted again: {wide:?} then {narrower:?}"
+    );
+    // A pan is the student's own view: another size keeps it.
+    harness.get_by_label("Go to current pixel").click();
+    harness.run();
+    let chosen = harness.state().lines.view;
+    harness.set_size(Vec2::new(1280.0, 820.0));
+    harness.run();
+    harness.run();
+    assert_eq!(harness.state().lines.view, chosen);
+}

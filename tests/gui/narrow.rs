@@ -106,7 +106,7 @@ fn controls_are_large_enough_for_a_finger_once_the_screen_reports_touch() {
     harness.event(touch(egui::TouchPhase::Start));
     harness.event(touch(egui::TouchPhase::End));
     let _ = harness.try_run();
-    for label in ["Quiz mode", "Fit line", "▾  Hide the controls"] {
+    for label in ["Quiz mode", "Fit", "▾  Hide the controls"] {
         let height = harness.get_by_label(label).rect().height();
         assert!(height >= 44.0, "{label}: {height}");
     }

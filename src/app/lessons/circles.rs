@@ -63,6 +63,10 @@ pub struct CirclesUi {
     /// Which part of the grid is shown.
     pub view: GridView,
     fit_pending: bool,
+    /// The view Fit last made and the canvas size it was made for: while the view is still
+    /// that one, a new canvas size (a window resized, a phone turned, a panel opened) fits it
+    /// again.
+    fitted: Option<(GridView, DVec2)>,
     /// The trace of the current setup: the `f32` variant costs a run of the octant to build.
     trace: Option<(CircleSetup, CircleTrace)>,
     /// Every variant's trace of a circle, for the side-by-side comparison: the last finished.
@@ -97,6 +101,7 @@ impl CirclesUi {
         };
         CirclesUi {
             fit_pending,
+            fitted: None,
             trace: None,
             variants: None,
             compare_job: None,
@@ -296,6 +301,7 @@ impl CirclesUi {
                 cell: 24.0,
             };
         }
+        self.fitted = Some((self.view, size));
     }
 
     /// Applies a new centre or radius, keeping the last good circle and saying why on error.
@@ -711,7 +717,10 @@ impl Lesson for CirclesUi {
                 None => {}
             }
             let mut grid = PixelGrid::allocate(ui, &self.view);
-            if std::mem::take(&mut self.fit_pending) {
+            let resized = self
+                .fitted
+                .is_some_and(|(view, size)| view == self.view && size != grid.size());
+            if std::mem::take(&mut self.fit_pending) || resized {
                 self.fit_view(grid.size());
             }
             let (center, rim) = (self.lesson.center, self.rim());

@@ -61,6 +61,10 @@ pub struct LinesUi {
     pub view: GridView,
     /// Whether the view still has to be fitted to the line once the canvas size is known.
     fit_pending: bool,
+    /// The view Fit last made and the canvas size it was made for: while the view is still
+    /// that one, a new canvas size (a window resized, a phone turned, a panel opened) fits it
+    /// again.
+    fitted: Option<(GridView, DVec2)>,
     history: History<LineSetup>,
     /// The canvas texture.
     pub preview: Preview<LineCanvas>,
@@ -93,6 +97,7 @@ impl LinesUi {
         };
         LinesUi {
             fit_pending,
+            fitted: None,
             history: History::new(lesson.setup()),
             followed_position: lesson.stepper.position,
             followed_ends: (lesson.from, lesson.to),
@@ -150,6 +155,7 @@ impl LinesUi {
 
     fn fit_view(&mut self, size: DVec2) {
         self.view = GridView::fit(self.lesson.from, self.lesson.to, size);
+        self.fitted = Some((self.view, size));
     }
 
     fn endpoints_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
@@ -466,7 +472,10 @@ impl Lesson for LinesUi {
                 None => {}
             }
             let mut grid = PixelGrid::allocate(ui, &self.view);
-            if std::mem::take(&mut self.fit_pending) {
+            let resized = self
+                .fitted
+                .is_some_and(|(view, size)| view == self.view && size != grid.size());
+            if std::mem::take(&mut self.fit_pending) || resized {
                 self.fit_view(grid.size());
             }
             let handles = [self.lesson.from, self.lesson.to];

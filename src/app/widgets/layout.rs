@@ -21,7 +21,8 @@ pub enum ViewRequest {
 /// at most 40 % of the canvas area's height, so the figure above keeps the rest when the
 /// controls sheet shortens the area. It opens at 36 % of it, or 28 % when the UI is enlarged
 /// (presentation mode, Ctrl +): larger text makes every bar around the figure taller, and the
-/// figure must not come out smaller on the projector than on the laptop.
+/// figure must not come out smaller on the projector than on the laptop. On a narrow screen
+/// the listing and the table take turns at the full width, one tap apart.
 pub fn bottom_split_ui<T>(
     ui: &mut egui::Ui,
     id: &'static str,
@@ -30,11 +31,8 @@ pub fn bottom_split_ui<T>(
     table: impl FnOnce(&mut T, &mut egui::Ui),
 ) {
     let height = ui.available_height();
-    let most = if crate::app::lessons::narrow(ui.ctx()) {
-        height * 0.4
-    } else {
-        height
-    };
+    let narrow = crate::app::lessons::narrow(ui.ctx());
+    let most = if narrow { height * 0.4 } else { height };
     let share = if ui.ctx().zoom_factor() > 1.0 {
         0.28
     } else {
@@ -45,6 +43,21 @@ pub fn bottom_split_ui<T>(
         .default_size(height * share)
         .size_range(20.0..=most.max(20.0))
         .show(ui, |ui| {
+            if narrow {
+                let key = egui::Id::unique((id, "shows-the-table"));
+                let mut table_shown = ui.data(|d| d.get_temp(key)).unwrap_or(false);
+                ui.horizontal(|ui| {
+                    ui.selectable_value(&mut table_shown, false, "The notes' code");
+                    ui.selectable_value(&mut table_shown, true, "Step table");
+                });
+                ui.data_mut(|d| d.insert_temp(key, table_shown));
+                if table_shown {
+                    table(lesson, ui);
+                } else {
+                    listing(lesson, ui);
+                }
+                return;
+            }
             let size = ui.available_size();
             ui.horizontal_top(|ui| {
                 let layout = egui::Layout::top_down(egui::Align::Min);
@@ -65,11 +78,25 @@ pub fn view_toolbar_ui(
     fit_label: &str,
 ) -> Option<ViewRequest> {
     let mut request = None;
-    ui.horizontal(|ui| {
-        if ui.button(fit_label).clicked() {
+    // On a phone the buttons say less, so that the row fits; wrapped, the readout goes under
+    // them whole rather than off the edge.
+    let narrow = crate::app::lessons::narrow(ui.ctx());
+    let (fit, current) = if narrow {
+        ("Fit", "Current pixel")
+    } else {
+        (fit_label, "Go to current pixel")
+    };
+    ui.horizontal_wrapped(|ui| {
+        let button = ui.button(fit);
+        let button = if narrow {
+            button.hint(fit_label)
+        } else {
+            button
+        };
+        if button.clicked() {
             request = Some(ViewRequest::Fit);
         }
-        if ui.button("Go to current pixel").clicked() {
+        if ui.button(current).clicked() {
             request = Some(ViewRequest::GoToCurrent);
         }
         let (low, high) = (*GridView::CELL_RANGE.start(), *GridView::CELL_RANGE.end());
@@ -79,7 +106,8 @@ pub fn view_toolbar_ui(
         if ui.button("+").hint("Zoom in (or use the wheel)").clicked() {
             view.cell = (view.cell * 1.25).min(high);
         }
-        ui.label(format!("{:.0} pt per pixel", view.cell))
+        let readout = format!("{:.0} pt per pixel", view.cell);
+        ui.add(egui::Label::new(readout).wrap_mode(egui::TextWrapMode::Extend))
             .hint("The size of one pixel cell on screen; the wheel zooms");
     });
     request
