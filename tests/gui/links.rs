@@ -158,7 +158,8 @@ fn a_link_to_a_scene_far_past_the_work_budget_is_refused_and_nothing_runs_away()
     let mut harness = harness_at(LessonId::Illumination, SIZE);
     let before = harness.state().illumination.lesson.scene.clone();
     harness.state_mut().open_link(&link);
-    harness.run();
+    // The kept scene's render may still be waking the UI: a frame need not settle.
+    let _ = harness.try_run();
     let app = harness.state();
     let notice = app.notice.clone().expect("a notice");
     assert!(
@@ -204,7 +205,8 @@ fn a_notice_shows_at_most_200_characters_and_the_rest_on_hover() {
 #[test]
 fn resetting_a_lesson_cancels_the_render_under_way() {
     let mut harness = harness_at(LessonId::Illumination, SIZE);
-    harness.run();
+    // The first render may still be waking the UI: a frame need not settle.
+    let _ = harness.try_run();
     // Within the budget but far from quick: a million triangles.
     let mut scene = rasterlab::scene::preset("phong_sphere").expect("shipped");
     scene.objects.truncate(1);
