@@ -169,3 +169,22 @@ fn snapshots_of_every_lesson_on_a_phone() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+#[test]
+fn a_tablet_held_upright_is_laid_out_as_a_narrow_screen_once_it_reports_touch() {
+    let tablet = Vec2::new(820.0, 1180.0);
+    let mut harness = crate::common::harness_at(LessonId::Lines, tablet);
+    assert!(
+        harness.query_by_label("Lessons").is_some(),
+        "a mouse keeps the side panels"
+    );
+    touch_at(&mut harness, Pos2::new(-10.0, -10.0));
+    let _ = harness.try_run();
+    let canvas = layout(&harness).canvas;
+    assert!(canvas.width() >= tablet.x - 20.0, "{canvas:?}");
+    assert!(harness.query_by_label_contains("☰").is_some());
+    // Turned sideways it is wide enough for the side panels.
+    harness.set_size(Vec2::new(1180.0, 820.0));
+    let _ = harness.try_run();
+    assert!(harness.query_by_label("Lessons").is_some());
+}

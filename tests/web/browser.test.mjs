@@ -88,17 +88,61 @@ test("a link to step 3 of (0,0)→(8,3) shows the current pixel at (3,1)", async
 
 const PHONE = { width: 390, height: 844 };
 
-test("on a phone, three taps of Step show the current pixel at (3,1), as on the desktop", async () => {
-  const start = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=0/theme=dark");
-  const { page, errors } = await open(browser, server.base + start, PHONE, true);
-  // Step is the last of the four large buttons across the bottom (src/app/widgets/stepper.rs).
-  for (let i = 0; i < 3; i++) {
-    await page.touchscreen.tap(PHONE.width * 7 / 8, PHONE.height - 42);
+const TABLET = { width: 820, height: 1180 };
+
+for (const [device, viewport] of [["phone", PHONE], ["tablet held upright", TABLET]]) {
+  test(`on a ${device}, three taps of Step show the current pixel at (3,1), as on the desktop`, async () => {
+    const start = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=0/theme=dark");
+    const { page, errors } = await open(browser, server.base + start, viewport, true);
+    // A first tap: before the screen has reported touch, a tablet gets the desktop's layout.
+    await page.touchscreen.tap(viewport.width / 2, viewport.height / 3);
     await settle(page);
-  }
-  assertStep3(await pixels(browser, page));
+    // Step is the last of the four large buttons across the bottom (src/app/widgets/stepper.rs).
+    for (let i = 0; i < 3; i++) {
+      await page.touchscreen.tap(viewport.width * 7 / 8, viewport.height - 42);
+      await settle(page);
+    }
+    assertStep3(await pixels(browser, page));
+    assert.deepEqual(errors, []);
+    await page.close();
+  });
+}
+
+test("on a phone, one tap opens the controls over the lower half", async () => {
+  const { page, errors } = await open(browser, server.base + LINES_STEP_3, PHONE, true);
+  await page.touchscreen.tap(PHONE.width / 2, PHONE.height / 3);
+  await settle(page);
+  const row = (shot, y) => shot.data.slice(y * shot.width * 4, (y + 1) * shot.width * 4);
+  const y = Math.round(PHONE.height * 0.6);
+  const before = await pixels(browser, page);
+  assertStep3(before);
+  // The bar above the step buttons (src/app/lessons/mod.rs, show_narrow).
+  await page.touchscreen.tap(PHONE.width / 2, PHONE.height - 102);
+  await settle(page);
+  const after = await pixels(browser, page);
+  assert.notDeepEqual(row(after, y), row(before, y), "the sheet covers the row at 60 %");
   assert.deepEqual(errors, []);
   await page.close();
+});
+
+test("embed=on shows no menu bar", async () => {
+  // Where the menu bar's File is, a click opens its menu; embedded, the lesson list's heading
+  // is there, and nothing opens.
+  const changed = async (body) => {
+    const { page, errors } = await open(browser, server.base + link(body));
+    const before = await pixels(browser, page);
+    await page.mouse.click(24, 12);
+    await settle(page);
+    const after = await pixels(browser, page);
+    assert.deepEqual(errors, []);
+    await page.close();
+    return before.data.some((v, i) => v !== after.data[i]);
+  };
+  assert.ok(await changed("v1/lines/theme=dark"), "File opens its menu");
+  assert.ok(
+    !(await changed("v1/lines/theme=dark/embed=on/lessons=lines,circles")),
+    "embedded: nothing to open",
+  );
 });
 
 test("on a phone, every lesson draws with no error in the console", async () => {

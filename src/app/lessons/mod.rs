@@ -137,14 +137,22 @@ pub const CONTROLS_MIN: f32 = 260.0;
 /// The widest the controls panel gets, as a share of the width beside the navigator.
 pub const CONTROLS_SHARE: f32 = 0.38;
 
-/// Below this width in points (a phone, or a tablet held upright at a large zoom) the lessons
-/// are laid out for a narrow screen: the canvas first at full width, the controls in a sheet
-/// under it opened and closed with one tap, the lesson list as a menu.
+/// Below this width in points (a phone, or a window made small) the lessons are laid out for
+/// a narrow screen: the canvas first at full width, the controls in a sheet under it opened
+/// and closed with one tap, the lesson list as a menu.
 pub const NARROW_WIDTH: f32 = 700.0;
 
-/// Whether `ctx`'s screen is narrow ([`NARROW_WIDTH`]).
+/// Below this width a touch screen held upright (a tablet in portrait) is laid out as a
+/// narrow one too: beside a side panel its canvas would be a strip, and the step buttons
+/// would be out of a thumb's reach.
+pub const TOUCH_NARROW_WIDTH: f32 = 900.0;
+
+/// Whether `ctx`'s screen is narrow ([`NARROW_WIDTH`], [`TOUCH_NARROW_WIDTH`]).
 pub fn narrow(ctx: &egui::Context) -> bool {
-    ctx.content_rect().width() < NARROW_WIDTH
+    let size = ctx.content_rect().size();
+    let upright_touch =
+        || ctx.input(|i| i.has_touch_screen()) && size.x < TOUCH_NARROW_WIDTH && size.x < size.y;
+    size.x < NARROW_WIDTH || upright_touch()
 }
 
 /// A resizable panel's id, one per zoom: egui keeps a panel's size in points, so a size dragged
