@@ -22,6 +22,27 @@ use crate::work::map;
 /// a frame at 30 frames a second.
 const QUICK: Duration = Duration::from_millis(10);
 
+/// How often a picture should come while the camera is dragged: ten a second, with room for
+/// the frames between.
+const DRAG_PICTURE: Duration = Duration::from_millis(60);
+
+/// The smallest share of each side a picture rendered during a drag keeps.
+const DRAG_LEAST_SCALE: f64 = 0.25;
+
+/// [`SceneView::dragging_size`] for pictures that take `per_pixel` seconds a pixel.
+fn drag_size(per_pixel: f64, width: u32, height: u32) -> (u32, u32) {
+    let full = per_pixel * f64::from(width) * f64::from(height);
+    // A time that is not a number says nothing: the full size.
+    if full.is_nan() || full <= DRAG_PICTURE.as_secs_f64() {
+        return (width, height);
+    }
+    let scale = (DRAG_PICTURE.as_secs_f64() / full)
+        .sqrt()
+        .max(DRAG_LEAST_SCALE);
+    let side = |n: u32| ((f64::from(n) * scale).round() as u32).max(1);
+    (side(width), side(height))
+}
+
 /// What one render is made from.
 type Request = (Scene, u32, u32);
 
@@ -111,6 +132,20 @@ impl SceneView {
         if quick {
             self.collect(ctx, QUICK);
         }
+    }
+
+    /// The size to render at while the camera is dragged, for a canvas of `width × height`:
+    /// the canvas's own where the last picture's time per pixel says it comes within
+    /// [`DRAG_PICTURE`] (the desktop), else fewer pixels in the same shape, down to a quarter
+    /// of each side (a slow tab, a phone), shown stretched over the canvas until the drag ends
+    /// and the full picture follows.
+    pub fn dragging_size(&self, width: u32, height: u32) -> (u32, u32) {
+        let Some(shown) = &self.shown else {
+            return (width, height);
+        };
+        let (_, w, h) = shown.request;
+        let per_pixel = shown.render.elapsed.as_secs_f64() / (f64::from(w) * f64::from(h)).max(1.0);
+        drag_size(per_pixel, width, height)
     }
 
     /// Takes the render under way if it has finished, waiting up to `wait` for it.

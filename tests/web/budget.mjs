@@ -4,7 +4,16 @@
 import { readFileSync, readdirSync, writeFileSync } from "node:fs";
 import { join } from "node:path";
 import { gzipSync, brotliCompressSync, constants } from "node:zlib";
-import { DIST, serve, launch, open, link, framesWhile, pressMeasure } from "./harness.mjs";
+import {
+  DIST,
+  serve,
+  launch,
+  open,
+  link,
+  framesWhile,
+  pressMeasure,
+  settle,
+} from "./harness.mjs";
 
 const runs = Number(process.env.RUNS ?? 5);
 const kib = (n) => (n / 1024).toFixed(0) + " KiB";
@@ -79,8 +88,50 @@ for (const lesson of lessons) {
   }
   await page.close();
 }
+// A phone-class CPU: Chromium's CPU throttled 4× (Emulation.setCPUThrottlingRate), every
+// lesson stepped with → and dragged on its canvas; the longest frame of each, and in
+// Illumination, whose drag turns the camera, the pictures finished per second of dragging.
+const throttled = [];
+let dragPictures = "";
+for (const lesson of lessons) {
+  const { page, messages } = await open(browser, server.base + link(`v1/${lesson}`));
+  const cdp = await page.context().newCDPSession(page);
+  await cdp.send("Emulation.setCPUThrottlingRate", { rate: 4 });
+  await settle(page);
+  const stepping = await framesWhile(page, async () => {
+    await page.focus("#rasterlab_canvas");
+    for (let i = 0; i < 8; i++) {
+      await page.keyboard.press("ArrowRight");
+      await page.waitForTimeout(150);
+    }
+  });
+  // The middle of the canvas area at 1280 × 800, beside the lesson list and the controls.
+  const [x, y] = [540, 360];
+  const rendersBefore = messages.filter((m) => m.startsWith("render ")).length;
+  let dragMs = 0;
+  const dragging = await framesWhile(page, async () => {
+    const start = Date.now();
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 30; i++) {
+      await page.mouse.move(x + 4 * i, y + 2 * i);
+      await page.waitForTimeout(50);
+    }
+    await page.mouse.up();
+    dragMs = Date.now() - start;
+  });
+  throttled.push(`${lesson} ${stepping.maxMs.toFixed(0)} / ${dragging.maxMs.toFixed(0)}`);
+  if (lesson === "illumination") {
+    const pictures = messages.filter((m) => m.startsWith("render ")).length - rendersBefore;
+    dragPictures = `${pictures} pictures in ${(dragMs / 1000).toFixed(1)} s of dragging and the settling after it, ${(pictures / (dragMs / 1000)).toFixed(1)} a second`;
+  }
+  await cdp.send("Emulation.setCPUThrottlingRate", { rate: 1 });
+  await page.close();
+}
 await browser.close();
 await server.close();
+console.log(`CPU throttled 4×, longest frame while stepping / while dragging (ms): ${throttled.join(", ")}`);
+console.log(`CPU throttled 4×, Illumination: ${dragPictures}`);
 console.log(`first drawn frame after navigation (min / median / max of ${runs}): ${spread(first)}`);
 console.log(`Illumination, navigation to its first picture: ${spread(picture)}`);
 console.log(`Illumination, its first frame (the app starting): ${spread(startup)}`);

@@ -267,7 +267,13 @@ impl IlluminationUi {
     ) {
         let mut area = CanvasArea::allocate(ui, size);
         let (w, h) = area.pixel_size();
-        self.views[which].request(ui.ctx(), scene, w, h);
+        // Turning the camera on a slow machine renders smaller pictures, so that they keep up.
+        let (rw, rh) = if area.response.dragged() {
+            self.views[which].dragging_size(w, h)
+        } else {
+            (w, h)
+        };
+        self.views[which].request(ui.ctx(), scene, rw, rh);
         let view = &self.views[which];
         if let Some(shown) = &view.shown {
             area.paint(ui, &shown.texture);
