@@ -74,3 +74,63 @@ fn clicking_a_vertex_in_either_view_picks_it() {
         );
     }
 }
+
+const PHONE: Vec2 = Vec2::new(390.0, 844.0);
+
+/// On a phone the views stack: both as tall as each other, as wide as the screen allows, and
+/// the whole orthographic scene inside its view.
+#[test]
+fn on_a_phone_the_two_views_line_up_and_show_the_whole_scene() {
+    use rasterlab::canvas::palette::CanvasStyle;
+    use rasterlab::canvas::viewing::ViewCanvas;
+    use rasterlab::lessons::viewing::{Projection, scene_vertices};
+
+    let harness = harness_at(VIEWING, PHONE);
+    let orthographic = harness.get_by_label_contains("orthographic view of").rect();
+    let perspective = harness.get_by_label_contains("perspective view of").rect();
+    assert_eq!(orthographic.size(), perspective.size());
+    assert!(orthographic.width() >= PHONE.x - 60.0, "{orthographic:?}");
+    assert!(orthographic.right() <= PHONE.x, "{orthographic:?}");
+    let lesson = harness.state().viewing.lesson.clone();
+    let canvas = ViewCanvas {
+        width: orthographic.width().round() as u32,
+        height: orthographic.height().round() as u32,
+        style: CanvasStyle::default(),
+        lesson: lesson.clone(),
+        projection: Projection::Orthographic,
+    };
+    for p in scene_vertices(&lesson) {
+        let s = canvas.canvas_from_model(p).expect("orthographic");
+        let inside = (0.0..=f64::from(canvas.width)).contains(&s.x)
+            && (0.0..=f64::from(canvas.height)).contains(&s.y);
+        assert!(inside, "{p:?} is drawn at {s:?}, off the view");
+    }
+}
+
+/// Figure 6's labels neither overlap nor leave the canvas, on a phone or a desktop, for every
+/// prepared scene.
+#[test]
+fn figure6_labels_do_not_overlap_and_stay_on_the_canvas() {
+    use rasterlab::lessons::viewing::presets;
+
+    for size in [PHONE, Vec2::new(1280.0, 820.0)] {
+        for preset in presets() {
+            let mut harness = harness_at(VIEWING, size);
+            harness.state_mut().viewing.lesson = preset.case.clone();
+            harness.run();
+            let canvas = harness.get_by_label_contains("Figure 6: eye at").rect();
+            let labels = harness.state().viewing.figure6_labels().to_vec();
+            assert!(labels.len() >= 3, "{}: {labels:?}", preset.name);
+            for (i, a) in labels.iter().enumerate() {
+                assert!(
+                    canvas.contains_rect(*a),
+                    "{}: {a:?} in {canvas:?}",
+                    preset.name
+                );
+                for b in &labels[i + 1..] {
+                    assert!(!a.intersects(*b), "{}: {a:?} and {b:?}", preset.name);
+                }
+            }
+        }
+    }
+}

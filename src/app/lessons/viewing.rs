@@ -72,6 +72,7 @@ pub struct ViewingUi {
     handle: Option<Handle>,
     note: Option<String>,
     last_canvas: Option<ViewCanvas>,
+    figure6_labels: Vec<egui::Rect>,
 }
 
 impl ViewingUi {
@@ -89,6 +90,7 @@ impl ViewingUi {
             handle: None,
             note: None,
             last_canvas: None,
+            figure6_labels: Vec::new(),
         }
     }
 
@@ -97,6 +99,12 @@ impl ViewingUi {
         ViewingSaved {
             lesson: self.lesson.clone(),
         }
+    }
+
+    /// Where the last frame wrote Figure 6's labels, with their backing, in screen points (for
+    /// tests).
+    pub fn figure6_labels(&self) -> &[egui::Rect] {
+        &self.figure6_labels
     }
 
     fn presets_ui(&mut self, ui: &mut egui::Ui) {
@@ -233,79 +241,99 @@ impl ViewingUi {
 
     fn scenes_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         let available = ui.available_size();
-        let size = Vec2::new((available.x - 8.0) / 2.0, available.y * 0.55);
-        let vertices = scene_vertices(&self.lesson);
-        ui.horizontal_top(|ui| {
+        // Side by side a phone's views would be taller than wide, and a view shows ±3.5 units
+        // across its shorter side, less than the scene spans in x: so there they stack.
+        let size = if env.narrow {
+            Vec2::new(available.x, (available.y * 0.6 - 8.0) / 2.0)
+        } else {
+            Vec2::new((available.x - 8.0) / 2.0, available.y * 0.55)
+        };
+        let views = |ui: &mut egui::Ui| {
             for (i, projection) in [Projection::Orthographic, Projection::Perspective]
                 .into_iter()
                 .enumerate()
             {
-                ui.vertical(|ui| {
-                    ui.label(
-                        RichText::new(match projection {
-                            Projection::Orthographic => "Orthographic: [x, y, z, 1] ↦ (x, y)",
-                            Projection::Perspective => "Perspective: P(d), then ÷ w",
-                        })
-                        .strong(),
-                    );
-                    let area = CanvasArea::allocate(ui, size - Vec2::new(0.0, 24.0));
-                    let (w, h) = area.pixel_size();
-                    let mut canvas = ViewCanvas {
-                        width: w,
-                        height: h,
-                        style: env.style,
-                        lesson: self.lesson.clone(),
-                        projection,
-                    };
-                    if area.response.clicked()
-                        && let Some(pos) = area.response.interact_pointer_pos()
-                        && let Some(vertex) = canvas.vertex_at(
-                            area.pixmap_from_screen(pos),
-                            PICK_REACH_POINTS * f64::from(area.pixels_per_point),
-                        )
-                    {
-                        self.lesson.picked = vertex;
-                        canvas.lesson.picked = vertex;
-                        // The other view may already be drawn with the old pick.
-                        ui.ctx().request_repaint();
-                    }
-                    let mut stats = self.stats[i];
-                    if let Some(texture) = self.previews[i].texture(ui.ctx(), &canvas, |c| {
-                        let (pixmap, s) = render_scene(c);
-                        stats = s;
-                        pixmap
-                    }) {
-                        area.paint(ui, texture);
-                    }
-                    self.stats[i] = stats;
-                    let label = format!(
-                        "{} view of {} cubes, {} edges clipped at the near plane, {} dropped",
-                        match projection {
-                            Projection::Orthographic => "orthographic",
-                            Projection::Perspective => "perspective",
-                        },
-                        vertices.len() / 8,
-                        stats.clipped,
-                        stats.dropped
-                    );
-                    area.describe(&label);
-                    if projection == Projection::Perspective {
-                        if stats.clipped + stats.dropped > 0 {
-                            area.label(
-                                ui,
-                                DVec2::new(12.0, 30.0),
-                                &format!(
-                                    "near plane: {} edges clipped, {} behind the eye",
-                                    stats.clipped, stats.dropped
-                                ),
-                                ui.visuals().warn_fg_color,
-                            );
-                        }
-                        self.last_canvas = Some(canvas);
-                    }
-                });
+                ui.vertical(|ui| self.view_ui(ui, env, i, projection, size));
             }
-        });
+        };
+        if env.narrow {
+            ui.vertical(views);
+        } else {
+            ui.horizontal_top(views);
+        }
+    }
+
+    /// One view of the scene, `size` points with its caption.
+    fn view_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        env: &LessonEnv,
+        i: usize,
+        projection: Projection,
+        size: Vec2,
+    ) {
+        ui.label(
+            RichText::new(match projection {
+                Projection::Orthographic => "Orthographic: [x, y, z, 1] ↦ (x, y)",
+                Projection::Perspective => "Perspective: P(d), then ÷ w",
+            })
+            .strong(),
+        );
+        let area = CanvasArea::allocate(ui, size - Vec2::new(0.0, 24.0));
+        let (w, h) = area.pixel_size();
+        let mut canvas = ViewCanvas {
+            width: w,
+            height: h,
+            style: env.style,
+            lesson: self.lesson.clone(),
+            projection,
+        };
+        if area.response.clicked()
+            && let Some(pos) = area.response.interact_pointer_pos()
+            && let Some(vertex) = canvas.vertex_at(
+                area.pixmap_from_screen(pos),
+                PICK_REACH_POINTS * f64::from(area.pixels_per_point),
+            )
+        {
+            self.lesson.picked = vertex;
+            canvas.lesson.picked = vertex;
+            // The other view may already be drawn with the old pick.
+            ui.ctx().request_repaint();
+        }
+        let mut stats = self.stats[i];
+        if let Some(texture) = self.previews[i].texture(ui.ctx(), &canvas, |c| {
+            let (pixmap, s) = render_scene(c);
+            stats = s;
+            pixmap
+        }) {
+            area.paint(ui, texture);
+        }
+        self.stats[i] = stats;
+        let label = format!(
+            "{} view of {} cubes, {} edges clipped at the near plane, {} dropped",
+            match projection {
+                Projection::Orthographic => "orthographic",
+                Projection::Perspective => "perspective",
+            },
+            scene_vertices(&self.lesson).len() / 8,
+            stats.clipped,
+            stats.dropped
+        );
+        area.describe(&label);
+        if projection == Projection::Perspective {
+            if stats.clipped + stats.dropped > 0 {
+                area.label(
+                    ui,
+                    DVec2::new(12.0, 30.0),
+                    &format!(
+                        "near plane: {} edges clipped, {} behind the eye",
+                        stats.clipped, stats.dropped
+                    ),
+                    ui.visuals().warn_fg_color,
+                );
+            }
+            self.last_canvas = Some(canvas);
+        }
     }
 
     fn figure6_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
@@ -368,15 +396,18 @@ impl ViewingUi {
         }
         let text = ui.visuals().text_color();
         let s = |p: DVec2| view.canvas_from_diagram(p);
-        area.label(ui, s(fig.eye), "E", text);
-        area.label(
+        let marked = [Some(fig.eye), Some(fig.p), fig.p_image].map(|q| q.map(s));
+        let mut labels = Labels::new(&area, marked.iter().flatten());
+        labels.put(ui, s(fig.eye), "E", text, egui::Align2::LEFT_BOTTOM);
+        labels.put(
             ui,
             s(fig.p),
             &format!("P (y = {}, z = {})", cell_text(fig.p.y), cell_text(fig.p.x)),
             text,
+            egui::Align2::LEFT_BOTTOM,
         );
         if let Some(image) = fig.p_image {
-            area.label_aligned(
+            labels.put(
                 ui,
                 s(image),
                 &format!("P′ (y′ = {})", cell_text(image.y)),
@@ -384,18 +415,21 @@ impl ViewingUi {
                 egui::Align2::RIGHT_BOTTOM,
             );
         }
-        area.label(
+        labels.put(
             ui,
             s(DVec2::new(fig.eye.x / 2.0, 0.0)),
             &format!("d = {}", cell_text(self.lesson.d)),
             text,
+            egui::Align2::LEFT_BOTTOM,
         );
-        area.label(
+        labels.put(
             ui,
             s(DVec2::new(fig.screen_z, fig.p.y.max(0.0) + 0.5)),
             "screen",
             text,
+            egui::Align2::LEFT_BOTTOM,
         );
+        self.figure6_labels = labels.placed;
         let summary = format!(
             "Figure 6: eye at z = {}, P at y {} z {}, image y′ {}",
             cell_text(fig.eye.x),
@@ -435,6 +469,120 @@ impl ViewingUi {
             );
         }
     }
+}
+
+/// The font and offset [`CanvasArea::label_aligned`] writes with, to measure a label before
+/// placing it.
+const LABEL_FONT_POINTS: f32 = 15.0;
+const LABEL_OFFSET_POINTS: f32 = 6.0;
+
+/// Half the side of the square kept clear around a marked point, in points.
+const MARK_HALF_POINTS: f32 = 4.0;
+
+/// Labels written one by one so that none covers another or a marked point and each stays on
+/// the canvas: on a phone Figure 6's points crowd together and their labels' preferred places
+/// overlap and run off the edge. A label whose preferred place is free is written there.
+struct Labels<'a> {
+    area: &'a CanvasArea,
+    taken: Vec<egui::Rect>,
+    /// The written labels with their backing, in screen points.
+    placed: Vec<egui::Rect>,
+}
+
+impl<'a> Labels<'a> {
+    /// Labels on `area` that keep clear of the `marked` pixmap positions.
+    fn new(area: &'a CanvasArea, marked: impl Iterator<Item = &'a DVec2>) -> Labels<'a> {
+        let taken = marked
+            .map(|&p| {
+                egui::Rect::from_center_size(
+                    area.screen_from_pixmap(p),
+                    Vec2::splat(2.0 * MARK_HALF_POINTS),
+                )
+            })
+            .collect();
+        Labels {
+            area,
+            taken,
+            placed: Vec::new(),
+        }
+    }
+
+    /// Writes `text` beside pixmap position `p` (not at all if `p` is off the canvas): facing
+    /// `align` if that place is free, else the first free one of the other corners, each tried
+    /// also one and two lines further out, and moved back onto the canvas where it runs off.
+    fn put(&mut self, ui: &egui::Ui, p: DVec2, text: &str, color: Color32, align: egui::Align2) {
+        let at = self.area.screen_from_pixmap(p);
+        if !self.area.rect.contains(at) {
+            return;
+        }
+        let font = egui::FontId::proportional(LABEL_FONT_POINTS);
+        let size = ui
+            .painter()
+            .layout_no_wrap(text.to_owned(), font, color)
+            .size();
+        let [x, y] = align.0;
+        let corners = [[x, y], [flip(x), y], [x, flip(y)], [flip(x), flip(y)]].map(egui::Align2);
+        let inside = self.area.rect.shrink(1.0);
+        let place = |align: egui::Align2, lines: f32| {
+            let rect = written_rect(at, size, align);
+            let out = if align.y() == egui::Align::Min {
+                1.0
+            } else {
+                -1.0
+            };
+            let rect = rect.translate(Vec2::new(0.0, out * lines * (size.y + 2.0)));
+            let dx = shift_into(rect.x_range(), inside.x_range());
+            let dy = shift_into(rect.y_range(), inside.y_range());
+            rect.translate(Vec2::new(dx, dy))
+        };
+        let free = |rect: &egui::Rect| !self.taken.iter().any(|t| t.intersects(rect.expand(1.0)));
+        let (align, rect) = corners
+            .into_iter()
+            .flat_map(|a| [0.0, 1.0, 2.0].map(|lines| (a, place(a, lines))))
+            .find(|(_, rect)| free(rect))
+            .unwrap_or((align, place(align, 0.0)));
+        let moved = rect.min - written_rect(at, size, align).min;
+        let moved = DVec2::new(f64::from(moved.x), f64::from(moved.y))
+            * f64::from(self.area.pixels_per_point);
+        self.area.label_aligned(ui, p + moved, text, color, align);
+        self.taken.push(rect.expand(1.0));
+        self.placed.push(rect.expand(1.0));
+    }
+}
+
+/// How far to move `span` to lie in `room`; if it is longer, its start goes to the room's.
+fn shift_into(span: egui::Rangef, room: egui::Rangef) -> f32 {
+    if span.max > room.max {
+        (room.max - span.max).max(room.min - span.min)
+    } else {
+        (room.min - span.min).max(0.0)
+    }
+}
+
+/// The other side: left for right, top for bottom.
+fn flip(a: egui::Align) -> egui::Align {
+    match a {
+        egui::Align::Min => egui::Align::Max,
+        egui::Align::Center => egui::Align::Center,
+        egui::Align::Max => egui::Align::Min,
+    }
+}
+
+/// Where [`CanvasArea::label_aligned`] writes a label of `size` beside the screen point `at`.
+fn written_rect(at: egui::Pos2, size: Vec2, align: egui::Align2) -> egui::Rect {
+    let offset = Vec2::new(
+        if align.x() == egui::Align::Max {
+            -LABEL_OFFSET_POINTS
+        } else {
+            LABEL_OFFSET_POINTS
+        },
+        if align.y() == egui::Align::Min {
+            LABEL_OFFSET_POINTS
+        } else {
+            -LABEL_OFFSET_POINTS
+        },
+    );
+    align.anchor_size(at + offset, size)
 }
 
 fn round(x: f64) -> f64 {
