@@ -43,6 +43,24 @@ const MODES: [(Shading, &str); 3] = [
     (Shading::Phong, "Phong: normals interpolated"),
 ];
 
+/// The captions on a narrow screen, where a picture is a third of a phone's width and the full
+/// captions would take three lines: the modes' names alone.
+const NARROW_CAPTIONS: [&str; 3] = ["Flat", "Gouraud", "Phong"];
+
+/// What the eye makes of the flat-shaded profile.
+const MACH_NOTE: &str = "The profile shows each face as one flat step. The eye sees more: a \
+                         brighter rim on the light side of every edge and a darker one on the \
+                         other. Those bands are the Mach effect, made by the eye, not by the \
+                         pixels.";
+
+/// The side of a traced pixel a narrow screen aims for, in points: big enough that a label
+/// level with a vertex 1.3 cells from the rim stays on the grid, small enough to leave the
+/// profile room.
+const NARROW_TRACE_CELL: f32 = 12.0;
+
+/// How far [`CanvasArea::label_aligned`] lifts a label written beside its point, in points.
+const LABEL_LIFT_POINTS: f64 = 6.0;
+
 /// The tessellation the readouts are measured at, one of the accuracy lesson's quick levels.
 const READOUT_STACKS: u32 = 8;
 
@@ -232,21 +250,26 @@ impl ShadingUi {
         let centroid = (vertices[0] + vertices[1] + vertices[2]) / 3.0;
         for (i, v) in vertices.iter().enumerate() {
             // Each label faces away from the triangle, so none covers an edge or the canvas rim.
-            let align = egui::Align2([
-                if v.x < centroid.x {
+            // A narrow screen's cells are too small for a label above or below a vertex near
+            // the rim, so there each sits level with its vertex, beside it: the lift that
+            // `label_aligned` gives a label beside its point is undone.
+            let away = |at: f64, centre: f64| {
+                if at < centre {
                     egui::Align::Max
                 } else {
                     egui::Align::Min
-                },
-                if v.y < centroid.y {
-                    egui::Align::Max
-                } else {
-                    egui::Align::Min
-                },
-            ]);
+                }
+            };
+            let (vertical, lift) = if env.narrow {
+                (egui::Align::Center, LABEL_LIFT_POINTS)
+            } else {
+                (away(v.y, centroid.y), 0.0)
+            };
+            let align = egui::Align2([away(v.x, centroid.x), vertical]);
             area.label_aligned(
                 ui,
-                canvas.pixmap_from_trace(*v),
+                canvas.pixmap_from_trace(*v)
+                    + DVec2::new(0.0, lift * f64::from(area.pixels_per_point)),
                 &format!("v{i}"),
                 ui.visuals().strong_text_color(),
                 align,
@@ -267,13 +290,38 @@ impl ShadingUi {
     }
 
     fn views_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv, size: Vec2) {
+        // The caption wraps at the preview's width: a wider one would push the next preview out
+        // of the row. Each takes the height of the tallest, so the three pictures line up.
+        let captions = if env.narrow {
+            NARROW_CAPTIONS
+        } else {
+            MODES.map(|(_, caption)| caption)
+        };
+        let caption_height = captions
+            .iter()
+            .map(|caption| {
+                egui::WidgetText::from(RichText::new(*caption).strong())
+                    .into_galley(
+                        ui,
+                        Some(egui::TextWrapMode::Wrap),
+                        size.x,
+                        egui::TextStyle::Body,
+                    )
+                    .size()
+                    .y
+            })
+            .fold(0.0, f32::max);
         ui.horizontal_top(|ui| {
             for (i, (mode, caption)) in MODES.into_iter().enumerate() {
                 ui.vertical(|ui| {
-                    // The caption wraps at the preview's width: a wider one would push the
-                    // next preview out of the row.
                     ui.set_width(size.x);
-                    ui.add(egui::Label::new(RichText::new(caption).strong()).wrap());
+                    let written = ui
+                        .add(egui::Label::new(RichText::new(captions[i]).strong()).wrap())
+                        .rect
+                        .height();
+                    if written < caption_height {
+                        ui.add_space(caption_height - written);
+                    }
                     let mut scene = self.lesson.scene.clone();
                     scene.shading = mode;
                     let area = CanvasArea::allocate(ui, size);
@@ -328,7 +376,7 @@ impl ShadingUi {
         });
     }
 
-    fn profile_ui(&mut self, ui: &mut egui::Ui, height: f32) {
+    fn scanline_ui(&mut self, ui: &mut egui::Ui) {
         ui.label(RichText::new("Mach bands: the intensity along a scanline").strong());
         ui.horizontal_wrapped(|ui| {
             labelled(
@@ -337,6 +385,34 @@ impl ShadingUi {
                 egui::Slider::new(&mut self.lesson.scanline, 0.0..=1.0).show_value(false),
             );
         });
+    }
+
+    /// Under the pictures on a narrow screen: the profile, its note and the traced triangle one
+    /// under another at full width. Side by side in half a phone's width the note would run to
+    /// ten lines and the grid's cells would leave no room for the vertex labels.
+    fn narrow_rest_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
+        self.scanline_ui(ui);
+        let width = ui.available_width();
+        let note = egui::WidgetText::from(MACH_NOTE)
+            .into_galley(
+                ui,
+                Some(egui::TextWrapMode::Wrap),
+                width,
+                egui::TextStyle::Body,
+            )
+            .size()
+            .y;
+        let trace = TRACE_GRID.1 as f32 * (width / TRACE_GRID.0 as f32).min(NARROW_TRACE_CELL);
+        let spacing = 4.0 * ui.spacing().item_spacing.y;
+        let plot = (ui.available_height() - note - trace - spacing).max(80.0);
+        self.profile_ui(ui, plot);
+        let room = Vec2::new(width, ui.available_height());
+        self.trace_canvas_ui(ui, env, room);
+    }
+
+    /// The flat-shaded intensity along the scanline, `height` points tall, and what the eye
+    /// makes of it.
+    fn profile_ui(&mut self, ui: &mut egui::Ui, height: f32) {
         let Some(shown) = &self.views[0].shown else {
             return;
         };
@@ -356,11 +432,7 @@ impl ShadingUi {
             .show(ui, |plot| {
                 plot.line(Line::new("flat-shaded intensity", PlotPoints::from(points)).width(2.0));
             });
-        ui.label(
-            "The profile shows each face as one flat step. The eye sees more: a brighter rim on \
-             the light side of every edge and a darker one on the other. Those bands are the \
-             Mach effect, made by the eye, not by the pixels.",
-        );
+        ui.label(MACH_NOTE);
     }
 }
 
@@ -416,7 +488,12 @@ impl Lesson for ShadingUi {
             self.views_ui(ui, env, Vec2::splat(side));
             ui.separator();
             let rest = ui.available_size();
+            if env.narrow {
+                self.narrow_rest_ui(ui, env);
+                return;
+            }
             ui.columns(2, |columns| {
+                self.scanline_ui(&mut columns[0]);
                 self.profile_ui(&mut columns[0], (rest.y - 150.0).max(100.0));
                 let room = Vec2::new(columns[1].available_width(), rest.y - 8.0);
                 self.trace_canvas_ui(&mut columns[1], env, room);
