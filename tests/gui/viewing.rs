@@ -134,3 +134,23 @@ fn figure6_labels_do_not_overlap_and_stay_on_the_canvas() {
         }
     }
 }
+
+/// The warning that edges were clipped fits a phone's perspective view.
+#[test]
+fn on_a_phone_the_near_plane_warning_fits_its_view() {
+    use rasterlab::lessons::viewing::presets;
+
+    let mut harness = harness_at(VIEWING, PHONE);
+    let behind = presets()
+        .into_iter()
+        .find(|p| p.name == "Behind the eye")
+        .expect("preset");
+    harness.state_mut().viewing.lesson = behind.case;
+    harness.run();
+    let (label, view) = harness
+        .state()
+        .viewing
+        .near_plane_label()
+        .expect("edges are clipped");
+    assert!(view.contains_rect(label), "{label:?} in {view:?}");
+}

@@ -73,6 +73,7 @@ pub struct ViewingUi {
     note: Option<String>,
     last_canvas: Option<ViewCanvas>,
     figure6_labels: Vec<egui::Rect>,
+    near_plane_label: Option<(egui::Rect, egui::Rect)>,
 }
 
 impl ViewingUi {
@@ -91,6 +92,7 @@ impl ViewingUi {
             note: None,
             last_canvas: None,
             figure6_labels: Vec::new(),
+            near_plane_label: None,
         }
     }
 
@@ -105,6 +107,12 @@ impl ViewingUi {
     /// tests).
     pub fn figure6_labels(&self) -> &[egui::Rect] {
         &self.figure6_labels
+    }
+
+    /// Where the last frame wrote the perspective view's near-plane warning and the view's
+    /// rectangle, in screen points, if it wrote one (for tests).
+    pub fn near_plane_label(&self) -> Option<(egui::Rect, egui::Rect)> {
+        self.near_plane_label
     }
 
     fn presets_ui(&mut self, ui: &mut egui::Ui) {
@@ -322,15 +330,22 @@ impl ViewingUi {
         area.describe(&label);
         if projection == Projection::Perspective {
             if stats.clipped + stats.dropped > 0 {
-                area.label(
+                // A phone's view is narrower than the whole sentence.
+                let edges = if env.narrow { "" } else { " edges" };
+                let mut labels = Labels::new(&area, std::iter::empty());
+                labels.put(
                     ui,
                     DVec2::new(12.0, 30.0),
                     &format!(
-                        "near plane: {} edges clipped, {} behind the eye",
+                        "near plane: {}{edges} clipped, {} behind the eye",
                         stats.clipped, stats.dropped
                     ),
                     ui.visuals().warn_fg_color,
+                    egui::Align2::LEFT_BOTTOM,
                 );
+                self.near_plane_label = labels.placed.first().map(|&rect| (rect, area.rect));
+            } else {
+                self.near_plane_label = None;
             }
             self.last_canvas = Some(canvas);
         }
