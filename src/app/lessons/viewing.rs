@@ -1,6 +1,7 @@
 //! The Viewing lesson's panels (§4): orthographic and perspective views of one scene side by
-//! side, the homogeneous coordinates of a picked vertex through clip → ÷w → screen, the notes'
-//! Figure 6 as a live diagram, and the transformed depth z′ = zd/(z + d) plotted.
+//! side (one above the other on a phone), the homogeneous coordinates of a picked vertex through
+//! clip → ÷w → screen, the notes' Figure 6 as a live diagram, and the transformed depth
+//! z′ = zd/(z + d) plotted.
 
 use egui::{Color32, Key, RichText, Vec2};
 use egui_plot::{Line, Plot, PlotPoints, Points, VLine};
@@ -486,9 +487,10 @@ impl ViewingUi {
     }
 }
 
-/// The font and offset [`CanvasArea::label_aligned`] writes with, to measure a label before
-/// placing it.
+/// The font size [`CanvasArea::label_aligned`] writes in, to measure a label before placing it.
 const LABEL_FONT_POINTS: f32 = 15.0;
+
+/// How far [`CanvasArea::label_aligned`] sets a label off its point along each axis, in points.
 const LABEL_OFFSET_POINTS: f32 = 6.0;
 
 /// Half the side of the square kept clear around a marked point, in points.
