@@ -51,6 +51,21 @@ pub fn pinch_taken(ctx: &egui::Context) -> bool {
         .unwrap_or(false)
 }
 
+/// Where a picture of `size` texels goes in `rect`: the whole of it when their shapes agree
+/// (within the rounding of a pixel size), else as large as fits, centred, in its own shape. A
+/// picture of the canvas before a resize stays undistorted until its new one is rendered.
+fn fitted(rect: Rect, size: Vec2) -> Rect {
+    if size.min_elem() < 1.0 || rect.height() < 1.0 {
+        return rect;
+    }
+    let (picture, canvas) = (size.x / size.y, rect.width() / rect.height());
+    if (picture / canvas - 1.0).abs() <= 0.02 {
+        return rect;
+    }
+    let scale = (rect.width() / size.x).min(rect.height() / size.y);
+    Rect::from_center_size(rect.center(), size * scale)
+}
+
 impl CanvasArea {
     /// Takes `size` points (clamped to what is available) for a canvas sensing clicks and drags.
     pub fn allocate(ui: &mut egui::Ui, size: Vec2) -> CanvasArea {
@@ -83,8 +98,12 @@ impl CanvasArea {
     /// Paints `texture` over the whole canvas.
     pub fn paint(&self, ui: &egui::Ui, texture: &TextureHandle) {
         let uv = Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0));
-        ui.painter()
-            .image(texture.id(), self.rect, uv, egui::Color32::WHITE);
+        ui.painter().image(
+            texture.id(),
+            fitted(self.rect, texture.size_vec2()),
+            uv,
+            egui::Color32::WHITE,
+        );
     }
 
     /// Names the canvas for screen readers and tests.
@@ -131,5 +150,24 @@ impl CanvasArea {
         let backing = ui.visuals().extreme_bg_color.gamma_multiply(0.7);
         ui.painter().rect_filled(rect.expand(1.0), 2.0, backing);
         ui.painter().galley(rect.min, galley, color);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_picture_keeps_its_shape_in_a_canvas_of_another() {
+        let canvas = Rect::from_min_size(Pos2::new(10.0, 20.0), Vec2::new(400.0, 600.0));
+        assert_eq!(
+            fitted(canvas, Vec2::new(800.0, 1199.0)),
+            canvas,
+            "the same shape"
+        );
+        let wide = fitted(canvas, Vec2::new(300.0, 150.0));
+        assert_eq!(wide.size(), Vec2::new(400.0, 200.0));
+        assert_eq!(wide.center(), canvas.center());
+        assert_eq!(fitted(canvas, Vec2::ZERO), canvas);
     }
 }
