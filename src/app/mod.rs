@@ -55,7 +55,8 @@ pub fn run_native(link: Option<String>) -> eframe::Result {
 }
 
 /// Installs the app's fonts: DejaVu covers the notes' symbols (½, ², ·, −, →, ≤) that egui's
-/// default font lacks, and reads well on a projector. Call once per context before the first frame.
+/// default font lacks, and reads well on a projector; a one-glyph font draws egui's 📋. Call
+/// once per context before the first frame.
 pub fn setup_context(ctx: &Context) {
     let mut fonts = egui::FontDefinitions::default();
     for (name, bytes, family) in [
@@ -78,6 +79,19 @@ pub fn setup_context(ctx: &Context) {
             .entry(family)
             .or_default()
             .insert(0, name.to_owned());
+    }
+    // The one glyph egui draws that no font above has: its colour picker's copy button, 📋
+    // (assets/fonts/clipboard-icon.txt). Last in the list, it is asked for nothing else.
+    fonts.font_data.insert(
+        "clipboard-icon".to_owned(),
+        egui::FontData::from_static(include_bytes!("../../assets/fonts/clipboard-icon.ttf")).into(),
+    );
+    for family in [egui::FontFamily::Proportional, egui::FontFamily::Monospace] {
+        fonts
+            .families
+            .entry(family)
+            .or_default()
+            .push("clipboard-icon".to_owned());
     }
     ctx.set_fonts(fonts);
 }

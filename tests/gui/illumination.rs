@@ -206,3 +206,18 @@ fn the_probe_stays_on_its_spot_when_presentation_mode_resizes_the_picture() {
     let after = n_dot_l(&harness);
     assert!((after - before).abs() < 0.02, "N·L {before} then {after}");
 }
+
+/// egui's colour picker has a copy button, 📋, that the app's own fonts must draw: the
+/// harness panics on a glyph no font has (the app would show a box).
+#[test]
+fn a_colour_picker_opens_with_every_glyph_drawn() {
+    let mut harness = harness_at(ILLUMINATION, Vec2::new(1280.0, 3000.0));
+    settle(&mut harness, illumination_busy);
+    let well = harness
+        .query_all_by_role(Role::ColorWell)
+        .next()
+        .expect("a colour of the scene");
+    well.click();
+    let _ = harness.try_run();
+    assert!(harness.query_by_label("📋").is_some(), "the picker is open");
+}
