@@ -791,14 +791,7 @@ impl RasterlabApp {
     fn menu_ui(&mut self, ui: &mut egui::Ui, narrow: bool) {
         egui::MenuBar::new().ui(ui, |ui| {
             if narrow {
-                let current = format!("☰ {}", self.current.section());
-                ui.menu_button(current, |ui| {
-                    let before = self.current;
-                    self.navigator_ui(ui, false);
-                    if self.current != before {
-                        ui.close();
-                    }
-                });
+                self.lesson_menu_ui(ui);
             }
             ui.menu_button("File", |ui| {
                 if ui.button("Export PNG…  (Ctrl+E)").clicked() {
@@ -929,9 +922,47 @@ impl RasterlabApp {
                 .hint("Ctrl + / Ctrl − / Ctrl 0");
             if self.settings.presentation {
                 ui.separator();
-                self.navigator_ui(ui, true);
+                // The lessons as tabs where the bar has room for them, else as its menu.
+                if self.navigator_width(ui) <= ui.available_width() {
+                    self.navigator_ui(ui, true);
+                } else {
+                    self.lesson_menu_ui(ui);
+                }
             }
         });
+    }
+
+    /// The lesson list as the bar's ☰ menu, named by the current lesson's section.
+    fn lesson_menu_ui(&mut self, ui: &mut egui::Ui) {
+        let current = format!("☰ {}", self.current.section());
+        ui.menu_button(current, |ui| {
+            let before = self.current;
+            self.navigator_ui(ui, false);
+            if self.current != before {
+                ui.close();
+            }
+        });
+    }
+
+    /// The width the compact lesson tabs of [`RasterlabApp::navigator_ui`] take in `ui`.
+    fn navigator_width(&self, ui: &egui::Ui) -> f32 {
+        let font = egui::TextStyle::Button.resolve(ui.style());
+        let spacing = ui.spacing();
+        let pad = 2.0 * spacing.button_padding.x + spacing.item_spacing.x;
+        LessonId::ALL
+            .into_iter()
+            .filter(|&lesson| self.offers(lesson))
+            .map(|lesson| {
+                let text = if lesson == self.current {
+                    format!("{}  {}", lesson.section(), lesson.title())
+                } else {
+                    lesson.section().to_owned()
+                };
+                let galley =
+                    ui.fonts_mut(|f| f.layout_no_wrap(text, font.clone(), egui::Color32::WHITE));
+                galley.size().x + pad
+            })
+            .sum()
     }
 
     /// The lesson list; `compact` (the presentation top bar, where width is short) names only

@@ -376,6 +376,13 @@ fn presentation_mode_never_shrinks_the_canvas_and_gives_back_the_panels_as_they_
         harness.run();
         assert!(harness.state().settings.presentation);
         let presented = grid_pixels(&harness);
+        // The lesson tabs fold into the bar, or into its ☰ menu where they would not fit.
+        let tabs = harness.query_by_label("§2").is_some();
+        let menu = harness.query_by_label_contains("☰").is_some();
+        assert!(tabs != menu, "at {size:?}: tabs {tabs}, menu {menu}");
+        if size.x <= 1024.0 {
+            assert!(menu, "at {size:?} the tabs would run off the bar");
+        }
         assert!(
             presented.min_elem() >= normal.min_elem(),
             "at {size:?} presentation mode shows a {presented:?} grid, normal mode {normal:?}"
