@@ -64,6 +64,12 @@ impl GridView {
         )
     }
 
+    /// Whether cell `p` is among those a canvas of `size` shows ([`GridView::visible_cells`]).
+    pub fn shows(&self, size: DVec2, p: glam::I64Vec2) -> bool {
+        let (low, high) = self.visible_cells(size);
+        p.cmpge(low.as_i64vec2()).all() && p.cmple(high.as_i64vec2()).all()
+    }
+
     /// Moves the view by a drag of `delta` canvas units.
     pub fn pan(&mut self, delta: DVec2) {
         self.center += DVec2::new(-delta.x, delta.y) / self.cell;

@@ -245,9 +245,7 @@ impl CirclesUi {
             return;
         }
         let (c, r) = (circle.0.as_i64vec2(), circle.1);
-        let (low, high) = self.view.visible_cells(size);
-        let (low, high) = (low.as_i64vec2(), high.as_i64vec2());
-        let seen = |p: glam::I64Vec2| p.cmpge(low).all() && p.cmple(high).all();
+        let seen = |p: glam::I64Vec2| self.view.shows(size, p);
         let shown = if Self::fits(r, size) {
             let r = glam::I64Vec2::splat(r);
             seen(c - r) && seen(c + r)

@@ -538,8 +538,7 @@ impl LinesUi {
         if self.drag.is_some() {
             return;
         }
-        let (low, high) = self.view.visible_cells(size);
-        let seen = |p: IVec2| p.cmpge(low).all() && p.cmple(high).all();
+        let seen = |p: IVec2| self.view.shows(size, p.as_i64vec2());
         if !seen(ends.0) || !seen(ends.1) {
             self.fit_view(size);
         }
