@@ -682,6 +682,9 @@ impl RasterlabApp {
                 spacing.button_padding = spacing.button_padding.max(egui::vec2(10.0, 8.0));
                 spacing.item_spacing.y = spacing.item_spacing.y.max(6.0);
             });
+            // Panels are placed at last pass's size: lay this one out again at the new sizes,
+            // or the first touch leaves panels overlapping until something else repaints.
+            ctx.request_discard("controls sized for a finger");
         }
         let width = ctx.content_rect().width() * ctx.zoom_factor();
         let zoom = self.settings.effective_zoom(width);

@@ -96,15 +96,7 @@ fn controls_are_large_enough_for_a_finger_once_the_screen_reports_touch() {
     tap(&mut harness, "▴  Controls and explanations");
     let before = harness.get_by_label("Quiz mode").rect().height();
     assert!(before < 40.0, "{before}");
-    let touch = |phase| egui::Event::Touch {
-        device_id: egui::TouchDeviceId(1),
-        id: egui::TouchId(1),
-        phase,
-        pos: Pos2::new(200.0, 200.0),
-        force: None,
-    };
-    harness.event(touch(egui::TouchPhase::Start));
-    harness.event(touch(egui::TouchPhase::End));
+    touch_at(&mut harness, Pos2::new(200.0, 200.0));
     let _ = harness.try_run();
     for label in ["Quiz mode", "Fit", "▾  Hide the controls"] {
         let height = harness.get_by_label(label).rect().height();
@@ -117,6 +109,23 @@ fn controls_are_large_enough_for_a_finger_once_the_screen_reports_touch() {
         .collect();
     assert_eq!(steps.len(), 2);
     assert!(steps.iter().all(|&h| h >= 44.0), "{steps:?}");
+}
+
+#[test]
+fn the_frame_after_the_first_touch_is_laid_out_at_the_sizes_for_a_finger() {
+    // The controls grow for a finger in that frame; the panels must not keep last frame's
+    // heights, or the bar over the step buttons sits where a tap does not reach it.
+    let mut harness = phone(LessonId::Lines);
+    touch_at(&mut harness, Pos2::new(200.0, 200.0));
+    harness.step();
+    let rects = |harness: &Harness<'static, RasterlabApp>| {
+        ["▴  Controls and explanations", "Step", "Fit"].map(|l| harness.get_by_label(l).rect())
+    };
+    let first = rects(&harness);
+    let _ = harness.try_run();
+    assert_eq!(first, rects(&harness));
+    let [bar, step, _] = first;
+    assert!(bar.max.y <= step.min.y, "{bar:?} over {step:?}");
 }
 
 /// A touch that starts and ends at `pos`, as a phone reports a tap.
