@@ -328,6 +328,17 @@ fn the_listing_values_are_never_cut_off() {
     assert!(found >= 5, "the listing shows its values");
 }
 
+#[test]
+fn the_step_tables_copy_button_stays_inside_its_column() {
+    let harness = harness_of_size(Vec2::new(1024.0, 700.0));
+    let button = harness.get_by_label("Copy CSV").rect();
+    let canvas = harness.state().layout.unwrap().canvas;
+    assert!(
+        button.right() <= canvas.right(),
+        "{button:?} past {canvas:?}"
+    );
+}
+
 /// Edit → Reset this lesson shows the lesson as it first opens, and Ctrl+Z brings the work
 /// back; Reset all lessons does the same for every lesson.
 #[test]

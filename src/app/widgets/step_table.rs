@@ -25,7 +25,8 @@ pub fn step_table_ui<const N: usize>(
     row: impl Fn(u64) -> Option<[String; N]>,
 ) -> bool {
     let mut copy = false;
-    ui.horizontal(|ui| {
+    // A narrow column puts the button under the title rather than past its edge.
+    ui.horizontal_wrapped(|ui| {
         ui.strong(title);
         copy = ui
             .button("Copy CSV")
