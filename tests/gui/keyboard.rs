@@ -186,6 +186,30 @@ fn the_affine_points_move_by_keys() {
 }
 
 #[test]
+fn a_focused_view_picks_its_vertex_by_the_arrows_and_names_it() {
+    let mut harness = harness_at(LessonId::Viewing, SIZE);
+    let picked = harness.state().viewing.lesson.picked;
+    focus_canvas(&mut harness, "perspective view of");
+    let label = canvas_label(&harness, "perspective view of");
+    assert!(
+        label.contains(&format!("picked vertex {picked} at (")),
+        "{label}"
+    );
+    press(&mut harness, Modifiers::NONE, Key::ArrowRight);
+    assert_eq!(harness.state().viewing.lesson.picked, picked + 1);
+    assert!(
+        harness
+            .get_by_label_contains("perspective view of")
+            .is_focused()
+    );
+    let label = canvas_label(&harness, "perspective view of");
+    assert!(
+        label.contains(&format!("picked vertex {} at (", picked + 1)),
+        "{label}"
+    );
+}
+
+#[test]
 fn figure_6_p_and_the_eye_move_by_keys() {
     let mut harness = harness_at(LessonId::Viewing, SIZE);
     let ([y, z], d) = {

@@ -329,14 +329,18 @@ fn the_listing_values_are_never_cut_off() {
 }
 
 #[test]
-fn the_step_tables_copy_button_stays_inside_its_column() {
-    let harness = harness_of_size(Vec2::new(1024.0, 700.0));
-    let button = harness.get_by_label("Copy CSV").rect();
-    let canvas = harness.state().layout.unwrap().canvas;
-    assert!(
-        button.right() <= canvas.right(),
-        "{button:?} past {canvas:?}"
-    );
+fn the_step_tables_fit_their_column_at_1024_by_700() {
+    for lesson in [LessonId::Lines, LessonId::Circles] {
+        let harness = crate::common::harness_at(lesson, Vec2::new(1024.0, 700.0));
+        let canvas = harness.state().layout.unwrap().canvas;
+        for label in ["Copy CSV", "choice"] {
+            let rect = harness.get_by_label(label).rect();
+            assert!(
+                rect.right() <= canvas.right(),
+                "{lesson:?}: {label} {rect:?} past {canvas:?}"
+            );
+        }
+    }
 }
 
 /// Edit → Reset this lesson shows the lesson as it first opens, and Ctrl+Z brings the work

@@ -288,7 +288,7 @@ impl ViewingUi {
             })
             .strong(),
         );
-        let area = CanvasArea::allocate(ui, size - Vec2::new(0.0, 24.0));
+        let mut area = CanvasArea::allocate(ui, size - Vec2::new(0.0, 24.0));
         let (w, h) = area.pixel_size();
         let mut canvas = ViewCanvas {
             width: w,
@@ -309,6 +309,15 @@ impl ViewingUi {
             // The other view may already be drawn with the old pick.
             ui.ctx().request_repaint();
         }
+        // Focused, the view takes the arrows: → (or ↓) picks the next vertex, ← (or ↑) the one
+        // before, Shift by ten.
+        let vertices = scene_vertices(&self.lesson);
+        if let Some(by) = handles::keys(&mut area.response, vertices.len()).moved {
+            let count = vertices.len() as i64;
+            let picked = (self.lesson.picked as i64 + i64::from(by.x + by.y)).rem_euclid(count);
+            self.lesson.picked = picked as usize;
+            canvas.lesson.picked = self.lesson.picked;
+        }
         let mut stats = self.stats[i];
         if let Some(texture) = self.previews[i].texture(ui.ctx(), &canvas, |c| {
             let (pixmap, s) = render_scene(c);
@@ -318,13 +327,24 @@ impl ViewingUi {
             area.paint(ui, texture);
         }
         self.stats[i] = stats;
+        // A click picks the vertex; without a mouse the arrows do (`step_key`), and the label
+        // says which is picked.
+        let picked = vertices.get(self.lesson.picked).map_or(String::new(), |p| {
+            format!(
+                "; picked vertex {} at ({}, {}, {}), ← → pick another",
+                self.lesson.picked,
+                cell_text(p.x),
+                cell_text(p.y),
+                cell_text(p.z)
+            )
+        });
         let label = format!(
-            "{} view of {} cubes, {} edges clipped at the near plane, {} dropped",
+            "{} view of {} cubes, {} edges clipped at the near plane, {} dropped{picked}",
             match projection {
                 Projection::Orthographic => "orthographic",
                 Projection::Perspective => "perspective",
             },
-            scene_vertices(&self.lesson).len() / 8,
+            vertices.len() / 8,
             stats.clipped,
             stats.dropped
         );

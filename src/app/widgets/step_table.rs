@@ -36,6 +36,11 @@ pub fn step_table_ui<const N: usize>(
     let char_w =
         ui.fonts_mut(|f| f.glyph_width(&egui::TextStyle::Monospace.resolve(ui.style()), '0')) + 1.0;
     let row_h = ui.text_style_height(&egui::TextStyle::Monospace) + 2.0;
+    // A narrow column closes the gaps between cells before it cuts off the last one.
+    let cells: f32 = columns.iter().map(|c| c.chars as f32 * char_w).sum();
+    let gaps = N.saturating_sub(1).max(1) as f32;
+    let gap = ((ui.available_width() - cells) / gaps).clamp(2.0, ui.spacing().item_spacing.x);
+    ui.spacing_mut().item_spacing.x = gap;
     let cell = |ui: &mut egui::Ui, chars: usize, text: RichText| {
         ui.add_sized([chars as f32 * char_w, row_h], egui::Label::new(text))
     };
@@ -54,6 +59,9 @@ pub fn step_table_ui<const N: usize>(
     egui::ScrollArea::vertical()
         .id_salt(id)
         .auto_shrink([false, false])
+        // Two rows at least, not egui's 64 points: a wrapped title must not push the panel
+        // taller than the share it was given.
+        .min_scrolled_height(2.0 * row_h)
         .stick_to_bottom(true)
         .show_rows(ui, row_h, rows as usize, |ui, range| {
             for k in range {
