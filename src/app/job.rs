@@ -8,12 +8,13 @@
 //!   and checking for a cancel between steps. Renders ([`Job::start_render`]) share one
 //!   long-lived thread, one after another: the renderer makes its helper threads once per
 //!   thread that renders, and a render superseded while it waited (a drag's) is skipped.
-//! - **Browser** (wasm32, where a tab has no threads): [`Job::poll`], called by the lesson once
-//!   per frame, runs steps and then asks for another frame. All the jobs polled in one frame
-//!   share one [`SLICE_BUDGET`]: the first poll of a frame starts it, each poll runs steps while
-//!   it lasts, and a poll that finds it spent runs none (its job waits for a later frame). Since
-//!   every step is bounded, a frame's jobs take the budget plus one step at most, however many
-//!   run (the Shading lesson has three previews and three readouts).
+//! - **Browser** (wasm32, where a tab has no threads): the running jobs take turns in ticks,
+//!   each a task of its own on the page's thread between its frames and input events. A tick
+//!   runs steps for one [`SLICE_BUDGET`] and asks for the next at once, so the work gets what
+//!   the frames leave of the thread; a job asks for a frame only to show its progress (ten a
+//!   second) and its result. Since every step is bounded, input waits for the budget plus one
+//!   step at most, however many jobs run (the Shading lesson has three previews and three
+//!   readouts). [`Job::poll`] only reads where the job stands.
 //!
 //! A job runs only while it is wanted: a replaced or dropped job stops at its next step.
 //!
@@ -24,7 +25,7 @@
 
 use crate::work::Task;
 
-/// How long the jobs polled in one frame may run steps in the browser before they yield it.
+/// How long one tick of the browser's jobs runs steps before it yields the page's thread.
 pub const SLICE_BUDGET: std::time::Duration = std::time::Duration::from_millis(8);
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -80,13 +81,13 @@ impl<T: Send + 'static> Job<T> {
         }
     }
 
-    /// Checks whether the job has finished; in the browser this is where its steps run.
+    /// Checks whether the job has finished.
     pub fn poll(&mut self) -> Poll<T> {
         self.engine.poll()
     }
 
     /// [`Job::poll`], waiting up to `wait` for the job to finish natively (in the browser the
-    /// steps run on the UI's thread anyway, within the frame's budget).
+    /// steps run on the UI's thread, between frames, and waiting would only stop them).
     pub fn poll_within(&mut self, wait: std::time::Duration) -> Poll<T> {
         #[cfg(not(target_arch = "wasm32"))]
         return self.engine.poll_within(wait);
@@ -269,84 +270,207 @@ mod threaded {
     }
 }
 
-/// Built natively for its tests: the engine is plain Rust.
+/// Built natively for its tests: the engine is plain Rust; only the browser's wake-up is not.
 #[cfg(any(target_arch = "wasm32", test))]
 mod sliced {
-    use std::cell::Cell;
+    use std::cell::{Cell, RefCell};
+    use std::collections::VecDeque;
+    use std::rc::Rc;
+    use std::time::Duration;
 
     use web_time::Instant;
 
     use super::{Poll, SLICE_BUDGET};
     use crate::work::{Step, Task, run_until};
 
-    thread_local! {
-        /// The frame (egui's pass number) whose budget is being spent, and when it ends.
-        static FRAME: Cell<Option<(u64, Instant)>> = const { Cell::new(None) };
+    /// How often a running job asks for a frame to show its progress. Every frame draws the
+    /// whole UI on the tab's one thread: time the work does not get.
+    const PROGRESS_FRAMES: Duration = Duration::from_millis(100);
+
+    /// How long the queue rests when every job waits for the browser (a picture decoding),
+    /// instead of asking again at once and spinning.
+    const WAITING_REST_MS: i32 = 10;
+
+    /// Where a job stands after a slice of its steps.
+    #[derive(Clone, Copy, PartialEq, Eq)]
+    enum After {
+        /// It has steps to run now.
+        Busy,
+        /// It waits for something outside it.
+        Waiting,
+        /// It finished, or was cancelled or dropped: it leaves the queue.
+        Finished,
     }
 
-    /// When the current frame's budget for steps ends; `None` once it has. The first poll of a
-    /// frame starts the budget.
-    fn frame_deadline(ctx: &egui::Context) -> Option<Instant> {
-        let pass = ctx.cumulative_pass_nr();
-        let now = Instant::now();
-        let deadline = FRAME.with(|frame| match frame.get() {
-            Some((p, deadline)) if p == pass => deadline,
-            _ => {
-                let deadline = now + SLICE_BUDGET;
-                frame.set(Some((pass, deadline)));
-                deadline
-            }
-        });
-        (now < deadline).then_some(deadline)
+    /// What the queue runs: a job's steps until `deadline`.
+    trait Slice {
+        fn run_until(&mut self, deadline: Instant) -> After;
     }
 
-    /// The task's steps, run from the UI's frames.
-    pub struct Sliced<T> {
+    /// A job's state, shared by the job and the queue.
+    struct Shared<T> {
         /// `None` once finished or cancelled.
         task: Option<Box<dyn Task<Output = T>>>,
         fraction: f32,
+        result: Option<T>,
         ctx: egui::Context,
+        /// When progress last asked for a frame.
+        shown: Instant,
     }
 
-    impl<T: 'static> Sliced<T> {
-        pub fn start(ctx: &egui::Context, task: impl Task<Output = T> + 'static) -> Sliced<T> {
-            // The first steps run in the next frame's poll.
-            ctx.request_repaint();
-            Sliced {
-                task: Some(Box::new(task)),
-                fraction: 0.0,
-                ctx: ctx.clone(),
-            }
-        }
-
-        pub fn poll(&mut self) -> Poll<T> {
+    impl<T> Slice for Shared<T> {
+        fn run_until(&mut self, deadline: Instant) -> After {
             let Some(task) = &mut self.task else {
-                return Poll::Stopped;
-            };
-            let Some(deadline) = frame_deadline(&self.ctx) else {
-                // The frame's budget went to jobs polled before this one.
-                self.ctx.request_repaint();
-                return Poll::Running(self.fraction);
+                return After::Finished;
             };
             match run_until(task.as_mut(), || Instant::now() >= deadline) {
                 Step::Pending(fraction) => {
                     self.fraction = fraction.clamp(0.0, 1.0);
-                    self.ctx.request_repaint();
-                    Poll::Running(self.fraction)
+                    if self.shown.elapsed() >= PROGRESS_FRAMES {
+                        self.shown = Instant::now();
+                        self.ctx.request_repaint();
+                    }
+                    if task.waiting() {
+                        After::Waiting
+                    } else {
+                        After::Busy
+                    }
                 }
                 Step::Done(value) => {
                     self.task = None;
-                    Poll::Done(value)
+                    self.result = Some(value);
+                    self.ctx.request_repaint();
+                    After::Finished
                 }
+            }
+        }
+    }
+
+    thread_local! {
+        /// The running jobs, in the order of their turns.
+        static QUEUE: RefCell<VecDeque<Rc<RefCell<dyn Slice>>>> = RefCell::new(VecDeque::new());
+        /// Whether a tick is already on its way.
+        static WOKEN: Cell<bool> = const { Cell::new(false) };
+    }
+
+    /// Runs the queued jobs' steps for one [`SLICE_BUDGET`], each in its turn from where the
+    /// last tick stopped, and asks for another tick while any has work left. In the browser
+    /// each tick is a task of its own between the page's frames and input, so the work gets
+    /// what the frames leave of the thread, not a share of every frame.
+    pub fn tick() {
+        WOKEN.set(false);
+        let deadline = Instant::now() + SLICE_BUDGET;
+        let mut turns = QUEUE.with(|q| q.borrow().len());
+        let mut busy = false;
+        while turns > 0 && Instant::now() < deadline {
+            turns -= 1;
+            let Some(job) = QUEUE.with(|q| q.borrow_mut().pop_front()) else {
+                break;
+            };
+            let after = job.borrow_mut().run_until(deadline);
+            busy |= after == After::Busy;
+            if after != After::Finished {
+                QUEUE.with(|q| q.borrow_mut().push_back(job));
+            }
+        }
+        // Jobs the deadline left without a turn are busy as far as anyone knows.
+        busy |= turns > 0;
+        if QUEUE.with(|q| !q.borrow().is_empty()) {
+            wake(if busy { 0 } else { WAITING_REST_MS });
+        }
+    }
+
+    /// Asks for a [`tick`] after `rest_ms`, unless one is already coming.
+    fn wake(rest_ms: i32) {
+        if !WOKEN.replace(true) {
+            post(rest_ms);
+        }
+    }
+
+    /// Runs [`tick`] as a task of its own: at once through a message port (a timer nested
+    /// in timers waits at least 4 ms), after a rest through a timer.
+    #[cfg(target_arch = "wasm32")]
+    fn post(rest_ms: i32) {
+        use wasm_bindgen::JsCast;
+        use wasm_bindgen::closure::Closure;
+        thread_local! {
+            static PORT: Option<web_sys::MessagePort> = {
+                let channel = web_sys::MessageChannel::new().ok()?;
+                let handler = Closure::<dyn FnMut()>::new(tick);
+                channel.port1().set_onmessage(Some(handler.as_ref().unchecked_ref()));
+                // The handler lives as long as the page.
+                handler.forget();
+                Some(channel.port2())
+            };
+        }
+        let posted = rest_ms == 0
+            && PORT.with(|port| {
+                port.as_ref()
+                    .is_some_and(|p| p.post_message(&wasm_bindgen::JsValue::NULL).is_ok())
+            });
+        if !posted && let Some(window) = web_sys::window() {
+            let handler = Closure::once_into_js(tick);
+            let _ = window.set_timeout_with_callback_and_timeout_and_arguments_0(
+                handler.unchecked_ref(),
+                rest_ms,
+            );
+        }
+    }
+
+    /// Natively (the engine's tests) nothing wakes the queue: the tests call [`tick`].
+    #[cfg(not(target_arch = "wasm32"))]
+    fn post(_rest_ms: i32) {}
+
+    /// How many jobs the queue holds.
+    #[cfg(test)]
+    pub fn queued() -> usize {
+        QUEUE.with(|q| q.borrow().len())
+    }
+
+    /// The task's steps, run by [`tick`] between the page's frames.
+    pub struct Sliced<T> {
+        shared: Rc<RefCell<Shared<T>>>,
+    }
+
+    impl<T: 'static> Sliced<T> {
+        pub fn start(ctx: &egui::Context, task: impl Task<Output = T> + 'static) -> Sliced<T> {
+            let shared = Rc::new(RefCell::new(Shared {
+                task: Some(Box::new(task)),
+                fraction: 0.0,
+                result: None,
+                ctx: ctx.clone(),
+                shown: Instant::now(),
+            }));
+            let slice: Rc<RefCell<dyn Slice>> = shared.clone();
+            QUEUE.with(|q| q.borrow_mut().push_back(slice));
+            wake(0);
+            Sliced { shared }
+        }
+
+        pub fn poll(&mut self) -> Poll<T> {
+            let mut shared = self.shared.borrow_mut();
+            if let Some(value) = shared.result.take() {
+                Poll::Done(value)
+            } else if shared.task.is_none() {
+                Poll::Stopped
+            } else {
+                Poll::Running(shared.fraction)
             }
         }
 
         pub fn fraction(&self) -> f32 {
-            self.fraction
+            self.shared.borrow().fraction
         }
 
         pub fn cancel(&mut self) {
-            self.task = None;
+            self.shared.borrow_mut().task = None;
+        }
+    }
+
+    impl<T> Drop for Sliced<T> {
+        /// A replaced or abandoned job leaves the queue at its next turn.
+        fn drop(&mut self) {
+            self.shared.borrow_mut().task = None;
         }
     }
 }
@@ -377,13 +501,6 @@ mod tests {
     use super::*;
     use crate::work::tests::Squares;
     use crate::work::{Step, once};
-
-    /// Ends the frame: the next poll starts a new frame's budget.
-    fn next_frame(ctx: &egui::Context) {
-        ctx.run_ui(egui::RawInput::default(), |_| {})
-            .textures_delta
-            .clear();
-    }
 
     fn wait<T: Send + 'static>(job: &mut Job<T>) -> Poll<T> {
         loop {
@@ -508,19 +625,18 @@ mod tests {
     }
 
     #[test]
-    fn a_sliced_poll_yields_the_frame_after_its_budget() {
+    fn a_tick_yields_the_thread_after_its_budget() {
         let ctx = egui::Context::default();
         let mut job = Sliced::start(&ctx, Slow(200));
-        let mut polls = 0;
+        let mut ticks = 0;
         let mut last = 0.0;
         let result = loop {
-            next_frame(&ctx);
             let start = Instant::now();
-            let poll = job.poll();
+            sliced::tick();
             // The budget plus one step, with room for a busy machine.
             assert!(start.elapsed() < SLICE_BUDGET + Duration::from_millis(40));
-            polls += 1;
-            match poll {
+            ticks += 1;
+            match job.poll() {
                 Poll::Running(f) => {
                     assert!(f >= last, "progress went from {last} back to {f}");
                     assert_eq!(job.fraction(), f);
@@ -531,16 +647,17 @@ mod tests {
             }
         };
         assert_eq!(result, 7);
-        assert!(polls > 1, "200 ms of work took {polls} polls");
+        assert!(ticks > 1, "200 ms of work took {ticks} ticks");
         assert!(matches!(job.poll(), Poll::Stopped), "a job is spent");
+        assert_eq!(sliced::queued(), 0, "a finished job leaves the queue");
     }
 
     #[test]
-    fn a_sliced_job_gives_the_threaded_result_and_stops_when_cancelled() {
+    fn a_sliced_job_gives_the_threaded_result_and_stops_when_cancelled_or_dropped() {
         let ctx = egui::Context::default();
         let mut sliced = Sliced::start(&ctx, Squares::new(100_000, 10));
         let from_slices = loop {
-            next_frame(&ctx);
+            sliced::tick();
             match sliced.poll() {
                 Poll::Running(_) => {}
                 Poll::Done(v) => break Some(v),
@@ -556,31 +673,69 @@ mod tests {
         assert!(from_slices.is_some());
 
         let mut cancelled = Sliced::start(&ctx, Slow(1000));
-        next_frame(&ctx);
+        sliced::tick();
         assert!(matches!(cancelled.poll(), Poll::Running(_)));
         cancelled.cancel();
         assert!(matches!(cancelled.poll(), Poll::Stopped));
+        let dropped = Sliced::start(&ctx, Slow(1000));
+        drop(dropped);
         let mut one = Sliced::start(&ctx, once(|| "done"));
-        next_frame(&ctx);
+        sliced::tick();
         assert!(matches!(one.poll(), Poll::Done("done")));
+        assert_eq!(
+            sliced::queued(),
+            0,
+            "cancelled and dropped jobs leave the queue"
+        );
     }
 
     #[test]
-    fn the_jobs_of_one_frame_share_its_budget() {
+    fn the_jobs_of_one_tick_share_its_budget_and_take_turns() {
         let ctx = egui::Context::default();
-        let mut first = Sliced::start(&ctx, Slow(1000));
-        let mut second = Sliced::start(&ctx, Slow(1000));
-        next_frame(&ctx);
+        let first = Sliced::start(&ctx, Slow(1000));
+        let second = Sliced::start(&ctx, Slow(1000));
         let start = Instant::now();
-        assert!(matches!(first.poll(), Poll::Running(_)));
-        assert!(matches!(second.poll(), Poll::Running(_)));
+        sliced::tick();
         // The first job spent the budget; the second ran no step and has done nothing.
         assert!(first.fraction() > 0.0);
         assert_eq!(second.fraction(), 0.0);
         assert!(start.elapsed() < SLICE_BUDGET + Duration::from_millis(40));
-        // The next frame has a budget of its own.
-        next_frame(&ctx);
-        assert!(matches!(second.poll(), Poll::Running(_)));
+        // The next tick begins with the second.
+        let done = first.fraction();
+        sliced::tick();
         assert!(second.fraction() > 0.0);
+        assert_eq!(first.fraction(), done);
+    }
+
+    /// Waits for something outside it until `ready` is set, then finishes.
+    struct Waiting(std::rc::Rc<std::cell::Cell<bool>>);
+
+    impl Task for Waiting {
+        type Output = ();
+        fn step(&mut self) -> Step<()> {
+            if self.0.get() {
+                Step::Done(())
+            } else {
+                Step::Pending(0.0)
+            }
+        }
+        fn waiting(&self) -> bool {
+            !self.0.get()
+        }
+    }
+
+    #[test]
+    fn a_waiting_job_yields_its_turn_without_spinning() {
+        let ctx = egui::Context::default();
+        let ready = std::rc::Rc::new(std::cell::Cell::new(false));
+        let mut job = Sliced::start(&ctx, Waiting(ready.clone()));
+        let start = Instant::now();
+        sliced::tick();
+        // One step, not a budget's worth of them.
+        assert!(start.elapsed() < SLICE_BUDGET / 2);
+        assert!(matches!(job.poll(), Poll::Running(_)));
+        ready.set(true);
+        sliced::tick();
+        assert!(matches!(job.poll(), Poll::Done(())));
     }
 }

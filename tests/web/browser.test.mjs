@@ -272,11 +272,20 @@ test("a quick Cost of accuracy measurement finishes while frames keep coming", a
     variantColours.filter((c) => regions(shot, c, 8).reduce((n, b) => n + b.n, 0) >= 20).length;
   assert.equal(plotted(await pixels(browser, page)), 0, "variants plotted before measuring");
   const during = await framesWhile(page, () => pressMeasure(page));
-  // A step times at most one batch of >= 10 ms, and a frame runs steps for 8 ms at most, so
-  // each of the 6 variants x 5 samples lands in a frame of its own: 30 frames at least. (The
-  // longest frame is printed: a benchmark figure, not asserted.)
-  assert.ok(during.count >= 30, `only ${during.count} frames while measuring`);
-  console.log(`measuring: ${during.count} frames, the longest ${during.maxMs.toFixed(0)} ms`);
+  // The measurement runs in ticks between frames (src/app/job.rs), each 8 ms of steps plus
+  // one step (one batch, about 10 ms), and asks for a frame ten times a second to show its
+  // progress: frames keep coming while it runs, however long it takes. Work done in one go
+  // would leave one gap as long as the measurement. (The longest frame and wait are printed:
+  // benchmark figures, not asserted.)
+  assert.ok(during.spanMs > 1000, `the measurement took only ${during.spanMs} ms`);
+  assert.ok(
+    during.gapMs < during.spanMs / 4,
+    `${during.gapMs.toFixed(0)} ms without a frame in ${during.spanMs.toFixed(0)} ms of measuring`,
+  );
+  console.log(
+    `measuring: ${during.count} frames in ${during.spanMs.toFixed(0)} ms, the longest ` +
+      `${during.maxMs.toFixed(0)} ms, the longest wait for one ${during.gapMs.toFixed(0)} ms`,
+  );
   const shown = plotted(await pixels(browser, page));
   assert.ok(shown >= 4, `only ${shown} of the six line variants plotted after measuring`);
   assert.deepEqual(errors, []);

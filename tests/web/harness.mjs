@@ -161,13 +161,15 @@ export async function pressMeasure(page) {
   await page.keyboard.press("Space");
 }
 
-/** The frames drawn since index `from`: {count, maxMs, spanMs}. */
+/** The frames drawn since index `from`: {count, maxMs, spanMs, gapMs}, gapMs the longest time
+ *  from the end of one frame to the start of the next. */
 export async function frames(page, from = 0) {
   return page.evaluate((from) => {
     const f = window.__frames.slice(from);
     const maxMs = f.reduce((m, x) => Math.max(m, x.ms), 0);
     const spanMs = f.length ? f[f.length - 1].at + f[f.length - 1].ms - f[0].at : 0;
-    return { count: f.length, maxMs, spanMs, total: window.__frames.length };
+    const gapMs = f.slice(1).reduce((m, x, i) => Math.max(m, x.at - (f[i].at + f[i].ms)), 0);
+    return { count: f.length, maxMs, spanMs, gapMs, total: window.__frames.length };
   }, from);
 }
 
