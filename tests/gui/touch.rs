@@ -1,7 +1,9 @@
-//! Fingers: a pinch on a canvas zooms the canvas, anywhere else it zooms the whole UI.
+//! Fingers: a pinch on a canvas zooms the canvas, anywhere else it zooms the whole UI; a tap on
+//! a pixel shows what hovering shows.
 
 use egui::{Pos2, Vec2};
 use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
 use rasterlab::app::RasterlabApp;
 use rasterlab::lessons::registry::LessonId;
 
@@ -58,4 +60,45 @@ fn a_pinch_on_the_grid_zooms_the_grid_and_elsewhere_the_ui() {
     pinch_out(&mut harness, over_controls, 60.0);
     let zoom = harness.state().settings.ui_zoom;
     assert!((1.8..=2.2).contains(&zoom), "the UI zoomed to {zoom}");
+}
+
+/// The screen position of grid point `p` on the Lines canvas.
+fn lines_point(harness: &Harness<'static, RasterlabApp>, p: glam::IVec2) -> Pos2 {
+    let rect = harness.get_by_label_contains("line from").rect();
+    let view = harness.state().lines.view;
+    let size = glam::DVec2::new(f64::from(rect.width()), f64::from(rect.height()));
+    let s = view.canvas_from_grid(size, p.as_dvec2());
+    rect.min + Vec2::new(s.x as f32, s.y as f32)
+}
+
+#[test]
+fn a_tapped_pixel_shows_its_values_until_a_tap_on_it_again_or_elsewhere() {
+    let mut harness = harness_at(LessonId::Lines, Vec2::new(1280.0, 820.0));
+    // A touch outside the UI: the harness then reports a touch screen.
+    for phase in [egui::TouchPhase::Start, egui::TouchPhase::End] {
+        harness.event(egui::Event::Touch {
+            device_id: egui::TouchDeviceId(7),
+            id: egui::TouchId(0),
+            phase,
+            pos: Pos2::new(-10.0, -10.0),
+            force: None,
+        });
+    }
+    harness.run();
+    let shown =
+        |harness: &Harness<'static, RasterlabApp>| harness.query_by_label("pixel (2, 1)").is_some();
+    let tap = |harness: &mut Harness<'static, RasterlabApp>| {
+        let at = lines_point(harness, glam::IVec2::new(2, 1));
+        crate::common::click_at(harness, at);
+        harness.run();
+    };
+    tap(&mut harness);
+    assert!(shown(&harness), "a tap shows the pixel's values");
+    tap(&mut harness);
+    assert!(!shown(&harness), "a second tap on it puts them away");
+    tap(&mut harness);
+    assert!(shown(&harness));
+    harness.get_by_label("Step").click();
+    harness.run();
+    assert!(!shown(&harness), "a tap elsewhere puts them away");
 }

@@ -117,7 +117,9 @@ impl PixelGrid {
             .interact_pointer_pos()
             .filter(|_| self.response.clicked())
             .and_then(|p| self.pixel_at(view, p));
-        let put_away = dragging || self.response.drag_started();
+        // A drag, or a tap anywhere else (a menu, a button), puts the values away.
+        let elsewhere = ctx.input(|i| i.pointer.any_click()) && !self.response.clicked();
+        let put_away = dragging || self.response.drag_started() || elsewhere;
         let pinned = ctx.data_mut(|d| {
             let before = d.get_temp::<IVec2>(key);
             match tapped {
