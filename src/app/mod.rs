@@ -644,9 +644,12 @@ impl RasterlabApp {
         self.layout = Some(self.lesson().show(ui, &env));
         self.pinch_zoom(&ctx);
         self.notice_ui(&ctx);
+        let answered = widgets::field::answered(&ctx, self.notice.as_deref());
         if let Some(refusal) = widgets::field::take_refusal(&ctx) {
             self.notice = Some(refusal);
             ctx.request_repaint();
+        } else if answered {
+            self.notice = None;
         }
         self.export_ui(&ctx);
         self.embed_ui(&ctx);

@@ -90,6 +90,11 @@ fn a_huge_or_nan_translation_is_refused_and_the_panel_keeps_its_width() {
         assert_eq!(controls_left_edge(&harness, "TR vs RT"), edge, "{typed}");
     }
     assert!(harness.state().transforms.lesson.product().is_finite());
+    // A value the field takes answers its refusal: the notice goes.
+    type_keys(&mut harness, "tx", 0, "5");
+    enter(&mut harness);
+    assert_eq!(harness.state().transforms.lesson.product().w_axis.x, 5.0);
+    assert_eq!(harness.state().notice, None);
 }
 
 #[test]

@@ -22,6 +22,7 @@ use super::hint::{self, Hint};
 use crate::num;
 
 const REFUSAL: &str = "rasterlab-field-refusal";
+const ACCEPTED: &str = "rasterlab-field-accepted";
 
 /// The shortest slider track, in points, however narrow its row.
 const MIN_TRACK: f32 = 60.0;
@@ -228,20 +229,26 @@ impl<N: Numeric> Field<'_, N> {
         };
         // The shown text is rounded to fit; the hover gives the value itself.
         let response = response.hint(format!("= {}", num::exact(before)));
-        if let Some(why) = refused.into_inner() {
+        let name = || {
             let name = if self.name.is_empty() {
                 self.prefix.trim().trim_end_matches('=').trim().to_owned()
             } else {
                 self.name.clone()
             };
-            let name = if name.is_empty() {
+            if name.is_empty() {
                 "the field".to_owned()
             } else {
                 name
-            };
-            let message = format!("{name}: {why}; kept {}", num::fixed(before, decimals));
+            }
+        };
+        if let Some(why) = refused.into_inner() {
+            let message = format!("{}: {why}; kept {}", name(), num::fixed(before, decimals));
             ui.ctx()
                 .data_mut(|d| d.insert_temp(egui::Id::unique(REFUSAL), message));
+        } else if response.changed() {
+            // A value the field took answers its earlier refusal.
+            ui.ctx()
+                .data_mut(|d| d.insert_temp(egui::Id::unique(ACCEPTED), name()));
         }
         response
     }
@@ -250,6 +257,15 @@ impl<N: Numeric> Field<'_, N> {
 /// The last refusal of any field since the previous call, for the app's notice line.
 pub fn take_refusal(ctx: &egui::Context) -> Option<String> {
     ctx.data_mut(|d| d.remove_temp::<String>(egui::Id::unique(REFUSAL)))
+}
+
+/// Whether `notice` is the refusal of a field that took a value since the previous call (call
+/// once a frame, notice or not): then the notice has been answered and can go.
+pub fn answered(ctx: &egui::Context, notice: Option<&str>) -> bool {
+    let accepted = ctx.data_mut(|d| d.remove_temp::<String>(egui::Id::unique(ACCEPTED)));
+    accepted
+        .zip(notice)
+        .is_some_and(|(name, notice)| notice.starts_with(&format!("{name}: ")))
 }
 
 /// `text` as a number from `low` to `high` (a whole one if `integral`), or why not.
