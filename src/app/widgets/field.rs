@@ -7,8 +7,8 @@
 //!   while typing, so no value widens a panel; nor does a slider, whose track takes only the
 //!   room its row has beside the value (down to 60 points).
 //! - Text that is not a finite number in the field's range (`NaN`, `1e308`, letters, a pasted
-//!   page) is refused: the value stays as it was and [`take_refusal`] gives a one-line notice.
-//!   Dragging is clamped to the range.
+//!   page) is refused: the value stays as it was and [`take_refusal`] gives a one-line notice,
+//!   which goes once the field takes a value ([`answered`]). Dragging is clamped to the range.
 //! - On a touch screen every field has − and + buttons beside it, a step each: a finger's drag
 //!   is coarse, and a phone's keyboard in the app is text only.
 
