@@ -298,12 +298,14 @@ mod tests {
     fn a_touch_screen_gives_every_field_minus_and_plus() {
         use egui_kittest::Harness;
         use egui_kittest::kittest::Queryable;
-        let mut harness = Harness::new_ui_state(
-            |ui, x: &mut f64| {
-                ui.add(drag(x, -1.0..=1.0).prefix("x = "));
-            },
-            0.9,
-        );
+        let mut harness = Harness::builder()
+            .with_context_setup(crate::app::setup_context)
+            .build_ui_state(
+                |ui, x: &mut f64| {
+                    ui.add(drag(x, -1.0..=1.0).prefix("x = "));
+                },
+                0.9,
+            );
         assert!(harness.query_by_label("+").is_none(), "a mouse gets none");
         super::super::hint::tests::touched(&mut harness);
         harness.get_by_label("+").click();

@@ -80,12 +80,14 @@ pub mod tests {
 
     #[test]
     fn a_tap_on_text_pins_its_hint_until_the_next_touch() {
-        let mut harness = Harness::new_ui(|ui| {
-            ui.label("dark level")
-                .hint("The darkest level the display can show");
-            ui.add_space(200.0);
-            ui.label("elsewhere");
-        });
+        let mut harness = Harness::builder()
+            .with_context_setup(crate::app::setup_context)
+            .build_ui(|ui| {
+                ui.label("dark level")
+                    .hint("The darkest level the display can show");
+                ui.add_space(200.0);
+                ui.label("elsewhere");
+            });
         touched(&mut harness);
         assert!(
             harness
