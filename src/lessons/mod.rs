@@ -1,6 +1,7 @@
 //! Lesson state as plain data, with what each lesson derives from it. No GUI here.
 
 pub mod achromatic;
+pub mod check;
 pub mod circles;
 pub mod colour;
 pub mod explain;
