@@ -5,6 +5,7 @@
 //! quietly.
 
 mod bench;
+mod check;
 mod color;
 mod light;
 pub mod open;
@@ -39,6 +40,9 @@ pub enum Command {
     /// Print an algorithm's decisions step by step.
     #[command(subcommand)]
     Trace(TraceCommand),
+    /// Check a step table traced by hand, read from standard input, against the trace.
+    #[command(subcommand)]
+    Check(check::CheckCommand),
     /// Print a light's CIE XYZ, chromaticity, sRGB and YIQ.
     Color(ColorCommand),
     /// Print the 4×4 matrix of a product of transformations, its inverse, and what it does to a
@@ -103,6 +107,7 @@ pub fn run(command: Command) -> ExitCode {
     let mut out = io::BufWriter::new(stdout.lock());
     let result = match command {
         Command::Trace(command) => trace::run(command, &mut out),
+        Command::Check(command) => return check::run(command, &mut out),
         Command::Color(command) => color::run(command, &mut out),
         Command::Transform(args) => transform::run(args, &mut out),
         Command::Light(args) => light::run(args, &mut out),

@@ -66,21 +66,21 @@ pub enum TraceCommand {
     },
 }
 
-fn parse_tie(name: &str) -> Result<TieRule, String> {
+pub(super) fn parse_tie(name: &str) -> Result<TieRule, String> {
     TieRule::from_cli_name(name).ok_or_else(|| {
         let names: Vec<_> = TieRule::ALL.iter().map(|t| t.cli_name()).collect();
         format!("unknown tie rule '{name}' (expected {})", names.join(", "))
     })
 }
 
-fn parse_variant(name: &str) -> Result<CircleVariant, String> {
+pub(super) fn parse_variant(name: &str) -> Result<CircleVariant, String> {
     CircleVariant::from_cli_name(name).ok_or_else(|| {
         let names: Vec<_> = CircleVariant::ALL.iter().map(|v| v.cli_name()).collect();
         format!("unknown variant '{name}' (expected {})", names.join(", "))
     })
 }
 
-fn parse_center(text: &str) -> Result<IVec2, String> {
+pub(super) fn parse_center(text: &str) -> Result<IVec2, String> {
     let malformed = || format!("'{text}' is not a centre X,Y of two 32-bit integers");
     let (x, y) = text.split_once(',').ok_or_else(malformed)?;
     let x = x.trim().parse().map_err(|_| malformed())?;

@@ -6,6 +6,7 @@ mod achromatic;
 mod architecture;
 mod circles;
 mod cli_bench;
+mod cli_check;
 mod cli_color;
 mod cli_numbers;
 mod cli_shade;
