@@ -4,6 +4,7 @@
 mod accuracy;
 mod achromatic;
 mod architecture;
+mod check_table;
 mod circles;
 mod cli_bench;
 mod cli_check;
