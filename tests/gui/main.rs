@@ -4,6 +4,7 @@
 
 mod accuracy;
 mod achromatic;
+mod check_table;
 mod colour;
 mod common;
 mod illumination;

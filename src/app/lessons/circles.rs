@@ -14,6 +14,7 @@ use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::texels_per_point;
+use crate::app::widgets::check_table::CheckPanel;
 use crate::app::widgets::explanation::{explanation_text, explanation_ui};
 use crate::app::widgets::field;
 use crate::app::widgets::handles::{Handle, describe_ui, pixel_text};
@@ -85,6 +86,8 @@ pub struct CirclesUi {
     followed_circle: (IVec2, i64),
     last_canvas: Option<CircleCanvas>,
     readout: Readout,
+    /// The "Check my table" section.
+    check: CheckPanel,
 }
 
 impl CirclesUi {
@@ -116,6 +119,7 @@ impl CirclesUi {
             note: None,
             last_canvas: None,
             readout: Readout::new(Topic::Circles),
+            check: CheckPanel::default(),
         }
     }
 
@@ -659,6 +663,8 @@ impl Lesson for CirclesUi {
         }
         ui.separator();
         self.step_ui(ui);
+        let trace = self.trace();
+        self.check.ui(ui, "circles-check", &trace);
         ui.separator();
         egui::CollapsingHeader::new(section_title(ui, "8-way symmetry"))
             .id_salt("circle-mirrors")

@@ -12,6 +12,7 @@ use crate::accuracy::Topic;
 use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::texels_per_point;
+use crate::app::widgets::check_table::CheckPanel;
 use crate::app::widgets::explanation::{explanation_text, explanation_ui};
 use crate::app::widgets::field;
 use crate::app::widgets::handles::{Handle, describe_ui, pixel_text};
@@ -75,6 +76,8 @@ pub struct LinesUi {
     followed_ends: (IVec2, IVec2),
     last_canvas: Option<LineCanvas>,
     readout: Readout,
+    /// The "Check my table" section.
+    check: CheckPanel,
 }
 
 impl LinesUi {
@@ -108,6 +111,7 @@ impl LinesUi {
             note: None,
             last_canvas: None,
             readout: Readout::new(Topic::Lines),
+            check: CheckPanel::default(),
         }
     }
 
@@ -424,6 +428,8 @@ impl Lesson for LinesUi {
         }
         ui.separator();
         self.step_ui(ui);
+        let trace = self.trace();
+        self.check.ui(ui, "lines-check", &trace);
         ui.separator();
         let canvas_size = self
             .last_canvas

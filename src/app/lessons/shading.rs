@@ -15,6 +15,7 @@ use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::scene_view::SceneView;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::check_table::CheckPanel;
 use crate::app::widgets::explanation::{describe_step, explanation_text, explanation_ui};
 use crate::app::widgets::field;
 use crate::app::widgets::layout::{errata_ui, labelled, reasoning_ui};
@@ -73,6 +74,8 @@ pub struct ShadingUi {
     trace_preview: Preview<TriangleCanvas>,
     note: Option<String>,
     readouts: [Readout; 3],
+    /// The "Check my table" section.
+    check: CheckPanel,
 }
 
 impl ShadingUi {
@@ -90,6 +93,7 @@ impl ShadingUi {
             trace_preview: Preview::new("shading-trace"),
             note: None,
             readouts: [(); 3].map(|()| Readout::new(Topic::Shading)),
+            check: CheckPanel::default(),
         }
     }
 
@@ -472,6 +476,8 @@ impl Lesson for ShadingUi {
         self.readouts_ui(ui, env.timings);
         ui.separator();
         self.trace_ui(ui);
+        let trace = self.trace();
+        self.check.ui(ui, "shading-check", &trace);
         ui.separator();
         if let Some(shown) = &self.views[2].shown {
             plan_ui(ui, &shown.render, env.timings);

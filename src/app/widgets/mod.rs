@@ -1,6 +1,7 @@
 //! Widgets shared by lessons.
 
 pub mod canvas;
+pub mod check_table;
 pub mod explanation;
 pub mod field;
 pub mod handles;
