@@ -133,11 +133,7 @@ fn tie_rule() -> impl Strategy<Value = TieRule> {
 }
 
 fn variant() -> impl Strategy<Value = CircleVariant> {
-    prop::sample::select(vec![
-        CircleVariant::Float,
-        CircleVariant::Integer,
-        CircleVariant::SecondOrder,
-    ])
+    prop::sample::select(CircleVariant::ALL.to_vec())
 }
 
 proptest! {

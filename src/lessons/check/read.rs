@@ -122,8 +122,6 @@ pub struct Row {
 pub struct Table {
     /// The columns, from the header or from the number of cells.
     pub columns: &'static [Column],
-    /// Whether the text had a header line.
-    pub header: bool,
     /// The data rows.
     pub rows: Vec<Row>,
 }
@@ -228,11 +226,7 @@ pub fn read_table(text: &str, layouts: &[&'static [Column]]) -> Result<Table, Er
     if rows.is_empty() {
         return refuse("the table has a header and no rows".to_owned());
     }
-    Ok(Table {
-        columns,
-        header,
-        rows,
-    })
+    Ok(Table { columns, rows })
 }
 
 /// The layout with `n` columns.
