@@ -1,4 +1,4 @@
-//! "Check my table" in the Lines lesson: a pasted table with one slip is marked at its row and
+//! "Check my table" in the Lines and Shading lessons: a pasted table with one slip is marked at its row and
 //! cell, counted, and explained with that step's numbers; text it cannot read is named.
 
 use egui::Vec2;
@@ -67,4 +67,41 @@ fn text_the_reader_refuses_is_named_and_the_lesson_goes_on() {
     harness.get_by_label("Clear").click();
     harness.run();
     assert!(harness.query_by_label_contains("is not a number").is_none());
+}
+
+#[test]
+fn a_gouraud_table_with_one_value_off_is_marked_in_the_shading_lesson() {
+    let trace = rasterlab::lessons::shading::ShadingLesson::default().trace();
+    let mut rows: Vec<String> = trace
+        .steps()
+        .iter()
+        .take(4)
+        .map(|s| {
+            let kind = match s.kind {
+                rasterlab::raster::triangle::TriangleStepKind::Edge { .. } => "edge",
+                rasterlab::raster::triangle::TriangleStepKind::Span { .. } => "span",
+                rasterlab::raster::triangle::TriangleStepKind::Pixel => "pixel",
+            };
+            format!("{kind}, {}, {}, {:.2}", s.pixel.x, s.pixel.y, s.value.x)
+        })
+        .collect();
+    // Row 2's intensity a tenth too high.
+    let (head, value) = rows[1].rsplit_once(", ").expect("four cells");
+    let value: f64 = value.parse().expect("a number");
+    rows[1] = format!("{head}, {:.2}", value + 0.1);
+    let mut harness = harness_at(LessonId::Shading, Vec2::new(1280.0, 1800.0));
+    harness.get_by_label("Check my table").click();
+    harness.run();
+    harness.get_by_label("Your table").focus();
+    harness.run();
+    harness.event(egui::Event::Paste(rows.join("\n")));
+    harness.run();
+    let summary = format!(
+        "3 of {} rows right; the table stops after row 4",
+        trace.len()
+    );
+    assert!(harness.query_by_label(&summary).is_some(), "{summary}");
+    assert!(harness.query_by_label_contains("row 2: I is ").is_some());
+    let title = format!("Step 2 of {}", trace.len());
+    assert!(harness.query_by_label(&title).is_some(), "{title}");
 }
