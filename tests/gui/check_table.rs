@@ -1,5 +1,6 @@
-//! "Check my table" in the Lines and Shading lessons: a pasted table with one slip is marked at its row and
-//! cell, counted, and explained with that step's numbers; text it cannot read is named.
+//! "Check my table" in the Lines and Shading lessons: a pasted table with one slip is marked
+//! at its row and cell, counted, and explained with that step's numbers; text it cannot read
+//! is named.
 
 use egui::Vec2;
 use egui_kittest::kittest::{NodeT, Queryable};
