@@ -159,7 +159,8 @@ proptest! {
         check_both(&trace, &rows, style, pick, other)?;
         // The CLI's own aligned table, last row and all.
         let mut cli = Vec::new();
-        write_line_trace(&mut cli, &trace, Format::Table).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        write_line_trace(&mut cli, &trace, Format::Table)
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
         let report = checked(&trace, &String::from_utf8_lossy(&cli))?;
         prop_assert!(report.all_right(), "{}", report);
     }
@@ -180,7 +181,8 @@ proptest! {
         let other = |choice: &str| if choice == "E" { "SE" } else { "E" }.to_owned();
         check_both(&trace, &rows, style, pick, other)?;
         let mut cli = Vec::new();
-        write_circle_trace(&mut cli, &trace, Format::Table).map_err(|e| TestCaseError::fail(e.to_string()))?;
+        write_circle_trace(&mut cli, &trace, Format::Table)
+            .map_err(|e| TestCaseError::fail(e.to_string()))?;
         let report = checked(&trace, &String::from_utf8_lossy(&cli))?;
         prop_assert!(report.all_right(), "{}", report);
     }

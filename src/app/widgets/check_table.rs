@@ -1,8 +1,8 @@
 //! "Check my table", shared by the Lines, Circles and Shading lessons: a text box for the table
 //! traced on paper (pasted, typed, or loaded from a file: a path on the desktop, the browser's
-//! picker in a tab; not by a drop, which the Shading lesson's scene field takes), checked against the
-//! lesson's trace by the core ([`crate::lessons::check`]) every frame the section is open, so
-//! the verdict follows the lesson's current case. The result shows a copy of the table with the
+//! picker in a tab; not by a drop, which the Shading lesson's scene field takes), checked
+//! against the lesson's trace by the core ([`crate::lessons::check`]) every frame the section
+//! is open, so the verdict follows the lesson's current case. The result shows a copy of the table with the
 //! first wrong row and cell marked, "N of M rows right", and the explanation of that step.
 //!
 //! The text box is bounded by [`MAX_CHARS`] (egui cuts a longer paste there, and the panel
