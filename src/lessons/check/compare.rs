@@ -480,6 +480,28 @@ mod tests {
     }
 
     #[test]
+    fn numbers_past_any_trace_are_wrong_cells_not_failures() {
+        let nines = "9".repeat(30);
+        let table = format!("0 2147483648 0 -2 E\n1 1 0 {nines} NE\n");
+        let report = checked(&figure_1(), &table);
+        assert_eq!(
+            report.mistake.as_ref().map(ToString::to_string).as_deref(),
+            Some("row 1: x is 0, not '2147483648'")
+        );
+        assert_eq!(report.right, 0);
+        let circle = CircleTrace::new(IVec2::ZERO, 10, CircleVariant::Float)
+            .unwrap_or_else(|e| panic!("{e}"));
+        let report = checked(&circle, &format!("0 0 10 -{nines}/4 E"));
+        assert!(matches!(
+            report.mistake.map(|m| m.wrong),
+            Some(Wrong::Cell {
+                column: Column::D,
+                ..
+            })
+        ));
+    }
+
+    #[test]
     fn missing_and_extra_rows_are_reported() {
         let short: String = FIGURE_1.lines().take(6).map(|l| format!("{l}\n")).collect();
         let report = checked(&figure_1(), &short);
