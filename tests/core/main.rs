@@ -4,8 +4,10 @@
 mod accuracy;
 mod achromatic;
 mod architecture;
+mod check_table;
 mod circles;
 mod cli_bench;
+mod cli_check;
 mod cli_color;
 mod cli_numbers;
 mod cli_shade;
