@@ -6,6 +6,7 @@
 
 mod bench;
 mod color;
+mod deck;
 mod light;
 pub mod open;
 mod render;
@@ -54,6 +55,8 @@ pub enum Command {
     Bench(BenchArgs),
     /// Open the app at a link's setup (a link alone as the only argument does the same).
     Open(open::OpenArgs),
+    /// Check a deck file and print each slide's number, title and link.
+    Deck(deck::DeckArgs),
 }
 
 /// How results are printed.
@@ -118,6 +121,11 @@ pub fn run(command: Command) -> ExitCode {
                 )
             })
             .map_err(Failure::Input),
+        Command::Deck(args) => match deck::run(args, &mut out) {
+            // Every slide that opens is printed and flushed; the others were named on stderr.
+            Ok(deck::Read::Damaged) => return ExitCode::from(1),
+            result => result.map(drop),
+        },
     };
     match result.and_then(|()| out.flush().map_err(Failure::from)) {
         Ok(()) => ExitCode::SUCCESS,

@@ -43,6 +43,7 @@
 //! Writing then reading gives back the same setup ([`Link::fragment`], tested by property over
 //! generated setups in `tests/core/link.rs`).
 
+pub mod deck;
 mod lock;
 pub use lock::Lock;
 pub mod scene;
@@ -295,10 +296,10 @@ pub struct Opened {
     pub problem: Option<String>,
 }
 
-/// Reads the lesson, version and options of a link: a full address (anything before `#` is
-/// ignored) or the bare fragment, either of them percent-encoded or not. Fails, with one line,
-/// only when no lesson can be named.
-pub fn parse(text: &str) -> Result<Parsed, String> {
+/// The segments of a link after its version (the lesson's id first), with what was wrong with
+/// its frame: a check that does not match, a newer version. Undoes percent-encoding, ignores
+/// anything before the `#`, and refuses a text too long to be a link.
+fn frame(text: &str) -> Result<(Vec<String>, Vec<String>), String> {
     if text.len() > 3 * MAX_LINK_BYTES {
         return Err(format!(
             "the link is {} bytes long; a setup's link is at most {MAX_LINK_BYTES}",
@@ -346,6 +347,15 @@ pub fn parse(text: &str) -> Result<Parsed, String> {
             ));
         }
     }
+    Ok((segments.map(str::to_owned).collect(), problems))
+}
+
+/// Reads the lesson, version and options of a link: a full address (anything before `#` is
+/// ignored) or the bare fragment, either of them percent-encoded or not. Fails, with one line,
+/// only when no lesson can be named.
+pub fn parse(text: &str) -> Result<Parsed, String> {
+    let (segments, problems) = frame(text)?;
+    let mut segments = segments.iter().map(String::as_str);
     let lesson = match segments.next() {
         None => {
             return Err(format!(
@@ -410,7 +420,23 @@ impl Parsed {
     /// Reads the setup over v1's setup of the lesson ([`v1::default_of`]); `base`, the
     /// lesson's setup as the reader has it, is kept whole when the fields together make a
     /// setup the lesson cannot show.
-    pub fn open(mut self, base: Setup) -> Opened {
+    pub fn open(self, base: Setup) -> Opened {
+        let lesson = self.lesson;
+        let (link, problems) = self.open_with_problems(base);
+        let problem = (!problems.is_empty()).then(|| {
+            format!(
+                "The link to {} could not be read in full: {}. The rest was opened; Ctrl+Z \
+                 goes back.",
+                lesson.title(),
+                problems.join("; ")
+            )
+        });
+        Opened { link, problem }
+    }
+
+    /// [`Parsed::open`], giving each problem as a short phrase ("step: 9 is past the last
+    /// decision (8)") for a reader that words the line itself, as a deck does.
+    fn open_with_problems(mut self, base: Setup) -> (Link, Vec<String>) {
         let mut setup = v1::default_of(self.lesson);
         setup.read(&mut self.fields);
         self.fields.finish();
@@ -425,22 +451,11 @@ impl Parsed {
                 Setup::default_of(self.lesson)
             };
         }
-        let problems = &self.fields.problems;
-        let problem = (!problems.is_empty()).then(|| {
-            format!(
-                "The link to {} could not be read in full: {}. The rest was opened; Ctrl+Z \
-                 goes back.",
-                self.lesson.title(),
-                problems.join("; ")
-            )
-        });
-        Opened {
-            link: Link {
-                setup,
-                options: self.options,
-            },
-            problem,
-        }
+        let link = Link {
+            setup,
+            options: self.options,
+        };
+        (link, self.fields.problems)
     }
 }
 

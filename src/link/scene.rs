@@ -13,8 +13,6 @@
 //! [`Scene::validate_values`]; an OBJ mesh must be one of the built-in ones, since a link must
 //! not read files on the machine that opens it.
 
-use base64::Engine;
-use base64::engine::general_purpose::URL_SAFE_NO_PAD;
 use serde_json::{Map, Value};
 
 use super::v1;
@@ -35,9 +33,7 @@ pub fn write(scene: &Scene) -> String {
         let text = match diff(&to_value(base), &target) {
             None => name.to_owned(),
             Some(patch) => {
-                let json = patch.to_string();
-                let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 9);
-                format!("{name}~{}", URL_SAFE_NO_PAD.encode(packed))
+                format!("{name}~{}", super::text::pack(patch.to_string().as_bytes()))
             }
         };
         if best.as_ref().is_none_or(|b| text.len() < b.len()) {
@@ -62,11 +58,7 @@ pub fn read(text: &str) -> Result<Scene, String> {
     let Some(patch) = patch else {
         return Ok(base.clone());
     };
-    let packed = URL_SAFE_NO_PAD
-        .decode(patch)
-        .map_err(|_| "the scene's data is damaged (not base64url)")?;
-    let json = miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, MAX_PATCH_BYTES)
-        .map_err(|_| "the scene's data is damaged or cut short (it does not inflate)")?;
+    let json = super::text::unpack(patch, MAX_PATCH_BYTES, "the scene's data")?;
     let patch: Value = serde_json::from_slice(&json)
         .map_err(|_| "the scene's data is damaged (not the JSON of a patch)")?;
     let mut value = to_value(base);
@@ -168,10 +160,7 @@ mod tests {
         assert!(read("teapot~%%%").unwrap_err().contains("base64url"));
         assert!(read("teapot~ab+c").unwrap_err().contains("base64url"));
         assert!(read("teapot~abcde").unwrap_err().contains("base64url"));
-        let patch = |json: &str| {
-            let packed = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 9);
-            format!("teapot~{}", URL_SAFE_NO_PAD.encode(packed))
-        };
+        let patch = |json: &str| format!("teapot~{}", crate::link::text::pack(json.as_bytes()));
         assert!(
             read(&patch(r#"{"gamma":[-1.0]}"#))
                 .unwrap_err()

@@ -81,6 +81,25 @@ pub fn name_of<T: PartialEq>(value: &T, names: &[(&'static str, T)]) -> &'static
         .map_or("", |(name, _)| name)
 }
 
+/// `bytes` deflated and written in base64url (RFC 4648 §5, no padding): how data too long to
+/// read as fields (a scene's patch, a deck) rides in a link.
+pub fn pack(bytes: &[u8]) -> String {
+    use base64::Engine;
+    let packed = miniz_oxide::deflate::compress_to_vec(bytes, 9);
+    base64::engine::general_purpose::URL_SAFE_NO_PAD.encode(packed)
+}
+
+/// [`pack`]'s text back, refused when it is not base64url, does not inflate, or inflates past
+/// `limit` bytes; `what` names the data in the reason ("the scene's data").
+pub fn unpack(text: &str, limit: usize, what: &str) -> Result<Vec<u8>, String> {
+    use base64::Engine;
+    let packed = base64::engine::general_purpose::URL_SAFE_NO_PAD
+        .decode(text)
+        .map_err(|_| format!("{what} is damaged (not base64url)"))?;
+    miniz_oxide::inflate::decompress_to_vec_with_limit(&packed, limit)
+        .map_err(|_| format!("{what} is damaged or cut short (it does not inflate)"))
+}
+
 /// The `key=value` fields of a link, read one at a time.
 #[derive(Debug, Default)]
 pub struct Fields {

@@ -309,7 +309,7 @@ fn setup_of(lesson: LessonId) -> BoxedStrategy<Setup> {
 }
 
 /// Any setup of any lesson in the registry.
-fn setup() -> impl Strategy<Value = Setup> {
+pub fn setup() -> impl Strategy<Value = Setup> {
     prop::sample::select(LessonId::ALL.to_vec()).prop_flat_map(setup_of)
 }
 
