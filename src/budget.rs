@@ -23,6 +23,7 @@
 //! | a render | pixels, each side | [`crate::shade::render::MAX_SIZE`] |
 //! | a transform stack | steps | [`MAX_TRANSFORM_STEPS`] |
 //! | a spectrum file | samples | [`MAX_SPECTRUM_SAMPLES`] |
+//! | an animation | frames × pixels a frame | [`MAX_ANIMATION_PIXELS`] |
 //!
 //! The other lessons' inputs have their bounds where they are computed: a line or circle is
 //! stepped, never drawn whole (a window shows its part of it), a picture's decoded pixels
@@ -51,6 +52,26 @@ pub const MAX_TRANSFORM_STEPS: usize = 64;
 /// The most samples a spectrum file may have: one every 0.005 nm across the CIE tables'
 /// 360–830 nm.
 pub const MAX_SPECTRUM_SAMPLES: usize = 100_000;
+
+/// The most pixels an animation may render, summed over its frames: 400 frames of 512 × 512,
+/// seconds of drawing for a file a slide can hold.
+pub const MAX_ANIMATION_PIXELS: u64 = 100_000_000;
+
+/// Refuses an animation of `frames` frames of `width × height` past [`MAX_ANIMATION_PIXELS`],
+/// in one line.
+pub fn check_animation(frames: u64, width: u32, height: u32) -> Result<(), Error> {
+    let pixels = frames.saturating_mul(u64::from(width) * u64::from(height));
+    if pixels > MAX_ANIMATION_PIXELS {
+        return Err(Error::Input(format!(
+            "{} frames of {width}×{height} are {} pixels; an animation is at most {} (the work \
+             budget, docs/ranges.md): fewer steps or a smaller size",
+            count(frames),
+            count(pixels),
+            count(MAX_ANIMATION_PIXELS)
+        )));
+    }
+    Ok(())
+}
 
 /// What a scene asks of the renderer.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -28,6 +28,7 @@
 
 pub mod accuracy;
 pub mod achromatic;
+pub mod animation;
 pub mod budget;
 pub mod canvas;
 #[cfg(not(target_arch = "wasm32"))]

@@ -7,6 +7,7 @@
 mod bench;
 mod color;
 mod deck;
+mod export;
 mod light;
 pub mod open;
 mod render;
@@ -57,6 +58,8 @@ pub enum Command {
     Open(open::OpenArgs),
     /// Check a deck file and print each slide's number, title and link.
     Deck(deck::DeckArgs),
+    /// Export a link's stepped run as an animated PNG or GIF, or its picture as a PNG.
+    Export(export::ExportArgs),
 }
 
 /// How results are printed.
@@ -126,6 +129,7 @@ pub fn run(command: Command) -> ExitCode {
             Ok(deck::Read::Damaged) => return ExitCode::from(1),
             result => result.map(drop),
         },
+        Command::Export(args) => export::run(args, &mut out),
     };
     match result.and_then(|()| out.flush().map_err(Failure::from)) {
         Ok(()) => ExitCode::SUCCESS,

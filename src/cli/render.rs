@@ -40,7 +40,7 @@ pub struct PlanArgs {
     pub format: TableOrJson,
 }
 
-fn parse_size(text: &str) -> Result<(u32, u32), String> {
+pub(super) fn parse_size(text: &str) -> Result<(u32, u32), String> {
     let malformed = || format!("'{text}' is not a size WIDTHxHEIGHT, each 1 to {MAX_SIZE}");
     let (w, h) = text.split_once(['x', 'X', '×']).ok_or_else(malformed)?;
     let w: u32 = w.trim().parse().map_err(|_| malformed())?;

@@ -275,7 +275,8 @@ fn product_of<'a>(steps: impl Iterator<Item = &'a Step>) -> DMat4 {
 }
 
 impl TransformLesson {
-    fn enabled(&self) -> impl DoubleEndedIterator<Item = &Step> + ExactSizeIterator + Clone {
+    /// The steps in the product, left to right: those not left out.
+    pub fn enabled(&self) -> impl DoubleEndedIterator<Item = &Step> + ExactSizeIterator + Clone {
         self.steps
             .iter()
             .filter(|s| s.enabled)

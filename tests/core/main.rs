@@ -3,11 +3,13 @@
 
 mod accuracy;
 mod achromatic;
+mod animation;
 mod architecture;
 mod circles;
 mod cli_bench;
 mod cli_color;
 mod cli_deck;
+mod cli_export;
 mod cli_numbers;
 mod cli_shade;
 mod cli_trace;
