@@ -3,8 +3,16 @@
 
 use glam::UVec2;
 use image::AnimationDecoder;
-use rasterlab::animation::{Animation, Export, Format, Run};
-use rasterlab::link::decode;
+use rasterlab::animation::{Animation, Export, Format, Run, circle_view};
+use rasterlab::canvas::circles::{self, CircleCanvas};
+use rasterlab::canvas::grid::GridView;
+use rasterlab::canvas::lines::{self, LineCanvas};
+use rasterlab::canvas::palette::CanvasStyle;
+use rasterlab::canvas::transforms::{self, TransformCanvas};
+use rasterlab::canvas::triangle::{self, TriangleCanvas};
+use rasterlab::lessons::shading::TRACE_GRID;
+use rasterlab::lessons::transforms::Reading;
+use rasterlab::link::{Setup, decode};
 
 /// The run of `link`, which must read in full, at `w × h`.
 fn run_of(link: &str, w: u32, h: u32) -> Run {
@@ -13,10 +21,50 @@ fn run_of(link: &str, w: u32, h: u32) -> Run {
     Run::new(&opened.link, UVec2::new(w, h)).expect("a run")
 }
 
-/// The canvas at `step`, as un-premultiplied RGBA bytes.
-fn canvas_at(run: &Run, step: u64) -> Vec<u8> {
-    let pixmap = run.render(step).expect("drawn");
-    rasterlab::export::rgba8_from_pixmap(&pixmap).expect("bytes")
+/// `link`'s canvas at `step`, `w × h` large, drawn as the lesson draws it (not by the export),
+/// as un-premultiplied RGBA bytes.
+fn canvas_at(link: &str, w: u32, h: u32, step: u64) -> Vec<u8> {
+    let link = decode(link).expect("a link").link;
+    let size = UVec2::new(w, h);
+    let style = CanvasStyle {
+        dark: link.options.dark.unwrap_or(false),
+        presentation: link.options.presentation.unwrap_or(false),
+    };
+    let pixmap = match link.setup {
+        Setup::Lines(s) => lines::render(&LineCanvas {
+            setup: s.setup,
+            position: step,
+            view: GridView::fit(s.setup.from, s.setup.to, size.as_dvec2()),
+            size,
+            style,
+        }),
+        Setup::Circles(s) => circles::render(&CircleCanvas {
+            setup: s.setup,
+            position: step,
+            view: circle_view(s.setup.center, s.setup.radius, size.as_dvec2()),
+            size,
+            style,
+        }),
+        Setup::Shading(lesson) => triangle::render(&TriangleCanvas {
+            trace: lesson.trace(),
+            position: step,
+            grid: TRACE_GRID,
+            cell_px: (w / TRACE_GRID.0).min(h / TRACE_GRID.1),
+            style,
+        }),
+        Setup::Transforms(s) => transforms::render(&TransformCanvas {
+            width: w,
+            height: h,
+            style,
+            object: s.lesson.object,
+            matrix: s.lesson.animation(Reading::Points, step as usize).0,
+            yaw_deg: s.camera.yaw_deg,
+            pitch_deg: s.camera.pitch_deg,
+            zoom: s.camera.zoom,
+        }),
+        other => panic!("{other:?} has no canvas here"),
+    };
+    rasterlab::export::rgba8_from_pixmap(&pixmap.expect("drawn")).expect("bytes")
 }
 
 /// Every frame of an APNG file, as RGBA bytes.
@@ -58,15 +106,15 @@ fn colours(rgba: &[u8]) -> usize {
 
 #[test]
 fn figure_1_from_0_to_8_is_nine_frames_each_the_canvas_at_its_step() {
-    let run = run_of("#v1/lines/step=3", 160, 100);
-    let animation = Animation::new(run.clone(), 0, 8).expect("within budget");
+    let link = "#v1/lines/step=3";
+    let animation = Animation::new(run_of(link, 160, 100), 0, 8).expect("within budget");
     assert_eq!(animation.frame_count(), 9);
     let bytes = Export::encode(animation, Format::Apng, 250).expect("encoded");
     let frames = apng_frames(&bytes);
     assert_eq!(frames.len(), 9);
     for (k, frame) in frames.iter().enumerate() {
         assert!(
-            *frame == canvas_at(&run, k as u64),
+            *frame == canvas_at(link, 160, 100, k as u64),
             "frame {k} is not the canvas at step {k}"
         );
     }
@@ -85,9 +133,8 @@ fn every_lesson_with_a_run_exports_its_canvas_frame_for_frame_in_both_formats() 
             6,
         ),
     ] {
-        let run = run_of(link, 120, 90);
-        let animation = Animation::new(run.clone(), from, to).expect("within budget");
-        let expected: Vec<Vec<u8>> = (from..=to).map(|k| canvas_at(&run, k)).collect();
+        let animation = Animation::new(run_of(link, 120, 90), from, to).expect("within budget");
+        let expected: Vec<Vec<u8>> = (from..=to).map(|k| canvas_at(link, 120, 90, k)).collect();
         let apng =
             apng_frames(&Export::encode(animation.clone(), Format::Apng, 100).expect("APNG"));
         assert!(

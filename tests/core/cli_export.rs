@@ -73,7 +73,7 @@ fn png_alone_writes_the_links_picture_at_its_step() {
     let path = dir.join("tie.png");
     let path_text = path.to_str().expect("utf-8");
     let link = "#v1/lines/step=3";
-    let out = rasterlab(&["export", link, "--png", path_text, "--size", "64x48"]);
+    let out = rasterlab(&["export", link, "--png", path_text, "--size", "160x100"]);
     assert!(
         out.status.success(),
         "{}",
@@ -81,16 +81,28 @@ fn png_alone_writes_the_links_picture_at_its_step() {
     );
     assert_eq!(
         String::from_utf8(out.stdout).expect("utf-8"),
-        format!("{path_text}: step 3, 64×48\n")
+        format!("{path_text}: step 3, 160×100\n")
     );
     let written = image::open(&path).expect("a PNG").to_rgba8().into_raw();
-    let run = rasterlab::animation::Run::new(
-        &rasterlab::link::decode(link).expect("a link").link,
-        glam::UVec2::new(64, 48),
-    )
-    .expect("a run");
-    let canvas =
-        rasterlab::export::rgba8_from_pixmap(&run.render(3).expect("drawn")).expect("bytes");
+    let rasterlab::link::Setup::Lines(lines) =
+        rasterlab::link::decode(link).expect("a link").link.setup
+    else {
+        panic!("a Lines link")
+    };
+    let size = glam::UVec2::new(160, 100);
+    let pixmap = rasterlab::canvas::lines::render(&rasterlab::canvas::lines::LineCanvas {
+        setup: lines.setup,
+        position: 3,
+        view: rasterlab::canvas::grid::GridView::fit(
+            lines.setup.from,
+            lines.setup.to,
+            size.as_dvec2(),
+        ),
+        size,
+        style: rasterlab::canvas::palette::CanvasStyle::default(),
+    })
+    .expect("drawn");
+    let canvas = rasterlab::export::rgba8_from_pixmap(&pixmap).expect("bytes");
     assert!(written == canvas, "the picture is the canvas at step 3");
     std::fs::remove_dir_all(&dir).expect("cleanup");
 }
