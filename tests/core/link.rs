@@ -769,8 +769,11 @@ fn every_link_written_inline_in_the_docs_opens_without_a_problem() {
     let mut seen = 0;
     for page in pages {
         let text = std::fs::read_to_string(&page).expect("a page");
+        // Only the prose: a fenced block's links are lines the test above reads, or a command's
+        // output around them.
+        let prose: String = text.split("```").step_by(2).collect();
         // `#v1/…` in backticks, as the prose quotes a link.
-        for quoted in text.split('`').skip(1).step_by(2) {
+        for quoted in prose.split('`').skip(1).step_by(2) {
             let Some(at) = quoted.find("#v1/") else {
                 continue;
             };
