@@ -20,7 +20,7 @@
 //!
 //! `#v1/deck/<packed>/check=…`: the deck's title and each slide's title, note and setup, as JSON
 //! [`pack`]ed the way a scene's patch is. A slide's setup is written as its link's fields less
-//! those equal to [`v1`]'s (`lines/step=3` is Figure 1's line at step 3), and a scene goes by
+//! those equal to [`super::v1`]'s (`lines/step=3` is Figure 1's line at step 3), and a scene goes by
 //! its preset's name ([`super::scene`]), so a deck of the shipped cases stays short.
 //!
 //! # Reading never loses the rest
@@ -33,7 +33,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::text::{pack, unpack};
-use super::{Link, Options, Setup, check, frame, parse, v1};
+use super::{Link, Options, Setup, check, fields_text, frame, parse};
 
 /// The deck file format this version writes, and the newest it reads.
 pub const DECK_VERSION: u32 = 1;
@@ -316,27 +316,16 @@ fn entry(title: String, note: String, link: &str) -> Entry {
     }
 }
 
-/// A setup as the shortest text [`parse`] reads back to it: the lesson's id and the fields whose
-/// text differs from [`v1`]'s setup of the lesson (a field left out reads as v1's).
+/// A setup as the shortest text [`parse`] reads back to it: `lines/step=3`.
 fn compact(setup: &Setup) -> String {
-    let mut fields = Vec::new();
-    setup.write(&mut fields);
-    let mut fresh = Vec::new();
-    v1::default_of(setup.lesson()).write(&mut fresh);
-    let mut text = setup.lesson().id().to_owned();
-    for (key, value) in fields.iter().filter(|f| !fresh.contains(f)) {
-        text.push('/');
-        text.push_str(key);
-        text.push('=');
-        text.push_str(value);
-    }
-    text
+    fields_text(setup.lesson().id(), &setup.short_fields())
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::lessons::registry::LessonId;
+    use crate::link::v1;
 
     fn figure_1_at(step: u64) -> Setup {
         let mut setup = v1::default_of(LessonId::Lines);

@@ -45,6 +45,7 @@
 
 pub mod deck;
 mod lock;
+pub mod qr;
 pub use lock::Lock;
 pub mod scene;
 mod setups;
@@ -243,6 +244,18 @@ impl Link {
     pub fn fragment(&self) -> String {
         let mut out = Vec::new();
         self.setup.write(&mut out);
+        self.fragment_of(out)
+    }
+
+    /// The shortest fragment that opens the same setup: the fields whose text differs from
+    /// [`v1`]'s setup of the lesson (a field left out reads as v1's), `#v1/lines/step=3/check=…`.
+    /// For a QR code, where every character makes the code denser.
+    pub fn short_fragment(&self) -> String {
+        self.fragment_of(self.setup.short_fields())
+    }
+
+    /// The fragment of the setup's fields `out` and the options.
+    fn fragment_of(&self, mut out: Out) -> String {
         if let Some(on) = self.options.presentation {
             out.push(("present", flag(on).to_owned()));
         }
@@ -258,15 +271,37 @@ impl Link {
         if let Some(lock) = self.options.lock {
             out.push(("lock", lock.write()));
         }
-        let mut body = format!("v{LINK_VERSION}/{}", self.setup.lesson().id());
-        for (key, value) in out {
-            body.push('/');
-            body.push_str(key);
-            body.push('=');
-            body.push_str(&value);
-        }
+        let body = format!(
+            "v{LINK_VERSION}/{}",
+            fields_text(self.setup.lesson().id(), &out)
+        );
         format!("#{body}/check={}", check(&body))
     }
+}
+
+impl Setup {
+    /// The setup's fields whose text differs from [`v1`]'s setup of the lesson: with the
+    /// lesson's id, what [`parse`] reads back to this setup.
+    fn short_fields(&self) -> Out {
+        let mut fields = Vec::new();
+        self.write(&mut fields);
+        let mut fresh = Vec::new();
+        v1::default_of(self.lesson()).write(&mut fresh);
+        fields.retain(|f| !fresh.contains(f));
+        fields
+    }
+}
+
+/// `lines/from=0,0/step=3`: an id and its fields, as a link writes them.
+fn fields_text(id: &str, fields: &Out) -> String {
+    let mut text = id.to_owned();
+    for (key, value) in fields {
+        text.push('/');
+        text.push_str(key);
+        text.push('=');
+        text.push_str(value);
+    }
+    text
 }
 
 /// The check at the end of a link: 24 bits of FNV-1a over the text before it, in hex. It

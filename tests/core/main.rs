@@ -20,6 +20,7 @@ mod explain;
 mod lanes;
 mod lines;
 mod link;
+mod qr;
 mod reshade;
 mod run;
 mod shade;
