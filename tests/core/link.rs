@@ -321,7 +321,12 @@ proptest! {
         // A link always offers the lesson it opens.
         options.lessons = options.lessons.map(|set| set.with(setup.lesson()));
         let link = Link { setup, options };
-        prop_assert_eq!(round_trip(&link), link);
+        prop_assert_eq!(&round_trip(&link), &link);
+        // The short form, for a QR code, opens the same setup in full.
+        let short = link.short_fragment();
+        let opened = decode(&short).unwrap_or_else(|e| panic!("{short}: {e}"));
+        prop_assert_eq!(opened.problem, None, "{}", short);
+        prop_assert_eq!(opened.link, link);
     }
 
     #[test]
