@@ -32,7 +32,9 @@ pub fn run(args: DeckArgs, out: &mut impl Write) -> Result<Read, Failure> {
     let opened = Deck::load(&args.file)?;
     for (i, entry) in opened.entries.iter().enumerate() {
         if let Some(slide) = &entry.slide {
-            writeln!(out, "{}  {}  {}", i + 1, slide.title, slide.link())?;
+            // A title may hold line breaks; a slide is still one line here.
+            let title = slide.title.replace(char::is_control, " ");
+            writeln!(out, "{}  {title}  {}", i + 1, slide.link())?;
         }
     }
     let problems = opened.problems();

@@ -65,6 +65,20 @@ fn a_damaged_slide_is_named_and_the_rest_prints_with_status_1() {
 }
 
 #[test]
+fn a_title_with_line_breaks_is_still_one_line() {
+    let path = file_with(
+        "breaks",
+        "(version: 1, slides: [(title: \"Two\\nlines\", link: \"#v1/lines/step=3\")])",
+    );
+    let out = rasterlab(&["deck", path.to_str().expect("utf-8")]);
+    assert_eq!(out.status.code(), Some(0));
+    let stdout = String::from_utf8(out.stdout).expect("utf-8");
+    assert_eq!(stdout.lines().count(), 1, "{stdout}");
+    assert!(stdout.starts_with("1  Two lines  #v1/lines/"), "{stdout}");
+    std::fs::remove_dir_all(path.parent().expect("folder")).expect("cleanup");
+}
+
+#[test]
 fn a_file_that_is_not_a_deck_is_refused_in_one_line() {
     assert_refused(&["deck", "assets/scenes/teapot.ron"], "not a deck");
     assert_refused(&["deck", "no/such/deck.ron"], "deck.ron");
