@@ -7,6 +7,8 @@
 mod bench;
 mod check;
 mod color;
+mod deck;
+mod export;
 mod light;
 pub mod open;
 mod render;
@@ -58,6 +60,10 @@ pub enum Command {
     Bench(BenchArgs),
     /// Open the app at a link's setup (a link alone as the only argument does the same).
     Open(open::OpenArgs),
+    /// Check a deck file and print each slide's number, title and link.
+    Deck(deck::DeckArgs),
+    /// Export a link's stepped run as an animated PNG or GIF, or its picture as a PNG.
+    Export(export::ExportArgs),
 }
 
 /// How results are printed.
@@ -123,6 +129,12 @@ pub fn run(command: Command) -> ExitCode {
                 )
             })
             .map_err(Failure::Input),
+        Command::Deck(args) => match deck::run(args, &mut out) {
+            // Every slide that opens is printed and flushed; the others were named on stderr.
+            Ok(deck::Read::Damaged) => return ExitCode::from(1),
+            result => result.map(drop),
+        },
+        Command::Export(args) => export::run(args, &mut out),
     };
     match result.and_then(|()| out.flush().map_err(Failure::from)) {
         Ok(()) => ExitCode::SUCCESS,

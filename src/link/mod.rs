@@ -43,7 +43,9 @@
 //! Writing then reading gives back the same setup ([`Link::fragment`], tested by property over
 //! generated setups in `tests/core/link.rs`).
 
+pub mod deck;
 mod lock;
+pub mod qr;
 pub use lock::Lock;
 pub mod scene;
 mod setups;
@@ -242,6 +244,18 @@ impl Link {
     pub fn fragment(&self) -> String {
         let mut out = Vec::new();
         self.setup.write(&mut out);
+        self.fragment_of(out)
+    }
+
+    /// The shortest fragment that opens the same setup: the fields whose text differs from
+    /// [`v1`]'s setup of the lesson (a field left out reads as v1's), `#v1/lines/step=3/check=…`.
+    /// For a QR code, where every character makes the code denser.
+    pub fn short_fragment(&self) -> String {
+        self.fragment_of(self.setup.short_fields())
+    }
+
+    /// The fragment of the setup's fields `out` and the options.
+    fn fragment_of(&self, mut out: Out) -> String {
         if let Some(on) = self.options.presentation {
             out.push(("present", flag(on).to_owned()));
         }
@@ -257,15 +271,37 @@ impl Link {
         if let Some(lock) = self.options.lock {
             out.push(("lock", lock.write()));
         }
-        let mut body = format!("v{LINK_VERSION}/{}", self.setup.lesson().id());
-        for (key, value) in out {
-            body.push('/');
-            body.push_str(key);
-            body.push('=');
-            body.push_str(&value);
-        }
+        let body = format!(
+            "v{LINK_VERSION}/{}",
+            fields_text(self.setup.lesson().id(), &out)
+        );
         format!("#{body}/check={}", check(&body))
     }
+}
+
+impl Setup {
+    /// The setup's fields whose text differs from [`v1`]'s setup of the lesson: with the
+    /// lesson's id, what [`parse`] reads back to this setup.
+    fn short_fields(&self) -> Out {
+        let mut fields = Vec::new();
+        self.write(&mut fields);
+        let mut fresh = Vec::new();
+        v1::default_of(self.lesson()).write(&mut fresh);
+        fields.retain(|f| !fresh.contains(f));
+        fields
+    }
+}
+
+/// `lines/from=0,0/step=3`: an id and its fields, as a link writes them.
+fn fields_text(id: &str, fields: &Out) -> String {
+    let mut text = id.to_owned();
+    for (key, value) in fields {
+        text.push('/');
+        text.push_str(key);
+        text.push('=');
+        text.push_str(value);
+    }
+    text
 }
 
 /// The check at the end of a link: 24 bits of FNV-1a over the text before it, in hex. It
@@ -295,10 +331,10 @@ pub struct Opened {
     pub problem: Option<String>,
 }
 
-/// Reads the lesson, version and options of a link: a full address (anything before `#` is
-/// ignored) or the bare fragment, either of them percent-encoded or not. Fails, with one line,
-/// only when no lesson can be named.
-pub fn parse(text: &str) -> Result<Parsed, String> {
+/// The segments of a link after its version (the lesson's id first), with what was wrong with
+/// its frame: a check that does not match, a newer version. Undoes percent-encoding, ignores
+/// anything before the `#`, and refuses a text too long to be a link.
+fn frame(text: &str) -> Result<(Vec<String>, Vec<String>), String> {
     if text.len() > 3 * MAX_LINK_BYTES {
         return Err(format!(
             "the link is {} bytes long; a setup's link is at most {MAX_LINK_BYTES}",
@@ -346,6 +382,15 @@ pub fn parse(text: &str) -> Result<Parsed, String> {
             ));
         }
     }
+    Ok((segments.map(str::to_owned).collect(), problems))
+}
+
+/// Reads the lesson, version and options of a link: a full address (anything before `#` is
+/// ignored) or the bare fragment, either of them percent-encoded or not. Fails, with one line,
+/// only when no lesson can be named.
+pub fn parse(text: &str) -> Result<Parsed, String> {
+    let (segments, problems) = frame(text)?;
+    let mut segments = segments.iter().map(String::as_str);
     let lesson = match segments.next() {
         None => {
             return Err(format!(
@@ -410,7 +455,23 @@ impl Parsed {
     /// Reads the setup over v1's setup of the lesson ([`v1::default_of`]); `base`, the
     /// lesson's setup as the reader has it, is kept whole when the fields together make a
     /// setup the lesson cannot show.
-    pub fn open(mut self, base: Setup) -> Opened {
+    pub fn open(self, base: Setup) -> Opened {
+        let lesson = self.lesson;
+        let (link, problems) = self.open_with_problems(base);
+        let problem = (!problems.is_empty()).then(|| {
+            format!(
+                "The link to {} could not be read in full: {}. The rest was opened; Ctrl+Z \
+                 goes back.",
+                lesson.title(),
+                problems.join("; ")
+            )
+        });
+        Opened { link, problem }
+    }
+
+    /// [`Parsed::open`], giving each problem as a short phrase ("step: 9 is past the last
+    /// decision (8)") for a reader that words the line itself, as a deck does.
+    fn open_with_problems(mut self, base: Setup) -> (Link, Vec<String>) {
         let mut setup = v1::default_of(self.lesson);
         setup.read(&mut self.fields);
         self.fields.finish();
@@ -425,22 +486,11 @@ impl Parsed {
                 Setup::default_of(self.lesson)
             };
         }
-        let problems = &self.fields.problems;
-        let problem = (!problems.is_empty()).then(|| {
-            format!(
-                "The link to {} could not be read in full: {}. The rest was opened; Ctrl+Z \
-                 goes back.",
-                self.lesson.title(),
-                problems.join("; ")
-            )
-        });
-        Opened {
-            link: Link {
-                setup,
-                options: self.options,
-            },
-            problem,
-        }
+        let link = Link {
+            setup,
+            options: self.options,
+        };
+        (link, self.fields.problems)
     }
 }
 

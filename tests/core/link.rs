@@ -309,7 +309,7 @@ fn setup_of(lesson: LessonId) -> BoxedStrategy<Setup> {
 }
 
 /// Any setup of any lesson in the registry.
-fn setup() -> impl Strategy<Value = Setup> {
+pub fn setup() -> impl Strategy<Value = Setup> {
     prop::sample::select(LessonId::ALL.to_vec()).prop_flat_map(setup_of)
 }
 
@@ -321,7 +321,12 @@ proptest! {
         // A link always offers the lesson it opens.
         options.lessons = options.lessons.map(|set| set.with(setup.lesson()));
         let link = Link { setup, options };
-        prop_assert_eq!(round_trip(&link), link);
+        prop_assert_eq!(&round_trip(&link), &link);
+        // The short form, for a QR code, opens the same setup in full.
+        let short = link.short_fragment();
+        let opened = decode(&short).unwrap_or_else(|e| panic!("{short}: {e}"));
+        prop_assert_eq!(opened.problem, None, "{}", short);
+        prop_assert_eq!(opened.link, link);
     }
 
     #[test]
@@ -769,8 +774,11 @@ fn every_link_written_inline_in_the_docs_opens_without_a_problem() {
     let mut seen = 0;
     for page in pages {
         let text = std::fs::read_to_string(&page).expect("a page");
+        // Only the prose: a fenced block's links are lines the test above reads, or a command's
+        // output around them.
+        let prose: String = text.split("```").step_by(2).collect();
         // `#v1/…` in backticks, as the prose quotes a link.
-        for quoted in text.split('`').skip(1).step_by(2) {
+        for quoted in prose.split('`').skip(1).step_by(2) {
             let Some(at) = quoted.find("#v1/") else {
                 continue;
             };

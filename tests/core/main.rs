@@ -3,21 +3,26 @@
 
 mod accuracy;
 mod achromatic;
+mod animation;
 mod architecture;
 mod check_table;
 mod circles;
 mod cli_bench;
 mod cli_check;
 mod cli_color;
+mod cli_deck;
+mod cli_export;
 mod cli_numbers;
 mod cli_shade;
 mod cli_trace;
 mod cli_transform;
 mod colour;
+mod deck;
 mod explain;
 mod lanes;
 mod lines;
 mod link;
+mod qr;
 mod reshade;
 mod run;
 mod shade;
