@@ -3,6 +3,7 @@
 pub mod achromatic;
 pub mod circles;
 pub mod colour;
+pub mod exercise;
 pub mod explain;
 pub mod guide;
 pub mod illumination;
