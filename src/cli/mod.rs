@@ -6,6 +6,7 @@
 
 mod bench;
 mod color;
+mod exercise;
 mod light;
 pub mod open;
 mod render;
@@ -19,6 +20,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 pub use bench::BenchArgs;
 pub use color::{ColorCommand, Illuminant};
+pub use exercise::{ExerciseArgs, VerifyArgs};
 pub use light::{LightArgs, light_case};
 pub use render::{PlanArgs, RenderArgs};
 pub use trace::{TraceCommand, write_circle_trace, write_line_trace};
@@ -54,6 +56,11 @@ pub enum Command {
     Bench(BenchArgs),
     /// Open the app at a link's setup (a link alone as the only argument does the same).
     Open(open::OpenArgs),
+    /// Answer a lesson's exercise dealt from a seed and a name, one answer a line; ends with a
+    /// hand-in code.
+    Exercise(ExerciseArgs),
+    /// Read a hand-in code: the attempt, each answer right or wrong, the first mistake.
+    Verify(VerifyArgs),
 }
 
 /// How results are printed.
@@ -101,6 +108,8 @@ impl From<crate::Error> for Failure {
 pub fn run(command: Command) -> ExitCode {
     let stdout = io::stdout();
     let mut out = io::BufWriter::new(stdout.lock());
+    // An exercise whose input ended before its last answer exits with 1.
+    let mut ended_early = false;
     let result = match command {
         Command::Trace(command) => trace::run(command, &mut out),
         Command::Color(command) => color::run(command, &mut out),
@@ -118,8 +127,13 @@ pub fn run(command: Command) -> ExitCode {
                 )
             })
             .map_err(Failure::Input),
+        Command::Exercise(args) => {
+            exercise::run(args, &mut out).map(|complete| ended_early = !complete)
+        }
+        Command::Verify(args) => exercise::verify(args, &mut out),
     };
     match result.and_then(|()| out.flush().map_err(Failure::from)) {
+        Ok(()) if ended_early => ExitCode::from(1),
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(Failure::Io(e)) => fail(&format!("cannot write the output: {e}")),

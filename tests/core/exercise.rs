@@ -1,0 +1,380 @@
+//! Exercises dealt from seeds: the right answers check right, perturbed ones wrong, the same
+//! seed and name deal the same case, and hand-in codes round-trip and refuse tampering.
+
+use proptest::prelude::*;
+use rasterlab::lessons::exercise::code::{self, MAX_CODE_CHARS};
+use rasterlab::lessons::exercise::{Attempt, Exercise, Expected, Level, lessons};
+use rasterlab::lessons::registry::LessonId;
+use rasterlab::num;
+
+const SEEDS: u64 = 150;
+
+fn exercise(lesson: LessonId, seed: u64, name: &str, level: Level) -> Exercise {
+    Exercise::new(lesson, seed, name, level).expect("the lesson has an exercise")
+}
+
+/// Every dealt exercise of every lesson and level for the first `SEEDS` seeds.
+fn all_dealt() -> impl Iterator<Item = Exercise> {
+    lessons().flat_map(|lesson| {
+        Level::ALL
+            .into_iter()
+            .flat_map(move |level| (0..SEEDS).map(move |seed| exercise(lesson, seed, "", level)))
+    })
+}
+
+/// Answers that must check wrong: the other choices; each number off by one, by twice its
+/// tolerance, with its sign flipped; two numbers swapped.
+fn wrong_answers(expected: &Expected) -> Vec<String> {
+    match expected {
+        Expected::Choice { options, right } => options
+            .iter()
+            .enumerate()
+            .filter(|&(i, _)| i != *right)
+            .map(|(_, o)| o.clone())
+            .collect(),
+        Expected::Number { value, tolerance } => {
+            let mut wrong = vec![
+                num::exact(value + 1.0),
+                num::exact(value - 1.0),
+                num::exact(value + 2.0 * tolerance + 1e-9 * value.abs().max(1.0)),
+            ];
+            if value.abs() > *tolerance {
+                wrong.push(num::exact(-value));
+            }
+            wrong
+        }
+        Expected::Numbers {
+            values, tolerance, ..
+        } => {
+            let join = |vs: &[f64]| {
+                vs.iter()
+                    .map(|&v| num::exact(v))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            };
+            let mut wrong = Vec::new();
+            for i in 0..values.len() {
+                for delta in [1.0, -1.0, 2.0 * tolerance + 1e-6] {
+                    let mut vs = values.clone();
+                    vs[i] += delta;
+                    wrong.push(join(&vs));
+                }
+                if values[i].abs() > *tolerance {
+                    let mut vs = values.clone();
+                    vs[i] = -vs[i];
+                    wrong.push(join(&vs));
+                }
+            }
+            if (values[0] - values[1]).abs() > *tolerance {
+                let mut vs = values.clone();
+                vs.swap(0, 1);
+                wrong.push(join(&vs));
+            }
+            wrong
+        }
+    }
+}
+
+#[test]
+fn right_answers_check_right_and_perturbed_ones_wrong() {
+    for exercise in all_dealt() {
+        let case = exercise.deal();
+        assert!(!case.questions.is_empty(), "{exercise:?}");
+        for q in &case.questions {
+            let text = q.text();
+            assert!(text.ends_with('?') && !text.contains('\n'), "{text}");
+            let right = q.expected.right_answer();
+            assert_eq!(
+                q.expected.check(&right),
+                Ok(true),
+                "{exercise:?}: {text} {right}"
+            );
+            for wrong in wrong_answers(&q.expected) {
+                assert_eq!(
+                    q.expected.check(&wrong),
+                    Ok(false),
+                    "{exercise:?}: {text} {wrong}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn answers_within_the_tolerance_check_right() {
+    for exercise in all_dealt() {
+        for q in exercise.deal().questions {
+            let inside = match &q.expected {
+                Expected::Number { value, tolerance } if *tolerance > 0.0 => {
+                    num::exact(value + 0.5 * tolerance)
+                }
+                Expected::Numbers {
+                    values, tolerance, ..
+                } if *tolerance > 0.0 => values
+                    .iter()
+                    .map(|v| num::exact(v - 0.5 * tolerance))
+                    .collect::<Vec<_>>()
+                    .join(" "),
+                _ => continue,
+            };
+            assert_eq!(q.expected.check(&inside), Ok(true), "{}", q.text());
+        }
+    }
+}
+
+#[test]
+fn the_same_seed_and_name_deal_the_same_case_and_another_name_another() {
+    for lesson in lessons() {
+        for level in Level::ALL {
+            let mut differ = 0;
+            for seed in 0..40 {
+                let ada = exercise(lesson, seed, "Ada", level).deal();
+                assert_eq!(ada, exercise(lesson, seed, "  ada ", level).deal());
+                if ada != exercise(lesson, seed, "Grace", level).deal() {
+                    differ += 1;
+                }
+            }
+            assert!(differ >= 35, "{lesson:?} {level:?}: {differ} of 40 differ");
+        }
+    }
+}
+
+/// The dealt cases of fixed seeds, word for word: dealing is integer arithmetic, so every
+/// platform (native, wasm) must print exactly these.
+#[test]
+fn fixed_seeds_deal_the_stated_cases() {
+    let lines = exercise(LessonId::Lines, 2, "", Level::First).deal();
+    insta_like(&lines.setup, &lines.questions, GOLDEN_LINES);
+    let circles = exercise(LessonId::Circles, 1, "Ada", Level::Any).deal();
+    insta_like(&circles.setup, &circles.questions, GOLDEN_CIRCLES);
+    let transforms = exercise(LessonId::Transforms, 7, "", Level::Any).deal();
+    insta_like(&transforms.setup, &transforms.questions, GOLDEN_TRANSFORMS);
+}
+
+fn insta_like(
+    setup: &[String],
+    questions: &[rasterlab::lessons::exercise::Question],
+    golden: &str,
+) {
+    let mut text = setup.join("\n");
+    for q in questions {
+        text.push('\n');
+        text.push_str(&q.text());
+        text.push_str(" -> ");
+        text.push_str(&q.expected.right_answer());
+    }
+    assert_eq!(text, golden.trim());
+}
+
+const GOLDEN_LINES: &str = "
+Midpoint line from (x0, y0) = (1, 0) to (x1, y1) = (7, 1).
+Ties: diagonal (the notes' Figure 1): d = 0 is treated like d > 0.
+At each step, give d = 2F(M) at the midpoint after the plotted pixel, or the next pixel.
+Step 0, plotted (1, 0): the next pixel (E or NE)? -> E
+Step 1, plotted (2, 0): the next pixel (E or NE)? -> E
+Step 2, plotted (3, 0): the next pixel (E or NE)? -> NE
+Step 3, plotted (4, 1): d = 2F(M) (exact)? -> -10
+Step 4, plotted (5, 1): d = 2F(M) (exact)? -> -8
+Step 5, plotted (6, 1): d = 2F(M) (exact)? -> -6
+";
+
+const GOLDEN_CIRCLES: &str = "
+Midpoint circle of radius R = 20 around (0, 3), the first octant from (0, R) clockwise to the diagonal.
+Decision variable: float (the notes): d = 1.25 − R in double precision.
+At each step, give d at the midpoint M = (x_p + 1, y_p − ½), or the next pixel.
+Step 0, plotted (x_p, y_p) = (0, 20) from the centre, pixel (0, 23): the next pixel (E or SE)? -> E
+Step 1, plotted (x_p, y_p) = (1, 20) from the centre, pixel (1, 23): d (exact)? -> -15.75
+Step 2, plotted (x_p, y_p) = (2, 20) from the centre, pixel (2, 23): the next pixel (E or SE)? -> E
+Step 3, plotted (x_p, y_p) = (3, 20) from the centre, pixel (3, 23): d (exact)? -> -3.75
+Step 4, plotted (x_p, y_p) = (4, 20) from the centre, pixel (4, 23): the next pixel (E or SE)? -> SE
+Step 5, plotted (x_p, y_p) = (5, 19) from the centre, pixel (5, 22): d (exact)? -> -21.75
+Step 6, plotted (x_p, y_p) = (6, 19) from the centre, pixel (6, 22): the next pixel (E or SE)? -> E
+Step 7, plotted (x_p, y_p) = (7, 19) from the centre, pixel (7, 22): the next pixel (E or SE)? -> SE
+The pixel (x_p, y_p) = (5, 19) from the centre, drawn in octant 1 (numbered clockwise from 0 at the top): its pixel x, y (x, y, exact)? -> 19, 8
+";
+
+const GOLDEN_TRANSFORMS: &str = "
+In the plane: P = (-1, -4), S = S(2, -3, 1), T = T(5, 4, 0).
+Rotations are counterclockwise in degrees; products read as the notes write them, the rightmost factor acting first.
+T·P, the point after T(5, 4, 0) (x, y, each to ±0.01)? -> 4, 0
+P′ = S·T·P, the point after both (x, y, each to ±0.01)? -> 8, 0
+Which product takes P = (-1, -4) to (3, 16) (S·T or T·S)? -> T·S
+";
+
+#[test]
+fn lines_deal_every_octant_and_every_tie_rule_at_a_tie() {
+    let mut octants = std::collections::BTreeSet::new();
+    let mut ties = std::collections::BTreeSet::new();
+    for seed in 0..SEEDS {
+        for q in exercise(LessonId::Lines, seed, "", Level::Any)
+            .deal()
+            .questions
+        {
+            if let Expected::Choice { options, .. } = &q.expected {
+                octants.insert(options.join("/"));
+            }
+            let text = q.explanation.to_string();
+            if let Some(at) = text.find("a tie; the ") {
+                ties.insert(text[at..].split_whitespace().nth(3).map(str::to_owned));
+            }
+        }
+    }
+    let all = [
+        "E/NE", "N/NE", "N/NW", "W/NW", "W/SW", "S/SW", "S/SE", "E/SE",
+    ];
+    assert!(all.iter().all(|o| octants.contains(*o)), "{octants:?}");
+    assert_eq!(ties.len(), 3, "{ties:?}");
+}
+
+#[test]
+fn circles_deal_every_octant_and_ties() {
+    let mut octants = std::collections::BTreeSet::new();
+    let mut ties = 0;
+    for seed in 0..SEEDS {
+        for q in exercise(LessonId::Circles, seed, "", Level::Any)
+            .deal()
+            .questions
+        {
+            if let Some(at) = q.prompt.find("octant ") {
+                octants.insert(q.prompt[at + 7..at + 8].to_owned());
+            }
+            if q.explanation
+                .to_string()
+                .contains("→ SE: d ← d + ΔSE = 0 +")
+            {
+                ties += 1;
+            }
+        }
+    }
+    assert_eq!(octants.len(), 7, "{octants:?}");
+    assert!(ties > 0);
+}
+
+#[test]
+fn an_attempt_all_right_then_one_wrong_is_marked_so() {
+    let exercise = exercise(LessonId::Lines, 3, "ada", Level::Any);
+    let mut attempt = Attempt::new(exercise.clone());
+    let questions = attempt.case().questions.clone();
+    for (i, q) in questions.iter().enumerate() {
+        let text = if i == 1 {
+            wrong_answers(&q.expected).remove(0)
+        } else {
+            q.expected.right_answer()
+        };
+        let feedback = attempt.answer(&text).expect("readable");
+        assert_eq!(feedback.right, i != 1);
+        assert_eq!(feedback.explanation, q.explanation);
+    }
+    assert!(attempt.finished());
+    assert_eq!(attempt.first_mistake(), Some(1));
+    assert_eq!(attempt.score(), questions.len() - 1);
+    assert!(attempt.answer("E").is_err());
+}
+
+/// A dealt attempt with some answers, right or wrong as `marks` says.
+fn answered(lesson: LessonId, seed: u64, name: &str, level: Level, marks: &[bool]) -> Attempt {
+    let mut attempt = Attempt::new(exercise(lesson, seed, name, level));
+    for &right in marks {
+        let Some(q) = attempt.question() else { break };
+        let text = if right {
+            q.expected.right_answer()
+        } else {
+            wrong_answers(&q.expected).remove(0)
+        };
+        attempt.answer(&text).expect("readable");
+    }
+    attempt
+}
+
+fn any_attempt() -> impl Strategy<Value = (Attempt, u32)> {
+    let lesson = proptest::sample::select(lessons().collect::<Vec<_>>());
+    let level = proptest::sample::select(Level::ALL.to_vec());
+    (
+        lesson,
+        any::<u64>(),
+        "[ -~]{0,12}",
+        level,
+        proptest::collection::vec(any::<bool>(), 0..10),
+        any::<u32>(),
+    )
+        .prop_map(|(lesson, seed, name, level, marks, seconds)| {
+            (answered(lesson, seed, &name, level, &marks), seconds)
+        })
+}
+
+/// The positions of base32 digits in a code (after the prefix, not hyphens).
+fn digit_positions(code: &str) -> Vec<usize> {
+    code.char_indices()
+        .skip(code::PREFIX.len())
+        .filter(|&(_, c)| c != '-')
+        .map(|(i, _)| i)
+        .collect()
+}
+
+const DIGITS: &str = "0123456789ABCDEFGHJKMNPQRSTVWXYZ";
+
+proptest! {
+    #![proptest_config(crate::proptest_config_with_cases(64))]
+
+    #[test]
+    fn codes_round_trip((attempt, seconds) in any_attempt()) {
+        let text = code::encode(&attempt, seconds);
+        prop_assert!(text.starts_with("RL1-"));
+        prop_assert!(text.bytes().all(|b| b.is_ascii_digit() || b.is_ascii_uppercase() || b == b'-'));
+        let read = code::decode(&text).expect("its own code reads");
+        prop_assert_eq!(&read.attempt, &attempt);
+        prop_assert_eq!(read.seconds, seconds);
+        // Pasted in lower case, wrapped over lines and indented, it still reads.
+        let pasted: String = text
+            .to_lowercase()
+            .chars()
+            .enumerate()
+            .flat_map(|(i, c)| if i % 17 == 16 { vec!['\n', ' ', c] } else { vec![c] })
+            .collect();
+        let read = code::decode(&format!("  {pasted}\r\n")).ok().map(|h| h.attempt);
+        prop_assert_eq!(read, Some(attempt));
+    }
+
+    #[test]
+    fn any_one_changed_lost_or_added_digit_is_refused(
+        (attempt, seconds) in any_attempt(),
+        at in any::<prop::sample::Index>(),
+        digit in 0..32usize,
+    ) {
+        let text = code::encode(&attempt, seconds);
+        let positions = digit_positions(&text);
+        let i = positions[at.index(positions.len())];
+        let old = text.as_bytes()[i] as char;
+        let new = DIGITS.as_bytes()[digit] as char;
+        if new != old {
+            let changed = format!("{}{new}{}", &text[..i], &text[i + 1..]);
+            prop_assert!(code::decode(&changed).is_err(), "{changed}");
+        }
+        let added = format!("{}{new}{}", &text[..i], &text[i..]);
+        prop_assert!(code::decode(&added).is_err(), "{added}");
+        let lost = format!("{}{}", &text[..i], &text[i + 1..]);
+        prop_assert!(code::decode(&lost).is_err(), "{lost}");
+        prop_assert!(code::decode(&text[..i]).is_err());
+    }
+}
+
+#[test]
+fn hostile_code_text_is_refused_fast() {
+    let start = std::time::Instant::now();
+    let huge = format!("RL1-{}", "A".repeat(10 << 20));
+    assert!(code::decode(&huge).is_err());
+    let binary: String = (0..=255u8).map(char::from).collect();
+    for text in [
+        "",
+        "RL1-",
+        "RL1",
+        "RL2-00000",
+        "rl1-!!!!",
+        &binary,
+        "RL1-UUUUU",
+        &format!("RL1-{}", "Z".repeat(MAX_CODE_CHARS)),
+    ] {
+        assert!(code::decode(text).is_err(), "{text:?}");
+    }
+    assert!(start.elapsed().as_secs_f64() < 1.0);
+}
