@@ -149,6 +149,8 @@ fn fixed_seeds_deal_the_stated_cases() {
     insta_like(&circles.setup, &circles.questions, GOLDEN_CIRCLES);
     let transforms = exercise(LessonId::Transforms, 7, "", Level::Any).deal();
     insta_like(&transforms.setup, &transforms.questions, GOLDEN_TRANSFORMS);
+    let achromatic = exercise(LessonId::Achromatic, 1, "", Level::First).deal();
+    insta_like(&achromatic.setup, &achromatic.questions, GOLDEN_ACHROMATIC);
 }
 
 fn insta_like(
@@ -193,6 +195,14 @@ Step 7, plotted (x_p, y_p) = (7, 19) from the centre, pixel (7, 22): the next pi
 The pixel (x_p, y_p) = (5, 19) from the centre, drawn in octant 1 (numbered clockwise from 0 at the top): its pixel x, y (x, y, exact)? -> 19, 8
 ";
 
+const GOLDEN_ACHROMATIC: &str = "
+4 intensity levels I_0 … I_3 from I0 = 0.008 to white (1), with a constant ratio r between neighbours.
+A CRT with K = 1 and γ = 2.2 shows intensity I at grid voltage V (0 to 1).
+The ratio r (to ±0.0001)? -> 5
+The intensity I_1 of level 1 (to ±0.0001)? -> 0.04
+The voltage V that shows I_1 (to ±0.001)? -> 0.2315
+";
+
 const GOLDEN_TRANSFORMS: &str = "
 In the plane: P = (-1, -4), S = S(2, -3, 1), T = T(5, 4, 0).
 Rotations are counterclockwise in degrees; products read as the notes write them, the rightmost factor acting first.
@@ -200,6 +210,24 @@ T·P, the point after T(5, 4, 0) (x, y, each to ±0.01)? -> 4, 0
 P′ = S·T·P, the point after both (x, y, each to ±0.01)? -> 8, 0
 Which product takes P = (-1, -4) to (3, 16) (S·T or T·S)? -> T·S
 ";
+
+#[test]
+fn an_intensity_one_level_off_is_wrong() {
+    for level in Level::ALL {
+        for seed in 0..SEEDS {
+            let case = exercise(LessonId::Achromatic, seed, "", level).deal();
+            let (Expected::Number { value: r, .. }, Expected::Number { value: i_j, .. }) =
+                (&case.questions[0].expected, &case.questions[1].expected)
+            else {
+                panic!("the ratio and the intensity are numbers")
+            };
+            let i_level = &case.questions[1].expected;
+            for neighbour in [i_j * r, i_j / r] {
+                assert_eq!(i_level.check(&num::exact(neighbour)), Ok(false), "{seed}");
+            }
+        }
+    }
+}
 
 #[test]
 fn lines_deal_every_octant_and_every_tie_rule_at_a_tie() {

@@ -18,6 +18,7 @@
 //! [`Attempt`] is the state the CLI and the app drive: it takes one typed answer at a time and
 //! says whether it was right, with the right answer and the explanation.
 
+mod achromatic;
 pub mod answer;
 mod circles;
 pub mod code;
@@ -72,10 +73,11 @@ type Deal = fn(&mut SplitMix64, Level) -> Case;
 
 /// The lessons that have an exercise, in the registry's order, with their dealers: adding an
 /// exercise is one entry here.
-const DEALERS: [(LessonId, Deal); 3] = [
+const DEALERS: [(LessonId, Deal); 4] = [
     (LessonId::Lines, lines::deal),
     (LessonId::Circles, circles::deal),
     (LessonId::Transforms, transforms::deal),
+    (LessonId::Achromatic, achromatic::deal),
 ];
 
 /// The lessons that have an exercise, in the registry's order.
