@@ -151,6 +151,8 @@ fn fixed_seeds_deal_the_stated_cases() {
     insta_like(&transforms.setup, &transforms.questions, GOLDEN_TRANSFORMS);
     let achromatic = exercise(LessonId::Achromatic, 1, "", Level::First).deal();
     insta_like(&achromatic.setup, &achromatic.questions, GOLDEN_ACHROMATIC);
+    let colour = exercise(LessonId::Colour, 1, "", Level::First).deal();
+    insta_like(&colour.setup, &colour.questions, GOLDEN_COLOUR);
 }
 
 fn insta_like(
@@ -203,6 +205,14 @@ The intensity I_1 of level 1 (to ±0.0001)? -> 0.04
 The voltage V that shows I_1 (to ±0.001)? -> 0.2315
 ";
 
+const GOLDEN_COLOUR: &str = "
+A colour (X, Y, Z) = (0.68, 0.75, 0.7), Y = 1 being the display's white.
+A pixel with gamma-encoded (R′, G′, B′) = (106, 27, 232)/255.
+The chromaticity of (X, Y, Z) = (0.68, 0.75, 0.7) (x, y, each to ±0.001)? -> 0.3192, 0.3521
+Is (X, Y, Z) = (0.68, 0.75, 0.7) inside the sRGB gamut (in or out)? -> in
+The Y of YIQ for the pixel (to ±0.001)? -> 0.2902
+";
+
 const GOLDEN_TRANSFORMS: &str = "
 In the plane: P = (-1, -4), S = S(2, -3, 1), T = T(5, 4, 0).
 Rotations are counterclockwise in degrees; products read as the notes write them, the rightmost factor acting first.
@@ -210,6 +220,18 @@ T·P, the point after T(5, 4, 0) (x, y, each to ±0.01)? -> 4, 0
 P′ = S·T·P, the point after both (x, y, each to ±0.01)? -> 8, 0
 Which product takes P = (-1, -4) to (3, 16) (S·T or T·S)? -> T·S
 ";
+
+#[test]
+fn colours_are_dealt_in_and_out_of_the_gamut() {
+    let mut seen = [false; 2];
+    for seed in 0..SEEDS {
+        let case = exercise(LessonId::Colour, seed, "", Level::Any).deal();
+        if let Expected::Choice { right, .. } = case.questions[1].expected {
+            seen[right] = true;
+        }
+    }
+    assert_eq!(seen, [true, true]);
+}
 
 #[test]
 fn an_intensity_one_level_off_is_wrong() {

@@ -22,6 +22,7 @@ mod achromatic;
 pub mod answer;
 mod circles;
 pub mod code;
+mod colour;
 mod lines;
 mod transforms;
 
@@ -73,11 +74,12 @@ type Deal = fn(&mut SplitMix64, Level) -> Case;
 
 /// The lessons that have an exercise, in the registry's order, with their dealers: adding an
 /// exercise is one entry here.
-const DEALERS: [(LessonId, Deal); 4] = [
+const DEALERS: [(LessonId, Deal); 5] = [
     (LessonId::Lines, lines::deal),
     (LessonId::Circles, circles::deal),
     (LessonId::Transforms, transforms::deal),
     (LessonId::Achromatic, achromatic::deal),
+    (LessonId::Colour, colour::deal),
 ];
 
 /// The lessons that have an exercise, in the registry's order.
