@@ -49,7 +49,7 @@ const ARGS: [&str; 8] = [
 ];
 
 fn lines_exercise() -> Exercise {
-    Exercise::new(LessonId::Lines, 5, "Ada", Level::Any).unwrap()
+    Exercise::new(LessonId::Lines, 5, "Ada", Level::Any).expect("lines has an exercise")
 }
 
 /// The last line of standard output: the code.
@@ -158,11 +158,18 @@ fn input_ending_early_exits_1_with_the_code_of_what_was_answered() {
 fn a_tampered_code_is_refused_in_one_line() {
     let out = with_input(&ARGS, &answers(&lines_exercise(), None).join("\n"));
     let code = last_line(&out);
-    let last = code.chars().last().unwrap();
-    let other = if last == '0' { '1' } else { '0' };
-    let tampered = format!("{}{other}", &code[..code.len() - 1]);
+    // A digit in the middle, which holds the answers, not the check.
+    let at = (code.len() / 2..code.len())
+        .find(|&i| code.as_bytes()[i] != b'-')
+        .unwrap();
+    let other = if code.as_bytes()[at] == b'0' {
+        '1'
+    } else {
+        '0'
+    };
+    let tampered = format!("{}{other}{}", &code[..at], &code[at + 1..]);
     assert!(refusal(&["verify", &tampered]).contains("not a valid hand-in code"));
     refusal(&["verify", "hello"]);
-    refusal(&["exercise", "viewing", "--seed", "1"]);
+    refusal(&["exercise", "illumination", "--seed", "1"]);
     refusal(&["exercise", "lines", "--seed", "1", "--level", "4"]);
 }

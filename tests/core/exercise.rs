@@ -151,6 +151,8 @@ fn fixed_seeds_deal_the_stated_cases() {
     insta_like(&transforms.setup, &transforms.questions, GOLDEN_TRANSFORMS);
     let achromatic = exercise(LessonId::Achromatic, 1, "", Level::First).deal();
     insta_like(&achromatic.setup, &achromatic.questions, GOLDEN_ACHROMATIC);
+    let viewing = exercise(LessonId::Viewing, 1, "", Level::Any).deal();
+    insta_like(&viewing.setup, &viewing.questions, GOLDEN_VIEWING);
     let colour = exercise(LessonId::Colour, 1, "", Level::First).deal();
     insta_like(&colour.setup, &colour.questions, GOLDEN_COLOUR);
 }
@@ -205,6 +207,15 @@ The intensity I_1 of level 1 (to ±0.0001)? -> 0.04
 The voltage V that shows I_1 (to ±0.001)? -> 0.2315
 ";
 
+const GOLDEN_VIEWING: &str = "
+The notes' perspective P(d) with d = 5: the eye at (0, 0, −d), the screen z = 0; vertices A = (5, -4, -3), B = (-1, -4, 5).
+A vertex on or behind the eye (w = z/d + 1 ≤ 0) is clipped; a kept one lands at (x′, y′, z′) = (x, y, z)·d/(z + d).
+A = (5, -4, -3) after clipping (kept or clipped)? -> kept
+Where P(d) takes A = (5, -4, -3) (x′, y′, z′, each to ±0.01)? -> 12.5, -10, -7.5
+B = (-1, -4, 5) after clipping (kept or clipped)? -> kept
+Where P(d) takes B = (-1, -4, 5) (x′, y′, z′, each to ±0.01)? -> -0.5, -2, 2.5
+";
+
 const GOLDEN_COLOUR: &str = "
 A colour (X, Y, Z) = (0.68, 0.75, 0.7), Y = 1 being the display's white.
 A pixel with gamma-encoded (R′, G′, B′) = (106, 27, 232)/255.
@@ -228,6 +239,22 @@ fn colours_are_dealt_in_and_out_of_the_gamut() {
         let case = exercise(LessonId::Colour, seed, "", Level::Any).deal();
         if let Expected::Choice { right, .. } = case.questions[1].expected {
             seen[right] = true;
+        }
+    }
+    assert_eq!(seen, [true, true]);
+}
+
+#[test]
+fn vertices_are_dealt_kept_and_clipped() {
+    let mut seen = [false; 2];
+    for seed in 0..SEEDS {
+        for q in exercise(LessonId::Viewing, seed, "", Level::Any)
+            .deal()
+            .questions
+        {
+            if let Expected::Choice { right, .. } = q.expected {
+                seen[right] = true;
+            }
         }
     }
     assert_eq!(seen, [true, true]);

@@ -25,6 +25,7 @@ pub mod code;
 mod colour;
 mod lines;
 mod transforms;
+mod viewing;
 
 use serde::{Deserialize, Serialize};
 
@@ -74,10 +75,11 @@ type Deal = fn(&mut SplitMix64, Level) -> Case;
 
 /// The lessons that have an exercise, in the registry's order, with their dealers: adding an
 /// exercise is one entry here.
-const DEALERS: [(LessonId, Deal); 5] = [
+const DEALERS: [(LessonId, Deal); 6] = [
     (LessonId::Lines, lines::deal),
     (LessonId::Circles, circles::deal),
     (LessonId::Transforms, transforms::deal),
+    (LessonId::Viewing, viewing::deal),
     (LessonId::Achromatic, achromatic::deal),
     (LessonId::Colour, colour::deal),
 ];
