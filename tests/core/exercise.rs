@@ -153,6 +153,12 @@ fn fixed_seeds_deal_the_stated_cases() {
     insta_like(&achromatic.setup, &achromatic.questions, GOLDEN_ACHROMATIC);
     let viewing = exercise(LessonId::Viewing, 1, "", Level::Any).deal();
     insta_like(&viewing.setup, &viewing.questions, GOLDEN_VIEWING);
+    let illumination = exercise(LessonId::Illumination, 1, "", Level::Any).deal();
+    insta_like(
+        &illumination.setup,
+        &illumination.questions,
+        GOLDEN_ILLUMINATION,
+    );
     let colour = exercise(LessonId::Colour, 1, "", Level::First).deal();
     insta_like(&colour.setup, &colour.questions, GOLDEN_COLOUR);
 }
@@ -216,6 +222,17 @@ B = (-1, -4, 5) after clipping (kept or clipped)? -> kept
 Where P(d) takes B = (-1, -4, 5) (x′, y′, z′, each to ±0.01)? -> -0.5, -2, 2.5
 ";
 
+const GOLDEN_ILLUMINATION: &str = "
+Technique #7 at the point P = (-2, 3, -6) with N = (0, 0, 1), the eye at the origin (V from P to the eye).
+One positional light at (-2, -3, -1), I_p = (1.3, 1.2, 1.4), f = 1/(1 + 0·d); ambient I_a = (0.3, 0.3, 0.1).
+Material: k_a = 0.6, k_d = 0.3, k_s = 0.1, n = 4, O_d = (0.7, 0.4, 0.8), O_s = (0.9, 0.6, 0.8).
+The ambient term I_a k_a O_d in R (to ±0.001)? -> 0.126
+The light's attenuation f (to ±0.001)? -> 1
+The diffuse term I_p k_d O_d (N·L) in R, before f (to ±0.001)? -> 0.1748
+The specular term I_p k_s O_s (R·V)^n in R, before f (to ±0.001)? -> 0.0003
+Which channels of the sum exceed 1 (none or R or G or RG or B or RB or GB or RGB)? -> none
+";
+
 const GOLDEN_COLOUR: &str = "
 A colour (X, Y, Z) = (0.68, 0.75, 0.7), Y = 1 being the display's white.
 A pixel with gamma-encoded (R′, G′, B′) = (106, 27, 232)/255.
@@ -258,6 +275,18 @@ fn vertices_are_dealt_kept_and_clipped() {
         }
     }
     assert_eq!(seen, [true, true]);
+}
+
+#[test]
+fn lights_are_dealt_with_and_without_overflow() {
+    let mut seen = std::collections::BTreeSet::new();
+    for seed in 0..SEEDS {
+        let case = exercise(LessonId::Illumination, seed, "", Level::Any).deal();
+        if let Expected::Choice { right, .. } = case.questions[4].expected {
+            seen.insert(right);
+        }
+    }
+    assert!(seen.contains(&0) && seen.len() >= 4, "{seen:?}");
 }
 
 #[test]

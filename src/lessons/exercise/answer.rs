@@ -86,7 +86,7 @@ fn folded(text: &str) -> String {
     let squeezed: String = text
         .to_lowercase()
         .chars()
-        .filter(|c| !matches!(c, ' ' | '-' | '_' | '·' | '*' | '.'))
+        .filter(|c| !matches!(c, ' ' | '-' | '_' | '·' | '*' | '.' | ',' | '+'))
         .collect();
     squeezed
         .replace("north", "n")

@@ -23,6 +23,7 @@ pub mod answer;
 mod circles;
 pub mod code;
 mod colour;
+mod illumination;
 mod lines;
 mod transforms;
 mod viewing;
@@ -75,13 +76,14 @@ type Deal = fn(&mut SplitMix64, Level) -> Case;
 
 /// The lessons that have an exercise, in the registry's order, with their dealers: adding an
 /// exercise is one entry here.
-const DEALERS: [(LessonId, Deal); 6] = [
+const DEALERS: [(LessonId, Deal); 7] = [
     (LessonId::Lines, lines::deal),
     (LessonId::Circles, circles::deal),
     (LessonId::Transforms, transforms::deal),
     (LessonId::Viewing, viewing::deal),
     (LessonId::Achromatic, achromatic::deal),
     (LessonId::Colour, colour::deal),
+    (LessonId::Illumination, illumination::deal),
 ];
 
 /// The lessons that have an exercise, in the registry's order.
