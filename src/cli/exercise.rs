@@ -17,7 +17,8 @@ const MAX_LINE_BYTES: u64 = 4 * MAX_ANSWER_CHARS as u64;
 /// `rasterlab exercise LESSON --seed N [--name NAME] [--level L]`.
 #[derive(Debug, Args)]
 pub struct ExerciseArgs {
-    /// The lesson's id: lines, circles, transforms, viewing, achromatic, colour or illumination.
+    /// The lesson's id: lines, circles, transforms, viewing, achromatic, colour, illumination or
+    /// shading.
     pub lesson: String,
     /// The teacher's seed: the same seed, name and level always deal the same case.
     #[arg(long)]

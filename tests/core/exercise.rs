@@ -159,6 +159,8 @@ fn fixed_seeds_deal_the_stated_cases() {
         &illumination.questions,
         GOLDEN_ILLUMINATION,
     );
+    let shading = exercise(LessonId::Shading, 1, "", Level::First).deal();
+    insta_like(&shading.setup, &shading.questions, GOLDEN_SHADING);
     let colour = exercise(LessonId::Colour, 1, "", Level::First).deal();
     insta_like(&colour.setup, &colour.questions, GOLDEN_COLOUR);
 }
@@ -233,6 +235,14 @@ The specular term I_p k_s O_s (R·V)^n in R, before f (to ±0.001)? -> 0.0003
 Which channels of the sum exceed 1 (none or R or G or RG or B or RB or GB or RGB)? -> none
 ";
 
+const GOLDEN_SHADING: &str = "
+Gouraud shading of a triangle on a 12 × 12 grid (y down, pixel centres at + ½): vertex 0 at (4, 7) with I = 0.1; vertex 1 at (1, 1) with I = 0.7; vertex 2 at (4, 0) with I = 0.4.
+Along a scanline, I is interpolated along each crossed edge, then along the span between the crossings.
+Scanline y = 0, the edge from vertex 1 to vertex 2: I where it crosses y + ½ (to ±0.01)? -> 0.55
+Pixel (2, 0) of the span: I at its centre (to ±0.01)? -> 0.55
+Pixel (3, 0) of the span: I at its centre (to ±0.01)? -> 0.436
+";
+
 const GOLDEN_COLOUR: &str = "
 A colour (X, Y, Z) = (0.68, 0.75, 0.7), Y = 1 being the display's white.
 A pixel with gamma-encoded (R′, G′, B′) = (106, 27, 232)/255.
@@ -287,6 +297,17 @@ fn lights_are_dealt_with_and_without_overflow() {
         }
     }
     assert!(seen.contains(&0) && seen.len() >= 4, "{seen:?}");
+}
+
+#[test]
+fn every_dealt_triangle_asks_about_an_edge_and_its_span() {
+    for level in Level::ALL {
+        for seed in 0..SEEDS {
+            let case = exercise(LessonId::Shading, seed, "", level).deal();
+            assert!(case.questions.len() >= 2, "{level:?} {seed}");
+            assert!(case.questions[0].prompt.contains("the edge from"));
+        }
+    }
 }
 
 #[test]

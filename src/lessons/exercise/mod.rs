@@ -25,6 +25,7 @@ pub mod code;
 mod colour;
 mod illumination;
 mod lines;
+mod shading;
 mod transforms;
 mod viewing;
 
@@ -76,7 +77,7 @@ type Deal = fn(&mut SplitMix64, Level) -> Case;
 
 /// The lessons that have an exercise, in the registry's order, with their dealers: adding an
 /// exercise is one entry here.
-const DEALERS: [(LessonId, Deal); 7] = [
+const DEALERS: [(LessonId, Deal); 8] = [
     (LessonId::Lines, lines::deal),
     (LessonId::Circles, circles::deal),
     (LessonId::Transforms, transforms::deal),
@@ -84,6 +85,7 @@ const DEALERS: [(LessonId, Deal); 7] = [
     (LessonId::Achromatic, achromatic::deal),
     (LessonId::Colour, colour::deal),
     (LessonId::Illumination, illumination::deal),
+    (LessonId::Shading, shading::deal),
 ];
 
 /// The lessons that have an exercise, in the registry's order.
