@@ -17,8 +17,8 @@ const MAX_LINE_BYTES: u64 = 4 * MAX_ANSWER_CHARS as u64;
 /// `rasterlab exercise LESSON --seed N [--name NAME] [--level L]`.
 #[derive(Debug, Args)]
 pub struct ExerciseArgs {
-    /// The lesson's id: lines, circles, transforms, viewing, achromatic, colour, illumination or
-    /// shading.
+    /// The lesson's id: lines, circles, transforms, viewing, achromatic, colour, illumination,
+    /// shading or accuracy.
     pub lesson: String,
     /// The teacher's seed: the same seed, name and level always deal the same case.
     #[arg(long)]
@@ -54,7 +54,7 @@ fn answer_from(
 ) -> Result<bool, Failure> {
     let lesson = LessonId::from_id(&args.lesson).ok_or_else(|| {
         Failure::Input(format!(
-            "{} is not a lesson with an exercise; these are: {}",
+            "{} is not a lesson; these are: {}",
             crate::num::quote(&args.lesson),
             lessons().map(LessonId::id).collect::<Vec<_>>().join(", ")
         ))

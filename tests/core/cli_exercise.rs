@@ -170,6 +170,6 @@ fn a_tampered_code_is_refused_in_one_line() {
     let tampered = format!("{}{other}{}", &code[..at], &code[at + 1..]);
     assert!(refusal(&["verify", &tampered]).contains("not a valid hand-in code"));
     refusal(&["verify", "hello"]);
-    refusal(&["exercise", "accuracy", "--seed", "1"]);
+    refusal(&["exercise", "painting", "--seed", "1"]);
     refusal(&["exercise", "lines", "--seed", "1", "--level", "4"]);
 }

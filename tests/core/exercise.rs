@@ -72,6 +72,24 @@ fn wrong_answers(expected: &Expected) -> Vec<String> {
             }
             wrong
         }
+        Expected::Order { keys, .. } => {
+            // The right order with two neighbours of different keys swapped.
+            let mut order: Vec<usize> = (0..keys.len()).collect();
+            order.sort_by_key(|&i| keys[i]);
+            let letters = rasterlab::lessons::exercise::answer::letters(keys.len());
+            (1..order.len())
+                .filter(|&i| keys[order[i - 1]] != keys[order[i]])
+                .map(|i| {
+                    let mut swapped = order.clone();
+                    swapped.swap(i - 1, i);
+                    swapped
+                        .iter()
+                        .map(|&k| letters[k].clone())
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                })
+                .collect()
+        }
     }
 }
 
@@ -161,6 +179,8 @@ fn fixed_seeds_deal_the_stated_cases() {
     );
     let shading = exercise(LessonId::Shading, 1, "", Level::First).deal();
     insta_like(&shading.setup, &shading.questions, GOLDEN_SHADING);
+    let accuracy = exercise(LessonId::Accuracy, 1, "", Level::First).deal();
+    insta_like(&accuracy.setup, &accuracy.questions, GOLDEN_ACCURACY);
     let colour = exercise(LessonId::Colour, 1, "", Level::First).deal();
     insta_like(&colour.setup, &colour.questions, GOLDEN_COLOUR);
 }
@@ -241,6 +261,13 @@ Along a scanline, I is interpolated along each crossed edge, then along the span
 Scanline y = 0, the edge from vertex 1 to vertex 2: I where it crosses y + ½ (to ±0.01)? -> 0.55
 Pixel (2, 0) of the span: I at its centre (to ±0.01)? -> 0.55
 Pixel (3, 0) of the span: I at its centre (to ±0.01)? -> 0.436
+";
+
+const GOLDEN_ACCURACY: &str = "
+A circle of radius R = 36 around the origin, drawn four ways: A = sqrt per column, B = parametric 8R, C = parametric 64, D = integer.
+sqrt per column: two pixels per column from √(R² − x²); parametric N: N samples of (R cos θ, R sin θ), 8R of them for parametric 8R; integer: the midpoint algorithm.
+The four ordered by gaps left, fewest first (the letters A, B, C, D in order)? -> B, D, A, C
+The four ordered by duplicate plots, fewest first (the letters A, B, C, D in order)? -> C, D, A, B
 ";
 
 const GOLDEN_COLOUR: &str = "

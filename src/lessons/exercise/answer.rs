@@ -81,6 +81,42 @@ pub fn choice(text: &str, options: &[String]) -> Result<usize, String> {
         })
 }
 
+/// The labels of `n` items (at most 26): `A`, `B`, ….
+pub fn letters(n: usize) -> Vec<String> {
+    (b'A'..=b'Z')
+        .take(n)
+        .map(|b| char::from(b).to_string())
+        .collect()
+}
+
+/// An ordering of `n` items labelled by [`letters`], each once: `B, A, C`, `b a c` or `BAC`.
+pub fn order(text: &str, n: usize) -> Result<Vec<usize>, String> {
+    let text = cleaned(text)?;
+    let labels = letters(n);
+    let order: Vec<usize> = text
+        .chars()
+        .filter(|c| !matches!(c, ' ' | ',' | ';' | '<' | '-' | '>'))
+        .map(|c| {
+            labels
+                .iter()
+                .position(|l| l.eq_ignore_ascii_case(&c.to_string()))
+                .ok_or_else(|| {
+                    format!(
+                        "{} is not one of {}",
+                        crate::num::quote(&c.to_string()),
+                        labels.join(", ")
+                    )
+                })
+        })
+        .collect::<Result<_, _>>()?;
+    let mut seen = order.clone();
+    seen.sort_unstable();
+    if seen != (0..n).collect::<Vec<_>>() {
+        return Err(format!("give each of {} once", labels.join(", ")));
+    }
+    Ok(order)
+}
+
 /// Lower case without spaces, hyphens or underscores, compass words shortened to letters.
 fn folded(text: &str) -> String {
     let squeezed: String = text
@@ -126,6 +162,16 @@ mod tests {
         }
         assert!(number(&"9".repeat(MAX_ANSWER_CHARS + 1)).is_err());
         assert!(numbers("1, 2, 3", 2).is_err());
+    }
+
+    #[test]
+    fn orders_are_permutations_of_the_letters() {
+        assert_eq!(order("B, a, C", 3), Ok(vec![1, 0, 2]));
+        assert_eq!(order("cab", 3), Ok(vec![2, 0, 1]));
+        assert_eq!(order("C < A < B", 3), Ok(vec![2, 0, 1]));
+        for text in ["A, B", "A, A, B", "A, B, D", "A, B, C, C", ""] {
+            assert!(order(text, 3).is_err(), "{text}");
+        }
     }
 
     #[test]

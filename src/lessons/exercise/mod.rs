@@ -18,6 +18,7 @@
 //! [`Attempt`] is the state the CLI and the app drive: it takes one typed answer at a time and
 //! says whether it was right, with the right answer and the explanation.
 
+mod accuracy;
 mod achromatic;
 pub mod answer;
 mod circles;
@@ -77,7 +78,7 @@ type Deal = fn(&mut SplitMix64, Level) -> Case;
 
 /// The lessons that have an exercise, in the registry's order, with their dealers: adding an
 /// exercise is one entry here.
-const DEALERS: [(LessonId, Deal); 8] = [
+const DEALERS: [(LessonId, Deal); 9] = [
     (LessonId::Lines, lines::deal),
     (LessonId::Circles, circles::deal),
     (LessonId::Transforms, transforms::deal),
@@ -86,6 +87,7 @@ const DEALERS: [(LessonId, Deal); 8] = [
     (LessonId::Colour, colour::deal),
     (LessonId::Illumination, illumination::deal),
     (LessonId::Shading, shading::deal),
+    (LessonId::Accuracy, accuracy::deal),
 ];
 
 /// The lessons that have an exercise, in the registry's order.
@@ -265,6 +267,14 @@ pub enum Expected {
         /// The largest accepted distance of each.
         tolerance: f64,
     },
+    /// An ordering of `items`, labelled `A`, `B`, … in the order given, by `keys` from least
+    /// to most; items with equal keys may come in either order.
+    Order {
+        /// The items, as printed after their letters.
+        items: Vec<String>,
+        /// What orders them, e.g. a count of gaps.
+        keys: Vec<u64>,
+    },
 }
 
 impl Expected {
@@ -280,6 +290,10 @@ impl Expected {
         };
         match self {
             Expected::Choice { options, .. } => options.join(" or "),
+            Expected::Order { items, .. } => format!(
+                "the letters {} in order",
+                answer::letters(items.len()).join(", ")
+            ),
             Expected::Number { tolerance, .. } => within(*tolerance),
             Expected::Numbers {
                 names, tolerance, ..
@@ -301,6 +315,10 @@ impl Expected {
         let close = |x: f64, value: f64, tolerance: f64| (x - value).abs() <= tolerance;
         match self {
             Expected::Choice { options, right } => Ok(answer::choice(text, options)? == *right),
+            Expected::Order { keys, .. } => {
+                let order = answer::order(text, keys.len())?;
+                Ok(order.windows(2).all(|w| keys[w[0]] <= keys[w[1]]))
+            }
             Expected::Number { value, tolerance } => {
                 Ok(close(answer::number(text)?, *value, *tolerance))
             }
@@ -329,6 +347,16 @@ impl Expected {
         };
         match self {
             Expected::Choice { options, right } => options[*right].clone(),
+            Expected::Order { keys, .. } => {
+                let mut order: Vec<usize> = (0..keys.len()).collect();
+                order.sort_by_key(|&i| keys[i]);
+                let letters = answer::letters(keys.len());
+                order
+                    .iter()
+                    .map(|&i| letters[i].clone())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            }
             Expected::Number { value, tolerance } => shown(*value, *tolerance),
             Expected::Numbers {
                 values, tolerance, ..
@@ -496,7 +524,9 @@ mod tests {
         let wrong = match &first {
             Expected::Choice { options, right } => options[1 - right].clone(),
             Expected::Number { value, .. } => num::exact(value + 1.0),
-            Expected::Numbers { .. } => unreachable!("lines ask no pairs"),
+            Expected::Numbers { .. } | Expected::Order { .. } => {
+                unreachable!("lines ask no pairs and no orders")
+            }
         };
         let feedback = attempt.answer(&wrong).unwrap();
         assert!(!feedback.right);
