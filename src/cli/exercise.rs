@@ -169,7 +169,13 @@ pub fn verify(args: VerifyArgs, out: &mut impl Write) -> Result<(), Failure> {
             )?;
             write!(out, "{}", question.explanation)?;
         }
-        None => writeln!(out, "No mistakes.")?,
+        None if attempt.finished() => writeln!(out, "No mistakes.")?,
+        None => writeln!(
+            out,
+            "No mistakes in the {} answers given; {} not answered.",
+            attempt.answers().len(),
+            questions.len() - attempt.answers().len()
+        )?,
     }
     Ok(())
 }

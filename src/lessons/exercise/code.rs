@@ -9,10 +9,10 @@
 //! allows — and strict about everything else: no padding bits, no bytes after the last field,
 //! nothing longer than [`MAX_CODE_CHARS`] looked at.
 //!
-//! The bytes are the fields, lengths and integers as LEB128, then 64 bits of a keyed hash of
-//! them ([`super::digest`], FNV-1a over a fixed key and the fields, then mixed). FNV-1a changes
-//! its state bijectively with each byte, so a change of any one byte always changes the check;
-//! any other change goes unnoticed with probability 2⁻⁶⁴.
+//! The bytes are the fields, lengths and integers as LEB128, then 64 bits of a keyed hash of them
+//! (the exercise module's `digest`, FNV-1a over a fixed key and the fields, then mixed). FNV-1a
+//! changes its state bijectively with each byte, so a change of any one byte always changes the
+//! check; any other change goes unnoticed with probability 2⁻⁶⁴.
 //!
 //! **What a code proves:** that these answers were given to the case that this lesson, seed,
 //! name and level deal, in this time, as the program's checker judges them — reading it deals

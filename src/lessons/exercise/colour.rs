@@ -65,7 +65,8 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
     let mut in_gamut = Explanation::new("The sRGB gamut");
     in_gamut.push(
         LineKind::Formula,
-        "Linear RGB = M·XYZ (M: the sRGB matrix); shown as it is only if every component is in 0–1",
+        "Linear RGB = M·XYZ (M: the sRGB matrix); shown as it is only if every component is \
+         in 0–1",
     );
     in_gamut.push_secret(
         LineKind::Substituted,

@@ -3,14 +3,14 @@
 //!
 //! An [`Exercise`] (lesson, seed, name, [`Level`]) deals a [`Case`]: a few lines that set the
 //! problem and the [`Question`]s about it, in order. Each question states the kind of answer it
-//! wants ([`Expected`]: one of a few choices, a number within a printed tolerance, or several
-//! numbers) and carries the lesson's [`Explanation`] of that step, shown when the answer is
-//! wrong. Every question is computed from the true state of the algorithm, so after a wrong
-//! answer the exercise goes on from the correct state, as the notes' tables do.
+//! wants ([`Expected`]: one of a few choices, a number within a printed tolerance, several numbers,
+//! or an ordering) and carries the lesson's [`Explanation`] of that step, shown when the answer is
+//! wrong. Every question is computed from the true state of the algorithm, so after a wrong answer
+//! the exercise goes on from the correct state, as the notes' tables do.
 //!
 //! **Dealing is integer arithmetic only.** The seed, the lesson id, the level and the name
 //! (trimmed and case-folded, so "Ada " and "ada" get the same case) are hashed with FNV-1a
-//! ([`digest`]) into the seed of a [`SplitMix64`], and every dealt number is an integer or a
+//! (`digest`) into the seed of a [`SplitMix64`], and every dealt number is an integer or a
 //! ratio of integers drawn with [`SplitMix64::below`]. Floating point only evaluates the dealt
 //! case, never decides it, so native and wasm builds deal the same cases (a golden test fixes a
 //! few).

@@ -50,7 +50,10 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
             questions.push(question(
                 &trace,
                 edge,
-                format!("Scanline y = {y}, the edge from vertex {from} to vertex {to}: {symbol} where it crosses y + ½"),
+                format!(
+                    "Scanline y = {y}, the edge from vertex {from} to vertex {to}: {symbol} \
+                     where it crosses y + ½"
+                ),
                 kind,
             ));
         }
