@@ -2,6 +2,7 @@
 //! seed and name deal the same case, and hand-in codes round-trip and refuse tampering.
 
 use proptest::prelude::*;
+use rasterlab::lessons::exercise::answer::MAX_ANSWER_CHARS;
 use rasterlab::lessons::exercise::code::{self, MAX_CODE_CHARS};
 use rasterlab::lessons::exercise::{Attempt, Exercise, Expected, Level, lessons};
 use rasterlab::lessons::registry::LessonId;
@@ -423,6 +424,38 @@ fn an_attempt_all_right_then_one_wrong_is_marked_so() {
     assert_eq!(attempt.first_mistake(), Some(1));
     assert_eq!(attempt.score(), questions.len() - 1);
     assert!(attempt.answer("E").is_err());
+}
+
+#[test]
+fn answers_are_kept_in_a_short_form_that_checks_the_same() {
+    for exercise in all_dealt() {
+        let mut attempt = Attempt::new(exercise.clone());
+        while let Some(q) = attempt.question() {
+            // The right answer written long: numbers with leading zeros, then spaces up to the
+            // longest answer read.
+            let expected = q.expected.clone();
+            let right = expected.right_answer();
+            let padded: Vec<String> = right
+                .split(", ")
+                .map(|t| match (&expected, t.strip_prefix('-')) {
+                    (Expected::Choice { .. } | Expected::Order { .. }, _) => t.to_owned(),
+                    (_, Some(rest)) => format!("-000{rest}"),
+                    (_, None) => format!("000{t}"),
+                })
+                .collect();
+            let long = format!("{:<width$}", padded.join(" , "), width = MAX_ANSWER_CHARS);
+            let short = expected.normalize(&right).expect("readable");
+            attempt.answer(&long).expect("readable");
+            assert_eq!(attempt.answers().last(), Some(&short), "{long}");
+        }
+        let text = code::encode(&attempt, u32::MAX);
+        assert!(
+            text.len() < MAX_CODE_CHARS / 2,
+            "{exercise:?}: {}",
+            text.len()
+        );
+        assert_eq!(code::decode(&text).map(|h| h.attempt).ok(), Some(attempt));
+    }
 }
 
 /// A dealt attempt with some answers, right or wrong as `marks` says.

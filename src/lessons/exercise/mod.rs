@@ -334,6 +334,32 @@ impl Expected {
         }
     }
 
+    /// `text` read as this kind of answer and written back in one short form (`NE`, `-8.75`
+    /// for `-35/4`, `3, -4`, `B, A, C`), as an attempt keeps it; `Err` when it cannot be read.
+    /// The form checks exactly as `text` does, and keeps hand-in codes short whatever was typed.
+    pub fn normalize(&self, text: &str) -> Result<String, String> {
+        let join = |parts: Vec<String>| parts.join(", ");
+        Ok(match self {
+            Expected::Choice { options, .. } => options[answer::choice(text, options)?].clone(),
+            Expected::Number { .. } => num::exact(answer::number(text)?),
+            Expected::Numbers { values, .. } => join(
+                answer::numbers(text, values.len())?
+                    .into_iter()
+                    .map(num::exact)
+                    .collect(),
+            ),
+            Expected::Order { keys, .. } => {
+                let letters = answer::letters(keys.len());
+                join(
+                    answer::order(text, keys.len())?
+                        .into_iter()
+                        .map(|i| letters[i].clone())
+                        .collect(),
+                )
+            }
+        })
+    }
+
     /// The right answer, in a form [`Expected::check`] accepts: `NE`, `-8.75`, `3, -4`. Numbers
     /// with a tolerance are printed to a tenth of it.
     pub fn right_answer(&self) -> String {
@@ -457,18 +483,19 @@ impl Attempt {
         let question = self
             .question()
             .ok_or_else(|| "every question is answered".to_owned())?;
-        let right = question.expected.check(text)?;
+        let given = question.expected.normalize(text)?;
+        let right = question.expected.check(&given)?;
         let feedback = Feedback {
             right,
             right_answer: question.expected.right_answer(),
             explanation: question.explanation.clone(),
         };
-        self.answers.push(text.trim().to_owned());
+        self.answers.push(given);
         self.marks.push(right);
         Ok(feedback)
     }
 
-    /// The answers given, as typed (trimmed).
+    /// The answers given, as [`Expected::normalize`] writes them.
     pub fn answers(&self) -> &[String] {
         &self.answers
     }
