@@ -177,10 +177,15 @@ impl Exercise {
     }
 }
 
-/// A name as dealing and codes use it: trimmed, inner runs of white space made one space, lower
-/// case, at most [`MAX_NAME_BYTES`] bytes.
+/// A name as dealing and codes use it: without control characters (so a code cannot carry
+/// terminal escapes), trimmed, inner runs of white space made one space, lower case, at most
+/// [`MAX_NAME_BYTES`] bytes.
 pub fn fold_name(name: &str) -> String {
-    let mut folded = name
+    let printable: String = name
+        .chars()
+        .map(|c| if c.is_control() { ' ' } else { c })
+        .collect();
+    let mut folded = printable
         .split_whitespace()
         .collect::<Vec<_>>()
         .join(" ")
@@ -528,6 +533,7 @@ mod tests {
     #[test]
     fn names_fold_to_one_case() {
         assert_eq!(fold_name("  Ada   LOVELACE \n"), "ada lovelace");
+        assert_eq!(fold_name("ada\u{1b}[31m"), "ada [31m");
         assert_eq!(fold_name(&"é".repeat(50)).len(), MAX_NAME_BYTES);
     }
 
