@@ -5,13 +5,12 @@
 //! read. Standard input is read up to [`MAX_TABLE_BYTES`] and no further.
 
 use std::io::{self, Write};
-use std::process::ExitCode;
 
 use clap::Subcommand;
 use glam::IVec2;
 
+use super::Failure;
 use super::trace::{parse_center, parse_tie, parse_variant};
-use super::{Failure, fail};
 use crate::lessons::check::{MAX_TABLE_BYTES, Report, check};
 use crate::raster::circle::{CircleTrace, CircleVariant};
 use crate::raster::line::{LineTrace, TieRule};
@@ -52,20 +51,10 @@ pub enum CheckCommand {
 /// Checks the table on standard input and prints the report to `out`; the exit status says
 /// whether every row was right. `check` is the one command with a third status, so it maps its
 /// own result to one.
-pub fn run(command: CheckCommand, out: &mut impl Write) -> ExitCode {
-    let report = match table_from_stdin().and_then(|text| report(command, &text)) {
-        Ok(report) => report,
-        Err(Failure::Input(message)) => return fail(&message),
-        Err(Failure::Io(e)) => return fail(&format!("cannot read standard input: {e}")),
-    };
-    let written = write!(out, "{report}").and_then(|()| out.flush());
-    match written {
-        Err(e) if e.kind() != io::ErrorKind::BrokenPipe => {
-            fail(&format!("cannot write the output: {e}"))
-        }
-        _ if report.all_right() => ExitCode::SUCCESS,
-        _ => ExitCode::from(1),
-    }
+pub fn run(command: CheckCommand, out: &mut impl Write) -> Result<bool, Failure> {
+    let report = table_from_stdin().and_then(|text| report(command, &text))?;
+    write!(out, "{report}")?;
+    Ok(report.all_right())
 }
 
 /// Standard input as text, at most [`MAX_TABLE_BYTES`] of it.

@@ -8,6 +8,7 @@ mod bench;
 mod check;
 mod color;
 mod deck;
+mod exercise;
 mod export;
 mod light;
 pub mod open;
@@ -22,6 +23,7 @@ use clap::{Parser, Subcommand, ValueEnum};
 
 pub use bench::BenchArgs;
 pub use color::{ColorCommand, Illuminant};
+pub use exercise::{ExerciseArgs, VerifyArgs};
 pub use light::{LightArgs, light_case};
 pub use render::{PlanArgs, RenderArgs};
 pub use trace::{TraceCommand, write_circle_trace, write_line_trace};
@@ -64,6 +66,11 @@ pub enum Command {
     Deck(deck::DeckArgs),
     /// Export a link's stepped run as an animated PNG or GIF, or its picture as a PNG.
     Export(export::ExportArgs),
+    /// Answer a lesson's exercise dealt from a seed and a name, one answer a line; ends with a
+    /// hand-in code.
+    Exercise(ExerciseArgs),
+    /// Read a hand-in code: the attempt, each answer right or wrong, the first mistake.
+    Verify(VerifyArgs),
 }
 
 /// How results are printed.
@@ -111,9 +118,12 @@ impl From<crate::Error> for Failure {
 pub fn run(command: Command) -> ExitCode {
     let stdout = io::stdout();
     let mut out = io::BufWriter::new(stdout.lock());
+    // A table with a wrong row, a deck with a damaged slide and an exercise whose input ended
+    // early are read and printed, then exit with 1.
+    let mut partly = false;
     let result = match command {
         Command::Trace(command) => trace::run(command, &mut out),
-        Command::Check(command) => return check::run(command, &mut out),
+        Command::Check(command) => check::run(command, &mut out).map(|right| partly = !right),
         Command::Color(command) => color::run(command, &mut out),
         Command::Transform(args) => transform::run(args, &mut out),
         Command::Light(args) => light::run(args, &mut out),
@@ -129,14 +139,15 @@ pub fn run(command: Command) -> ExitCode {
                 )
             })
             .map_err(Failure::Input),
-        Command::Deck(args) => match deck::run(args, &mut out) {
-            // Every slide that opens is printed and flushed; the others were named on stderr.
-            Ok(deck::Read::Damaged) => return ExitCode::from(1),
-            result => result.map(drop),
-        },
+        Command::Deck(args) => {
+            deck::run(args, &mut out).map(|read| partly = read == deck::Read::Damaged)
+        }
         Command::Export(args) => export::run(args, &mut out),
+        Command::Exercise(args) => exercise::run(args, &mut out).map(|complete| partly = !complete),
+        Command::Verify(args) => exercise::verify(args, &mut out),
     };
     match result.and_then(|()| out.flush().map_err(Failure::from)) {
+        Ok(()) if partly => ExitCode::from(1),
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Io(e)) if e.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
         Err(Failure::Io(e)) => fail(&format!("cannot write the output: {e}")),

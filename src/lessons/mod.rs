@@ -4,6 +4,7 @@ pub mod achromatic;
 pub mod check;
 pub mod circles;
 pub mod colour;
+pub mod exercise;
 pub mod explain;
 pub mod guide;
 pub mod illumination;
