@@ -1,27 +1,11 @@
 //! `rasterlab check line` and `check circle`, run as a user would, the table on standard input.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 use std::time::{Duration, Instant};
 
-/// Runs `rasterlab ARGS…` with `table` on standard input (written from a thread, which stops
-/// quietly when the program has read enough and closed it).
+/// Runs `rasterlab ARGS…` with `table` on standard input.
 fn check(args: &[&str], table: &[u8]) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rasterlab"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary runs");
-    let mut stdin = child.stdin.take().expect("piped");
-    let table = table.to_vec();
-    let writer = std::thread::spawn(move || {
-        let _closed_early = stdin.write_all(&table);
-    });
-    let out = child.wait_with_output().expect("the binary ends");
-    writer.join().expect("the writer ends");
-    out
+    crate::run::rasterlab_with_input(args, table)
 }
 
 /// The table `rasterlab trace ARGS…` prints.

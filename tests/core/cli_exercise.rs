@@ -1,7 +1,6 @@
 //! `rasterlab exercise` and `rasterlab verify`, run as a user would, answers on standard input.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 
 use rasterlab::lessons::exercise::{Exercise, Level};
 use rasterlab::lessons::registry::LessonId;
@@ -10,20 +9,7 @@ use crate::run::{rasterlab, refusal};
 
 /// Runs `rasterlab ARGS…` with `input` on standard input.
 fn with_input(args: &[&str], input: &str) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rasterlab"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary runs");
-    child
-        .stdin
-        .take()
-        .expect("piped")
-        .write_all(input.as_bytes())
-        .expect("the input is written");
-    child.wait_with_output().expect("it ends")
+    crate::run::rasterlab_with_input(args, input.as_bytes())
 }
 
 /// The right answers of the exercise, one a line, with question `wrong` (if any) answered

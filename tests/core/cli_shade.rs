@@ -1,26 +1,9 @@
 //! The `rasterlab light`, `render` and `plan` commands, run as a user would.
 
-use std::io::Write;
-use std::process::{Command, Output, Stdio};
+use std::process::{Command, Output};
 
 fn rasterlab(args: &[&str], stdin: Option<&str>) -> Output {
-    let mut child = Command::new(env!("CARGO_BIN_EXE_rasterlab"))
-        .args(args)
-        .stdin(Stdio::piped())
-        .stdout(Stdio::piped())
-        .stderr(Stdio::piped())
-        .spawn()
-        .expect("the binary runs");
-    if let Some(text) = stdin {
-        child
-            .stdin
-            .take()
-            .expect("stdin is piped")
-            .write_all(text.as_bytes())
-            .expect("the binary reads its input");
-    }
-    drop(child.stdin.take());
-    child.wait_with_output().expect("the binary ends")
+    crate::run::rasterlab_with_input(args, stdin.unwrap_or_default().as_bytes())
 }
 
 fn temp_dir(name: &str) -> std::path::PathBuf {

@@ -1,6 +1,7 @@
 //! The `rasterlab` binary run as a user would, for the `cli*` modules.
 
-use std::process::{Command, Output};
+use std::io::Write;
+use std::process::{Command, Output, Stdio};
 
 /// Runs `rasterlab ARGS…` and returns what it printed and its status.
 pub fn rasterlab(args: &[&str]) -> Output {
@@ -8,6 +9,26 @@ pub fn rasterlab(args: &[&str]) -> Output {
         .args(args)
         .output()
         .expect("the binary runs")
+}
+
+/// Runs `rasterlab ARGS…` with `input` on standard input, written from a thread that stops
+/// quietly when the program has read enough and closed it.
+pub fn rasterlab_with_input(args: &[&str], input: &[u8]) -> Output {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_rasterlab"))
+        .args(args)
+        .stdin(Stdio::piped())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .expect("the binary runs");
+    let mut stdin = child.stdin.take().expect("piped");
+    let input = input.to_vec();
+    let writer = std::thread::spawn(move || {
+        let _closed_early = stdin.write_all(&input);
+    });
+    let out = child.wait_with_output().expect("the binary ends");
+    writer.join().expect("the writer ends");
+    out
 }
 
 /// Runs `rasterlab ARGS…`, which must succeed, and parses its standard output as JSON.
