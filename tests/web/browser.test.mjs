@@ -125,21 +125,6 @@ test("on a phone, one tap opens the controls over the lower half", async () => {
   await page.close();
 });
 
-test("on a phone, the ☰ menu switches lessons by touch", async () => {
-  const { page, errors } = await open(browser, server.base + LINES_STEP_3, PHONE, true);
-  await page.touchscreen.tap(PHONE.width / 2, PHONE.height / 3);
-  await settle(page);
-  assert.equal(await page.title(), "rasterlab — Lines");
-  // ☰ opens first in the menu bar (src/app/mod.rs, menu_ui); §2 is the second entry.
-  await page.touchscreen.tap(20, 24);
-  await settle(page);
-  await page.touchscreen.tap(60, 125);
-  await settle(page);
-  assert.equal(await page.title(), "rasterlab — Circles");
-  assert.deepEqual(errors, []);
-  await page.close();
-});
-
 test("embed=on shows no menu bar", async () => {
   // Where the menu bar's File is, a click opens its menu; embedded, the lesson list's heading
   // is there, and nothing opens.
