@@ -2,7 +2,7 @@
 //! answer a line, ending in its hand-in code; and a code read back, answer by answer.
 
 use std::io::{self, BufRead, Read, Write};
-use std::time::Instant;
+use web_time::Instant;
 
 use clap::Args;
 

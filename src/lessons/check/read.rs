@@ -381,7 +381,7 @@ mod tests {
     #[test]
     fn hostile_text_is_refused_in_one_line() {
         let ten_mb = "0 0 0 -2 E\n".repeat(1 << 20);
-        let start = std::time::Instant::now();
+        let start = web_time::Instant::now();
         let cases: [(&str, &str); 9] = [
             (&ten_mb, "more than 1 MiB"),
             ("", "empty"),
