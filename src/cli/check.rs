@@ -7,50 +7,24 @@
 use std::io::{self, Write};
 
 use clap::Subcommand;
-use glam::IVec2;
 
 use super::Failure;
-use super::trace::{parse_center, parse_tie, parse_variant};
+use super::trace::{CircleArgs, LineArgs};
 use crate::lessons::check::{MAX_TABLE_BYTES, Report, check};
-use crate::raster::circle::{CircleTrace, CircleVariant};
-use crate::raster::line::{LineTrace, TieRule};
 
 /// The algorithms whose tables `check` reads.
 #[derive(Debug, Subcommand)]
 pub enum CheckCommand {
     /// The midpoint line from (X0, Y0) to (X1, Y1): rows `k x y d choice` (or `x y d choice`).
     #[command(allow_negative_numbers = true)]
-    Line {
-        /// First endpoint, x.
-        x0: i32,
-        /// First endpoint, y.
-        y0: i32,
-        /// Last endpoint, x.
-        x1: i32,
-        /// Last endpoint, y.
-        y1: i32,
-        /// What d = 0 does: diagonal (the notes' Figure 1), symmetric (reversible), straight.
-        #[arg(long, default_value = "diagonal", value_parser = parse_tie)]
-        tie: TieRule,
-    },
+    Line(LineArgs),
     /// The midpoint circle of radius R, first octant: rows `k x y d choice` (or `x y d choice`).
     #[command(allow_negative_numbers = true)]
-    Circle {
-        /// The radius R, in pixels.
-        radius: i64,
-        /// The centre "X,Y", any i32 coordinates (e.g. --center=-5,3 or --center -5,3).
-        #[arg(long, default_value = "0,0", value_parser = parse_center, allow_hyphen_values = true)]
-        center: IVec2,
-        /// How d is computed: float (the notes' Figure 3, d = 1.25 − R), integer (d = 1 − R),
-        /// second-order, f32.
-        #[arg(long, default_value = "float", value_parser = parse_variant)]
-        variant: CircleVariant,
-    },
+    Circle(CircleArgs),
 }
 
-/// Checks the table on standard input and prints the report to `out`; the exit status says
-/// whether every row was right. `check` is the one command with a third status, so it maps its
-/// own result to one.
+/// Checks the table on standard input and prints the report to `out`; `Ok(false)` when a row
+/// is wrong (the CLI then exits with 1).
 pub fn run(command: CheckCommand, out: &mut impl Write) -> Result<bool, Failure> {
     let report = table_from_stdin().and_then(|text| report(command, &text))?;
     write!(out, "{report}")?;
@@ -66,21 +40,8 @@ fn table_from_stdin() -> Result<String, Failure> {
 /// The table `text` checked against the trace `command` names.
 fn report(command: CheckCommand, text: &str) -> Result<Report, Failure> {
     let report = match command {
-        CheckCommand::Line {
-            x0,
-            y0,
-            x1,
-            y1,
-            tie,
-        } => check(
-            &LineTrace::new(IVec2::new(x0, y0), IVec2::new(x1, y1), tie),
-            text,
-        ),
-        CheckCommand::Circle {
-            radius,
-            center,
-            variant,
-        } => check(&CircleTrace::new(center, radius, variant)?, text),
+        CheckCommand::Line(line) => check(&line.trace(), text),
+        CheckCommand::Circle(circle) => check(&circle.trace()?, text),
     };
     Ok(report?)
 }

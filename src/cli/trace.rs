@@ -20,17 +20,8 @@ pub enum TraceCommand {
     /// The midpoint line from (X0, Y0) to (X1, Y1), any i32 coordinates.
     #[command(allow_negative_numbers = true)]
     Line {
-        /// First endpoint, x.
-        x0: i32,
-        /// First endpoint, y.
-        y0: i32,
-        /// Last endpoint, x.
-        x1: i32,
-        /// Last endpoint, y.
-        y1: i32,
-        /// What d = 0 does: diagonal (the notes' Figure 1), symmetric (reversible), straight.
-        #[arg(long, default_value = "diagonal", value_parser = parse_tie)]
-        tie: TieRule,
+        #[command(flatten)]
+        line: LineArgs,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -45,15 +36,8 @@ pub enum TraceCommand {
     /// The midpoint circle of radius R (0 to 2^30) around a centre, first octant and whole circle.
     #[command(allow_negative_numbers = true)]
     Circle {
-        /// The radius R, in pixels.
-        radius: i64,
-        /// The centre "X,Y", any i32 coordinates (e.g. --center=-5,3 or --center -5,3).
-        #[arg(long, default_value = "0,0", value_parser = parse_center, allow_hyphen_values = true)]
-        center: IVec2,
-        /// How d is computed: float (the notes' Figure 3, d = 1.25 − R), integer (d = 1 − R),
-        /// second-order, f32.
-        #[arg(long, default_value = "float", value_parser = parse_variant)]
-        variant: CircleVariant,
+        #[command(flatten)]
+        circle: CircleArgs,
         /// Output format.
         #[arg(long, value_enum, default_value_t = Format::Table)]
         format: Format,
@@ -64,6 +48,54 @@ pub enum TraceCommand {
         #[arg(long, conflicts_with = "format")]
         explain: bool,
     },
+}
+
+/// A midpoint line's endpoints and tie rule, as `trace` and `check` read them.
+#[derive(Debug, clap::Args)]
+pub struct LineArgs {
+    /// First endpoint, x.
+    x0: i32,
+    /// First endpoint, y.
+    y0: i32,
+    /// Last endpoint, x.
+    x1: i32,
+    /// Last endpoint, y.
+    y1: i32,
+    /// What d = 0 does: diagonal (the notes' Figure 1), symmetric (reversible), straight.
+    #[arg(long, default_value = "diagonal", value_parser = parse_tie)]
+    tie: TieRule,
+}
+
+impl LineArgs {
+    /// The line's trace.
+    pub(super) fn trace(&self) -> LineTrace {
+        LineTrace::new(
+            IVec2::new(self.x0, self.y0),
+            IVec2::new(self.x1, self.y1),
+            self.tie,
+        )
+    }
+}
+
+/// A midpoint circle's radius, centre and variant, as `trace` and `check` read them.
+#[derive(Debug, clap::Args)]
+pub struct CircleArgs {
+    /// The radius R, in pixels.
+    radius: i64,
+    /// The centre "X,Y", any i32 coordinates (e.g. --center=-5,3 or --center -5,3).
+    #[arg(long, default_value = "0,0", value_parser = parse_center, allow_hyphen_values = true)]
+    center: IVec2,
+    /// How d is computed: float (the notes' Figure 3, d = 1.25 − R), integer (d = 1 − R),
+    /// second-order, f32.
+    #[arg(long, default_value = "float", value_parser = parse_variant)]
+    variant: CircleVariant,
+}
+
+impl CircleArgs {
+    /// The circle's trace, or why the radius is refused.
+    pub(super) fn trace(&self) -> Result<CircleTrace, crate::Error> {
+        CircleTrace::new(self.center, self.radius, self.variant)
+    }
 }
 
 pub(super) fn parse_tie(name: &str) -> Result<TieRule, String> {
@@ -92,16 +124,12 @@ pub(super) fn parse_center(text: &str) -> Result<IVec2, String> {
 pub fn run(command: TraceCommand, out: &mut impl Write) -> Result<(), Failure> {
     match command {
         TraceCommand::Line {
-            x0,
-            y0,
-            x1,
-            y1,
-            tie,
+            line,
             format,
             limit,
             explain,
         } => {
-            let trace = LineTrace::new(IVec2::new(x0, y0), IVec2::new(x1, y1), tie);
+            let trace = line.trace();
             if let Some(limit) = limit
                 && trace.pixel_count() > limit
             {
@@ -116,14 +144,12 @@ pub fn run(command: TraceCommand, out: &mut impl Write) -> Result<(), Failure> {
             Ok(write_line_trace(out, &trace, format)?)
         }
         TraceCommand::Circle {
-            radius,
-            center,
-            variant,
+            circle,
             format,
             limit,
             explain,
         } => {
-            let trace = CircleTrace::new(center, radius, variant)?;
+            let trace = circle.trace()?;
             if trace.pixel_count() > limit {
                 return Err(Failure::Input(format!(
                     "the circle has {} pixels, more than --limit {limit}; raise --limit to print them",
