@@ -8,6 +8,7 @@ use clap::Args;
 
 use super::Failure;
 use crate::lessons::exercise::answer::MAX_ANSWER_CHARS;
+use crate::lessons::exercise::report::Report;
 use crate::lessons::exercise::{Attempt, Exercise, Level, code, lessons};
 use crate::lessons::registry::LessonId;
 
@@ -129,54 +130,7 @@ fn bounded_line(input: &mut impl BufRead) -> io::Result<Option<String>> {
 pub fn verify(args: VerifyArgs, out: &mut impl Write) -> Result<(), Failure> {
     let text = args.code.join(" ");
     let hand_in = code::decode(&text)?;
-    let attempt = &hand_in.attempt;
-    let exercise = attempt.exercise();
-    let questions = &attempt.case().questions;
-    writeln!(
-        out,
-        "Lesson {}, seed {}, name \"{}\", level {}",
-        exercise.lesson().id(),
-        exercise.seed(),
-        exercise.name(),
-        exercise.level().number()
-    )?;
-    writeln!(out, "Time: {} s", hand_in.seconds)?;
-    writeln!(
-        out,
-        "{} of {} answered, {} right",
-        attempt.answers().len(),
-        questions.len(),
-        attempt.score()
-    )?;
-    for (i, ((question, answer), right)) in questions
-        .iter()
-        .zip(attempt.answers())
-        .zip(attempt.marks())
-        .enumerate()
-    {
-        let mark = if *right { "right" } else { "wrong" };
-        writeln!(out, "{}. {}", i + 1, question.text())?;
-        writeln!(out, "   answered {answer}: {mark}")?;
-    }
-    match attempt.first_mistake() {
-        Some(i) => {
-            let question = &questions[i];
-            writeln!(
-                out,
-                "First mistake: question {}, the answer is {}.",
-                i + 1,
-                question.expected.right_answer()
-            )?;
-            write!(out, "{}", question.explanation)?;
-        }
-        None if attempt.finished() => writeln!(out, "No mistakes.")?,
-        None => writeln!(
-            out,
-            "No mistakes in the {} answers given; {} not answered.",
-            attempt.answers().len(),
-            questions.len() - attempt.answers().len()
-        )?,
-    }
+    write!(out, "{}", Report::of(&hand_in))?;
     Ok(())
 }
 

@@ -234,6 +234,7 @@ A CRT with K = 1 and γ = 2.2 shows intensity I at grid voltage V (0 to 1).
 The ratio r (to ±0.0001)? -> 5
 The intensity I_1 of level 1 (to ±0.0001)? -> 0.04
 The voltage V that shows I_1 (to ±0.001)? -> 0.2315
+Which 2 × 2 pattern shows level 1 (■ black, □ white, rows left to right): A: ■■ ■■;  B: □■ ■□;  C: □■ ■■;  D: □■ □□ (A or B or C or D)? -> C
 ";
 
 const GOLDEN_VIEWING: &str = "
@@ -564,4 +565,88 @@ fn hostile_code_text_is_refused_fast() {
         assert!(code::decode(text).is_err(), "{text:?}");
     }
     assert!(start.elapsed().as_secs_f64() < 1.0);
+}
+
+#[test]
+fn next_pixel_questions_place_their_options_on_the_grid() {
+    let mut asked = 0;
+    for e in all_dealt().filter(|e| matches!(e.lesson(), LessonId::Lines | LessonId::Circles)) {
+        for q in e.deal().questions {
+            let Expected::Choice { options, .. } = &q.expected else {
+                assert_eq!(q.next_pixel, None, "{}", q.prompt);
+                continue;
+            };
+            let pixels = q
+                .next_pixel
+                .as_ref()
+                .expect("a next-pixel question has its pixels");
+            assert_eq!(pixels.candidates.len(), options.len(), "{}", q.prompt);
+            let [x, y] = pixels.plotted;
+            let [a, b] = [&pixels.candidates[0], &pixels.candidates[1]];
+            if e.lesson() == LessonId::Lines {
+                // The explanation names the same candidates, each after its option.
+                let named = format!(
+                    "Candidates: {} = ({}, {}) and {} = ({}, {})",
+                    options[0], a[0], a[1], options[1], b[0], b[1]
+                );
+                assert!(
+                    q.explanation.lines.iter().any(|l| l.text == named),
+                    "{named}"
+                );
+                assert!(
+                    q.prompt.contains(&format!("plotted ({x}, {y})")),
+                    "{}",
+                    q.prompt
+                );
+            } else {
+                assert_eq!((a[0] - x, a[1] - y), (1, 0), "E: {}", q.prompt);
+                assert_eq!((b[0] - x, b[1] - y), (1, -1), "SE: {}", q.prompt);
+                assert!(
+                    q.prompt.contains(&format!("pixel ({x}, {y})")),
+                    "{}",
+                    q.prompt
+                );
+            }
+            asked += 1;
+        }
+    }
+    assert!(asked > 20, "{asked} next-pixel questions");
+}
+
+/// The pattern question's right option has exactly the asked level's white dots, and the other
+/// three do not, at every level and for many seeds.
+#[test]
+fn exactly_one_pattern_shows_the_asked_level() {
+    for level in Level::ALL {
+        for seed in 0..200 {
+            let case = exercise(LessonId::Achromatic, seed, "", level).deal();
+            let question = case.questions.last().expect("the pattern question");
+            let text = question.text();
+            let m: usize = text
+                .split("shows level ")
+                .nth(1)
+                .and_then(|rest| rest.split(' ').next())
+                .and_then(|m| m.parse().ok())
+                .expect("the level in the prompt");
+            let right = question.expected.right_answer();
+            let whites: Vec<(String, usize)> = ["A", "B", "C", "D"]
+                .iter()
+                .map(|label| {
+                    let drawn = text
+                        .split(&format!("{label}: "))
+                        .nth(1)
+                        .and_then(|rest| rest.split(';').next())
+                        .expect("a pattern")
+                        .split(" (")
+                        .next()
+                        .expect("a pattern")
+                        .to_owned();
+                    (label.to_string(), drawn.matches('□').count())
+                })
+                .collect();
+            for (label, white) in whites {
+                assert_eq!(white == m, label == right, "seed {seed}, {level:?}: {text}");
+            }
+        }
+    }
 }

@@ -85,11 +85,13 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                 prompt: "The four ordered by gaps left, fewest first".to_owned(),
                 expected: by_gaps,
                 explanation: gaps_e,
+                next_pixel: None,
             },
             Question {
                 prompt: "The four ordered by duplicate plots, fewest first".to_owned(),
                 expected: by_duplicates,
                 explanation: duplicates_e,
+                next_pixel: None,
             },
         ],
     }

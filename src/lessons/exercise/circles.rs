@@ -9,7 +9,7 @@
 
 use glam::IVec2;
 
-use super::{Case, Expected, Level, Question, coin, pick};
+use super::{Case, Expected, Level, NextPixel, Question, coin, pick};
 use crate::lessons::explain::circle::circle_step;
 use crate::lessons::explain::{Explanation, LineKind};
 use crate::random::SplitMix64;
@@ -71,6 +71,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                         tolerance: 0.0,
                     },
                     explanation,
+                    next_pixel: None,
                 }
             } else {
                 Question {
@@ -80,6 +81,10 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                         right: usize::from(decision.choice == CircleChoice::SE),
                     },
                     explanation,
+                    next_pixel: Some(NextPixel {
+                        plotted: on_grid(&trace, step.offset),
+                        candidates: step.candidates().map(|c| on_grid(&trace, c)).to_vec(),
+                    }),
                 }
             })
         })
@@ -139,5 +144,12 @@ fn mirror_question(trace: &CircleTrace, offset: IVec2, octant: Octant) -> Questi
             tolerance: 0.0,
         },
         explanation,
+        next_pixel: None,
     }
+}
+
+/// The pixel at `offset` from the circle's centre, unclamped.
+fn on_grid(trace: &CircleTrace, offset: IVec2) -> [i64; 2] {
+    let p = trace.center.as_i64vec2() + offset.as_i64vec2();
+    [p.x, p.y]
 }

@@ -107,6 +107,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                     tolerance: TOLERANCE,
                 },
                 explanation: xy,
+                next_pixel: None,
             },
             Question {
                 prompt: format!("Is {xyz_text} inside the sRGB gamut"),
@@ -115,6 +116,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                     right: usize::from(!gamut.in_gamut),
                 },
                 explanation: in_gamut,
+                next_pixel: None,
             },
             Question {
                 prompt: "The Y of YIQ for the pixel".to_owned(),
@@ -123,6 +125,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                     tolerance: TOLERANCE,
                 },
                 explanation: y,
+                next_pixel: None,
             },
         ],
     }

@@ -127,6 +127,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
         prompt,
         expected,
         explanation: explanation.clone(),
+        next_pixel: None,
     };
     Case {
         setup: vec![

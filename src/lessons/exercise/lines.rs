@@ -10,7 +10,7 @@
 
 use glam::IVec2;
 
-use super::{Case, Expected, Level, Question, coin, pick};
+use super::{Case, Expected, Level, NextPixel, Question, coin, pick};
 use crate::lessons::explain::line::line_step;
 use crate::random::SplitMix64;
 use crate::raster::line::{Choice, LineTrace, TieRule};
@@ -73,6 +73,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                         tolerance: 0.0,
                     },
                     explanation,
+                    next_pixel: None,
                 }
             } else {
                 let options = [Choice::Straight, Choice::Diagonal];
@@ -83,6 +84,10 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                         right: usize::from(decision.choice == Choice::Diagonal),
                     },
                     explanation,
+                    next_pixel: Some(NextPixel {
+                        plotted: [i64::from(p.x), i64::from(p.y)],
+                        candidates: trace.candidates(p).map(|c| [c.x, c.y]).to_vec(),
+                    }),
                 }
             };
             Some(question)

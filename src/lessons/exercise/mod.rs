@@ -26,6 +26,8 @@ pub mod code;
 mod colour;
 mod illumination;
 mod lines;
+pub mod receipt;
+pub mod report;
 mod shading;
 mod transforms;
 mod viewing;
@@ -236,6 +238,21 @@ pub struct Question {
     pub expected: Expected,
     /// The lesson's explanation of this step with the case's numbers.
     pub explanation: Explanation,
+    /// For a "next pixel" question of a stepped lesson, where its candidates lie, so that a
+    /// grid can take a click as the answer; `None` for every other question.
+    pub next_pixel: Option<NextPixel>,
+}
+
+/// The pixels of a "next pixel" question: the plotted one and each option's pixel, in the
+/// order of [`Expected::Choice`]'s options (a click on `candidates[i]` answers `options[i]`).
+/// Whole pixel coordinates, y up, in 64 bits (a line at the edge of the 32-bit grid has a
+/// candidate one past it).
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct NextPixel {
+    /// The pixel plotted last, `[x, y]`.
+    pub plotted: [i64; 2],
+    /// Each option's pixel, `[x, y]`, in the options' order.
+    pub candidates: Vec<[i64; 2]>,
 }
 
 impl Question {

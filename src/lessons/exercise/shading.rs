@@ -133,6 +133,7 @@ fn question(
         expected,
         // Every step of a trace has an explanation (a span is never without crossings).
         explanation: triangle_step(trace, step).unwrap_or_default(),
+        next_pixel: None,
     }
 }
 

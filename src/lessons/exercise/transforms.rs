@@ -137,6 +137,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                 right: usize::from(!target_is_ab),
             },
             explanation: order,
+            next_pixel: None,
         });
     }
     Case {
@@ -160,6 +161,7 @@ fn image_question(what: String, v: DVec4, explanation: Explanation) -> Question 
             tolerance: TOLERANCE,
         },
         explanation,
+        next_pixel: None,
     }
 }
 

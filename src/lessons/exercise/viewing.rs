@@ -49,6 +49,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                     right: usize::from(row.homogenized.is_err()),
                 },
                 explanation: explanation.clone(),
+                next_pixel: None,
             });
         }
         if let Ok(h) = row.homogenized {
@@ -60,6 +61,7 @@ pub(super) fn deal(rng: &mut SplitMix64, level: Level) -> Case {
                     tolerance: TOLERANCE,
                 },
                 explanation,
+                next_pixel: None,
             });
         }
     }
