@@ -5,7 +5,9 @@
 //! decision, the grid fitted to the line or circle as the lesson's Fit shows it), the Shading
 //! lesson's scan-converted triangle (one frame per step of the trace) and the Transforms
 //! product (frame `k` applies the rightmost `k` enabled factors, as the lesson's animation of
-//! the points reading does). Labels the app draws over a canvas in screen space are not part of
+//! the points reading does) and the Viewing lesson's camera move (the perspective view from where
+//! the lesson opens to the link's view, `d`, orbit and push along z in [`CAMERA_STEPS`] equal
+//! steps). Labels the app draws over a canvas in screen space are not part of
 //! the pixmap, and so not of a frame.
 //!
 //! Export is incremental: [`Export::step`] renders and encodes one frame, so the app can show
@@ -26,10 +28,12 @@ use crate::canvas::lines::LineCanvas;
 use crate::canvas::palette::CanvasStyle;
 use crate::canvas::transforms::TransformCanvas;
 use crate::canvas::triangle::TriangleCanvas;
-use crate::canvas::{circles, lines, transforms, triangle};
+use crate::canvas::viewing::ViewCanvas;
+use crate::canvas::{circles, lines, transforms, triangle, viewing};
 use crate::error::Error;
 use crate::lessons::shading::TRACE_GRID;
 use crate::lessons::transforms::{Reading, TransformLesson};
+use crate::lessons::viewing::{Projection, ViewingLesson};
 use crate::link::{Link, Setup};
 use crate::raster::circle::CircleTrace;
 use crate::raster::line::LineTrace;
@@ -41,7 +45,13 @@ enum Canvas {
     Circles(CircleCanvas, CircleTrace),
     Triangle(TriangleCanvas),
     Transforms(TransformCanvas, TransformLesson),
+    /// The canvas at the link's view, and the view the move starts from.
+    Viewing(ViewCanvas, ViewingLesson),
 }
+
+/// The steps of the Viewing lesson's camera move: a second at the CLI's 500 ms a frame is two
+/// steps, so twelve seconds; smooth enough to follow `d` and the orbit.
+pub const CAMERA_STEPS: u64 = 24;
 
 /// A setup's stepped run as its canvas draws it, at one size and style.
 #[derive(Clone, Debug)]
@@ -121,9 +131,21 @@ impl Run {
                 };
                 run(Canvas::Transforms(canvas, s.lesson.clone()), last, last)
             }
+            Setup::Viewing(lesson) => {
+                let canvas = ViewCanvas {
+                    width: size.x,
+                    height: size.y,
+                    style,
+                    lesson: lesson.clone(),
+                    projection: Projection::Perspective,
+                };
+                let start = ViewingLesson::default();
+                run(Canvas::Viewing(canvas, start), CAMERA_STEPS, CAMERA_STEPS)
+            }
             other => {
                 return Err(Error::Input(format!(
-                    "{} has no stepped run to export; Lines, Circles, Shading and Transforms do",
+                    "{} has no stepped run to export; Lines, Circles, Shading, Transforms and \
+                     Viewing do",
                     other.lesson().title()
                 )));
             }
@@ -163,6 +185,13 @@ impl Run {
                 matrix: lesson.animation(Reading::Points, step as usize).0,
                 ..*c
             }),
+            Canvas::Viewing(c, start) => {
+                viewing::render_scene(&ViewCanvas {
+                    lesson: camera_at(start, &c.lesson, step, self.last),
+                    ..c.clone()
+                })
+                .0
+            }
         };
         pixmap.ok_or_else(|| Error::Input("the canvas cannot be drawn at this size".to_owned()))
     }
@@ -174,7 +203,30 @@ impl Run {
             Canvas::Circles(c, _) => c.size,
             Canvas::Triangle(c) => UVec2::new(TRACE_GRID.0, TRACE_GRID.1) * c.cell_px,
             Canvas::Transforms(c, _) => UVec2::new(c.width, c.height),
+            Canvas::Viewing(c, _) => UVec2::new(c.width, c.height),
         }
+    }
+}
+
+/// The view `step` of `last` along the move from `start` to `end`: each of `d`, the orbit and
+/// the push along z in equal steps, exactly `start` at 0 and `end` at `last`.
+pub fn camera_at(
+    start: &ViewingLesson,
+    end: &ViewingLesson,
+    step: u64,
+    last: u64,
+) -> ViewingLesson {
+    if step >= last {
+        return end.clone();
+    }
+    let t = step as f64 / last as f64;
+    let at = |a: f64, b: f64| a + (b - a) * t;
+    ViewingLesson {
+        d: at(start.d, end.d),
+        yaw_deg: at(start.yaw_deg, end.yaw_deg),
+        pitch_deg: at(start.pitch_deg, end.pitch_deg),
+        scene_z: at(start.scene_z, end.scene_z),
+        ..end.clone()
     }
 }
 

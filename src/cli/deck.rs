@@ -1,5 +1,6 @@
 //! `rasterlab deck FILE`: checks a deck file and prints one line per slide, its number, title
-//! and link, so a teacher sees before the lecture that every slide opens.
+//! and link, so a teacher sees before the lecture that every slide opens; with `--link`, then
+//! the whole deck's link.
 //!
 //! A file that is not a deck is refused with one line and status 2. A damaged slide is named
 //! in a line on stderr while the others print, and the status is then 1: the deck opens, but
@@ -16,6 +17,9 @@ use crate::link::deck::Deck;
 pub struct DeckArgs {
     /// The deck file (RON), as the app saves it; see assets/decks/.
     pub file: PathBuf,
+    /// Print the whole deck's link (`#v1/deck/…`) after the slides, for students' devices.
+    #[arg(long)]
+    pub link: bool,
 }
 
 /// Whether every slide of the deck was read in full.
@@ -36,6 +40,9 @@ pub fn run(args: DeckArgs, out: &mut impl Write) -> Result<Read, Failure> {
             let title = slide.title.replace(char::is_control, " ");
             writeln!(out, "{}  {title}  {}", i + 1, slide.link())?;
         }
+    }
+    if args.link {
+        writeln!(out, "deck  {}", opened.deck().link())?;
     }
     let problems = opened.problems();
     // Written after the slides, so that stdout is whole before stderr speaks.

@@ -12,7 +12,8 @@ use crate::lessons::registry::LessonId;
 /// `rasterlab open`'s arguments.
 #[derive(Debug, Args)]
 pub struct OpenArgs {
-    /// A link to a setup: an address ending in #v1/LESSON/…, rasterlab:#v1/…, or the fragment.
+    /// A link to a setup or a deck: an address ending in #v1/LESSON/… or #v1/deck/…,
+    /// rasterlab:#v1/…, or the fragment.
     pub link: String,
 }
 
@@ -25,9 +26,24 @@ pub struct Checked {
     pub problem: Option<String>,
 }
 
-/// Reads `link` as the app will: the lesson it opens and what it could not restore; an error
+/// Reads `link` (a setup's or a deck's) as the app will: the lesson it opens and what it could not restore; an error
 /// (one line) when it names no lesson, and then no window should open.
 pub fn check(link: &str) -> Result<Checked, String> {
+    if crate::link::deck::is_deck_link(link) {
+        let opened = crate::link::deck::Deck::from_link(link)
+            .map_err(|e| format!("cannot open the deck: {e}"))?;
+        let problems = opened.problems();
+        let lesson = opened
+            .deck()
+            .slides
+            .first()
+            .map(|slide| slide.setup.lesson())
+            .ok_or("cannot open the deck: none of its slides opens")?;
+        return Ok(Checked {
+            lesson,
+            problem: (!problems.is_empty()).then(|| problems.join("; ")),
+        });
+    }
     let opened = crate::link::decode(link).map_err(|e| format!("cannot open the link: {e}"))?;
     Ok(Checked {
         lesson: opened.link.setup.lesson(),

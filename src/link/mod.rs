@@ -18,8 +18,9 @@
 //! left out of the product); a scene is a shipped preset's name plus a compact patch
 //! ([`scene`]). The options `present=on|off` (presentation mode), `theme=light|dark`,
 //! `embed=on|off` (the lesson alone, for a course page's iframe), `lessons=lines,circles`
-//! (the lessons the list offers) and `lock=from,to` (fields its readers cannot change, see
-//! [`Lock`]) may follow any lesson. The last field, `check=`, is a short hash of the rest: a link changed on
+//! (the lessons the list offers), `lock=from,to` (fields its readers cannot change, see
+//! [`Lock`]) and `exercise=SEED` with an optional `level=1|2|3` (the lesson's "Your turn"
+//! exercise with that seed, see [`ExerciseLink`]) may follow any lesson. The last field, `check=`, is a short hash of the rest: a link changed on
 //! the way still opens, but says so. Percent-encoding, which some mail and chat programs add
 //! to the whole link, `#` included, is undone before anything else is read; anything before the
 //! `#` (the page's address, or `rasterlab:` on the desktop) is ignored.
@@ -60,6 +61,7 @@ use crate::lessons::Check;
 use crate::lessons::achromatic::AchromaticLesson;
 use crate::lessons::circles::CircleSetup;
 use crate::lessons::colour::ColourLesson;
+use crate::lessons::exercise::Level;
 use crate::lessons::lines::LineSetup;
 use crate::lessons::registry::{LessonId, lesson_table};
 use crate::lessons::shading::ShadingLesson;
@@ -174,6 +176,58 @@ pub struct Options {
     pub lessons: Option<LessonSet>,
     /// The fields of the setup that its readers cannot change (`lock=from,to`).
     pub lock: Option<Lock>,
+    /// The exercise the lesson opens in (`exercise=SEED`, `level=N`).
+    pub exercise: Option<ExerciseLink>,
+}
+
+/// A link's exercise: the lesson opens in its "Your turn" mode with the teacher's seed (and
+/// level) filled in, and asks for the student's name, which deals each student a case of their
+/// own.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ExerciseLink {
+    /// The teacher's seed (`exercise=SEED`, any `u64`).
+    pub seed: u64,
+    /// The level (`level=1|2|3`); `None` leaves the panel's own.
+    pub level: Option<Level>,
+}
+
+impl ExerciseLink {
+    /// Reads `exercise=` and `level=`'s values: a seed in `0..=u64::MAX`, a level 1 to 3;
+    /// refused in one line for a lesson with no exercise.
+    fn parse(
+        seed: &str,
+        level: Option<&str>,
+        lesson: LessonId,
+    ) -> Result<ExerciseLink, (&'static str, String)> {
+        if !crate::lessons::exercise::lessons().any(|l| l == lesson) {
+            return Err(("exercise", "this lesson has no exercise".to_owned()));
+        }
+        let seed = seed.trim().parse::<u64>().map_err(|_| {
+            (
+                "exercise",
+                format!(
+                    "{} is not a seed (a whole number from 0 to {})",
+                    crate::num::quote(seed),
+                    u64::MAX
+                ),
+            )
+        })?;
+        let level = level
+            .map(|text| {
+                text.trim()
+                    .parse::<u8>()
+                    .ok()
+                    .and_then(Level::from_number)
+                    .ok_or_else(|| {
+                        (
+                            "level",
+                            format!("{} is not a level (1, 2 or 3)", crate::num::quote(text)),
+                        )
+                    })
+            })
+            .transpose()?;
+        Ok(ExerciseLink { seed, level })
+    }
 }
 
 /// Every lesson's id, for the line that says a link's lesson is not one: `lines, circles, …`.
@@ -270,6 +324,12 @@ impl Link {
         }
         if let Some(lock) = self.options.lock {
             out.push(("lock", lock.write()));
+        }
+        if let Some(exercise) = self.options.exercise {
+            out.push(("exercise", exercise.seed.to_string()));
+            if let Some(level) = exercise.level {
+                out.push(("level", level.number().to_string()));
+            }
         }
         let body = format!(
             "v{LINK_VERSION}/{}",
@@ -438,6 +498,15 @@ pub fn parse(text: &str) -> Result<Parsed, String> {
             Ok(lock) => options.lock = Some(lock),
             Err(why) => fields.refuse("lock", &why),
         }
+    }
+    let level = fields.take("level");
+    match (fields.take("exercise"), level) {
+        (Some(seed), level) => match ExerciseLink::parse(&seed, level.as_deref(), lesson) {
+            Ok(exercise) => options.exercise = Some(exercise),
+            Err((key, why)) => fields.refuse(key, &why),
+        },
+        (None, Some(_)) => fields.refuse("level", "a level goes with an exercise=SEED"),
+        (None, None) => {}
     }
     Ok(Parsed {
         lesson,

@@ -3,15 +3,17 @@
 
 use glam::UVec2;
 use image::AnimationDecoder;
-use rasterlab::animation::{Animation, Export, Format, Run, circle_view};
+use rasterlab::animation::{Animation, CAMERA_STEPS, Export, Format, Run, camera_at, circle_view};
 use rasterlab::canvas::circles::{self, CircleCanvas};
 use rasterlab::canvas::grid::GridView;
 use rasterlab::canvas::lines::{self, LineCanvas};
 use rasterlab::canvas::palette::CanvasStyle;
 use rasterlab::canvas::transforms::{self, TransformCanvas};
 use rasterlab::canvas::triangle::{self, TriangleCanvas};
+use rasterlab::canvas::viewing::{ViewCanvas, render_scene};
 use rasterlab::lessons::shading::TRACE_GRID;
 use rasterlab::lessons::transforms::Reading;
+use rasterlab::lessons::viewing::{Projection, ViewingLesson};
 use rasterlab::link::{Setup, decode};
 
 /// The run of `link`, which must read in full, at `w × h`.
@@ -212,4 +214,50 @@ fn a_run_past_the_budget_or_the_setup_is_refused_before_drawing() {
     let colour = decode("#v1/colour").expect("a link").link;
     let err = Run::new(&colour, UVec2::new(10, 10)).expect_err("no run");
     assert!(err.to_string().contains("no stepped run"), "{err}");
+}
+
+#[test]
+fn the_viewing_camera_move_runs_from_the_opening_view_to_the_links() {
+    let link = "#v1/viewing/d=2.5/yaw=-40/pitch=30/z=-3";
+    let opened = decode(link).expect("a link");
+    assert_eq!(opened.problem, None);
+    let Setup::Viewing(end) = opened.link.setup.clone() else {
+        panic!("a Viewing link")
+    };
+    let run = run_of(link, 120, 90);
+    assert_eq!(run.last_step(), CAMERA_STEPS);
+    let drawn = |lesson: ViewingLesson| {
+        let canvas = ViewCanvas {
+            width: 120,
+            height: 90,
+            style: CanvasStyle::default(),
+            lesson,
+            projection: Projection::Perspective,
+        };
+        let pixmap = render_scene(&canvas).0.expect("drawn");
+        rasterlab::export::rgba8_from_pixmap(&pixmap).expect("bytes")
+    };
+    let animation = Animation::new(run, 0, CAMERA_STEPS).expect("within budget");
+    let frames = apng_frames(&Export::encode(animation, Format::Apng, 100).expect("APNG"));
+    assert_eq!(frames.len() as u64, CAMERA_STEPS + 1);
+    assert!(
+        frames[0] == drawn(ViewingLesson::default()),
+        "it starts where the lesson opens"
+    );
+    assert!(
+        frames[CAMERA_STEPS as usize] == drawn(end.clone()),
+        "and ends at the link's view"
+    );
+    let halfway = camera_at(
+        &ViewingLesson::default(),
+        &end,
+        CAMERA_STEPS / 2,
+        CAMERA_STEPS,
+    );
+    assert_eq!(halfway.d, (ViewingLesson::default().d + end.d) / 2.0);
+    assert!(frames[CAMERA_STEPS as usize / 2] == drawn(halfway));
+    assert!(
+        frames.windows(2).all(|w| w[0] != w[1]),
+        "every step moves the camera"
+    );
 }

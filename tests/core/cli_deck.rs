@@ -83,3 +83,16 @@ fn a_file_that_is_not_a_deck_is_refused_in_one_line() {
     assert_refused(&["deck", "assets/scenes/teapot.ron"], "not a deck");
     assert_refused(&["deck", "no/such/deck.ron"], "deck.ron");
 }
+
+#[test]
+fn with_link_the_whole_decks_link_follows_and_opens_the_same_slides() {
+    let out = rasterlab(&["deck", SAMPLE, "--link"]);
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    let last = text.lines().last().expect("a line");
+    let link = last.strip_prefix("deck  ").expect("the deck's line last");
+    let opened = rasterlab::link::deck::Deck::from_link(link).expect("a deck's link");
+    let file = rasterlab::link::deck::Deck::load(std::path::Path::new(SAMPLE)).expect("sample");
+    assert_eq!(opened.deck(), file.deck());
+    assert_eq!(text.lines().count(), 6, "{text}");
+}

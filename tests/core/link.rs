@@ -10,13 +10,15 @@ use rasterlab::colour::cie::Rule;
 use rasterlab::lessons::achromatic::{AchromaticLesson, Source as Picture};
 use rasterlab::lessons::circles::CircleLesson;
 use rasterlab::lessons::colour::{ColourLesson, DRAWN_SAMPLES, Source as Light};
+use rasterlab::lessons::exercise::Level;
 use rasterlab::lessons::lines::LineLesson;
 use rasterlab::lessons::registry::LessonId;
 use rasterlab::lessons::shading::ShadingLesson;
 use rasterlab::lessons::transforms::{Camera, Object, Step, StepKind, TransformLesson};
 use rasterlab::lessons::viewing::ViewingLesson;
 use rasterlab::link::{
-    CirclesSetup, LessonSet, LinesSetup, Link, Options, Setup, TransformsSetup, decode, parse,
+    CirclesSetup, ExerciseLink, LessonSet, LinesSetup, Link, Options, Setup, TransformsSetup,
+    decode, parse,
 };
 use rasterlab::raster::circle::{CircleTrace, CircleVariant};
 use rasterlab::raster::line::{LineTrace, TieRule};
@@ -49,22 +51,29 @@ fn angle() -> impl Strategy<Value = f64> {
     prop_oneof![-360.0..=360.0f64, Just(360.0), Just(-0.0)]
 }
 
-/// Any options but a lock; the lessons offered are any set, to which a link adds the lesson it opens.
+/// Any options but a lock; the lessons offered are any set, to which a link adds the lesson it
+/// opens; any exercise seed, with or without a level (every lesson has an exercise).
 fn options() -> impl Strategy<Value = Options> {
     let lessons = prop::option::of(prop::sample::subsequence(LessonId::ALL.to_vec(), 1..=9));
+    let exercise = prop::option::of((any::<u64>(), prop::option::of(0..3usize)));
     (
         any::<Option<bool>>(),
         any::<Option<bool>>(),
         any::<Option<bool>>(),
         lessons,
+        exercise,
     )
-        .prop_map(|(presentation, dark, embed, lessons)| Options {
+        .prop_map(|(presentation, dark, embed, lessons, exercise)| Options {
             presentation,
             dark,
             embed,
             lessons: lessons.map(LessonSet::of),
             // A lock names its lesson's keys; `link::lock`'s tests round-trip it.
             lock: None,
+            exercise: exercise.map(|(seed, level)| ExerciseLink {
+                seed,
+                level: level.map(|l| Level::ALL[l]),
+            }),
         })
 }
 
@@ -799,4 +808,79 @@ fn every_link_written_inline_in_the_docs_opens_without_a_problem() {
         .expect("opens")
         .link;
     assert_eq!(short, full);
+}
+
+#[test]
+fn an_exercise_seed_and_level_travel_with_a_link_and_read_back() {
+    let link = Link {
+        setup: Setup::default_of(LessonId::Circles),
+        options: Options {
+            exercise: Some(ExerciseLink {
+                seed: u64::MAX,
+                level: Some(Level::Large),
+            }),
+            ..Options::default()
+        },
+    };
+    let text = link.fragment();
+    assert!(
+        text.contains(&format!("/exercise={}/level=3/", u64::MAX)),
+        "{text}"
+    );
+    let opened = decode(&text).expect("a lesson");
+    assert_eq!((opened.problem, opened.link), (None, link));
+    // Typed by hand, without a level: the panel keeps its own.
+    let typed = decode("#v1/lines/exercise=42").expect("a lesson");
+    assert_eq!(typed.problem, None);
+    assert_eq!(
+        typed.link.options.exercise,
+        Some(ExerciseLink {
+            seed: 42,
+            level: None
+        })
+    );
+}
+
+#[test]
+fn a_bad_exercise_seed_or_level_is_named_and_the_rest_opens() {
+    for (fragment, named) in [
+        (
+            "#v1/lines/from=1,2/exercise=NaN",
+            "exercise: 'NaN' is not a seed",
+        ),
+        (
+            "#v1/lines/from=1,2/exercise=1e308",
+            "exercise: '1e308' is not a seed",
+        ),
+        (
+            "#v1/lines/from=1,2/exercise=-1",
+            "exercise: '-1' is not a seed",
+        ),
+        (
+            "#v1/lines/from=1,2/exercise=3/level=4",
+            "level: '4' is not a level",
+        ),
+        (
+            "#v1/lines/from=1,2/level=2",
+            "level: a level goes with an exercise=SEED",
+        ),
+    ] {
+        let opened = decode(fragment).expect("a lesson");
+        let problem = opened.problem.unwrap_or_default();
+        assert!(problem.contains(named), "{fragment}: {problem}");
+        assert_eq!(opened.link.options.exercise, None, "{fragment}");
+        let Setup::Lines(lines) = opened.link.setup else {
+            panic!("{fragment} opens Lines");
+        };
+        assert_eq!(lines.setup.from, IVec2::new(1, 2), "{fragment}");
+    }
+    let long = format!("#v1/lines/exercise={}", "9".repeat(10_000));
+    let problem = decode(&long).map(|o| o.problem.unwrap_or_default());
+    // Either the link is refused as too long or the seed is named, never a panic.
+    assert!(
+        problem
+            .as_ref()
+            .map_or(true, |p| p.contains("is not a seed")),
+        "{problem:?}"
+    );
 }
