@@ -74,12 +74,36 @@ pub fn metamer_pair() -> (Spectrum, Spectrum) {
         y: p_g,
         z: w,
     } = unknowns;
-    (yellow(w), mixture(p_r, p_g))
+    // Both scaled alike by 1/(1 + w) (XYZ is linear, so they still match) to put the yellow's
+    // 580 nm sample, band and pedestal together, at 100: the top of the drawing's scale, which
+    // the Metamers preset loads it into. That sample is written as 100, since
+    // (100 + 100w)/(1 + w) rounds a unit in the last place above it.
+    let s = 1.0 / (1.0 + w);
+    let Spectrum::Sampled { samples } = yellow(w) else {
+        unreachable!("yellow is sampled")
+    };
+    let yellow = Spectrum::Sampled {
+        samples: samples
+            .into_iter()
+            .map(|[nm, p]| [nm, if nm == 580.0 { 100.0 } else { p * s }])
+            .collect(),
+    };
+    (yellow, mixture(p_r * s, p_g * s))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_metamers_yellow_peaks_at_the_top_of_the_drawing_scale() {
+        let (yellow, _) = metamer_pair();
+        let Spectrum::Sampled { samples } = &yellow else {
+            panic!("sampled yellow")
+        };
+        let peak = samples.iter().map(|s| s[1]).fold(0.0, f64::max);
+        assert!((peak - 100.0).abs() < 1e-12 && peak <= 100.0, "{peak}");
+    }
 
     #[test]
     fn the_solution_is_physical() {

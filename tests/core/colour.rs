@@ -13,6 +13,7 @@ use rasterlab::colour::rgb::{
 };
 use rasterlab::colour::spectrum::{Spectrum, parse_csv};
 use rasterlab::colour::yiq::{RGB_FROM_YIQ, YIQ_FROM_RGB, rgb_from_yiq, yiq_from_rgb};
+use rasterlab::lessons::Check;
 use rasterlab::lessons::colour::{ColourLesson, Source, presets};
 
 fn xy_of(spectrum: &Spectrum, step_nm: u32, rule: Rule) -> DVec2 {
@@ -273,6 +274,15 @@ fn metamers_have_the_same_xyz_and_different_spectra() {
         .find(|p| p.name == "Metamers")
         .expect("preset");
     assert_eq!(preset.case.spectrum(), yellow);
+}
+
+/// The Metamers preset once loaded a yellow peaking at 100.097, above the drawing's scale, so
+/// the state it left failed its own check (a saved state was reset at the next start).
+#[test]
+fn the_metamers_preset_stays_within_the_drawing_scale() {
+    for preset in presets() {
+        assert_eq!(preset.case.check(), Ok(()), "{}", preset.name);
+    }
 }
 
 #[test]
