@@ -4,12 +4,19 @@
 //! The app owns no lesson logic: each lesson's state is core data (`crate::lessons`), its canvas
 //! is rasterized by `crate::canvas` and shown through [`preview::Preview`].
 
+pub mod animation;
+mod class_card;
+pub mod deck;
 pub mod files;
 pub mod history;
 pub mod job;
+mod keys;
 pub mod lessons;
+mod menu;
 pub mod page;
 pub mod preview;
+#[cfg(target_arch = "wasm32")]
+mod render_worker;
 pub mod scene_view;
 pub mod trace;
 #[cfg(target_arch = "wasm32")]
@@ -17,10 +24,9 @@ pub mod web;
 pub mod welcome;
 pub mod widgets;
 
-use crate::app::widgets::hint::Hint;
 use std::path::PathBuf;
 
-use egui::{Context, Key, KeyboardShortcut, Modifiers, ThemePreference};
+use egui::{Context, Key, ThemePreference};
 use serde::{Deserialize, Serialize};
 
 use crate::canvas::palette::CanvasStyle;
@@ -28,7 +34,10 @@ use crate::lessons::Check;
 use crate::lessons::registry::{LessonId, lesson_table};
 use crate::link::{self, Link, Options, Setup};
 use lessons::{Lesson, LessonEnv, Linked};
+use widgets::hint::Hint;
 use widgets::stepper::TOUCH_TARGET;
+
+pub use keys::{PRESENT_KEY, lesson_key};
 
 /// Opens the app in a native window; with `link`, at that link's setup (see [`crate::link`]).
 #[cfg(not(target_arch = "wasm32"))]
@@ -181,6 +190,7 @@ macro_rules! app_lessons {
         struct Saved {
             settings: Settings,
             current: LessonId,
+            deck: deck::DeckSaved,
             $($id: lessons::$id::$saved,)+
         }
 
@@ -192,12 +202,14 @@ macro_rules! app_lessons {
                 dropped: &mut Vec<String>,
             ) {
                 load_part(&mut self.settings, "settings", "the settings", get, dropped);
+                load_part(&mut self.deck, "deck", "the deck", get, dropped);
                 $(load_part(&mut self.$id, stringify!($id), $title, get, dropped);)+
             }
 
             /// Writes the settings and every lesson's part ([`store_part`]).
             fn store_parts(&self, mut set: impl FnMut(&str, String)) {
                 store_part("settings", &self.settings, &mut set);
+                store_part("deck", &self.deck, &mut set);
                 $(store_part(stringify!($id), &self.$id, &mut set);)+
             }
         }
@@ -209,6 +221,8 @@ macro_rules! app_lessons {
             /// The lesson shown.
             pub current: LessonId,
             $(#[doc = concat!("The ", $title, " lesson.")] pub $id: lessons::$id::$ui,)+
+            /// The lecture's slides, and the one shown.
+            pub deck: deck::DeckState,
             export: ExportDialog,
             show_shortcuts: bool,
             show_welcome: bool,
@@ -232,7 +246,13 @@ macro_rules! app_lessons {
             pinch: Option<f32>,
             /// Whether View → Embed this setup is open.
             show_embed: bool,
+            /// View → Show link to the class.
+            class_card: class_card::CardState,
+            /// File → Export animation.
+            pub animation: animation::AnimationExport,
             page: page::Page,
+            /// Help → Read a hand-in code, and a link's exercise on its way to its lesson.
+            exercises: widgets::exercise::Exercises,
         }
 
         impl RasterlabApp {
@@ -249,6 +269,7 @@ macro_rules! app_lessons {
                     settings,
                     current: saved.current,
                     $($id: lessons::$id::$ui::from_saved(saved.$id),)+
+                    deck: deck::DeckState::from_saved(saved.deck),
                     export: ExportDialog {
                         open: false,
                         path: default_path.display().to_string(),
@@ -265,7 +286,10 @@ macro_rules! app_lessons {
                     locked: None,
                     pinch: None,
                     show_embed: false,
+                    class_card: class_card::CardState::default(),
+                    animation: animation::AnimationExport::default(),
                     page: page::Page::default(),
+                    exercises: widgets::exercise::Exercises::default(),
                 }
             }
 
@@ -273,6 +297,7 @@ macro_rules! app_lessons {
                 Saved {
                     settings: self.settings.clone(),
                     current: self.current,
+                    deck: self.deck.saved(),
                     $($id: self.$id.saved(),)+
                 }
             }
@@ -417,65 +442,6 @@ impl Default for RasterlabApp {
     }
 }
 
-/// Keys that act on the current lesson's stepper.
-const STEP_KEYS: [Key; 5] = [
-    Key::Space,
-    Key::ArrowRight,
-    Key::ArrowLeft,
-    Key::Home,
-    Key::End,
-];
-
-const UNDO: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Z);
-const REDO: KeyboardShortcut =
-    KeyboardShortcut::new(Modifiers::COMMAND.plus(Modifiers::SHIFT), Key::Z);
-const REDO_Y: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Y);
-const ZOOM_IN: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Plus);
-const ZOOM_IN_EQUALS: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Equals);
-const ZOOM_OUT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Minus);
-const ZOOM_RESET: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Num0);
-const PRESENT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::F5);
-const EXPORT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::E);
-const QUIT: KeyboardShortcut = KeyboardShortcut::new(Modifiers::COMMAND, Key::Q);
-const HELP: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::F1);
-/// Ctrl+1 … opens the lessons in the navigator's order.
-const LESSON_KEYS: [Key; 9] = [
-    Key::Num1,
-    Key::Num2,
-    Key::Num3,
-    Key::Num4,
-    Key::Num5,
-    Key::Num6,
-    Key::Num7,
-    Key::Num8,
-    Key::Num9,
-];
-
-// A lesson past the last key would have no shortcut, while its tooltip names one.
-const _: () = assert!(LessonId::ALL.len() <= LESSON_KEYS.len());
-
-/// Presentation mode and the lessons again, on keys no browser keeps for itself (F5 reloads
-/// the page, Ctrl+digit switches its tabs): P, and the digits alone, while no field is being
-/// typed in. Both sets work everywhere.
-const PRESENT_ALONE: KeyboardShortcut = KeyboardShortcut::new(Modifiers::NONE, Key::P);
-
-/// The presentation key as the texts name it: the one that works where the app runs.
-pub const PRESENT_KEY: &str = if cfg!(target_arch = "wasm32") {
-    "P"
-} else {
-    "F5"
-};
-
-/// The key of the lesson at `position` (0 the first) as the texts name it, as [`PRESENT_KEY`].
-pub fn lesson_key(position: usize) -> String {
-    let digit = position + 1;
-    if cfg!(target_arch = "wasm32") {
-        digit.to_string()
-    } else {
-        format!("Ctrl+{digit}")
-    }
-}
-
 impl RasterlabApp {
     /// The app as saved last time, or fresh.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
@@ -503,6 +469,10 @@ impl RasterlabApp {
     /// from the lesson as it was and named in [`RasterlabApp::notice`]; a link that names
     /// no lesson changes nothing but the message.
     pub fn open_link(&mut self, text: &str) {
+        if link::deck::is_deck_link(text) {
+            self.open_deck_link(text);
+            return;
+        }
         match link::parse(text) {
             Err(message) => {
                 let notice = format!("Cannot open the link: {message}.");
@@ -521,7 +491,9 @@ impl RasterlabApp {
                     embed,
                     lessons,
                     lock,
+                    exercise,
                 } = opened.link.options;
+                self.exercises.open_link(lesson, exercise);
                 // A new link brings its own lock, or none.
                 self.locked = lock.map(|lock| (lock, opened.link.setup.clone()));
                 self.open_setup(opened.link.setup);
@@ -558,6 +530,7 @@ impl RasterlabApp {
                 embed: self.embed.then_some(true),
                 lessons: self.offered,
                 lock: self.lock(),
+                exercise: None,
             },
         }
     }
@@ -652,8 +625,15 @@ impl RasterlabApp {
             self.notice = None;
         }
         self.export_ui(&ctx);
+        if self.animation.open || self.animation.busy() {
+            let link = self.link();
+            self.animation.ui(&ctx, &link);
+        }
+        self.exercises.ui(&ctx);
         self.embed_ui(&ctx);
         self.shortcuts_ui(&ctx);
+        self.deck_ui(&ctx);
+        self.class_card_ui(&ctx);
         if !self.settings.welcomed || self.show_welcome {
             match welcome::welcome_ui(&ctx, self.current, env.narrow) {
                 Some(welcome::Choice::Open(lesson)) => {
@@ -665,6 +645,7 @@ impl RasterlabApp {
             }
         }
         self.hold_lock();
+        self.deck.end_frame(&ctx);
         self.lesson().end_frame(&ctx);
         self.log_frame(started.elapsed());
     }
@@ -732,266 +713,6 @@ impl RasterlabApp {
 
     fn redo(&mut self) {
         self.lesson().redo();
-    }
-
-    fn shortcuts(&mut self, ctx: &Context) {
-        // A focused canvas takes only the arrows (it moves its handles with them): the other
-        // single keys act as if nothing had focus.
-        let canvas = widgets::handles::canvas_focused(ctx);
-        let typing = ctx.egui_wants_keyboard_input() && !canvas;
-        let consume = |s: &KeyboardShortcut| ctx.input_mut(|i| i.consume_shortcut(s));
-        if !typing {
-            if consume(&REDO) || consume(&REDO_Y) {
-                self.redo();
-            } else if consume(&UNDO) {
-                self.undo();
-            }
-        }
-        if consume(&ZOOM_IN) || consume(&ZOOM_IN_EQUALS) {
-            self.set_zoom(self.settings.ui_zoom + 0.1);
-        }
-        if consume(&ZOOM_OUT) {
-            self.set_zoom(self.settings.ui_zoom - 0.1);
-        }
-        if consume(&ZOOM_RESET) {
-            self.settings.ui_zoom = 1.0;
-        }
-        if consume(&PRESENT) {
-            self.settings.presentation = !self.settings.presentation;
-        }
-        if consume(&EXPORT) {
-            self.export.open = true;
-        }
-        if consume(&QUIT) {
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        }
-        if consume(&HELP) {
-            self.show_shortcuts = !self.show_shortcuts;
-        }
-        for (lesson, key) in LessonId::ALL.into_iter().zip(LESSON_KEYS) {
-            if consume(&KeyboardShortcut::new(Modifiers::COMMAND, key)) && self.offers(lesson) {
-                self.current = lesson;
-            }
-        }
-        if typing {
-            return;
-        }
-        if consume(&PRESENT_ALONE) {
-            self.settings.presentation = !self.settings.presentation;
-        }
-        for (lesson, key) in LessonId::ALL.into_iter().zip(LESSON_KEYS) {
-            if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) && self.offers(lesson) {
-                self.current = lesson;
-            }
-        }
-        for key in STEP_KEYS {
-            let arrow = matches!(key, Key::ArrowLeft | Key::ArrowRight);
-            if !(canvas && arrow) && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
-                self.lesson().step_key(key);
-            }
-        }
-    }
-
-    /// The menu bar; on a `narrow` screen the lesson list is its first menu and the toggles
-    /// beside the menus, which are also under View, are left out.
-    fn menu_ui(&mut self, ui: &mut egui::Ui, narrow: bool) {
-        egui::MenuBar::new().ui(ui, |ui| {
-            if narrow {
-                self.lesson_menu_ui(ui);
-            }
-            ui.menu_button("File", |ui| {
-                if ui.button("Export PNG…  (Ctrl+E)").clicked() {
-                    self.export.open = true;
-                    ui.close();
-                }
-                if ui.button("Quit  (Ctrl+Q)").clicked() {
-                    ui.ctx().send_viewport_cmd(egui::ViewportCommand::Close);
-                }
-            });
-            ui.menu_button("Edit", |ui| {
-                let (can_undo, can_redo) = {
-                    let lesson = self.lesson();
-                    (lesson.can_undo(), lesson.can_redo())
-                };
-                if ui
-                    .add_enabled(can_undo, egui::Button::new("Undo  (Ctrl+Z)"))
-                    .clicked()
-                {
-                    self.undo();
-                }
-                if ui
-                    .add_enabled(can_redo, egui::Button::new("Redo  (Ctrl+Shift+Z)"))
-                    .clicked()
-                {
-                    self.redo();
-                }
-                ui.separator();
-                if ui
-                    .button("Reset this lesson")
-                    .hint("Back to the lesson as it first opens (Ctrl+Z undoes it)")
-                    .clicked()
-                {
-                    self.reset(self.current);
-                    ui.close();
-                }
-                if ui
-                    .button("Reset all lessons")
-                    .hint(
-                        "Every lesson back to how it first opens; Ctrl+Z in a lesson undoes it \
-                         there",
-                    )
-                    .clicked()
-                {
-                    for lesson in LessonId::ALL {
-                        self.reset(lesson);
-                    }
-                    ui.close();
-                }
-                ui.separator();
-                if ui
-                    .button("Copy link to this setup")
-                    .hint("A link that opens this lesson as it is now")
-                    .clicked()
-                {
-                    let text = self.link_text();
-                    ui.ctx().copy_text(text.clone());
-                    self.notice = Some(format!("Copied: {text}"));
-                    ui.close();
-                }
-                if !self.page.has_address() {
-                    ui.horizontal(|ui| {
-                        ui.label("Link address");
-                        ui.add(
-                            egui::TextEdit::singleline(&mut self.settings.link_base)
-                                .desired_width(220.0),
-                        )
-                        .hint(
-                            "Put before the # of a copied link: the web version's address, or \
-                         rasterlab: for rasterlab open",
-                        );
-                    });
-                }
-            });
-            ui.menu_button("View", |ui| {
-                ui.checkbox(
-                    &mut self.settings.presentation,
-                    format!("Presentation mode  ({PRESENT_KEY})"),
-                );
-                ui.checkbox(&mut self.settings.dark, "Dark theme");
-                ui.checkbox(&mut self.settings.show_timings, "Show measured times");
-                if cfg!(target_arch = "wasm32") {
-                    ui.checkbox(&mut self.settings.read_aloud, "Read aloud")
-                        .hint("Speaks each control as it gains focus or changes");
-                }
-                ui.separator();
-                if ui.button("Zoom in  (Ctrl +)").clicked() {
-                    self.set_zoom(self.settings.ui_zoom + 0.1);
-                }
-                if ui.button("Zoom out  (Ctrl −)").clicked() {
-                    self.set_zoom(self.settings.ui_zoom - 0.1);
-                }
-                if ui.button("Actual size  (Ctrl 0)").clicked() {
-                    self.settings.ui_zoom = 1.0;
-                }
-                ui.separator();
-                if ui
-                    .button("Embed this setup…")
-                    .hint("The HTML that shows this lesson, alone, in a course page")
-                    .clicked()
-                {
-                    self.show_embed = true;
-                    ui.close();
-                }
-            });
-            ui.menu_button("Help", |ui| {
-                if ui.button("Welcome and things to try").clicked() {
-                    self.show_welcome = true;
-                    ui.close();
-                }
-                if ui.button("Keyboard shortcuts  (F1)").clicked() {
-                    self.show_shortcuts = true;
-                    ui.close();
-                }
-            });
-            if narrow {
-                return;
-            }
-            ui.separator();
-            ui.toggle_value(&mut self.settings.presentation, "Presentation")
-                .hint(format!(
-                    "Larger text and thicker lines for a projector ({PRESENT_KEY})"
-                ));
-            // A toggle, like Presentation: lit when on, so it reads as a state, not an action.
-            ui.toggle_value(&mut self.settings.dark, "Dark theme")
-                .hint("Dark background for a dim room; off is the light theme");
-            ui.label(format!("UI zoom {:.0}%", self.settings.ui_zoom * 100.0))
-                .hint("Ctrl + / Ctrl − / Ctrl 0");
-            if self.settings.presentation {
-                ui.separator();
-                // The lessons as tabs where the bar has room for them, else as its menu.
-                if self.navigator_width(ui) <= ui.available_width() {
-                    self.navigator_ui(ui, true);
-                } else {
-                    self.lesson_menu_ui(ui);
-                }
-            }
-        });
-    }
-
-    /// The lesson list as the bar's ☰ menu, named by the current lesson's section.
-    fn lesson_menu_ui(&mut self, ui: &mut egui::Ui) {
-        let current = format!("☰ {}", self.current.section());
-        ui.menu_button(current, |ui| {
-            let before = self.current;
-            self.navigator_ui(ui, false);
-            if self.current != before {
-                ui.close();
-            }
-        });
-    }
-
-    /// The width the compact lesson tabs of [`RasterlabApp::navigator_ui`] take in `ui`.
-    fn navigator_width(&self, ui: &egui::Ui) -> f32 {
-        let font = egui::TextStyle::Button.resolve(ui.style());
-        let spacing = ui.spacing();
-        let pad = 2.0 * spacing.button_padding.x + spacing.item_spacing.x;
-        LessonId::ALL
-            .into_iter()
-            .filter(|&lesson| self.offers(lesson))
-            .map(|lesson| {
-                let text = if lesson == self.current {
-                    format!("{}  {}", lesson.section(), lesson.title())
-                } else {
-                    lesson.section().to_owned()
-                };
-                let galley =
-                    ui.fonts_mut(|f| f.layout_no_wrap(text, font.clone(), egui::Color32::WHITE));
-                galley.size().x + pad
-            })
-            .sum()
-    }
-
-    /// The lesson list; `compact` (the presentation top bar, where width is short) names only
-    /// the current lesson in full and the others by their section, with the title on hover.
-    fn navigator_ui(&mut self, ui: &mut egui::Ui, compact: bool) {
-        for (index, lesson) in LessonId::ALL.into_iter().enumerate() {
-            if !self.offers(lesson) {
-                continue;
-            }
-            let (title, section) = (lesson.title(), lesson.section());
-            let current = self.current == lesson;
-            let text = if compact && !current {
-                section.to_owned()
-            } else {
-                format!("{section}  {title}")
-            };
-            let response = ui
-                .selectable_label(current, text)
-                .hint(format!("{title} ({})", lesson_key(index)));
-            if response.clicked() {
-                self.current = lesson;
-            }
-        }
     }
 
     /// The notice, one line over the foot of the canvas area, with a button to dismiss it: at
@@ -1095,15 +816,7 @@ impl RasterlabApp {
                 if ui.button("Save").clicked() {
                     save = true;
                 }
-                match &self.export.outcome {
-                    Some(Ok(message)) => {
-                        ui.label(message);
-                    }
-                    Some(Err(message)) => {
-                        ui.colored_label(ui.visuals().error_fg_color, message);
-                    }
-                    None => {}
-                }
+                widgets::outcome_ui(ui, self.export.outcome.as_ref());
             });
         if save {
             self.export.outcome = Some(self.save_png());
@@ -1131,54 +844,24 @@ impl RasterlabApp {
         ))
     }
 
-    fn shortcuts_ui(&mut self, ctx: &Context) {
-        let mut open = self.show_shortcuts;
-        egui::Window::new("Keyboard shortcuts")
-            .open(&mut open)
-            .collapsible(false)
-            .show(ctx, |ui| {
-                egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                    let last = LessonId::ALL.len();
-                    let (lesson_keys, lesson_what) = (
-                        format!("{} … {last}, or 1 … {last}", lesson_key(0)),
-                        format!("go to lesson 1 … {last}"),
-                    );
-                    let present_keys = "F5, or P";
-                    let keys = [
-                        ("Space", "play / pause"),
-                        ("→", "step"),
-                        ("←", "step back"),
-                        ("Home", "reset"),
-                        ("End", "run to the end"),
-                        ("Ctrl+Z", "undo an edit"),
-                        ("Ctrl+Shift+Z, Ctrl+Y", "redo"),
-                        ("Ctrl + / − / 0", "UI zoom in / out / reset"),
-                        (present_keys, "presentation mode"),
-                        ("Ctrl+E", "export the canvas as PNG"),
-                        ("Ctrl+Q", "quit (the lessons are saved)"),
-                        (lesson_keys.as_str(), lesson_what.as_str()),
-                        ("Mouse wheel", "zoom the canvas"),
-                        ("Drag", "move an endpoint, or pan the canvas"),
-                        ("Tab", "reach the canvas (and every control)"),
-                        (
-                            "N, Shift+N",
-                            "on the canvas: pick the next / previous handle",
-                        ),
-                        (
-                            "Arrows, Shift+arrows",
-                            "on the canvas: move the handle by 1 / 10",
-                        ),
-                        ("Esc", "leave the canvas: the arrows step again"),
-                        ("F1", "this list"),
-                    ];
-                    for (key, what) in keys {
-                        ui.strong(key);
-                        ui.label(what);
-                        ui.end_row();
-                    }
-                });
-            });
-        self.show_shortcuts = open;
+    /// Edit → Copy picture: the canvas as last shown, as an image on the clipboard (the
+    /// system's, or the browser's, which asks for a secure page).
+    fn copy_picture(&mut self, ctx: &Context) {
+        let Some(pixmap) = self.lesson().export_pixmap() else {
+            self.notice = Some("Nothing to copy yet: this lesson has not drawn a picture.".into());
+            return;
+        };
+        let size = [pixmap.width() as usize, pixmap.height() as usize];
+        match crate::export::rgba8_from_pixmap(&pixmap) {
+            Ok(rgba) => {
+                ctx.copy_image(egui::ColorImage::from_rgba_unmultiplied(size, &rgba));
+                self.notice = Some(format!(
+                    "Copied the picture ({}×{} pixels): paste it into a slide.",
+                    size[0], size[1]
+                ));
+            }
+            Err(e) => self.notice = Some(format!("Cannot copy the picture: {e}")),
+        }
     }
 
     fn log_frame(&mut self, update: web_time::Duration) {

@@ -92,6 +92,14 @@ pub fn welcome_ui(ctx: &egui::Context, current: LessonId, narrow: bool) -> Optio
                     });
                 }
                 ui.add_space(6.0);
+                ui.label(RichText::new("Teaching with it").strong());
+                ui.label(
+                    "Edit → Add this setup to the deck makes a lecture of live slides; while \
+                     presenting, Page Down and Page Up go through them and B blanks the screen. \
+                     L shows the link to the class as a QR code for their phones. Edit → Copy \
+                     picture and File → Export animation make pictures for other slides.",
+                );
+                ui.add_space(6.0);
                 if ui.button("Start").clicked() {
                     choice = Some(Choice::Close);
                 }

@@ -3,6 +3,7 @@
 //! error-versus-time scatter plot with the Pareto front marked. Measuring runs in the
 //! background with a progress bar and Cancel; results export as CSV, the plot as PNG.
 
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::hint::Hint;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -22,6 +23,7 @@ use crate::app::files;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::widgets::layout::labelled;
 use crate::lessons::Check;
+use crate::lessons::registry::LessonId;
 use crate::work::held;
 
 /// What the lesson saves between runs: which topic and error metric are shown, and the export
@@ -413,6 +415,7 @@ impl Linked for AccuracyUi {
 impl Lesson for AccuracyUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("What accuracy costs in time");
+        exercise_ui(ui, LessonId::Accuracy);
         ui.label(
             "Each variant runs on the same generated input (fixed seed), timed on this machine, \
              its error measured against an exact or high-precision reference.",
@@ -476,15 +479,7 @@ impl Lesson for AccuracyUi {
             });
         }
         if let Ok(slot) = self.message.lock() {
-            match slot.as_ref() {
-                Some(Ok(text)) => {
-                    ui.label(text.as_str());
-                }
-                Some(Err(text)) => {
-                    ui.colored_label(ui.visuals().error_fg_color, text.as_str());
-                }
-                None => {}
-            }
+            crate::app::widgets::outcome_ui(ui, slot.as_ref());
         }
     }
 

@@ -3,6 +3,7 @@
 //! halftoning — the pattern table and four methods side by side with their measured time and
 //! error, computed in the background so the panel never waits.
 
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::hint::Hint;
 use std::borrow::Cow;
 use std::path::PathBuf;
@@ -39,6 +40,7 @@ use crate::lessons::Check;
 use crate::lessons::achromatic::{
     AchromaticLesson, ERRATA, I0_RANGE, K_CRT_RANGE, K_RANGE, Source, presets,
 };
+use crate::lessons::registry::LessonId;
 use crate::num;
 use crate::work::{Step, Task};
 
@@ -912,6 +914,7 @@ impl Linked for AchromaticUi {
 impl Lesson for AchromaticUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
         ui.heading("Achromatic light");
+        exercise_ui(ui, LessonId::Achromatic);
         ui.horizontal(|ui| {
             ui.selectable_value(&mut self.page, Page::Levels, "Levels and gamma");
             ui.selectable_value(&mut self.page, Page::Halftoning, "Halftoning");

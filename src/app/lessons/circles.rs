@@ -2,6 +2,7 @@
 //! presets, stepping and quiz, the current decision with the notes' formulas substituted, the
 //! eight mirrors, Figures 3 and 4, and the step table.
 
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::hint::Hint;
 use egui::{Color32, RichText};
 use glam::{DVec2, IVec2, UVec2};
@@ -35,6 +36,7 @@ use crate::lessons::circles::{
     figures_3_4_title, presets, table_csv,
 };
 use crate::lessons::explain::ExplainStep;
+use crate::lessons::registry::LessonId;
 use crate::link::CirclesSetup;
 use crate::num;
 use crate::raster::circle::{CircleChoice, CircleTrace, CircleVariant, Octant, max_radius};
@@ -661,6 +663,7 @@ impl Lesson for CirclesUi {
         } else {
             stepper_ui(ui, &mut self.lesson.stepper, len);
         }
+        exercise_ui(ui, LessonId::Circles);
         ui.separator();
         self.step_ui(ui);
         let trace = self.trace();

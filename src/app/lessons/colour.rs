@@ -20,6 +20,7 @@ use crate::app::history::History;
 use crate::app::job::{Job, Poll, progress_ui};
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::field;
 use crate::app::widgets::layout::{
     errata_ui, labelled, preset_buttons_ui, reasoning_ui, section_title,
@@ -39,6 +40,7 @@ use crate::lessons::colour::{
     ColourLesson, ColourReport, DRAWN_SAMPLES, ERRATA, KELVIN_RANGE, Source, WAVELENGTH_RANGE_NM,
     drawn_wavelength_nm, presets, test_card,
 };
+use crate::lessons::registry::LessonId;
 use crate::num;
 use crate::work::{Step, Task};
 
@@ -903,6 +905,7 @@ impl Linked for ColourUi {
 impl Lesson for ColourUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Chromatic light");
+        exercise_ui(ui, LessonId::Colour);
         reasoning_ui(ui, &crate::lessons::colour::WHY_THREE_NUMBERS, |_| {});
         self.presets_ui(ui);
         ui.separator();

@@ -4,6 +4,7 @@
 //! (Figure 7) and takes the colour apart term by term, Phong (R·V) versus Blinn–Phong (N·H) side
 //! by side, and the clamp versus scale-to-max overflow view.
 
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::hint::Hint;
 use egui::{Color32, Key, Pos2, RichText, Stroke, Vec2};
 use glam::{DMat4, DVec2, IVec2};
@@ -27,6 +28,7 @@ use crate::lessons::explain::lighting::{PointLighting, lighting_at_point};
 use crate::lessons::illumination::{
     ATTENUATION, ERRATA, HIGHLIGHT_COLOUR, IlluminationLesson, LAMBERT, SHININESS, light_presets,
 };
+use crate::lessons::registry::LessonId;
 use crate::num;
 use crate::scene::{Overflow, Scene, Shading, SpecularModel, Technique};
 use crate::shade::lighting::{EyeLight, rgb};
@@ -484,6 +486,7 @@ impl Linked for IlluminationUi {
 impl Lesson for IlluminationUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv) {
         ui.heading("Illumination");
+        exercise_ui(ui, LessonId::Illumination);
         if let Some(name) = presets_ui(ui, "illumination-presets", &mut self.lesson.scene) {
             self.views.iter_mut().for_each(SceneView::cancel);
             self.note = Some(name);

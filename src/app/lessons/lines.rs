@@ -1,6 +1,7 @@
 //! The Lines lesson's panels: endpoints, tie rule, presets, stepping, quiz, the current decision
 //! with the notes' formulas substituted, the Figure 1 listing and the step table.
 
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::hint::Hint;
 use egui::{Color32, RichText};
 use glam::{DVec2, IVec2, UVec2};
@@ -32,6 +33,7 @@ use crate::lessons::explain::line::distance_from_line;
 use crate::lessons::lines::{
     ERRATA, LineLesson, LineSetup, figure_1, figure_1_title, presets, table_csv,
 };
+use crate::lessons::registry::LessonId;
 use crate::link::LinesSetup;
 use crate::raster::line::{Choice, LineTrace, TieRule};
 use crate::raster::step_table::StepTrace;
@@ -426,6 +428,7 @@ impl Lesson for LinesUi {
         } else {
             stepper_ui(ui, &mut self.lesson.stepper, len);
         }
+        exercise_ui(ui, LessonId::Lines);
         ui.separator();
         self.step_ui(ui);
         let trace = self.trace();

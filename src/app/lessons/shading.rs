@@ -2,6 +2,7 @@
 //! mesh and lights, the tessellation slider and the vertex normals, Mach bands with an intensity
 //! profile along a scanline, and the scan conversion of one triangle stepped pixel by pixel.
 
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::hint::Hint;
 use egui::{Color32, Key, RichText, Stroke, Vec2};
 use egui_plot::{Line, Plot, PlotPoints};
@@ -24,6 +25,7 @@ use crate::app::widgets::scene_controls::{plan_ui, presets_ui};
 use crate::app::widgets::stepper::{self, stepper_ui};
 use crate::canvas::triangle::{TriangleCanvas, render};
 use crate::lessons::explain::ExplainStep;
+use crate::lessons::registry::LessonId;
 use crate::lessons::shading::{APP_NOTES, ERRATA, FLAT_ASSUMPTIONS, ShadingLesson, TRACE_GRID};
 use crate::lessons::step_table_csv;
 use crate::num;
@@ -200,6 +202,7 @@ impl ShadingUi {
         let len = trace.step_count();
         self.lesson.stepper.clamp(len);
         stepper_ui(ui, &mut self.lesson.stepper, len);
+        exercise_ui(ui, LessonId::Shading);
         let position = self.lesson.stepper.position;
         if ui
             .button("Copy CSV")

@@ -2,6 +2,7 @@
 //! its two readings and an animation in either, the inverse, points versus vectors, the notes'
 //! TR vs RT side by side, and the affine-space page (affine combination, inner product, angle).
 
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::hint::Hint;
 use std::time::Duration;
 
@@ -28,6 +29,7 @@ use crate::canvas::transforms::{TransformCanvas, canvas_from_world, render, zoom
 use crate::lessons::Check;
 use crate::lessons::explain::Explanation;
 use crate::lessons::explain::transform::product_readings;
+use crate::lessons::registry::LessonId;
 use crate::lessons::transforms::{
     AFFINE_RATIOS, Camera, ERRATA, FRAME_CHANGES, NO_TRANSLATION_3X3, Object, Reading,
     SPAN_AND_DIMENSION, Step, StepKind, TransformLesson, presets, templates, validate_cell,
@@ -923,6 +925,7 @@ impl Linked for TransformsUi {
 impl Lesson for TransformsUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
         ui.heading("Spaces and transformations");
+        exercise_ui(ui, LessonId::Transforms);
         ui.horizontal_wrapped(|ui| {
             ui.selectable_value(&mut self.page, Page::Matrices, "4×4 matrices");
             ui.selectable_value(&mut self.page, Page::AffineSpace, "Points and vectors");

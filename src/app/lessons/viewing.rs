@@ -13,6 +13,7 @@ use super::{Lesson, LessonEnv, Linked, snapshot_undo};
 use crate::app::history::History;
 use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
+use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::explanation::explanation_ui;
 use crate::app::widgets::field;
 use crate::app::widgets::handles;
@@ -21,6 +22,7 @@ use crate::app::widgets::matrix::{cell_text, matrix_ui};
 use crate::canvas::viewing::{Figure6Canvas, SceneStats, ViewCanvas, render_figure6, render_scene};
 use crate::lessons::Check;
 use crate::lessons::explain::viewing::vertex_pipeline;
+use crate::lessons::registry::LessonId;
 use crate::lessons::viewing::{
     D_RANGE, ERRATA, KEEPING_Z, PITCH_RANGE_DEG, Projection, SCENE_Z_RANGE, ViewingLesson,
     YAW_RANGE_DEG, depth_curve, figure6, presets, project_vertex, scene_vertices,
@@ -642,6 +644,7 @@ impl Linked for ViewingUi {
 impl Lesson for ViewingUi {
     fn controls_ui(&mut self, ui: &mut egui::Ui, _env: &LessonEnv) {
         ui.heading("Viewing and perspective");
+        exercise_ui(ui, LessonId::Viewing);
         self.presets_ui(ui);
         ui.separator();
         self.parameters_ui(ui);

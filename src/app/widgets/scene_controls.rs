@@ -96,15 +96,7 @@ pub fn file_ui(
         }));
         replaced |= matches!(message, Some(Ok(_)));
     }
-    match message {
-        Some(Ok(text)) => {
-            ui.label(text.as_str());
-        }
-        Some(Err(text)) => {
-            ui.colored_label(ui.visuals().error_fg_color, text.as_str());
-        }
-        None => {}
-    }
+    super::outcome_ui(ui, message.as_ref());
     replaced
 }
 
