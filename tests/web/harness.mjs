@@ -144,6 +144,28 @@ export async function settle(page, quietMs = 500, timeout = 60_000) {
 }
 
 /**
+ * Does `action` (a tap, a click, keys typed), waits for the frame that handles it and then
+ * until the app idles for `quietMs`. Waiting for quiet alone returns before that frame on an
+ * idle page (the last frame is long past), and the next action then lands in the same frame as
+ * this one: a tap on a menu entry before the menu has opened.
+ */
+export async function act(page, action, quietMs = 500) {
+  const before = await page.evaluate(() => window.__frames.length);
+  await action();
+  await page.waitForFunction((n) => window.__frames.length > n, before, {
+    timeout: 30_000,
+    polling: 20,
+  });
+  await settle(page, quietMs);
+}
+
+/** A tap at (x, y), as {@link act}. */
+export const tap = (page, x, y, quietMs) => act(page, () => page.touchscreen.tap(x, y), quietMs);
+
+/** A click at (x, y), as {@link act}. */
+export const click = (page, x, y, quietMs) => act(page, () => page.mouse.click(x, y), quietMs);
+
+/**
  * Does `act` (a key press, a drop), waits until the app draws because of it and then idles
  * again (at most `timeout` ms), and returns the frames drawn meanwhile, as {@link frames}.
  */

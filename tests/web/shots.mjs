@@ -2,7 +2,7 @@
 //   node shots.mjs OUTDIR [WIDTHxHEIGHT] [present|touch]
 // `touch` opens each as a touch screen and taps it once first, as a student's finger would.
 import { mkdir } from "node:fs/promises";
-import { launch, link, open, serve, settle } from "./harness.mjs";
+import { launch, link, open, serve, tap } from "./harness.mjs";
 
 const [out = "/tmp/webshots", size = "1280x800", mode] = process.argv.slice(2);
 const [present, touch] = [mode === "present", mode === "touch"];
@@ -17,9 +17,8 @@ for (const lesson of LESSONS) {
   const { page } = await open(browser, server.base + link(body), { width, height }, touch);
   if (touch) {
     // Under the menu bar, at the left edge: nothing there reacts to a tap.
-    await page.touchscreen.tap(2, 40);
+    await tap(page, 2, 40);
   }
-  await settle(page);
   await page.screenshot({ path: `${out}/${lesson}.png` });
   await page.close();
 }
