@@ -5,7 +5,7 @@
 // the cache answers only when the network does not.
 const BUILD = "__RASTERLAB_BUILD__";
 const CACHE = `rasterlab-${BUILD}`;
-const FILES = ["./", "index.html", "rasterlab.js", "rasterlab_bg.wasm", "favicon.svg",
+const FILES = ["./", "index.html", "rasterlab.js", "rasterlab_bg.wasm", "worker.js", "favicon.svg",
   "manifest.webmanifest"];
 
 self.addEventListener("install", (event) => {

@@ -1,5 +1,6 @@
-//! A scene preview rendered beside the UI, as a [`Job`] (a thread natively, a few bands per
-//! frame in a browser tab). The newest request wins: while one render
+//! A scene preview rendered beside the UI, as a [`Job`] (natively on the render thread), or in
+//! a browser tab in the render worker (`app::render_worker`; until it is ready, or if it
+//! stopped, as a job in ticks between frames). The newest request wins: while one render
 //! runs, requests are not queued; when it finishes, the frame it wakes asks for the scene as it
 //! is then. Dragging a slider never queues stale frames, and the UI always shows the last
 //! finished image.
@@ -57,16 +58,28 @@ pub struct Shown {
     pub overflow: Option<TextureHandle>,
     /// The plan, counters and time of the render.
     pub render: Render,
+    /// What the picture cost in time that grows with its pixels: the render's own, and the
+    /// UI's taking it in (in a tab, reading it from the render worker's message too).
+    cost: Duration,
 }
 
 /// A render in the background; its error as text.
 type RenderJob = Job<Result<Render, String>>;
 
+/// Where a render under way is made.
+enum Making {
+    /// Beside the UI on this side (the render thread, or ticks between a tab's frames).
+    Here(RenderJob),
+    /// In the browser's render worker.
+    #[cfg(target_arch = "wasm32")]
+    Worker(super::render_worker::Ticket),
+}
+
 /// One preview's renders.
 pub struct SceneView {
     name: &'static str,
     /// The render under way, what it renders, and when it was asked for.
-    job: Option<(RenderJob, Request, web_time::SystemTime)>,
+    job: Option<(Making, Request, web_time::SystemTime)>,
     /// The request that failed last, so a refused scene is not rendered again every frame.
     failed: Option<Request>,
     /// The last finished render, if any.
@@ -111,11 +124,19 @@ impl SceneView {
             // Nothing to render: the spare frame's buffers are only worth their memory while
             // renders follow one another (a drag).
             self.spare = None;
+            #[cfg(target_arch = "wasm32")]
+            super::render_worker::rest(self.name);
         }
         if current || self.job.is_some() {
             return;
         }
         let request = wanted;
+        #[cfg(target_arch = "wasm32")]
+        if let Some(ticket) = super::render_worker::send(self.name, &request) {
+            let asked = web_time::SystemTime::now();
+            self.job = Some((Making::Worker(ticket), request, asked));
+            return;
+        }
         let (scene, w, h) = request.clone();
         let mut rendering = Rendering::new(scene, w, h).with_meshes(&self.meshes);
         let mut quick = false;
@@ -128,14 +149,15 @@ impl SceneView {
         }
         let rendering = map(rendering, |r| r.map_err(|e| e.to_string()));
         let job = Job::start_render(ctx, "Rendering…", rendering);
-        self.job = Some((job, request, web_time::SystemTime::now()));
+        self.job = Some((Making::Here(job), request, web_time::SystemTime::now()));
         if quick {
             self.collect(ctx, QUICK);
         }
     }
 
     /// The size to render at while the camera is dragged, for a canvas of `width × height`:
-    /// the canvas's own where the last picture's time per pixel says it comes within
+    /// the canvas's own where the last picture's cost per pixel (its render and its taking in)
+    /// says it comes within
     /// [`DRAG_PICTURE`] (the desktop), else fewer pixels in the same shape, down to a quarter
     /// of each side (a slow tab, a phone), shown stretched over the canvas until the drag ends
     /// and the full picture follows.
@@ -144,14 +166,23 @@ impl SceneView {
             return (width, height);
         };
         let (_, w, h) = shown.request;
-        let per_pixel = shown.render.elapsed.as_secs_f64() / (f64::from(w) * f64::from(h)).max(1.0);
+        let per_pixel = shown.cost.as_secs_f64() / (f64::from(w) * f64::from(h)).max(1.0);
         drag_size(per_pixel, width, height)
     }
 
     /// Takes the render under way if it has finished, waiting up to `wait` for it.
     fn collect(&mut self, ctx: &egui::Context, wait: Duration) {
-        if let Some((job, request, asked)) = &mut self.job {
-            match job.poll_within(wait) {
+        if let Some((making, request, asked)) = &mut self.job {
+            // From here on the UI's time goes into the picture's cost.
+            let (poll, taking) = match making {
+                Making::Here(job) => (job.poll_within(wait), web_time::Instant::now()),
+                #[cfg(target_arch = "wasm32")]
+                Making::Worker(ticket) => {
+                    let taking = web_time::Instant::now();
+                    (ticket.poll(&request.0), taking)
+                }
+            };
+            match poll {
                 Poll::Running(_) => {}
                 Poll::Done(Ok(render)) => {
                     super::trace::rendered(self.name, &render, *asked);
@@ -161,7 +192,7 @@ impl SceneView {
                         Some(old) => ((Some(old.texture), old.overflow), Some(old.render)),
                         None => ((None, None), None),
                     };
-                    self.shown = Some(self.upload(ctx, request, render, textures));
+                    self.shown = Some(self.upload(ctx, request, render, taking, textures));
                     self.spare = spare;
                     self.error = None;
                     self.job = None;
@@ -201,6 +232,7 @@ impl SceneView {
         ctx: &egui::Context,
         request: Request,
         render: Render,
+        taking: web_time::Instant,
         old: (Option<TextureHandle>, Option<TextureHandle>),
     ) -> Shown {
         let p = &render.pixmap;
@@ -236,6 +268,7 @@ impl SceneView {
             request,
             texture,
             overflow,
+            cost: render.elapsed + taking.elapsed(),
             render,
         }
     }

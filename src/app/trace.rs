@@ -59,10 +59,21 @@ pub fn notice(text: &str) {
     web_sys::console::debug_1(&format!("notice {text}").into());
 }
 
+/// Records that question `number` (from 1) of an exercise was answered, `right` or not:
+/// `answer N right|wrong` (the browser test reads a touch-driven exercise without its pixels).
+pub fn answer(number: usize, right: bool) {
+    let verdict = if right { "right" } else { "wrong" };
+    #[cfg(not(target_arch = "wasm32"))]
+    write(format_args!("answer {number} {verdict}"));
+    #[cfg(target_arch = "wasm32")]
+    web_sys::console::debug_1(&format!("answer {number} {verdict}").into());
+}
+
 /// Records a finished scene render of the preview `name`, asked for at `asked` and collected in
 /// this frame, which shows it: `render NAME WxH full|reshade MS` with the render's own time in
-/// milliseconds, and natively ` ASKED_UNIX_MS SHOWN_UNIX_MS` (for the drag latency: a drag step
-/// is on screen with the first picture asked for after it).
+/// milliseconds; natively then ` ASKED_UNIX_MS SHOWN_UNIX_MS` (for the drag latency: a drag
+/// step is on screen with the first picture asked for after it), in a tab ` worker` or ` page`
+/// (where it was made).
 #[cfg_attr(target_arch = "wasm32", allow(unused_variables))]
 pub fn rendered(name: &str, render: &Render, asked: web_time::SystemTime) {
     #[cfg(not(target_arch = "wasm32"))]
@@ -82,6 +93,17 @@ pub fn rendered(name: &str, render: &Render, asked: web_time::SystemTime) {
         unix_ms(asked),
         unix_ms(web_time::SystemTime::now())
     ));
+    // Where the tab made it: a picture from the render worker arrives without its buffers.
     #[cfg(target_arch = "wasm32")]
-    web_sys::console::debug_1(&line.into());
+    web_sys::console::debug_1(
+        &format!(
+            "{line} {}",
+            if render.visibility.is_none() {
+                "worker"
+            } else {
+                "page"
+            }
+        )
+        .into(),
+    );
 }

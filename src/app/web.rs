@@ -12,10 +12,15 @@ const CANVAS_ID: &str = "rasterlab_canvas";
 const STATUS_ID: &str = "rasterlab_status";
 
 /// Starts the app in the page; a page without the canvas, or a browser without WebGL, gets the
-/// reason written where the loading line was.
+/// reason written where the loading line was. In the render worker (the same wasm, started by
+/// `worker.js`) it serves render orders instead.
 pub fn start() {
     // Warnings and errors reach the browser console, where the browser test looks for them.
     let _ = eframe::WebLogger::init(log::LevelFilter::Warn);
+    if let Ok(scope) = js_sys::global().dyn_into::<web_sys::DedicatedWorkerGlobalScope>() {
+        super::render_worker::serve(scope);
+        return;
+    }
     wasm_bindgen_futures::spawn_local(async {
         let status = status_line();
         let outcome = match canvas() {
@@ -23,7 +28,10 @@ pub fn start() {
                 .start(
                     canvas,
                     eframe::WebOptions::default(),
-                    Box::new(|cc| Ok(Box::new(RasterlabApp::new(cc)))),
+                    Box::new(|cc| {
+                        super::render_worker::start(&cc.egui_ctx);
+                        Ok(Box::new(RasterlabApp::new(cc)))
+                    }),
                 )
                 .await
                 .map_err(|e| format!("{e:?}")),

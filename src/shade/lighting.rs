@@ -41,7 +41,7 @@
 //! - Finally the sum passes the overflow rule, which maps NaN to 0 and clamps to 0–1.
 
 use glam::{DMat4, DVec3};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::scene::{LightKind, Material, Overflow, SpecularModel, Technique};
 
@@ -136,7 +136,7 @@ impl EyeLight {
 }
 
 /// Which terms of one light are evaluated.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct Terms {
     /// `a_i`.
     pub ambient: bool,
@@ -284,7 +284,7 @@ pub struct ShaderLight {
 }
 
 /// How many times each term of each light ran, and how many evaluations there were.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct TermCounts {
     /// Evaluations of the whole model.
     pub evaluations: u64,

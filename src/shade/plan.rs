@@ -23,7 +23,7 @@
 //! two pixel for pixel. Output choices (grey, halftone) and back-face culling change the
 //! picture, so they are never forced on.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::scene::{LightKind, Output, Scene, Shading, Shape};
 use crate::shade::lighting::{
@@ -31,7 +31,7 @@ use crate::shade::lighting::{
 };
 
 /// One stage of the renderer.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Stage {
     /// Object to eye to clip space, every vertex.
     TransformVertices,
@@ -89,7 +89,7 @@ impl Stage {
 }
 
 /// The terms evaluated for one light.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct LightPlan {
     /// The light's index in the scene.
     pub index: usize,
@@ -99,7 +99,7 @@ pub struct LightPlan {
 
 /// The arithmetic at every pixel: the perspective-correct barycentrics, Gouraud's colours
 /// and Phong's points, normals and lighting.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Precision {
     /// f32, eight points at a time ([`crate::shade::lanes`]): at most one 8-bit level from
     /// the reference over every preset, several times faster.
@@ -120,7 +120,7 @@ impl Precision {
 }
 
 /// What the renderer will compute for a scene.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Plan {
     /// The stages that run, in pipeline order.
     pub stage_list: Vec<Stage>,

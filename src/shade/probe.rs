@@ -154,16 +154,15 @@ fn probe_seen(
 
 impl Render {
     /// Probes pixel `pixel` of this render from its visibility buffer: what [`probe`] finds
-    /// there for the same scene and size, without rendering anything.
+    /// there for the same scene and size, without rendering anything. A render received
+    /// without its buffers is probed by [`probe`] itself.
     pub fn probe(&self, pixel: IVec2) -> Option<Probe> {
-        let index = self.visibility.shown(pixel)?;
-        probe_seen(
-            &self.scene,
-            &self.visibility.geometry,
-            &self.plan,
-            index,
-            pixel,
-        )
+        let Some(visibility) = &self.visibility else {
+            let (w, h) = (self.pixmap.width(), self.pixmap.height());
+            return probe(&self.scene, w, h, pixel);
+        };
+        let index = visibility.shown(pixel)?;
+        probe_seen(&self.scene, &visibility.geometry, &self.plan, index, pixel)
     }
 }
 

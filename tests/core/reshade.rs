@@ -170,7 +170,7 @@ fn every_lighting_edit_of_every_preset_re_shades_to_the_full_render() {
             assert_same_picture(&reshaded, &render(&edited, W, H).unwrap(), &what);
             assert_eq!(
                 reshaded.counters.pixels_shaded,
-                first.visibility.covered() as u64,
+                first.visibility.as_ref().unwrap().covered() as u64,
                 "{what}"
             );
             changed += usize::from(reshaded.pixmap.data() != first.pixmap.data());
@@ -194,7 +194,10 @@ fn a_chain_of_lighting_edits_keeps_re_shading_the_first_frame() {
                 .run()
                 .unwrap();
             assert!(next.reshaded, "{name}: {what}");
-            assert!(std::sync::Arc::ptr_eq(&next.visibility, &last.visibility));
+            assert!(std::sync::Arc::ptr_eq(
+                next.visibility.as_ref().unwrap(),
+                last.visibility.as_ref().unwrap()
+            ));
             assert_same_picture(
                 &next,
                 &render(&current, W, H).unwrap(),
@@ -238,7 +241,7 @@ fn colour_and_shininess_edits_re_light_from_the_last_re_shade_s_factors() {
                 relit_edits += 1;
                 assert_eq!(
                     next.counters.pixels_relit,
-                    first.visibility.covered() as u64,
+                    first.visibility.as_ref().unwrap().covered() as u64,
                     "{what}"
                 );
                 assert!(next.summary().starts_with("re-lit "), "{what}");
@@ -300,7 +303,7 @@ fn the_probe_reads_the_visibility_buffer_as_a_fresh_probe_finds_it() {
         for (x, y) in [(W / 2, H / 2), (W / 3, H / 2), (W / 2, H / 3), (1, 1)] {
             let pixel = glam::IVec2::new(x as i32, y as i32);
             let fresh = rasterlab::shade::probe::probe(&scene, W, H, pixel);
-            let seen = r.visibility.at(pixel);
+            let seen = r.visibility.as_ref().unwrap().at(pixel);
             assert_eq!(
                 seen.map(|(object, _)| object),
                 fresh.as_ref().map(|p| p.object)

@@ -527,6 +527,10 @@ fn a_scene_file_past_the_work_budget_is_refused_by_load_and_by_its_bytes() {
 fn object_pixels(scene: &Scene, look: rasterlab::lessons::illumination::Look) -> Vec<[u8; 3]> {
     let render = render(&look.apply(scene), 128, 128).expect("the scene renders");
     let width = render.pixmap.width() as usize;
+    let visibility = render
+        .visibility
+        .as_ref()
+        .expect("a render made here has its buffers");
     render
         .pixmap
         .pixels()
@@ -534,7 +538,7 @@ fn object_pixels(scene: &Scene, look: rasterlab::lessons::illumination::Look) ->
         .enumerate()
         .filter(|(i, _)| {
             let pixel = IVec2::new((i % width) as i32, (i / width) as i32);
-            render.visibility.at(pixel).is_some()
+            visibility.at(pixel).is_some()
         })
         .map(|(_, p)| [p.red(), p.green(), p.blue()])
         .collect()

@@ -19,6 +19,9 @@ import {
   framesWhile,
   pressMeasure,
   settle,
+  act,
+  tap,
+  click,
   DIST,
 } from "./harness.mjs";
 
@@ -95,12 +98,10 @@ for (const [device, viewport] of [["phone", PHONE], ["tablet held upright", TABL
     const start = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=0/theme=dark");
     const { page, errors } = await open(browser, server.base + start, viewport, true);
     // A first tap: before the screen has reported touch, a tablet gets the desktop's layout.
-    await page.touchscreen.tap(viewport.width / 2, viewport.height / 3);
-    await settle(page);
+    await tap(page, viewport.width / 2, viewport.height / 3);
     // Step is the last of the four large buttons across the bottom (src/app/widgets/stepper.rs).
     for (let i = 0; i < 3; i++) {
-      await page.touchscreen.tap(viewport.width * 7 / 8, viewport.height - 42);
-      await settle(page);
+      await tap(page, viewport.width * 7 / 8, viewport.height - 42);
     }
     assertStep3(await pixels(browser, page));
     assert.deepEqual(errors, []);
@@ -110,17 +111,53 @@ for (const [device, viewport] of [["phone", PHONE], ["tablet held upright", TABL
 
 test("on a phone, one tap opens the controls over the lower half", async () => {
   const { page, errors } = await open(browser, server.base + LINES_STEP_3, PHONE, true);
-  await page.touchscreen.tap(PHONE.width / 2, PHONE.height / 3);
-  await settle(page);
+  await tap(page, PHONE.width / 2, PHONE.height / 3);
   const row = (shot, y) => shot.data.slice(y * shot.width * 4, (y + 1) * shot.width * 4);
   const y = Math.round(PHONE.height * 0.6);
   const before = await pixels(browser, page);
   assertStep3(before);
   // The bar above the step buttons (src/app/lessons/mod.rs, show_narrow).
-  await page.touchscreen.tap(PHONE.width / 2, PHONE.height - 102);
-  await settle(page);
+  await tap(page, PHONE.width / 2, PHONE.height - 102);
   const after = await pixels(browser, page);
   assert.notDeepEqual(row(after, y), row(before, y), "the sheet covers the row at 60 %");
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("on a tablet held sideways, an exercise is started and answered by touch", async () => {
+  const { page, errors, messages } = await open(
+    browser,
+    server.base + link("v1/lines/from=0,0/to=8,3"),
+    { width: 1180, height: 820 },
+    true,
+  );
+  // A first touch away from the canvas sizes the controls for a finger.
+  await tap(page, 980, 110);
+  // ✍ Your turn under the stepper, then the name field and Start (src/app/widgets/exercise.rs).
+  await tap(page, 850, 363, 300);
+  await tap(page, 950, 420, 300);
+  await act(page, () => page.keyboard.type("ada"), 300);
+  await tap(page, 842, 570, 300);
+  // Seed 1 for "ada" deals (1, 1) → (7, 4): d = 0 at step 0, a tie the notes take NE; then E.
+  // NE in the next-pixel grid answers the first question, the typed NE the second, wrongly.
+  await tap(page, 916, 672, 300);
+  await act(page, () => page.keyboard.type("NE"), 300);
+  await act(page, () => page.keyboard.press("Enter"), 300);
+  const answers = messages.filter((m) => m.startsWith("answer "));
+  assert.deepEqual(answers, ["answer 1 right", "answer 2 wrong"]);
+  assert.equal(await page.title(), "rasterlab — Lines");
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("on a phone, the ☰ menu switches lessons by touch", async () => {
+  const { page, errors } = await open(browser, server.base + LINES_STEP_3, PHONE, true);
+  await tap(page, PHONE.width / 2, PHONE.height / 3);
+  assert.equal(await page.title(), "rasterlab — Lines");
+  // ☰ opens first in the menu bar (src/app/menu.rs); §2 is the second entry.
+  await tap(page, 20, 24);
+  await tap(page, 60, 125);
+  assert.equal(await page.title(), "rasterlab — Circles");
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -131,8 +168,7 @@ test("embed=on shows no menu bar", async () => {
   const changed = async (body) => {
     const { page, errors } = await open(browser, server.base + link(body));
     const before = await pixels(browser, page);
-    await page.mouse.click(24, 12);
-    await settle(page);
+    await click(page, 24, 12);
     const after = await pixels(browser, page);
     assert.deepEqual(errors, []);
     await page.close();
@@ -150,8 +186,7 @@ test("on a phone, every lesson draws with no error in the console", async () => 
     "illumination", "shading", "accuracy"]) {
     const { page, errors } = await open(browser, server.base + link(`v1/${lesson}`), PHONE, true);
     // A tap, so that the app has seen a touch screen and sized its controls for it.
-    await page.touchscreen.tap(PHONE.width / 2, PHONE.height / 3);
-    await settle(page);
+    await tap(page, PHONE.width / 2, PHONE.height / 3);
     const shot = await pixels(browser, page);
     assert.ok(distinctColours(shot) >= 16, `${lesson}: ${distinctColours(shot)} colours`);
     assert.deepEqual(errors, [], lesson);
@@ -173,8 +208,7 @@ test("where the page may keep nothing (an iframe refused storage), the app works
   const start = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=0/theme=dark");
   const { page, errors } = await open(browser, server.base + start, PHONE, true, refuse);
   for (let i = 0; i < 3; i++) {
-    await page.touchscreen.tap(PHONE.width * 7 / 8, PHONE.height - 42);
-    await settle(page);
+    await tap(page, PHONE.width * 7 / 8, PHONE.height - 42);
   }
   assertStep3(await pixels(browser, page));
   // eframe saves every 30 s and when the page is hidden: hiding it must not break it either.
@@ -227,6 +261,47 @@ test("after one visit the app opens offline, and the next build's worker replace
   server.replace("sw.js", sw.replace(`"${build}"`, `"${next}"`));
   await page.reload();
   await until(page, cachesOnce, `rasterlab-${next}`, "the next build's cache alone");
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("a deck link opens at its first slide, and Page Down and Page Up go through the slides", async () => {
+  const deck = {
+    title: "Two slides",
+    slides: [
+      ["Figure 1 at the tie", "", "lines/from=0,0/to=8,3/tie=diagonal/step=3"],
+      ["The circle", "", "circles"],
+    ],
+  };
+  const packed = deflateRawSync(Buffer.from(JSON.stringify(deck))).toString("base64url");
+  const { page, errors } = await open(browser, server.base + link(`v1/deck/${packed}`));
+  const titled = (lesson) =>
+    page.waitForFunction((l) => document.title.includes(l), lesson, { timeout: 10_000 });
+  await titled("Lines");
+  await page.focus("#rasterlab_canvas");
+  await page.keyboard.press("PageDown");
+  await titled("Circles");
+  await page.keyboard.press("PageUp");
+  await titled("Lines");
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("View → Read aloud speaks a control through the browser's speech synthesis", async () => {
+  // The page's speech synthesis, recorded instead of heard.
+  const init = () => {
+    window.__spoken = [];
+    window.speechSynthesis.speak = (u) => window.__spoken.push(u.text);
+  };
+  const { page, errors } = await open(browser, server.base + LINES_STEP_3, undefined, false, init);
+  // View, then its Read aloud (src/app/menu.rs), then the lesson's Play button.
+  await click(page, 96, 12);
+  await click(page, 140, 108);
+  await act(page, () => page.keyboard.press("Escape"));
+  assert.deepEqual(await page.evaluate(() => window.__spoken), [], "nothing before a control");
+  await click(page, 1046, 141);
+  const spoken = await page.evaluate(() => window.__spoken);
+  assert.ok(spoken.some((t) => t.startsWith("Play")), JSON.stringify(spoken));
   assert.deepEqual(errors, []);
   await page.close();
 });
@@ -320,6 +395,42 @@ function heavyLink(count) {
   const packed = deflateRawSync(Buffer.from(patch)).toString("base64url");
   return link(`v1/illumination/scene=phong_sphere~${packed}`);
 }
+
+test("the Illumination picture is rendered in the render worker, and on the page where there is none", async () => {
+  // The trace line of a finished render ends with where it was made (src/app/trace.rs).
+  const rendered = (messages) => messages.filter((m) => m.startsWith("render illumination "));
+  const firstPicture = async (page, messages) => {
+    const end = Date.now() + 60_000;
+    while (rendered(messages).length === 0 && Date.now() < end) await page.waitForTimeout(200);
+    assert.ok(rendered(messages).length > 0, "no picture within a minute");
+  };
+  const SPHERE = link("v1/illumination/scene=phong_sphere");
+  const { page, errors, messages } = await open(browser, server.base + SPHERE);
+  await firstPicture(page, messages);
+  assert.ok(rendered(messages).every((m) => m.endsWith(" worker")), rendered(messages).join("\n"));
+  assert.deepEqual(errors, []);
+  await page.close();
+
+  // A host that does not serve worker.js (nor a cache that would): the page renders alone.
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, serviceWorkers: "block" });
+  const alone = await context.newPage();
+  const said = [], failed = [];
+  alone.on("console", (m) => {
+    said.push(m.text());
+    if (m.type() === "error") failed.push(m.text());
+  });
+  alone.on("pageerror", (e) => failed.push(String(e)));
+  await alone.route("**/worker.js", (r) => r.fulfill({ status: 404, body: "" }));
+  await alone.goto(server.base + SPHERE);
+  await alone.waitForFunction(() => !document.getElementById("rasterlab_status"), null, {
+    timeout: 120_000,
+  });
+  await firstPicture(alone, said);
+  assert.ok(rendered(said).every((m) => m.endsWith(" page")), rendered(said).join("\n"));
+  assert.ok(said.some((m) => m.includes("the render worker stopped")), "the fallback is not said");
+  assert.deepEqual(failed, []);
+  await context.close();
+});
 
 test("a link to a scene far past the work budget is refused, the tab lives and reloads", async () => {
   const heavy = heavyLink(200);

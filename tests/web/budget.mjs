@@ -91,6 +91,8 @@ for (const lesson of lessons) {
 // A phone-class CPU: Chromium's CPU throttled 4× (Emulation.setCPUThrottlingRate), every
 // lesson stepped with → and dragged on its canvas; the longest frame of each, and in
 // Illumination, whose drag turns the camera, the pictures finished per second of dragging.
+// Chromium throttles the page's thread only: the render worker refuses the setting
+// ("Operation is only supported for pages, not workers") and renders at full speed.
 const throttled = [];
 let dragPictures = "";
 for (const lesson of lessons) {
@@ -123,7 +125,8 @@ for (const lesson of lessons) {
   throttled.push(`${lesson} ${stepping.maxMs.toFixed(0)} / ${dragging.maxMs.toFixed(0)}`);
   if (lesson === "illumination") {
     const pictures = messages.filter((m) => m.startsWith("render ")).length - rendersBefore;
-    dragPictures = `${pictures} pictures in ${(dragMs / 1000).toFixed(1)} s of dragging and the settling after it, ${(pictures / (dragMs / 1000)).toFixed(1)} a second`;
+    // The page takes the moves as fast as it can: 30 of them bound the pictures there can be.
+    dragPictures = `${pictures} pictures in ${(dragMs / 1000).toFixed(1)} s of dragging and the settling after it, ${(pictures / (dragMs / 1000)).toFixed(1)} a second, for 30 moves (${(30 / (dragMs / 1000)).toFixed(1)} a second)`;
   }
   await cdp.send("Emulation.setCPUThrottlingRate", { rate: 1 });
   await page.close();
@@ -136,7 +139,7 @@ console.log(`first drawn frame after navigation (min / median / max of ${runs}):
 console.log(`Illumination, navigation to its first picture: ${spread(picture)}`);
 console.log(`Illumination, its first frame (the app starting): ${spread(startup)}`);
 console.log(`Illumination, longest frame after it while the picture renders: ${spread(worst)} (budget 50 ms)`);
-console.log(`Illumination, its first render (${renderSize}, one thread, in steps): ${spread(renders)}`);
+console.log(`Illumination, its first render (${renderSize}, in the render worker): ${spread(renders)}`);
 console.log(`longest frame after the first, per lesson (ms): ${perLesson.join(", ")}`);
 // For scripts/web-budget, which renders the same preview in the desktop app beside it.
 if (process.env.BUDGET_RENDERS) {

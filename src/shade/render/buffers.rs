@@ -37,7 +37,7 @@ impl Buffers {
             Some(r) => (
                 Some(r.pixmap),
                 Some(r.overflow),
-                Arc::try_unwrap(r.visibility).ok(),
+                r.visibility.and_then(|v| Arc::try_unwrap(v).ok()),
             ),
             None => (None, None, None),
         };

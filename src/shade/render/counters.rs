@@ -1,13 +1,13 @@
 //! How many times each stage and term ran in one render: what the plan panel shows beside
 //! the plan, and what the tests read to prove that a skipped stage did not run.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::shade::lighting::TermCounts;
 use crate::shade::plan::Stage;
 
 /// How many times each stage and term ran in one render.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Counters {
     /// Vertices taken to eye and clip space.
     pub vertices_transformed: u64,

@@ -8,7 +8,8 @@
 //! each covered pixel once ([`shade`] in f64, [`shade_lanes`] in f32 lanes; the frame's
 //! lighting is set up first, [`setup`]), overflow rule → grey, gamma, halftone → sRGB encoding
 //! ([`output`]). [`task`] steps a render and reuses the last frame; [`counters`] count what
-//! ran. The camera's matrices are [`crate::scene::Camera`]'s; the click probe, the Mach-band
+//! ran; [`parcel`] carries a render made in another instance of the program (the browser's
+//! render worker). The camera's matrices are [`crate::scene::Camera`]'s; the click probe, the Mach-band
 //! profile and the normal overlay are [`crate::shade::probe`].
 //!
 //! An edit of lighting alone ([`crate::shade::edit::redo`]) keeps the visibility buffer and
@@ -21,6 +22,7 @@ mod buffers;
 mod counters;
 mod front;
 mod output;
+pub mod parcel;
 mod setup;
 mod shade;
 mod shade_lanes;
@@ -61,8 +63,9 @@ pub struct Render {
     pub reshaded: bool,
     /// Row-major, one per pixel: whether the colour's sum exceeded 1 before the overflow rule.
     pub overflow: Vec<bool>,
-    /// What every pixel shows, for the next lighting-only edit and the click probe.
-    pub visibility: Arc<Visibility>,
+    /// What every pixel shows, for the next lighting-only edit and the click probe; `None`
+    /// for a render made elsewhere and received as a [`parcel`] (the buffers stay there).
+    pub visibility: Option<Arc<Visibility>>,
     /// A Phong re-shade's light factors at every pixel, for an edit of colours or the
     /// shininess after it.
     pub factors: Option<Arc<LightFactors>>,

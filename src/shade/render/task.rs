@@ -155,10 +155,11 @@ impl Rendering {
     /// Either way the pixels are a full render's.
     pub fn reusing(mut self, last: &Render) -> Rendering {
         if let Some(r) = &mut self.request
-            && last.visibility.size() == (r.width, r.height)
+            && let Some(visibility) = &last.visibility
+            && visibility.size() == (r.width, r.height)
             && redo(&last.scene, &r.scene) == Redo::Reshade
         {
-            r.reuse = Some(Arc::clone(&last.visibility));
+            r.reuse = Some(Arc::clone(visibility));
             r.factors = last.factors.clone();
         }
         self
@@ -417,7 +418,7 @@ impl Frame {
             counters: self.counters,
             reshaded,
             overflow: self.overflow,
-            visibility,
+            visibility: Some(visibility),
             factors,
             elapsed,
         }
