@@ -11,10 +11,10 @@
 use glam::{DVec2, IVec2, UVec2};
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
-use super::grid::{GridView, draw_grid};
+use super::grid::{GridView, draw_candidates, draw_grid};
 use super::palette::{CanvasStyle, Palette};
 use crate::lessons::circles::CircleSetup;
-use crate::raster::circle::{CircleStep, CircleTrace, Octant, circlepoints};
+use crate::raster::circle::{CircleTrace, Octant, circlepoints};
 
 /// Everything the canvas depends on; the app re-renders only when this changes.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -92,7 +92,16 @@ pub fn render_trace(canvas: &CircleCanvas, trace: &CircleTrace) -> Option<Pixmap
             }
         }
         if current.decision.is_some() {
-            draw_candidates(&mut pixmap, &view, trace, &current, &palette, scale);
+            let cells = current.candidates().map(|c| trace.pixel(c));
+            let midpoint = trace.center.as_dvec2() + current.midpoint();
+            draw_candidates(
+                &mut pixmap,
+                &view,
+                cells,
+                midpoint,
+                palette.candidate,
+                scale,
+            );
         }
     }
 
@@ -136,44 +145,6 @@ fn draw_plotted(
                 pixmap.fill_rect(rect, &color, Transform::identity(), None);
             }
         }
-    }
-}
-
-/// The candidates `E` and `SE` after the current pixel, outlined, with `M` between them.
-fn draw_candidates(
-    pixmap: &mut Pixmap,
-    view: &GridView,
-    trace: &CircleTrace,
-    current: &CircleStep,
-    palette: &Palette,
-    scale: f32,
-) {
-    let size = UVec2::new(pixmap.width(), pixmap.height()).as_dvec2();
-    let stroke = Stroke {
-        width: 2.0 * scale,
-        dash: tiny_skia::StrokeDash::new(vec![4.0 * scale, 3.0 * scale], 0.0),
-        ..Stroke::default()
-    };
-    let outline = paint(palette.candidate);
-    for candidate in current.candidates() {
-        if let Some(rect) = view.cell_rect(size, trace.pixel(candidate), 2.0 * f64::from(scale)) {
-            let path = PathBuilder::from_rect(rect);
-            pixmap.stroke_path(&path, &outline, &stroke, Transform::identity(), None);
-        }
-    }
-    let m = view.canvas_from_grid(size, trace.center.as_dvec2() + current.midpoint());
-    let radius = (view.cell * 0.12).clamp(2.0, 7.0) as f32 * scale.sqrt();
-    if m.cmpge(DVec2::splat(-16.0)).all()
-        && m.cmple(size + 16.0).all()
-        && let Some(dot) = PathBuilder::from_circle(m.x as f32, m.y as f32, radius)
-    {
-        pixmap.fill_path(
-            &dot,
-            &outline,
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
     }
 }
 

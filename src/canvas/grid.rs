@@ -7,7 +7,9 @@
 
 use glam::{DVec2, IVec2, UVec2};
 use serde::{Deserialize, Serialize};
-use tiny_skia::{Color, Paint, PathBuilder, Pixmap, Rect, Stroke, Transform};
+use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Rect, Stroke, StrokeDash, Transform};
+
+use super::wire::paint;
 
 /// Which part of the grid is shown, and how large a cell is.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -156,6 +158,56 @@ pub fn clip_segment(a: DVec2, b: DVec2, low: DVec2, high: DVec2) -> Option<(DVec
     (t0 <= t1).then(|| (a + d * t0, a + d * t1))
 }
 
+/// The candidates of a midpoint decision outlined, and the dot of `M` at grid point `m`.
+///
+/// The outline is dashed with a whole number of dashes along each side, so that every corner
+/// looks alike; on a cell too small for two dashes a side it is solid, since a fixed dash around
+/// an 8-pixel square reads as a scribble.
+pub fn draw_candidates(
+    pixmap: &mut Pixmap,
+    view: &GridView,
+    cells: impl IntoIterator<Item = IVec2>,
+    m: DVec2,
+    color: Color,
+    scale: f32,
+) {
+    let size = UVec2::new(pixmap.width(), pixmap.height()).as_dvec2();
+    let inset = 2.0 * f64::from(scale);
+    let side = (view.cell - 2.0 * inset) as f32;
+    let dashes = (side / (7.0 * scale)).floor();
+    let stroke = Stroke {
+        width: (2.0 * scale).min(side / 4.0),
+        dash: if dashes >= 2.0 {
+            let period = side / dashes;
+            StrokeDash::new(vec![period * 4.0 / 7.0, period * 3.0 / 7.0], 0.0)
+        } else {
+            None
+        },
+        ..Stroke::default()
+    };
+    let outline = paint(color);
+    for cell in cells {
+        if let Some(rect) = view.cell_rect(size, cell, inset) {
+            let path = PathBuilder::from_rect(rect);
+            pixmap.stroke_path(&path, &outline, &stroke, Transform::identity(), None);
+        }
+    }
+    let m = view.canvas_from_grid(size, m);
+    let radius = (view.cell * 0.12).clamp(2.0, 7.0) as f32 * scale.sqrt();
+    if m.cmpge(DVec2::splat(-16.0)).all()
+        && m.cmple(size + 16.0).all()
+        && let Some(dot) = PathBuilder::from_circle(m.x as f32, m.y as f32, radius)
+    {
+        pixmap.fill_path(
+            &dot,
+            &outline,
+            FillRule::Winding,
+            Transform::identity(),
+            None,
+        );
+    }
+}
+
 /// Fills the pixmap and draws the cell boundaries when cells are large enough to tell apart.
 pub fn draw_grid(pixmap: &mut Pixmap, view: &GridView, background: Color, line: Color, width: f32) {
     pixmap.fill(background);
@@ -229,6 +281,35 @@ mod tests {
         let before = view.grid_from_canvas(size, anchor);
         view.zoom_about(size, anchor, 1.7);
         assert!((view.grid_from_canvas(size, anchor) - before).length() < 1e-9);
+    }
+
+    /// Along the top side of a candidate's outline: every pixel painted on a small cell, gaps
+    /// between the dashes on a large one.
+    #[test]
+    fn a_small_candidate_is_outlined_solid_and_a_large_one_dashed() {
+        for (cell, solid) in [(12.0, true), (16.0, true), (48.0, false)] {
+            let mut pixmap = Pixmap::new(64, 64).expect("a pixmap");
+            let view = GridView {
+                center: DVec2::ZERO,
+                cell,
+            };
+            // M far off the pixmap, so that only the outline is drawn.
+            let m = DVec2::splat(20.0);
+            draw_candidates(&mut pixmap, &view, [IVec2::ZERO], m, Color::BLACK, 1.0);
+            let rect = view
+                .cell_rect(DVec2::splat(64.0), IVec2::ZERO, 2.0)
+                .expect("a cell");
+            let y = rect.top() as u32;
+            let row: Vec<bool> = (rect.left().ceil() as u32..rect.right().floor() as u32)
+                .map(|x| pixmap.pixel(x, y).expect("inside").alpha() > 200)
+                .collect();
+            assert_eq!(
+                row.iter().all(|&painted| painted),
+                solid,
+                "cell {cell}: {row:?}"
+            );
+            assert!(row.iter().filter(|&&painted| painted).count() > row.len() / 3);
+        }
     }
 
     #[test]

@@ -7,7 +7,7 @@
 use glam::{DVec2, IVec2, UVec2};
 use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
-use super::grid::{GridView, clip_segment, draw_grid};
+use super::grid::{GridView, clip_segment, draw_candidates, draw_grid};
 use super::palette::{CanvasStyle, Palette};
 use crate::lessons::lines::LineSetup;
 use crate::raster::line::LineTrace;
@@ -92,7 +92,23 @@ pub fn render(canvas: &LineCanvas) -> Option<Pixmap> {
     if let Some(current) = trace.step(position)
         && current.decision.is_some()
     {
-        draw_candidates(&mut pixmap, &view, &trace, current.pixel, &palette, scale);
+        // A candidate past the 32-bit grid (beside a line along its edge) has no cell to outline.
+        let candidates = trace.candidates(current.pixel);
+        let cells = candidates.into_iter().filter_map(|c| {
+            Some(IVec2::new(
+                i32::try_from(c.x).ok()?,
+                i32::try_from(c.y).ok()?,
+            ))
+        });
+        let midpoint = candidates[0].as_dvec2() + trace.minor_direction().as_dvec2() * 0.5;
+        draw_candidates(
+            &mut pixmap,
+            &view,
+            cells,
+            midpoint,
+            palette.candidate,
+            scale,
+        );
     }
 
     if setup.show_reverse {
@@ -101,50 +117,6 @@ pub fn render(canvas: &LineCanvas) -> Option<Pixmap> {
 
     draw_ideal_line(&mut pixmap, &view, &trace, palette.ideal, scale);
     Some(pixmap)
-}
-
-/// The two candidates after `pixel`, outlined, with the midpoint `M` between them.
-fn draw_candidates(
-    pixmap: &mut Pixmap,
-    view: &GridView,
-    trace: &LineTrace,
-    pixel: IVec2,
-    palette: &Palette,
-    scale: f32,
-) {
-    let size = UVec2::new(pixmap.width(), pixmap.height()).as_dvec2();
-    let stroke = Stroke {
-        width: 2.0 * scale,
-        dash: tiny_skia::StrokeDash::new(vec![4.0 * scale, 3.0 * scale], 0.0),
-        ..Stroke::default()
-    };
-    let outline = paint(palette.candidate);
-    // A candidate past the 32-bit grid (beside a line along its edge) has no cell to outline.
-    let cells = trace.candidates(pixel).into_iter().filter_map(|c| {
-        Some(IVec2::new(
-            i32::try_from(c.x).ok()?,
-            i32::try_from(c.y).ok()?,
-        ))
-    });
-    for candidate in cells {
-        if let Some(rect) = view.cell_rect(size, candidate, 2.0 * f64::from(scale)) {
-            let path = PathBuilder::from_rect(rect);
-            pixmap.stroke_path(&path, &outline, &stroke, Transform::identity(), None);
-        }
-    }
-    let [straight, _] = trace.candidates(pixel);
-    let midpoint = straight.as_dvec2() + trace.minor_direction().as_dvec2() * 0.5;
-    let m = view.canvas_from_grid(size, midpoint);
-    let radius = (view.cell * 0.12).clamp(2.0, 7.0) as f32 * scale.sqrt();
-    if let Some(dot) = PathBuilder::from_circle(m.x as f32, m.y as f32, radius) {
-        pixmap.fill_path(
-            &dot,
-            &paint(palette.candidate),
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
-    }
 }
 
 /// A ring on every pixel of the reversed line; a thick ring where it differs from the forward
