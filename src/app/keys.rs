@@ -77,19 +77,25 @@ impl RasterlabApp {
         let typing = ctx.egui_wants_keyboard_input() && !canvas;
         let consume = |s: &KeyboardShortcut| ctx.input_mut(|i| i.consume_shortcut(s));
         if !typing {
-            // Over the deck's panel, undo is the deck's.
+            // Over the deck's panel, undo is the deck's. Every press counts, as steps do
+            // below; Ctrl+Shift+Z is taken first, as Ctrl+Z would match it too.
             let deck = self.deck.has_pointer(ctx);
-            if consume(&REDO) || consume(&REDO_Y) {
-                if deck {
-                    self.deck.redo();
-                } else {
-                    self.redo();
-                }
-            } else if consume(&UNDO) {
+            let count = |s: &KeyboardShortcut| {
+                ctx.input_mut(|i| i.count_and_consume_key(s.modifiers, s.logical_key))
+            };
+            let redos = count(&REDO) + count(&REDO_Y);
+            for _ in 0..count(&UNDO) {
                 if deck {
                     self.deck.undo();
                 } else {
                     self.undo();
+                }
+            }
+            for _ in 0..redos {
+                if deck {
+                    self.deck.redo();
+                } else {
+                    self.redo();
                 }
             }
         }
@@ -131,12 +137,11 @@ impl RasterlabApp {
         if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, super::class_card::CARD_KEY)) {
             self.class_card.open = !self.class_card.open;
         }
-        // What presentation clickers send.
-        if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::PageDown)) {
-            self.page(true);
-        }
-        if ctx.input_mut(|i| i.consume_key(Modifiers::NONE, Key::PageUp)) {
-            self.page(false);
+        // What presentation clickers send. Presses are counted, as steps are below.
+        for (key, forward) in [(Key::PageDown, true), (Key::PageUp, false)] {
+            for _ in 0..ctx.input_mut(|i| i.count_and_consume_key(Modifiers::NONE, key)) {
+                self.page(forward);
+            }
         }
         if self.settings.presentation && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, BLANK)) {
             self.deck.blank = !self.deck.blank;
@@ -152,9 +157,14 @@ impl RasterlabApp {
                 self.current = lesson;
             }
         }
+        // Every press counts: on a slow frame (a busy laptop, a software renderer) three
+        // quick → arrive together and are three steps, not one.
         for key in STEP_KEYS {
             let arrow = matches!(key, Key::ArrowLeft | Key::ArrowRight);
-            if !(canvas && arrow) && ctx.input_mut(|i| i.consume_key(Modifiers::NONE, key)) {
+            if canvas && arrow {
+                continue;
+            }
+            for _ in 0..ctx.input_mut(|i| i.count_and_consume_key(Modifiers::NONE, key)) {
                 self.lesson().step_key(key);
             }
         }
