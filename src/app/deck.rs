@@ -79,6 +79,10 @@ pub struct DeckState {
     said: Option<Result<String, String>>,
     /// Where the panel was drawn last.
     panel: Option<egui::Rect>,
+    /// Whether presentation mode was on at the last frame.
+    was_presenting: bool,
+    /// Whether turning presentation mode on closed the panel, to open it again after.
+    closed_for_presenting: bool,
 }
 
 impl DeckState {
@@ -111,6 +115,24 @@ impl DeckState {
             files: Inbox::default(),
             said: None,
             panel: None,
+            was_presenting: false,
+            closed_for_presenting: false,
+        }
+    }
+
+    /// On a projector the lesson fills the screen: turning presentation mode on closes the
+    /// panel (it would cover the explanation), and turning it off opens it again if that
+    /// closed it, as presentation programs go back to their editing view.
+    pub fn follow_presentation(&mut self, on: bool) {
+        if on == self.was_presenting {
+            return;
+        }
+        self.was_presenting = on;
+        if on {
+            self.closed_for_presenting = self.open;
+            self.open = false;
+        } else if std::mem::take(&mut self.closed_for_presenting) {
+            self.open = true;
         }
     }
 
@@ -547,6 +569,7 @@ impl super::RasterlabApp {
 
     /// The deck's panel, corner label, note and blank screen, and what the panel asked for.
     pub(super) fn deck_ui(&mut self, ctx: &Context) {
+        self.deck.follow_presentation(self.settings.presentation);
         for action in self.deck.panel_ui(ctx) {
             match action {
                 Action::Show(n) => self.show_slide(n),

@@ -176,9 +176,13 @@ fn a_deck_of_three_setups_is_built_presented_with_page_keys_stepped_and_undone()
     );
     let lines_at_2 = setups[0].clone();
 
-    // Presenting: Page Up goes back a slide and opens its setup in its lesson.
-    harness.state_mut().settings.presentation = true;
-    harness.state_mut().deck.open = false;
+    // Presenting: F5 puts the panel away; Page Up goes back a slide and opens its setup in
+    // its lesson.
+    harness.key_press(Key::F5);
+    harness.run();
+    assert!(harness.state().settings.presentation);
+    assert!(!harness.state().deck.open, "presenting closes the panel");
+    assert!(harness.query_by_label("Add this setup").is_none());
     harness.state_mut().lines.lesson.stepper.position = 7;
     harness.run();
     for (key, lesson) in [
@@ -211,8 +215,15 @@ fn a_deck_of_three_setups_is_built_presented_with_page_keys_stepped_and_undone()
     assert_eq!(harness.state().current, LessonId::Circles);
     assert!(harness.query_by_label_contains("2 / 3").is_some());
 
-    // A removed slide comes back with the deck's undo.
-    harness.state_mut().deck.open = true;
+    // F5 again ends presenting and brings the panel back; a removed slide comes back with
+    // the deck's undo.
+    harness.key_press(Key::F5);
+    harness.run();
+    assert!(!harness.state().settings.presentation);
+    assert!(
+        harness.state().deck.open,
+        "the panel is back after presenting"
+    );
     harness.state_mut().notice = None;
     harness.run();
     let remove = harness.get_all_by_label("✕").count();
@@ -380,4 +391,55 @@ fn export_animation_writes_one_frame_a_step_and_says_what_lessons_have_runs() {
         harness.query_by_label_contains("frames,").is_some(),
         "it says what it saved"
     );
+}
+
+/// Presses of `key` arriving together, as on a slow frame; one frame takes them in.
+fn presses_in_one_frame(
+    harness: &mut Harness<'static, RasterlabApp>,
+    modifiers: Modifiers,
+    key: Key,
+    count: usize,
+) {
+    for pressed in [true, false].repeat(count) {
+        harness.input_mut().events.push(egui::Event::Key {
+            key,
+            physical_key: None,
+            pressed,
+            repeat: false,
+            modifiers,
+        });
+    }
+    harness.step();
+    harness.run();
+}
+
+/// A slow frame takes in every press that came during it: three → are three steps, two Page
+/// Down two slides, three Ctrl+Z three undos.
+#[test]
+fn presses_that_arrive_in_one_frame_each_count() {
+    let mut harness = harness_at(LessonId::Lines, SIZE);
+    for lesson in [LessonId::Lines, LessonId::Circles, LessonId::Transforms] {
+        harness.state_mut().current = lesson;
+        harness.state_mut().add_to_deck();
+    }
+    harness.state_mut().deck.open = false;
+    harness.state_mut().show_slide(0);
+    harness.run();
+    assert_eq!(harness.state().lines.lesson.stepper.position, 0);
+    presses_in_one_frame(&mut harness, Modifiers::NONE, Key::ArrowRight, 3);
+    assert_eq!(harness.state().lines.lesson.stepper.position, 3);
+    presses_in_one_frame(&mut harness, Modifiers::NONE, Key::PageDown, 2);
+    assert_eq!(harness.state().deck.slide, Some(2));
+    assert_eq!(harness.state().current, LessonId::Transforms);
+
+    // Three edits, and three Ctrl+Z in one frame take back all three.
+    harness.state_mut().current = LessonId::Circles;
+    harness.run();
+    let before = harness.state().circles.lesson.clone();
+    for _ in 0..3 {
+        harness.state_mut().circles.lesson.radius += 1;
+        harness.run();
+    }
+    presses_in_one_frame(&mut harness, Modifiers::COMMAND, Key::Z, 3);
+    assert_eq!(harness.state().circles.lesson, before);
 }
