@@ -334,6 +334,26 @@ fn a_link_opens_the_exercise_with_its_seed_and_asks_for_the_name() {
     assert!(harness.query_by_label(&case.questions[0].text()).is_some());
 }
 
+/// On a phone a link's exercise is not left under the closed controls sheet: the sheet opens
+/// and the name field is in view, with the focus.
+#[test]
+fn on_a_phone_a_link_opens_the_sheet_at_the_exercise() {
+    const PHONE: Vec2 = Vec2::new(390.0, 844.0);
+    let mut harness = harness_at(LessonId::Lines, PHONE);
+    harness.state_mut().open_link("#v1/shading/exercise=5");
+    go(&mut harness);
+    go(&mut harness);
+    assert_eq!(harness.state().current, LessonId::Shading);
+    assert!(harness.query_by_label("▾  Hide the controls").is_some());
+    let name = harness.get_by_label("Name");
+    assert!(name.is_focused());
+    let rect = name.rect();
+    assert!(
+        rect.top() >= 0.0 && rect.bottom() <= PHONE.y,
+        "the name field at {rect:?}"
+    );
+}
+
 #[test]
 fn on_a_narrow_touch_screen_a_question_is_answered_with_taps() {
     let exercise = Exercise::new(LessonId::Lines, 4, "pat", Level::First).unwrap();

@@ -166,6 +166,17 @@ pub fn per_zoom(ctx: &egui::Context, name: &'static str) -> egui::Id {
 /// The share of the height the controls sheet opens to on a narrow screen.
 const SHEET_SHARE: f32 = 0.5;
 
+/// Where a narrow screen keeps whether its controls sheet is open.
+fn sheet_open_id() -> egui::Id {
+    egui::Id::unique("controls-sheet-open")
+}
+
+/// Opens a narrow screen's controls sheet for something in it that asks for the student (a
+/// link's exercise); a wide screen shows its controls anyway.
+pub fn open_controls_sheet(ctx: &egui::Context) {
+    ctx.data_mut(|d| d.insert_temp(sheet_open_id(), true));
+}
+
 /// Where the last frame put a lesson's two areas, in points.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Layout {
@@ -244,7 +255,7 @@ pub trait Lesson {
     /// buttons, large, for a thumb (a lesson with a [`Lesson::stepper`]), and the controls
     /// sheet, which one tap opens to half the height and closes again.
     fn show_narrow(&mut self, ui: &mut egui::Ui, env: &LessonEnv) -> Layout {
-        let open_id = egui::Id::unique("controls-sheet-open");
+        let open_id = sheet_open_id();
         let mut open = ui
             .ctx()
             .data(|d| d.get_temp::<bool>(open_id))

@@ -206,6 +206,7 @@ impl Panel {
                     .hint("Each name gets a case of its own from the same seed");
                 if std::mem::take(&mut self.focus_name) {
                     name.request_focus();
+                    name.scroll_to_me(Some(egui::Align::Center));
                 }
                 let enter = |ui: &egui::Ui, field: &egui::Response| {
                     field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter))
@@ -345,8 +346,10 @@ fn question_ui(ui: &mut egui::Ui, run: &mut Run, lesson: LessonId, notice: &mut 
         // At the start and after a click on the grid the next answer is typed here too: digits
         // typed with no field focused would switch lessons.
         if check || std::mem::take(&mut run.focus_answer) {
-            // The next question is answered in the same field.
+            // The next question is answered in the same field, in view (on a phone the
+            // question's text above it can push it under the step buttons).
             field.request_focus();
+            field.scroll_to_me(None);
         }
     });
     if let (Some(pixels), Expected::Choice { options, .. }) =
@@ -617,7 +620,7 @@ impl Exercises {
     }
 
     /// A link opened `lesson` with `exercise=`: its panel opens with the seed (and level) filled
-    /// in and asks for the name.
+    /// in and asks for the name, in view (on a phone, the controls sheet opens to it).
     pub fn open_link(&mut self, lesson: LessonId, exercise: Option<ExerciseLink>) {
         self.pending = exercise.map(|e| (lesson, e));
     }
@@ -637,6 +640,7 @@ impl Exercises {
                 panel.ask_name = true;
                 panel.focus_name = true;
             });
+            crate::app::lessons::open_controls_sheet(ctx);
             ctx.request_repaint();
         }
         let mut open = self.reading;
