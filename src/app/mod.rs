@@ -656,9 +656,8 @@ impl RasterlabApp {
             o.zoom_with_keyboard = false;
             o.screen_reader = read_aloud;
         });
-        // Once a finger has touched the screen, every control is large enough for one, in
-        // both themes' styles.
-        if !self.touch_sized && ctx.input(|i| i.has_touch_screen()) {
+        // On a finger's screen every control is large enough for one, in both themes' styles.
+        if !self.touch_sized && widgets::hint::touch(ctx) {
             self.touch_sized = true;
             ctx.all_styles_mut(|style| {
                 let spacing = &mut style.spacing;

@@ -48,6 +48,17 @@ pub fn start() {
     });
 }
 
+/// Whether the device's main pointer is a finger (a phone, a tablet; not a laptop that also has
+/// a touch screen), asked of the browser once (see `widgets::hint::touch`).
+pub fn finger_first() -> bool {
+    static COARSE: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *COARSE.get_or_init(|| {
+        web_sys::window()
+            .and_then(|w| w.match_media("(pointer: coarse)").ok().flatten())
+            .is_some_and(|query| query.matches())
+    })
+}
+
 fn document() -> Option<web_sys::Document> {
     web_sys::window()?.document()
 }

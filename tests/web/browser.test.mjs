@@ -97,8 +97,8 @@ for (const [device, viewport] of [["phone", PHONE], ["tablet held upright", TABL
   test(`on a ${device}, three taps of Step show the current pixel at (3,1), as on the desktop`, async () => {
     const start = link("v1/lines/from=0,0/to=8,3/tie=diagonal/step=0/theme=dark");
     const { page, errors } = await open(browser, server.base + start, viewport, true);
-    // A first tap: before the screen has reported touch, a tablet gets the desktop's layout.
-    await tap(page, viewport.width / 2, viewport.height / 3);
+    // No tap first: a device whose main pointer is a finger is laid out for one from the start
+    // (src/app/widgets/hint.rs), so even the first tap lands where it was aimed.
     // Step is the last of the four large buttons across the bottom (src/app/widgets/stepper.rs).
     for (let i = 0; i < 3; i++) {
       await tap(page, viewport.width * 7 / 8, viewport.height - 42);

@@ -151,7 +151,7 @@ pub const TOUCH_NARROW_WIDTH: f32 = 900.0;
 pub fn narrow(ctx: &egui::Context) -> bool {
     let size = ctx.content_rect().size();
     let upright_touch =
-        || ctx.input(|i| i.has_touch_screen()) && size.x < TOUCH_NARROW_WIDTH && size.x < size.y;
+        || crate::app::widgets::hint::touch(ctx) && size.x < TOUCH_NARROW_WIDTH && size.x < size.y;
     size.x < NARROW_WIDTH || upright_touch()
 }
 

@@ -11,8 +11,14 @@ fn pinned_id() -> Id {
     Id::unique("rasterlab-pinned-hint")
 }
 
-/// Whether any finger has touched the screen since the app started.
+/// Whether the screen is a finger's: one has touched it since the app started, or (in a
+/// browser) the device's main pointer is one, so that a phone or a tablet is laid out and sized
+/// for a finger before its first tap, and that tap lands on the layout it was aimed at.
 pub fn touch(ctx: &egui::Context) -> bool {
+    #[cfg(target_arch = "wasm32")]
+    if crate::app::web::finger_first() {
+        return true;
+    }
     ctx.input(|i| i.has_touch_screen())
 }
 
