@@ -9,9 +9,9 @@
 //! costs as much to draw as a small one and tiny-skia never sees a far-away coordinate.
 
 use glam::{DVec2, IVec2, UVec2};
-use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
+use tiny_skia::{Color, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
-use super::grid::{GridView, draw_candidates, draw_grid};
+use super::grid::{GridView, draw_candidates, draw_dot, draw_grid};
 use super::palette::{CanvasStyle, Palette};
 use crate::lessons::circles::CircleSetup;
 use crate::raster::circle::{CircleTrace, Octant, circlepoints};
@@ -259,20 +259,8 @@ fn draw_ideal_circle(
         pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), None);
     }
     // The centre handle, so that R = 0 still shows a circle's centre.
-    let c = view.canvas_from_grid(size, center);
     let radius = (view.cell * 0.18).clamp(3.0, 9.0) as f32 * scale.sqrt();
-    if c.cmpge(DVec2::splat(-16.0)).all()
-        && c.cmple(size + 16.0).all()
-        && let Some(dot) = PathBuilder::from_circle(c.x as f32, c.y as f32, radius)
-    {
-        pixmap.fill_path(
-            &dot,
-            &paint(color),
-            FillRule::Winding,
-            Transform::identity(),
-            None,
-        );
-    }
+    draw_dot(pixmap, view.canvas_from_grid(size, center), radius, color);
 }
 
 #[cfg(test)]

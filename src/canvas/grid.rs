@@ -192,15 +192,21 @@ pub fn draw_candidates(
             pixmap.stroke_path(&path, &outline, &stroke, Transform::identity(), None);
         }
     }
-    let m = view.canvas_from_grid(size, m);
     let radius = (view.cell * 0.12).clamp(2.0, 7.0) as f32 * scale.sqrt();
-    if m.cmpge(DVec2::splat(-16.0)).all()
-        && m.cmple(size + 16.0).all()
-        && let Some(dot) = PathBuilder::from_circle(m.x as f32, m.y as f32, radius)
+    draw_dot(pixmap, view.canvas_from_grid(size, m), radius, color);
+}
+
+/// A filled dot at pixmap point `at`, skipped when it lies far off the pixmap (a view centred
+/// near 2³¹ puts far points at coordinates tiny-skia need not see).
+pub fn draw_dot(pixmap: &mut Pixmap, at: DVec2, radius: f32, color: Color) {
+    let size = UVec2::new(pixmap.width(), pixmap.height()).as_dvec2();
+    if at.cmpge(DVec2::splat(-16.0)).all()
+        && at.cmple(size + 16.0).all()
+        && let Some(dot) = PathBuilder::from_circle(at.x as f32, at.y as f32, radius)
     {
         pixmap.fill_path(
             &dot,
-            &outline,
+            &paint(color),
             FillRule::Winding,
             Transform::identity(),
             None,
