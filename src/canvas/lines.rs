@@ -5,9 +5,9 @@
 //! of 2³² pixels costs as much to draw as a short one.
 
 use glam::{DVec2, IVec2, UVec2};
-use tiny_skia::{Color, FillRule, Paint, PathBuilder, Pixmap, Stroke, Transform};
+use tiny_skia::{Color, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
-use super::grid::{GridView, clip_segment, draw_candidates, draw_grid};
+use super::grid::{GridView, clip_segment, draw_candidates, draw_dot, draw_grid};
 use super::palette::{CanvasStyle, Palette};
 use crate::lessons::lines::LineSetup;
 use crate::raster::line::LineTrace;
@@ -192,18 +192,14 @@ fn draw_ideal_line(
         pixmap.stroke_path(&path, &paint(color), &stroke, Transform::identity(), None);
     }
     // Endpoint handles: a dot at each end so a zero-length line still shows.
+    let radius = (view.cell * 0.18).clamp(3.0, 9.0) as f32 * scale.sqrt();
     for end in [trace.from, trace.to] {
-        let c = view.canvas_from_grid(size, end.as_dvec2());
-        let radius = (view.cell * 0.18).clamp(3.0, 9.0) as f32 * scale.sqrt();
-        if let Some(dot) = PathBuilder::from_circle(c.x as f32, c.y as f32, radius) {
-            pixmap.fill_path(
-                &dot,
-                &paint(color),
-                FillRule::Winding,
-                Transform::identity(),
-                None,
-            );
-        }
+        draw_dot(
+            pixmap,
+            view.canvas_from_grid(size, end.as_dvec2()),
+            radius,
+            color,
+        );
     }
 }
 
