@@ -27,10 +27,12 @@ fn snapshot_of_the_colour_lesson() {
 
 /// The chromaticity diagram is numbered on both axes, and the black-and-white receiver's four
 /// pictures and their captions fit the panel or scroll into it (the I and Q captions fell off
-/// its bottom).
+/// its bottom), each caption whole on at most two lines (on a phone they broke a letter a line
+/// and were cut at the right).
 #[test]
 fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
-    for size in [Vec2::new(1024.0, 700.0), Vec2::new(1920.0, 1080.0)] {
+    let sizes = [(1024.0, 700.0), (1920.0, 1080.0), (390.0, 844.0)];
+    for size in sizes.map(|(w, h)| Vec2::new(w, h)) {
         let mut harness = harness_at(COLOUR, size);
         let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
         for tenths in 0..=8 {
@@ -52,6 +54,11 @@ fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
             assert!(
                 window.contains_rect(rect),
                 "{caption} at {rect:?} is inside the window at {size:?}"
+            );
+            let line = harness.ctx.global_style().text_styles[&egui::TextStyle::Body].size * 1.5;
+            assert!(
+                rect.height() <= 2.0 * line,
+                "{caption} at {rect:?} is on at most two lines at {size:?}"
             );
         }
     }

@@ -575,33 +575,53 @@ impl ColourUi {
             ui.colored_label(ui.visuals().error_fg_color, message);
         }
         if let Some(textures) = &r.textures {
-            // Two columns across the width, and two rows of picture and caption in the height
-            // left, where that leaves a legible picture; the panel scrolls to what is below.
+            // Two columns across the width where every caption fits its column unbroken (one
+            // where not: a phone's), and two rows of picture and caption in the height left,
+            // where that leaves a legible picture; the panel scrolls to what is below.
+            let names = ["colour", "Y (luma)", "I (orange–cyan)", "Q (purple–green)"];
             let spacing = ui.spacing().item_spacing;
+            let font = egui::TextStyle::Body.resolve(ui.style());
+            let widest = names
+                .iter()
+                .map(|name| {
+                    let color = ui.visuals().text_color();
+                    ui.painter()
+                        .layout_no_wrap((*name).to_owned(), font.clone(), color)
+                        .size()
+                        .x
+                })
+                .fold(0.0, f32::max);
+            let columns = if ui.available_width() / 2.0 - spacing.x >= widest {
+                2
+            } else {
+                1
+            };
+            let column = ui.available_width() / columns as f32 - spacing.x;
             let caption = ui.text_style_height(&egui::TextStyle::Body) + spacing.y;
             let row_height = ui.available_height() / 2.0 - caption - spacing.y;
             let size = textures[0].size_vec2();
-            let width = (ui.available_width() / 2.0 - spacing.x)
+            let width = column
                 .min((row_height * size.x / size.y.max(1.0)).max(RECEIVER_MIN_WIDTH))
                 .max(40.0);
-            egui::Grid::new("receiver").num_columns(2).show(ui, |ui| {
-                let names = ["colour", "Y (luma)", "I (orange–cyan)", "Q (purple–green)"];
-                for (i, (texture, name)) in textures.iter().zip(names).enumerate() {
-                    let size = texture.size_vec2();
-                    let shown = size * (width / size.x);
-                    ui.vertical(|ui| {
-                        ui.set_max_width(shown.x);
-                        ui.add(egui::Image::new((texture.id(), shown)))
-                            .widget_info(|| {
-                                egui::WidgetInfo::labeled(egui::Role::Image, true, name)
-                            });
-                        ui.add(egui::Label::new(name).wrap());
-                    });
-                    if i % 2 == 1 {
-                        ui.end_row();
+            egui::Grid::new("receiver")
+                .num_columns(columns)
+                .show(ui, |ui| {
+                    for (i, (texture, name)) in textures.iter().zip(names).enumerate() {
+                        let size = texture.size_vec2();
+                        let shown = size * (width / size.x);
+                        ui.vertical(|ui| {
+                            ui.set_max_width(shown.x.max(column));
+                            ui.add(egui::Image::new((texture.id(), shown)))
+                                .widget_info(|| {
+                                    egui::WidgetInfo::labeled(egui::Role::Image, true, name)
+                                });
+                            ui.add(egui::Label::new(name).wrap());
+                        });
+                        if (i + 1) % columns == 0 {
+                            ui.end_row();
+                        }
                     }
-                }
-            });
+                });
         }
     }
 }
