@@ -11,9 +11,9 @@
 //! later (a panic ends a wasm instance), the render it held ends with one line and the next
 //! ones run on the page.
 //!
-//! Before its first order the worker renders a small sphere and throws it away ([`warm_up`]),
-//! so that the first picture a student asks for runs in optimised code rather than V8's
-//! baseline code.
+//! Before its first order the worker renders a small sphere and throws the picture away
+//! ([`warm_up`]), so that the first picture a student asks for runs in optimised code rather
+//! than V8's baseline code, and finds the sphere's mesh built.
 //!
 //! The worker keeps each view's last two renders: the last, for the next lighting-only edit
 //! to re-shade from its visibility buffer, and the one before, whose buffers the next render
@@ -48,7 +48,6 @@ const READY: &str = "ready";
 /// One view's renders in the worker.
 #[derive(Default)]
 struct Kept {
-    meshes: MeshCache,
     last: Option<Render>,
     spare: Option<Render>,
 }
@@ -57,6 +56,10 @@ struct Kept {
 /// starting the app when it runs in a worker.
 pub fn serve(scope: DedicatedWorkerGlobalScope) {
     let views = RefCell::new(HashMap::<String, Kept>::new());
+    // One cache for every view and the warm-up: the first picture of a sphere finds the mesh
+    // the warm-up built.
+    let meshes = MeshCache::default();
+    let shared = meshes.clone();
     let replies = scope.clone();
     let on_order = Closure::<dyn FnMut(MessageEvent)>::new(move |event: MessageEvent| {
         let data = event.data();
@@ -70,7 +73,7 @@ pub fn serve(scope: DedicatedWorkerGlobalScope) {
         let id = field("id");
         let view = field("view").as_string().unwrap_or_default();
         let order = field("order").as_string().unwrap_or_default();
-        let parcel = make(views.borrow_mut().entry(view).or_default(), &order);
+        let parcel = make(views.borrow_mut().entry(view).or_default(), &shared, &order);
         let pixels = Uint8Array::from(&parcel.pixels[..]);
         let overflow = Uint8Array::from(&parcel.overflow[..]);
         let reply = Object::new();
@@ -87,27 +90,28 @@ pub fn serve(scope: DedicatedWorkerGlobalScope) {
     });
     scope.set_onmessage(Some(on_order.as_ref().unchecked_ref()));
     on_order.forget();
-    warm_up();
+    warm_up(&meshes);
     let _ = scope.post_message(&READY.into());
 }
 
 /// Renders a small sphere once and throws it away. A module's first render runs largely in
 /// V8's baseline code, before its optimising tier has compiled the renderer's loops; after
 /// this, the first picture a student asks for runs in the optimised code.
-fn warm_up() {
+fn warm_up(meshes: &MeshCache) {
     if let Some(scene) = crate::scene::preset("phong_sphere") {
-        let _ = Rendering::new(scene, WARM_UP_SIDE, WARM_UP_SIDE).run();
+        let _ = Rendering::new(scene, WARM_UP_SIDE, WARM_UP_SIDE)
+            .with_meshes(meshes)
+            .run();
     }
 }
 
 /// Renders `order` for a view, re-shading from its last render where the edit allows.
-fn make(kept: &mut Kept, order: &str) -> Parcel {
+fn make(kept: &mut Kept, meshes: &MeshCache, order: &str) -> Parcel {
     let order = match Order::from_text(order) {
         Ok(order) => order,
         Err(e) => return Parcel::refused(&e.to_string()),
     };
-    let mut rendering =
-        Rendering::new(order.scene, order.width, order.height).with_meshes(&kept.meshes);
+    let mut rendering = Rendering::new(order.scene, order.width, order.height).with_meshes(meshes);
     if let Some(last) = &kept.last {
         rendering = rendering.reusing(last);
     }
