@@ -64,6 +64,56 @@ fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
     }
 }
 
+/// The diagram's text, each wavelength and axis number with its place: `(label, rect)`.
+fn diagram_text(
+    harness: &egui_kittest::Harness<'_, rasterlab::app::RasterlabApp>,
+) -> Vec<(String, egui::Rect)> {
+    let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
+    harness
+        .query_all_by_role(egui::Role::Label)
+        .filter_map(|n| {
+            let node = n.accesskit_node();
+            Some((node.label().or(node.value())?, n.rect()))
+        })
+        .filter(|(label, rect)| {
+            let number = label.ends_with(" nm") || label.starts_with("0.");
+            number && diagram.expand(80.0).contains(rect.center())
+        })
+        .collect()
+}
+
+/// On a laptop, and larger still in presentation mode, the red end's wavelengths were drawn
+/// over one another and the y numbers over the text beside the diagram: now no piece of the
+/// diagram's text covers another, and all of it ends left of that text.
+#[test]
+fn the_chromaticity_diagram_text_keeps_clear_on_a_laptop_and_when_presenting() {
+    for presentation in [false, true] {
+        let mut harness = harness_at(COLOUR, Vec2::new(1024.0, 700.0));
+        harness.state_mut().settings.presentation = presentation;
+        harness.run();
+        let text = diagram_text(&harness);
+        assert!(
+            text.len() >= 12,
+            "wavelengths and numbers are drawn: {text:?}"
+        );
+        let beside = harness
+            .get_by_label_contains("Click or drag in the diagram")
+            .rect();
+        for (i, (a, ra)) in text.iter().enumerate() {
+            assert!(
+                ra.right() <= beside.left(),
+                "{a} at {ra:?} ends left of the text beside it at {beside:?} (presenting: {presentation})"
+            );
+            for (b, rb) in &text[i + 1..] {
+                assert!(
+                    !ra.intersects(*rb),
+                    "{a} at {ra:?} covers {b} at {rb:?} (presenting: {presentation})"
+                );
+            }
+        }
+    }
+}
+
 /// On a phone the diagram is a third of a desktop's, and its wavelengths and axis numbers
 /// were drawn over one another: now none covers another, and each stays on the canvas.
 #[test]

@@ -382,7 +382,9 @@ impl ColourUi {
             });
     }
 
-    fn diagram_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv, size: Vec2) {
+    /// Draws the diagram at `size`; returns how far its text reaches right of it (the y
+    /// numbers sit past the red end's wavelengths), for the column beside it to start after.
+    fn diagram_ui(&mut self, ui: &mut egui::Ui, env: &LessonEnv, size: Vec2) -> f32 {
         let area = CanvasArea::allocate(ui, size);
         let (w, h) = area.pixel_size();
         let report = self.report();
@@ -420,16 +422,18 @@ impl ColourUi {
             .map(|&(nm, xy)| wavelength_label(ui, &area, &view, (nm, xy), font))
             .collect();
         let (mut row, mut column) = axis_numbers(ui, &area, &view);
+        let mut right = area.rect.right();
+        // The current point's label first: it says where the colour is.
+        let mut placed: Vec<egui::Rect> = Vec::new();
+        if let Some(xy) = report.xy {
+            let at = area.screen_from_pixmap(view.canvas_from_xy(xy)) + Vec2::new(6.0, -6.0);
+            let galley = diagram_galley(ui, "current", WAVELENGTH_FONT);
+            let rect = egui::Align2::LEFT_BOTTOM.anchor_size(at, galley.size());
+            paint_diagram_text(ui, rect, galley);
+            placed.push(rect);
+        }
         if env.narrow {
-            // The current point's label and the axis numbers first: they say where things are.
-            let mut placed: Vec<egui::Rect> = Vec::new();
-            if let Some(xy) = report.xy {
-                let at = area.screen_from_pixmap(view.canvas_from_xy(xy)) + Vec2::new(6.0, -6.0);
-                let galley = diagram_galley(ui, "current", WAVELENGTH_FONT);
-                let rect = egui::Align2::LEFT_BOTTOM.anchor_size(at, galley.size());
-                paint_diagram_text(ui, rect, galley);
-                placed.push(rect);
-            }
+            // Then the axis numbers: they say where things are.
             placed.extend(row.iter().chain(&column).map(|n| n.rect));
             let nm = locus.iter().map(|&(nm, _)| nm);
             let kept = thinned(&wavelengths, nm, &mut placed, area.rect);
@@ -442,17 +446,20 @@ impl ColourUi {
                 number.ui(ui, &area, i);
             }
         } else {
-            let mut placed: Vec<egui::Rect> = wavelengths.iter().map(|l| l.rect).collect();
-            for (i, label) in wavelengths.into_iter().enumerate() {
-                label.ui(ui, &area, i);
+            // Every wavelength that covers no other, the 20 nm ones first: where the locus
+            // bends tightly (500–530 nm, 570–620 nm) larger text leaves room for fewer.
+            let nm = locus.iter().map(|&(nm, _)| nm);
+            let kept = thinned(&wavelengths, nm, &mut placed, egui::Rect::EVERYTHING);
+            for (i, (label, keep)) in wavelengths.into_iter().zip(kept).enumerate() {
+                if keep {
+                    right = right.max(label.rect.right());
+                    label.ui(ui, &area, i);
+                }
             }
             make_room(&mut placed, &mut row, &mut column);
             for (i, number) in row.into_iter().chain(column).enumerate() {
+                right = right.max(number.rect.right());
                 number.ui(ui, &area, i);
-            }
-            if let Some(xy) = report.xy {
-                let text = ui.visuals().text_color();
-                area.label(ui, view.canvas_from_xy(xy), "current", text);
             }
         }
         area.describe(&format!(
@@ -464,6 +471,7 @@ impl ColourUi {
             ))
         ));
         self.last_canvas = Some(canvas);
+        right - area.rect.right()
     }
 
     fn picked_ui(&mut self, ui: &mut egui::Ui) {
@@ -800,9 +808,9 @@ fn wavelength_label(
     DiagramText { text, rect, galley }
 }
 
-/// Which of `labels` (at wavelengths `nm`) a narrow diagram keeps: every 20 nm first, then the
-/// 10 nm between them, each only where it covers nothing `placed` and stays on the canvas
-/// `bounds` (its tick stays either way). Spacing by the measured text, not by a count, keeps
+/// Which of `labels` (at wavelengths `nm`) the diagram keeps: every 20 nm first, then the
+/// 10 nm between them, each only where it covers nothing `placed` and stays within `bounds`
+/// (a phone's canvas; anywhere beside a wide one). Its tick stays either way. Spacing by the measured text, not by a count, keeps
 /// as many as fit.
 fn thinned(
     labels: &[DiagramText],
@@ -962,7 +970,8 @@ impl Lesson for ColourUi {
             self.cmf_plot_ui(ui, plot_height * 0.8);
             ui.horizontal_top(|ui| {
                 let side = ui.available_height().min(ui.available_width() * 0.6);
-                self.diagram_ui(ui, env, Vec2::splat(side));
+                let overhang = self.diagram_ui(ui, env, Vec2::splat(side));
+                ui.add_space(overhang);
                 ui.vertical(|ui| {
                     egui::ScrollArea::vertical()
                         .id_salt("colour-picked-and-receiver")
