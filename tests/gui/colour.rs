@@ -64,9 +64,11 @@ fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
     }
 }
 
-/// The diagram's text, each wavelength and axis number with its place: `(label, rect)`.
+/// The diagram's text, each wavelength and axis number centred within `margin` of it, with its
+/// place: `(label, rect)`.
 fn diagram_text(
     harness: &egui_kittest::Harness<'_, rasterlab::app::RasterlabApp>,
+    margin: f32,
 ) -> Vec<(String, egui::Rect)> {
     let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
     harness
@@ -77,7 +79,7 @@ fn diagram_text(
         })
         .filter(|(label, rect)| {
             let number = label.ends_with(" nm") || label.starts_with("0.");
-            number && diagram.expand(80.0).contains(rect.center())
+            number && diagram.expand(margin).contains(rect.center())
         })
         .collect()
 }
@@ -91,7 +93,7 @@ fn the_chromaticity_diagram_text_keeps_clear_on_a_laptop_and_when_presenting() {
         let mut harness = harness_at(COLOUR, Vec2::new(1024.0, 700.0));
         harness.state_mut().settings.presentation = presentation;
         harness.run();
-        let text = diagram_text(&harness);
+        let text = diagram_text(&harness, 80.0);
         assert!(
             text.len() >= 12,
             "wavelengths and numbers are drawn: {text:?}"
@@ -120,17 +122,7 @@ fn the_chromaticity_diagram_text_keeps_clear_on_a_laptop_and_when_presenting() {
 fn the_chromaticity_diagram_text_does_not_overlap_on_a_phone() {
     let harness = harness_at(COLOUR, Vec2::new(390.0, 844.0));
     let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
-    let text: Vec<(String, egui::Rect)> = harness
-        .query_all_by_role(egui::Role::Label)
-        .filter_map(|n| {
-            let node = n.accesskit_node();
-            Some((node.label().or(node.value())?, n.rect()))
-        })
-        .filter(|(label, rect)| {
-            let number = label.ends_with(" nm") || label.starts_with("0.");
-            number && diagram.expand(40.0).contains(rect.center())
-        })
-        .collect();
+    let text = diagram_text(&harness, 40.0);
     let wavelengths = text.iter().filter(|(label, _)| label.ends_with(" nm"));
     assert!(
         wavelengths.count() >= 4,
