@@ -63,7 +63,7 @@ pub fn finger_first() -> bool {
 /// and stencil buffers egui never uses; eframe's own request then gets this context. A
 /// browser's default is 4× multisampling, which egui does not need (it smooths its own edges,
 /// as the desktop app draws with none) and which a phone's GPU, or a browser drawing WebGL on
-/// the CPU, pays for in every frame: there, frames came 1.6× as often without it.
+/// the CPU, pays for in every frame: there, frames came 1.5–1.8× as often without it.
 fn without_multisampling(canvas: web_sys::HtmlCanvasElement) -> web_sys::HtmlCanvasElement {
     let options = js_sys::Object::new();
     for key in ["antialias", "depth", "stencil"] {

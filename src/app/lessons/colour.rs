@@ -588,16 +588,10 @@ impl ColourUi {
             // where that leaves a legible picture; the panel scrolls to what is below.
             let names = ["colour", "Y (luma)", "I (orange–cyan)", "Q (purple–green)"];
             let spacing = ui.spacing().item_spacing;
-            let font = egui::TextStyle::Body.resolve(ui.style());
+            let body = egui::TextStyle::Body.resolve(ui.style()).size;
             let widest = names
                 .iter()
-                .map(|name| {
-                    let color = ui.visuals().text_color();
-                    ui.painter()
-                        .layout_no_wrap((*name).to_owned(), font.clone(), color)
-                        .size()
-                        .x
-                })
+                .map(|name| diagram_galley(ui, name, body).size().x)
                 .fold(0.0, f32::max);
             let columns = if ui.available_width() / 2.0 - spacing.x >= widest {
                 2
@@ -810,8 +804,8 @@ fn wavelength_label(
 
 /// Which of `labels` (at wavelengths `nm`) the diagram keeps: every 20 nm first, then the
 /// 10 nm between them, each only where it covers nothing `placed` and stays within `bounds`
-/// (a phone's canvas; anywhere beside a wide one). Its tick stays either way. Spacing by the measured text, not by a count, keeps
-/// as many as fit.
+/// (a phone's canvas; anywhere beside a wide one). Its tick stays either way. Spacing by the
+/// measured text, not by a count, keeps as many as fit.
 fn thinned(
     labels: &[DiagramText],
     nm: impl Iterator<Item = f64>,
