@@ -1,7 +1,8 @@
 //! Diagnostic lines for the budget scripts (`scripts/app-budget`, `scripts/web-budget`), which
 //! read what the app did without reading its pixels. Natively they go to the file named by
-//! `RASTERLAB_FRAME_LOG` (nothing is written without it); in a browser, finished renders go to
-//! the console at the debug level, which the console hides unless asked for verbose messages.
+//! `RASTERLAB_FRAME_LOG` (nothing is written without it); in a browser, to the page's function
+//! `rasterlabTrace` where a test harness defined one (nothing is written without it: a console
+//! line costs the page a message to the browser, and more with developer tools attached).
 
 #[cfg(not(target_arch = "wasm32"))]
 use std::io::Write as _;
@@ -56,7 +57,7 @@ pub fn notice(text: &str) {
     #[cfg(not(target_arch = "wasm32"))]
     write(format_args!("notice {text}"));
     #[cfg(target_arch = "wasm32")]
-    web_sys::console::debug_1(&format!("notice {text}").into());
+    web(|| format!("notice {text}"));
 }
 
 /// Records that question `number` (from 1) of an exercise was answered, `right` or not:
@@ -66,7 +67,7 @@ pub fn answer(number: usize, right: bool) {
     #[cfg(not(target_arch = "wasm32"))]
     write(format_args!("answer {number} {verdict}"));
     #[cfg(target_arch = "wasm32")]
-    web_sys::console::debug_1(&format!("answer {number} {verdict}").into());
+    web(|| format!("answer {number} {verdict}"));
 }
 
 /// Records a finished scene render of the preview `name`, asked for at `asked` and collected in
@@ -81,29 +82,42 @@ pub fn rendered(name: &str, render: &Render, asked: web_time::SystemTime) {
         return;
     }
     let kind = if render.reshaded { "reshade" } else { "full" };
-    let line = format!(
-        "render {name} {}x{} {kind} {:.3}",
-        render.pixmap.width(),
-        render.pixmap.height(),
-        render.elapsed.as_secs_f64() * 1e3
-    );
+    let line = || {
+        format!(
+            "render {name} {}x{} {kind} {:.3}",
+            render.pixmap.width(),
+            render.pixmap.height(),
+            render.elapsed.as_secs_f64() * 1e3
+        )
+    };
     #[cfg(not(target_arch = "wasm32"))]
     write(format_args!(
-        "{line} {} {}",
+        "{} {} {}",
+        line(),
         unix_ms(asked),
         unix_ms(web_time::SystemTime::now())
     ));
     // Where the tab made it: a picture from the render worker arrives without its buffers.
     #[cfg(target_arch = "wasm32")]
-    web_sys::console::debug_1(
-        &format!(
-            "{line} {}",
-            if render.visibility.is_none() {
-                "worker"
-            } else {
-                "page"
-            }
-        )
-        .into(),
-    );
+    web(|| {
+        let made = if render.visibility.is_none() {
+            "worker"
+        } else {
+            "page"
+        };
+        format!("{} {made}", line())
+    });
+}
+
+/// Hands the line `line` makes to the page's `rasterlabTrace`, when the page has one.
+#[cfg(target_arch = "wasm32")]
+fn web(line: impl FnOnce() -> String) {
+    use wasm_bindgen::JsCast as _;
+    let hook = js_sys::Reflect::get(&js_sys::global(), &"rasterlabTrace".into())
+        .ok()
+        .and_then(|hook| hook.dyn_into::<js_sys::Function>().ok());
+    if let Some(hook) = hook {
+        // A failed call only loses a diagnostic line.
+        let _ = hook.call1(&wasm_bindgen::JsValue::NULL, &line().into());
+    }
 }

@@ -10,6 +10,7 @@ import {
   serve,
   launch,
   open,
+  hear,
   pixels,
   distinctColours,
   regions,
@@ -420,6 +421,7 @@ test("the Illumination picture is rendered in the render worker, and on the page
     if (m.type() === "error") failed.push(m.text());
   });
   alone.on("pageerror", (e) => failed.push(String(e)));
+  await hear(alone, said);
   await alone.route("**/worker.js", (r) => r.fulfill({ status: 404, body: "" }));
   await alone.goto(server.base + SPHERE);
   await alone.waitForFunction(() => !document.getElementById("rasterlab_status"), null, {
@@ -437,7 +439,7 @@ test("a link to a scene far past the work budget is refused, the tab lives and r
   assert.ok(heavy.length < 600, `${heavy.length} characters`);
   const { page, errors, messages } = await open(browser, server.base + heavy);
   const notice = messages.find((m) => m.startsWith("notice "));
-  assert.ok(notice, `no notice among ${messages.length} console messages`);
+  assert.ok(notice, `no notice among ${messages.length} messages`);
   assert.match(notice, /the scene has 419,020,800 triangles; at most 1,000,000/);
   // The tab still answers: a shortcut switches the lesson at once.
   await page.focus("#rasterlab_canvas");

@@ -47,7 +47,7 @@ for (let i = 0; i < runs; i++) {
   // The Illumination lesson opened from its link: time from navigation until its first picture is
   // on screen and the app idles, and the longest frame meanwhile.
   const lit = await open(browser, server.base + link("v1/illumination/scene=phong_sphere"));
-  // The app writes each finished render to the console's debug level (src/app/trace.rs):
+  // The app hands each finished render to the harness (src/app/trace.rs, harness.mjs's hear):
   // "render illumination 689x718 full 103.200".
   const lines = lit.messages.filter((m) => m.startsWith("render illumination "));
   for (const line of lines) {

@@ -98,6 +98,7 @@ export async function open(
     if (m.type() === "error") errors.push(m.text());
   });
   page.on("pageerror", (e) => errors.push(String(e)));
+  await hear(page, messages);
   await page.addInitScript(() => {
     // eframe asks for an animation frame every frame and paints only when egui needs it: a
     // frame counts as drawn when it issued a WebGL draw call.
@@ -130,6 +131,12 @@ export async function open(
   const loadedMs = await page.evaluate(() => window.__frames[0].at);
   return { page, errors, messages, loadedMs };
 }
+
+/**
+ * Collects the app's diagnostic lines (src/app/trace.rs: "render …", "notice …", "answer …")
+ * into `lines`: the app hands them to the page's `rasterlabTrace` where there is one.
+ */
+export const hear = (page, lines) => page.exposeFunction("rasterlabTrace", (line) => lines.push(line));
 
 /** Waits until the app drew nothing for `quietMs` (it idles when nothing moves). */
 export async function settle(page, quietMs = 500, timeout = 60_000) {
