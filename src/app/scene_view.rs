@@ -11,9 +11,10 @@
 
 use std::time::Duration;
 
-use egui::{Color32, ColorImage, TextureHandle, TextureOptions};
+use egui::{Color32, ColorImage, TextureHandle};
 
 use crate::app::job::{Job, Poll};
+use crate::app::preview::{fill, image};
 use crate::scene::Scene;
 use crate::shade::mesh::MeshCache;
 use crate::shade::render::{Render, Rendering};
@@ -235,17 +236,9 @@ impl SceneView {
         taking: web_time::Instant,
         old: (Option<TextureHandle>, Option<TextureHandle>),
     ) -> Shown {
-        let p = &render.pixmap;
-        let size = [p.width() as usize, p.height() as usize];
-        let fill = |old: Option<TextureHandle>, name: String, image: ColorImage| match old {
-            Some(mut texture) if texture.size() == size => {
-                texture.set(image, TextureOptions::NEAREST);
-                texture
-            }
-            _ => ctx.load_texture(name, image, TextureOptions::NEAREST),
-        };
-        let image = ColorImage::from_rgba_premultiplied(size, p.data());
-        let texture = fill(old.0, self.name.to_owned(), image);
+        let picture = image(&render.pixmap);
+        let size = picture.size;
+        let texture = fill(ctx, old.0, self.name, picture);
         let overflow = render.overflow.iter().any(|&o| o).then(|| {
             let pixels = render
                 .overflow
@@ -259,8 +252,9 @@ impl SceneView {
                 })
                 .collect();
             fill(
+                ctx,
                 old.1,
-                format!("{}-overflow", self.name),
+                &format!("{}-overflow", self.name),
                 ColorImage::new(size, pixels),
             )
         });

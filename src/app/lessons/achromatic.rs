@@ -857,9 +857,7 @@ fn shown_picture(image: &GreyImage, rows: &[Comparison], i: usize) -> (String, C
         ),
     };
     let picture = match pixmap {
-        Some(p) => {
-            ColorImage::from_rgba_premultiplied([p.width() as usize, p.height() as usize], p.data())
-        }
+        Some(p) => crate::app::preview::image(&p),
         None => ColorImage::filled([1, 1], Color32::WHITE),
     };
     (name.to_owned(), picture)
