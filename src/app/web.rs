@@ -26,7 +26,7 @@ pub fn start() {
         let outcome = match canvas() {
             Ok(canvas) => eframe::WebRunner::new()
                 .start(
-                    without_multisampling(canvas),
+                    lean_context(canvas),
                     eframe::WebOptions::default(),
                     Box::new(|cc| {
                         super::render_worker::start(&cc.egui_ctx);
@@ -59,14 +59,15 @@ pub fn finger_first() -> bool {
     })
 }
 
-/// `canvas` with its WebGL 2 context made first, without multisampling and without the depth
-/// and stencil buffers egui never uses; eframe's own request then gets this context. A
-/// browser's default is 4× multisampling, which egui does not need (it smooths its own edges,
-/// as the desktop app draws with none) and which a phone's GPU, or a browser drawing WebGL on
-/// the CPU, pays for in every frame: there, frames came 1.5–1.8× as often without it.
-fn without_multisampling(canvas: web_sys::HtmlCanvasElement) -> web_sys::HtmlCanvasElement {
+/// `canvas` with its WebGL 2 context made first, without multisampling, without the depth
+/// and stencil buffers egui never uses, and opaque; eframe's own request then gets this
+/// context. A browser's default is 4× multisampling, which egui does not need (it smooths its
+/// own edges, as the desktop app draws with none) and which a phone's GPU, or a browser drawing
+/// WebGL on the CPU, pays for in every frame: there, frames came 1.5–1.8× as often without it.
+/// The app paints every pixel opaque, so the page need not blend the canvas over itself.
+fn lean_context(canvas: web_sys::HtmlCanvasElement) -> web_sys::HtmlCanvasElement {
     let options = js_sys::Object::new();
-    for key in ["antialias", "depth", "stencil"] {
+    for key in ["antialias", "depth", "stencil", "alpha"] {
         let _ = js_sys::Reflect::set(&options, &key.into(), &false.into());
     }
     // Without WebGL 2 eframe falls back to WebGL 1 with the browser's defaults.
