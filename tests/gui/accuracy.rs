@@ -52,3 +52,22 @@ fn a_quick_measurement_fills_the_table_while_frames_keep_coming() {
         "the table shows the rows"
     );
 }
+
+#[test]
+fn the_empty_page_has_its_own_measure_button() {
+    // A phone's width: the controls, with their own Measure, are folded away.
+    let mut harness = harness_at(ACCURACY, Vec2::new(390.0, 844.0));
+    harness.state_mut().accuracy.hold_measurements(true);
+    harness
+        .get_by_role_and_label(Role::Button, "Measure every lines variant")
+        .click();
+    harness.step();
+    harness.step();
+    assert!(harness.state().accuracy.measuring());
+    assert!(
+        harness
+            .query_by_label_contains("Measuring every lines variant")
+            .is_some()
+    );
+    harness.state_mut().accuracy.hold_measurements(false);
+}

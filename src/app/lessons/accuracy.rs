@@ -487,10 +487,24 @@ impl Lesson for AccuracyUi {
         self.poll();
         egui::CentralPanel::default().show(ui, |ui| {
             let Some(rows) = self.page().rows.clone() else {
-                ui.label(format!(
-                    "Press Measure to time every {} variant on this machine.",
-                    self.topic.name()
-                ));
+                // Where the controls are folded away (a phone, a tablet), the page would
+                // otherwise name a button it does not show.
+                let topic = self.topic.name();
+                if self.measuring() {
+                    ui.label(format!("Measuring every {topic} variant on this machine…"));
+                } else {
+                    ui.label(format!(
+                        "No measurement of the {topic} variants yet: each is timed on this \
+                         machine and its error measured, then the table and the plot come here."
+                    ));
+                    if ui
+                        .button(format!("Measure every {topic} variant"))
+                        .clicked()
+                    {
+                        let ctx = ui.ctx().clone();
+                        self.start(&ctx);
+                    }
+                }
                 return;
             };
             let metrics: Vec<&'static str> = rows
