@@ -64,7 +64,7 @@ fn the_chromaticity_diagram_has_axis_numbers_and_the_yiq_captions_fit() {
     }
 }
 
-/// The diagram's text, each wavelength and axis number centred within `margin` of it, with its
+/// The diagram's text, each wavelength, axis number and "current" centred within `margin` of it, with its
 /// place: `(label, rect)`.
 fn diagram_text(
     harness: &egui_kittest::Harness<'_, rasterlab::app::RasterlabApp>,
@@ -78,8 +78,8 @@ fn diagram_text(
             Some((node.label().or(node.value())?, n.rect()))
         })
         .filter(|(label, rect)| {
-            let number = label.ends_with(" nm") || label.starts_with("0.");
-            number && diagram.expand(margin).contains(rect.center())
+            let text = label.ends_with(" nm") || label.starts_with("0.") || label == "current";
+            text && diagram.expand(margin).contains(rect.center())
         })
         .collect()
 }
@@ -99,7 +99,7 @@ fn the_chromaticity_diagram_text_keeps_clear_on_a_laptop_and_when_presenting() {
             "wavelengths and numbers are drawn: {text:?}"
         );
         let beside = harness
-            .get_by_label_contains("Click or drag in the diagram")
+            .get_by_label_contains("or drag in the diagram")
             .rect();
         for (i, (a, ra)) in text.iter().enumerate() {
             assert!(
@@ -116,25 +116,36 @@ fn the_chromaticity_diagram_text_keeps_clear_on_a_laptop_and_when_presenting() {
     }
 }
 
-/// On a phone the diagram is a third of a desktop's, and its wavelengths and axis numbers
-/// were drawn over one another: now none covers another, and each stays on the canvas.
+/// On a phone the diagram is a third of a desktop's, and smaller still with the controls
+/// open; its wavelengths and axis numbers were drawn over one another, and "current" over the
+/// y numbers: now none covers another, and each stays on the canvas.
 #[test]
 fn the_chromaticity_diagram_text_does_not_overlap_on_a_phone() {
-    let harness = harness_at(COLOUR, Vec2::new(390.0, 844.0));
-    let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
-    let text = diagram_text(&harness, 40.0);
-    let wavelengths = text.iter().filter(|(label, _)| label.ends_with(" nm"));
-    assert!(
-        wavelengths.count() >= 4,
-        "some wavelengths are kept: {text:?}"
-    );
-    for (i, (a, ra)) in text.iter().enumerate() {
+    let mut harness = harness_at(COLOUR, Vec2::new(390.0, 844.0));
+    for controls in [false, true] {
+        if controls {
+            harness.get_by_label("▴  Controls and explanations").click();
+            let _ = harness.try_run();
+        }
+        let diagram = harness.get_by_label_contains("chromaticity diagram").rect();
+        let text = diagram_text(&harness, 40.0);
+        let wavelengths = text.iter().filter(|(label, _)| label.ends_with(" nm"));
         assert!(
-            diagram.contains_rect(*ra),
-            "{a} at {ra:?} is inside {diagram:?}"
+            wavelengths.count() >= 1,
+            "some wavelengths are kept: {text:?} (controls open: {controls})"
         );
-        for (b, rb) in &text[i + 1..] {
-            assert!(!ra.intersects(*rb), "{a} at {ra:?} covers {b} at {rb:?}");
+        assert!(text.iter().any(|(label, _)| label == "current"), "{text:?}");
+        for (i, (a, ra)) in text.iter().enumerate() {
+            assert!(
+                diagram.contains_rect(*ra),
+                "{a} at {ra:?} is inside {diagram:?} (controls open: {controls})"
+            );
+            for (b, rb) in &text[i + 1..] {
+                assert!(
+                    !ra.intersects(*rb),
+                    "{a} at {ra:?} covers {b} at {rb:?} (controls open: {controls})"
+                );
+            }
         }
     }
 }

@@ -140,7 +140,11 @@ fn clicking_the_picture_takes_its_colour_apart() {
             .query_by_label("sum before the overflow rule")
             .is_some()
     );
-    assert!(harness.query_by_label("At the clicked point:").is_some());
+    assert!(
+        harness
+            .query_by_label("At the point picked on the picture:")
+            .is_some()
+    );
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! eight mirrors, Figures 3 and 4, and the step table.
 
 use crate::app::widgets::exercise::exercise_ui;
-use crate::app::widgets::hint::Hint;
+use crate::app::widgets::hint::{Hint, press};
 use egui::{Color32, RichText};
 use glam::{DVec2, IVec2, UVec2};
 use serde::{Deserialize, Serialize};
@@ -330,7 +330,10 @@ impl CirclesUi {
                             .prefix(format!("{axis} = "))
                             .name(format!("Centre {axis}")),
                     )
-                    .hint("Drag, or click and type any 32-bit integer");
+                    .hint(format!(
+                        "Drag, or {} and type any 32-bit integer",
+                        press(ui.ctx())
+                    ));
                 }
                 ui.end_row();
                 ui.label("Radius");

@@ -22,6 +22,7 @@ use crate::app::preview::Preview;
 use crate::app::widgets::canvas::CanvasArea;
 use crate::app::widgets::exercise::exercise_ui;
 use crate::app::widgets::field;
+use crate::app::widgets::hint::press;
 use crate::app::widgets::layout::{
     errata_ui, labelled, preset_buttons_ui, reasoning_ui, section_title,
 };
@@ -422,15 +423,29 @@ impl ColourUi {
             .map(|&(nm, xy)| wavelength_label(ui, &area, &view, (nm, xy), font))
             .collect();
         let (mut row, mut column) = axis_numbers(ui, &area, &view);
+        if env.narrow {
+            // A phone's canvas is all the diagram has: its margin, a tenth of a small side,
+            // can be narrower than a number.
+            for number in row.iter_mut().chain(column.iter_mut()) {
+                number.rect = within(number.rect, area.rect);
+            }
+        }
         let mut right = area.rect.right();
         // The current point's label first: it says where the colour is.
         let mut placed: Vec<egui::Rect> = Vec::new();
         if let Some(xy) = report.xy {
-            let at = area.screen_from_pixmap(view.canvas_from_xy(xy)) + Vec2::new(6.0, -6.0);
-            let galley = diagram_galley(ui, "current", WAVELENGTH_FONT);
-            let rect = egui::Align2::LEFT_BOTTOM.anchor_size(at, galley.size());
-            paint_diagram_text(ui, rect, galley);
-            placed.push(rect);
+            let at = area.screen_from_pixmap(view.canvas_from_xy(xy));
+            // A phone's axis numbers stay where they are, so the label keeps off them and on
+            // the canvas; a wide diagram moves its numbers instead (make_room).
+            let (numbers, bounds) = if env.narrow {
+                let numbers = row.iter().chain(&column).map(|n| n.rect).collect();
+                (numbers, area.rect)
+            } else {
+                (Vec::new(), egui::Rect::EVERYTHING)
+            };
+            let label = current_label(ui, at, &numbers, bounds);
+            placed.push(label.rect);
+            label.ui(ui, &area, 0);
         }
         if env.narrow {
             // Then the axis numbers: they say where things are.
@@ -476,7 +491,10 @@ impl ColourUi {
 
     fn picked_ui(&mut self, ui: &mut egui::Ui) {
         let Some(picked) = self.lesson.picked() else {
-            ui.label("Click or drag in the diagram to see the colour of any chromaticity.");
+            ui.label(format!(
+                "To see the colour of any chromaticity, {} or drag in the diagram.",
+                press(ui.ctx())
+            ));
             return;
         };
         ui.horizontal(|ui| {
@@ -759,8 +777,8 @@ fn paint_diagram_text(ui: &egui::Ui, rect: egui::Rect, galley: Arc<egui::Galley>
     ui.painter().galley(rect.min, galley, color);
 }
 
-/// A piece of the diagram's text, in screen space: a wavelength or an axis number, each a label
-/// for screen readers and tests.
+/// A piece of the diagram's text, in screen space: a wavelength, an axis number or the current
+/// point's label, each a label for screen readers and tests.
 struct DiagramText {
     text: String,
     rect: egui::Rect,
@@ -777,6 +795,51 @@ impl DiagramText {
         ui.interact(self.rect, id, egui::Sense::hover())
             .widget_info(|| egui::WidgetInfo::labeled(egui::Role::Label, true, &self.text));
         paint_diagram_text(ui, self.rect, self.galley);
+    }
+}
+
+/// `rect` moved the least way that puts it inside `bounds` (where it fits).
+fn within(rect: egui::Rect, bounds: egui::Rect) -> egui::Rect {
+    let shift = |low: f32, high: f32, min: f32, max: f32| {
+        if low < min {
+            min - low
+        } else if high > max {
+            (max - high).max(min - low)
+        } else {
+            0.0
+        }
+    };
+    rect.translate(Vec2::new(
+        shift(rect.left(), rect.right(), bounds.left(), bounds.right()),
+        shift(rect.top(), rect.bottom(), bounds.top(), bounds.bottom()),
+    ))
+}
+
+/// The label "current" beside the current point at `at`: above right of it, or where that
+/// covers one of `numbers` or leaves `bounds`, above left, below right or below left.
+fn current_label(
+    ui: &egui::Ui,
+    at: egui::Pos2,
+    numbers: &[egui::Rect],
+    bounds: egui::Rect,
+) -> DiagramText {
+    use egui::Align2;
+    let galley = diagram_galley(ui, "current", WAVELENGTH_FONT);
+    let size = galley.size();
+    let sides = [
+        (Align2::LEFT_BOTTOM, Vec2::new(6.0, -6.0)),
+        (Align2::RIGHT_BOTTOM, Vec2::new(-6.0, -6.0)),
+        (Align2::LEFT_TOP, Vec2::new(6.0, 6.0)),
+        (Align2::RIGHT_TOP, Vec2::new(-6.0, 6.0)),
+    ]
+    .map(|(align, offset)| align.anchor_size(at + offset, size));
+    let clear =
+        |r: &egui::Rect| bounds.contains_rect(*r) && !numbers.iter().any(|n| n.intersects(*r));
+    let rect = sides.into_iter().find(clear).unwrap_or(sides[0]);
+    DiagramText {
+        text: "current".to_owned(),
+        rect,
+        galley,
     }
 }
 

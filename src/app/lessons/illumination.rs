@@ -5,7 +5,7 @@
 //! by side, and the clamp versus scale-to-max overflow view.
 
 use crate::app::widgets::exercise::exercise_ui;
-use crate::app::widgets::hint::Hint;
+use crate::app::widgets::hint::{Hint, press};
 use egui::{Color32, Key, Pos2, RichText, Stroke, Vec2};
 use glam::{DMat4, DVec2, IVec2};
 use tiny_skia::Pixmap;
@@ -133,13 +133,17 @@ impl IlluminationUi {
         });
         match &self.probe {
             Some((_, Some(p), (scene, _, _))) => {
-                ui.label("At the clicked point:");
+                ui.label("At the point picked on the picture:");
                 explanation_ui(ui, &point_explanation(scene, p), false);
             }
             _ => {
                 let t = self.lesson.scene.technique;
                 ui.label(RichText::new(t.formula(self.lesson.scene.specular_model)).monospace());
-                ui.label("Click the picture to see this formula with the numbers of that point; drag it to turn the camera.");
+                ui.label(format!(
+                    "To see this formula with the numbers of a point, {} it on the picture; \
+                     drag the picture to turn the camera.",
+                    press(ui.ctx())
+                ));
             }
         }
         reasoning_ui(ui, &LAMBERT, |_| {});

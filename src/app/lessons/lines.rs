@@ -2,7 +2,7 @@
 //! with the notes' formulas substituted, the Figure 1 listing and the step table.
 
 use crate::app::widgets::exercise::exercise_ui;
-use crate::app::widgets::hint::Hint;
+use crate::app::widgets::hint::{Hint, press};
 use egui::{Color32, RichText};
 use glam::{DVec2, IVec2, UVec2};
 use serde::{Deserialize, Serialize};
@@ -179,7 +179,10 @@ impl LinesUi {
                             .prefix(format!("{axis} = "))
                             .name(format!("{name} {axis}")),
                     )
-                    .hint("Drag, or click and type any 32-bit integer");
+                    .hint(format!(
+                        "Drag, or {} and type any 32-bit integer",
+                        press(ui.ctx())
+                    ));
                 }
                 ui.end_row();
             }

@@ -25,7 +25,7 @@ use web_time::Instant;
 
 use crate::app::files;
 use crate::app::widgets::explanation::explanation_ui;
-use crate::app::widgets::hint::Hint;
+use crate::app::widgets::hint::{Hint, press};
 use crate::lessons::exercise::answer::MAX_ANSWER_CHARS;
 use crate::lessons::exercise::code::{self, MAX_CODE_CHARS};
 use crate::lessons::exercise::receipt::receipt_png;
@@ -355,7 +355,7 @@ fn question_ui(ui: &mut egui::Ui, run: &mut Run, lesson: LessonId, notice: &mut 
     if let (Some(pixels), Expected::Choice { options, .. }) =
         (&question.next_pixel, &question.expected)
     {
-        ui.label("Or click the next pixel:");
+        ui.label(format!("Or {} the next pixel:", press(ui.ctx())));
         if let Some(option) = pixel_grid_ui(ui, pixels, options) {
             run.answer = option;
             check = true;

@@ -22,6 +22,12 @@ pub fn touch(ctx: &egui::Context) -> bool {
     ctx.input(|i| i.has_touch_screen())
 }
 
+/// The verb for a press here: "tap" on a finger's screen, "click" with a mouse, so that what
+/// the app asks a student to do names what the student's hand does.
+pub fn press(ctx: &egui::Context) -> &'static str {
+    if touch(ctx) { "tap" } else { "click" }
+}
+
 /// Hover text that a touch can show, see the module's doc.
 pub trait Hint {
     /// `on_hover_text`, and on a touch screen the pinned hint.
@@ -120,5 +126,18 @@ pub mod tests {
                 .is_none(),
             "the next touch puts it away"
         );
+    }
+
+    #[test]
+    fn a_finger_is_asked_to_tap_and_a_mouse_to_click() {
+        let mut harness = Harness::builder()
+            .with_context_setup(crate::app::setup_context)
+            .build_ui(|ui| {
+                ui.label(format!("{} here", press(ui.ctx())));
+            });
+        harness.run();
+        assert!(harness.query_by_label("click here").is_some());
+        touched(&mut harness);
+        assert!(harness.query_by_label("tap here").is_some());
     }
 }
