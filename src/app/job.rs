@@ -478,7 +478,9 @@ mod sliced {
 /// The progress bar and Cancel button of a running job; returns true when Cancel was clicked.
 pub fn progress_ui(ui: &mut egui::Ui, label: &str, fraction: f32) -> bool {
     let mut cancel = false;
-    ui.horizontal(|ui| {
+    // Wrapped: in a narrow panel the label and Cancel go on to the next line instead of past
+    // the panel's edge, where Cancel could not be seen.
+    ui.horizontal_wrapped(|ui| {
         ui.add(
             egui::ProgressBar::new(fraction)
                 .desired_width(180.0)

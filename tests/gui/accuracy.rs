@@ -71,3 +71,32 @@ fn the_empty_page_has_its_own_measure_button() {
     );
     harness.state_mut().accuracy.hold_measurements(false);
 }
+
+#[test]
+fn a_running_measurements_cancel_stays_in_the_panel_on_a_laptop() {
+    let mut harness = harness_at(ACCURACY, Vec2::new(1024.0, 700.0));
+    harness.state_mut().accuracy.hold_measurements(true);
+    harness
+        .get_by_role_and_label(Role::Button, "Measure")
+        .click();
+    harness.step();
+    harness.step();
+    assert!(harness.state().accuracy.measuring());
+    let controls = harness.state().layout.expect("laid out").controls;
+    let cancel = harness.get_by_role_and_label(Role::Button, "Cancel").rect();
+    assert!(
+        controls.contains_rect(cancel),
+        "Cancel at {cancel:?} is inside the controls at {controls:?}"
+    );
+    harness
+        .get_by_role_and_label(Role::Button, "Cancel")
+        .click();
+    // The measurement's thread sees the cancel at its next step, however busy the machine.
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(60);
+    while harness.state().accuracy.measuring() {
+        harness.step();
+        std::thread::sleep(std::time::Duration::from_millis(2));
+        assert!(std::time::Instant::now() < deadline, "Cancel stops it");
+    }
+    harness.state_mut().accuracy.hold_measurements(false);
+}
