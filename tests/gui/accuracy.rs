@@ -3,6 +3,7 @@
 use crate::common::harness_at;
 use egui::{Role, Vec2};
 use egui_kittest::kittest::Queryable;
+use rasterlab::app::RasterlabApp;
 use rasterlab::lessons::registry::LessonId;
 
 const ACCURACY: LessonId = LessonId::Accuracy;
@@ -53,17 +54,22 @@ fn a_quick_measurement_fills_the_table_while_frames_keep_coming() {
     );
 }
 
+/// The lesson at `size` with a measurement started by the button `button` and held before its
+/// first step, so that it runs for as many frames as a test likes.
+fn held_measurement(size: Vec2, button: &str) -> egui_kittest::Harness<'static, RasterlabApp> {
+    let mut harness = harness_at(ACCURACY, size);
+    harness.state_mut().accuracy.hold_measurements(true);
+    harness.get_by_role_and_label(Role::Button, button).click();
+    harness.step();
+    harness.step();
+    assert!(harness.state().accuracy.measuring(), "{button} measures");
+    harness
+}
+
 #[test]
 fn the_empty_page_has_its_own_measure_button() {
     // A phone's width: the controls, with their own Measure, are folded away.
-    let mut harness = harness_at(ACCURACY, Vec2::new(390.0, 844.0));
-    harness.state_mut().accuracy.hold_measurements(true);
-    harness
-        .get_by_role_and_label(Role::Button, "Measure every lines variant")
-        .click();
-    harness.step();
-    harness.step();
-    assert!(harness.state().accuracy.measuring());
+    let mut harness = held_measurement(Vec2::new(390.0, 844.0), "Measure every lines variant");
     assert!(
         harness
             .query_by_label_contains("Measuring every lines variant")
@@ -74,14 +80,7 @@ fn the_empty_page_has_its_own_measure_button() {
 
 #[test]
 fn a_running_measurements_cancel_stays_in_the_panel_on_a_laptop() {
-    let mut harness = harness_at(ACCURACY, Vec2::new(1024.0, 700.0));
-    harness.state_mut().accuracy.hold_measurements(true);
-    harness
-        .get_by_role_and_label(Role::Button, "Measure")
-        .click();
-    harness.step();
-    harness.step();
-    assert!(harness.state().accuracy.measuring());
+    let mut harness = held_measurement(Vec2::new(1024.0, 700.0), "Measure");
     let controls = harness.state().layout.expect("laid out").controls;
     let cancel = harness.get_by_role_and_label(Role::Button, "Cancel").rect();
     assert!(
